@@ -1,0 +1,68 @@
+// Embree ray queries on a Model's tessellation (paper 4.1-4.4: every "project a line
+// from f_i towards d and check what it intersects"). The scene is built and committed
+// once per part and never changed while rays fly; queries are const and thread-safe.
+#ifndef SHELLSEG_CORE_RAY_CASTER_H_
+#define SHELLSEG_CORE_RAY_CASTER_H_
+
+#include <limits>
+#include <memory>
+#include <vector>
+
+#include "absl/status/statusor.h"
+#include "absl/types/span.h"
+#include "core/geom.h"
+
+namespace shellseg {
+
+class Model;
+
+struct Ray {
+  Vec3 origin;
+  Vec3 direction;      // unit
+  int from_face = -1;  // face the ray leaves; its own nearby triangles are ignored
+};
+
+struct RayHit {
+  int face = -1;  // -1: no hit (the ray reaches the bounding box)
+  double distance = std::numeric_limits<double>::infinity();
+  bool hit() const { return face >= 0; }
+};
+
+class RayCaster {
+ public:
+  // Builds the Embree scene from model.mesh(), every triangle mapped to its face.
+  static absl::StatusOr<std::unique_ptr<RayCaster>> Build(const Model& model);
+  ~RayCaster();
+  RayCaster(const RayCaster&) = delete;
+  RayCaster& operator=(const RayCaster&) = delete;
+
+  // First face along the ray. A ray leaving `from_face` starts just off it, so it
+  // never hits itself there (it may still hit the same face farther on).
+  RayHit FirstHit(const Ray& ray) const;
+  // Does the ray hit anything? (false: it reaches the bounding-box plane.)
+  bool AnyHit(const Ray& ray) const;
+  bool ReachesBoundingBox(const Ray& ray) const { return !AnyHit(ray); }
+  // Every surface crossing along the ray, nearest first; crossings closer together
+  // than the tessellation tolerance (a ray through a shared triangle edge) count once.
+  std::vector<RayHit> AllHits(const Ray& ray) const;
+  int HitCount(const Ray& ray) const { return static_cast<int>(AllHits(ray).size()); }
+
+  // Batch forms; `out` must have rays.size() elements.
+  void FirstHits(absl::Span<const Ray> rays, absl::Span<RayHit> out) const;
+  void AnyHits(absl::Span<const Ray> rays, absl::Span<bool> out) const;
+
+  // Distance a ray starts off its face, and the self-hit window, in mm.
+  double start_offset() const { return start_offset_; }
+  double self_skip() const { return self_skip_; }
+  size_t ray_count() const;  // rays traced so far (for benchmarks)
+
+ private:
+  RayCaster() = default;
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  double start_offset_ = 0, self_skip_ = 0;
+};
+
+}  // namespace shellseg
+
+#endif  // SHELLSEG_CORE_RAY_CASTER_H_
