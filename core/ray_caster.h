@@ -15,6 +15,7 @@
 namespace shellseg {
 
 class Model;
+struct Mesh;
 
 struct Ray {
   Vec3 origin;
@@ -31,7 +32,14 @@ struct RayHit {
 class RayCaster {
  public:
   // Builds the Embree scene from model.mesh(), every triangle mapped to its face.
+  // The tessellation tolerance (the mesh's largest deviation from the exact surface)
+  // is the linear deflection BRepMesh recorded on the model's faces.
+  // Errors: InvalidArgument for a mesh with no triangles or inconsistent arrays,
+  // Internal/ResourceExhausted when Embree fails.
   static absl::StatusOr<std::unique_ptr<RayCaster>> Build(const Model& model);
+  // Same from a bare mesh (benchmarks, tests); `tessellation_tolerance` in mm, > 0.
+  static absl::StatusOr<std::unique_ptr<RayCaster>> Build(const Mesh& mesh,
+                                                          double tessellation_tolerance);
   ~RayCaster();
   RayCaster(const RayCaster&) = delete;
   RayCaster& operator=(const RayCaster&) = delete;
@@ -54,13 +62,16 @@ class RayCaster {
   // Distance a ray starts off its face, and the self-hit window, in mm.
   double start_offset() const { return start_offset_; }
   double self_skip() const { return self_skip_; }
+  // Largest deviation of the mesh from the exact surface, mm; AllHits merges
+  // crossings closer together than this.
+  double tessellation_tolerance() const { return tessellation_tolerance_; }
   size_t ray_count() const;  // rays traced so far (for benchmarks)
 
  private:
   RayCaster() = default;
   struct Impl;
   std::unique_ptr<Impl> impl_;
-  double start_offset_ = 0, self_skip_ = 0;
+  double start_offset_ = 0, self_skip_ = 0, tessellation_tolerance_ = 0;
 };
 
 }  // namespace shellseg

@@ -1,0 +1,339 @@
+#include "core/ray_caster.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cfloat>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <exception>
+#include <string>
+#include <vector>
+
+#include <embree3/rtcore.h>
+
+#include <BRep_Tool.hxx>
+#include <Poly_Triangulation.hxx>
+#include <Standard_Failure.hxx>
+#include <TopLoc_Location.hxx>
+
+#include "absl/strings/str_cat.h"
+#include "core/embree_device.h"
+#include "core/model.h"
+#include "core/params.h"
+
+namespace shellseg {
+namespace {
+
+// Hits on the face a ray leaves are ignored up to this multiple of the tessellation
+// tolerance. The ray starts on the exact surface and the mesh lies within the
+// tolerance of it along the normal, so along a ray up to ~75 degrees off the normal
+// the mesh of its own face is crossed within 1/cos(75°) ≈ 3.9 tolerances.
+constexpr double kSelfSkipTolerances = 4.0;
+// A ray leaving a face starts this fraction of the part's diagonal off it, so a hit
+// on a neighbour at the start point (a concave edge) is not reported at distance 0.
+constexpr double kStartOffsetRel = 1e-6;
+// ... plus this many float ulps of the largest coordinate: origins and vertices are
+// single precision in Embree, so a smaller offset would be lost in rounding.
+constexpr double kStartOffsetUlps = 16.0;
+
+// BVH quality: measured on meshes of 1k..200k triangles with 10k rays (see the
+// report in tests/core/ray_caster_test.cc, RayCasterSpeed) HIGH's longer build did
+// not pay back in query time at the ray counts of one recognition.
+constexpr RTCBuildQuality kBuildQuality = RTC_BUILD_QUALITY_MEDIUM;
+
+// The per-query state handed to the filter. Embree passes the context pointer
+// through unchanged, so it is extended by putting RTCIntersectContext first.
+struct QueryContext {
+  RTCIntersectContext embree;
+  const int* triangle_face = nullptr;
+  int from_face = -1;
+  float self_skip = 0;
+  std::vector<RayHit>* collected = nullptr;  // AllHits: every accepted crossing
+};
+static_assert(offsetof(QueryContext, embree) == 0,
+              "Embree hands back the RTCIntersectContext pointer");
+
+// Runs inside Embree's traversal for every candidate hit (the ray's tfar holds the
+// candidate's distance). Rejects hits on the ray's own face closer than self_skip;
+// in AllHits mode records every other hit and rejects it so traversal goes on.
+// Must not throw: an exception must never unwind through Embree's C frames.
+void FilterHits(const RTCFilterFunctionNArguments* args) noexcept {
+  auto* ctx = reinterpret_cast<QueryContext*>(args->context);
+  for (unsigned i = 0; i < args->N; ++i) {
+    if (args->valid[i] != -1) continue;
+    const unsigned prim = RTCHitN_primID(args->hit, args->N, i);
+    const float t = RTCRayN_tfar(args->ray, args->N, i);
+    const int face = ctx->triangle_face[prim];
+    if (face == ctx->from_face && t < ctx->self_skip) {
+      args->valid[i] = 0;
+      continue;
+    }
+    if (ctx->collected != nullptr) {
+      // A hit lost to out-of-memory is dropped: nothing may unwind through Embree.
+      try {
+        ctx->collected->push_back(RayHit{face, t});
+      } catch (...) {
+      }
+      args->valid[i] = 0;
+    }
+  }
+}
+
+}  // namespace
+
+struct RayCaster::Impl {
+  RTCScene scene = nullptr;
+  std::vector<int> triangle_face;
+  float start_offset = 0;
+  float self_skip = 0;
+  double merge_distance = 0;
+  mutable std::atomic<size_t> rays{0};
+
+  ~Impl() {
+    if (scene != nullptr) rtcReleaseScene(scene);
+  }
+
+  // Fills the Embree ray; false if the ray has no usable direction or origin.
+  // The direction is normalized so distances are always in mm.
+  bool SetUp(const Ray& ray, RTCRay* out) const {
+    const double norm = ray.direction.Norm();
+    if (!(norm > 0) || !std::isfinite(norm) || !std::isfinite(ray.origin.x) ||
+        !std::isfinite(ray.origin.y) || !std::isfinite(ray.origin.z)) {
+      return false;
+    }
+    out->org_x = static_cast<float>(ray.origin.x);
+    out->org_y = static_cast<float>(ray.origin.y);
+    out->org_z = static_cast<float>(ray.origin.z);
+    out->dir_x = static_cast<float>(ray.direction.x / norm);
+    out->dir_y = static_cast<float>(ray.direction.y / norm);
+    out->dir_z = static_cast<float>(ray.direction.z / norm);
+    out->tnear = ray.from_face >= 0 ? start_offset : 0.0f;
+    out->tfar = std::numeric_limits<float>::infinity();
+    out->time = 0;
+    out->mask = 0xFFFFFFFFu;
+    out->id = 0;
+    out->flags = 0;
+    return true;
+  }
+
+  // A filter is only installed when there is something to filter, so plain rays
+  // (from_face = -1) traverse at full speed.
+  void InitContext(const Ray& ray, std::vector<RayHit>* collected, QueryContext* ctx) const {
+    rtcInitIntersectContext(&ctx->embree);
+    ctx->triangle_face = triangle_face.data();
+    ctx->from_face = ray.from_face;
+    ctx->self_skip = self_skip;
+    ctx->collected = collected;
+    if (ray.from_face >= 0 || collected != nullptr) ctx->embree.filter = FilterHits;
+  }
+
+  RayHit First(const Ray& ray) const {
+    RTCRayHit ray_hit;
+    if (!SetUp(ray, &ray_hit.ray)) return RayHit{};
+    ray_hit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    ray_hit.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+    QueryContext ctx;
+    InitContext(ray, nullptr, &ctx);
+    rtcIntersect1(scene, &ctx.embree, &ray_hit);
+    rays.fetch_add(1, std::memory_order_relaxed);
+    if (ray_hit.hit.geomID == RTC_INVALID_GEOMETRY_ID) return RayHit{};
+    return RayHit{triangle_face[ray_hit.hit.primID], ray_hit.ray.tfar};
+  }
+
+  bool Any(const Ray& ray) const {
+    RTCRay embree_ray;
+    if (!SetUp(ray, &embree_ray)) return false;
+    QueryContext ctx;
+    InitContext(ray, nullptr, &ctx);
+    rtcOccluded1(scene, &ctx.embree, &embree_ray);
+    rays.fetch_add(1, std::memory_order_relaxed);
+    // Embree marks an occluded ray by setting tfar to -inf.
+    return embree_ray.tfar < 0;
+  }
+};
+
+absl::StatusOr<std::unique_ptr<RayCaster>> RayCaster::Build(const Model& model) {
+  // The tolerance is what the mesher recorded on each face (BRepMesh stores the
+  // linear deflection it met in Poly_Triangulation), so it matches the mesh even
+  // if the caller tessellated with non-default Params.
+  double tolerance = 0;
+  try {
+    for (int f = 0; f < model.FaceCount(); ++f) {
+      TopLoc_Location location;
+      const Handle(Poly_Triangulation) triangulation =
+          BRep_Tool::Triangulation(model.occ_face(f), location);
+      if (!triangulation.IsNull() && std::isfinite(triangulation->Deflection())) {
+        tolerance = std::max(tolerance, triangulation->Deflection());
+      }
+    }
+  } catch (const Standard_Failure& e) {
+    return absl::InternalError(
+        absl::StrCat("reading the face triangulations failed: ", e.GetMessageString()));
+  }
+  if (!(tolerance > 0)) tolerance = Params{}.linear_deflection_rel * model.Diagonal();
+  return Build(model.mesh(), tolerance);
+}
+
+absl::StatusOr<std::unique_ptr<RayCaster>> RayCaster::Build(const Mesh& mesh,
+                                                             double tessellation_tolerance) {
+  // Exception firewall: nothing thrown below (allocation, our own code) escapes.
+  try {
+    const size_t triangle_count = mesh.TriangleCount();
+    if (triangle_count == 0) {
+      return absl::InvalidArgumentError("cannot build a ray caster: the mesh has no triangles");
+    }
+    if (mesh.indices.size() != 3 * triangle_count) {
+      return absl::InvalidArgumentError(absl::StrCat(
+          "mesh has ", mesh.indices.size(), " indices for ", triangle_count, " triangles"));
+    }
+    if (mesh.positions.size() % 3 != 0 || mesh.positions.empty()) {
+      return absl::InvalidArgumentError(absl::StrCat(
+          "mesh positions hold ", mesh.positions.size(), " floats, not xyz triples"));
+    }
+    if (!(tessellation_tolerance > 0) || !std::isfinite(tessellation_tolerance)) {
+      return absl::InvalidArgumentError(
+          absl::StrCat("tessellation tolerance must be > 0, got ", tessellation_tolerance));
+    }
+    const size_t vertex_count = mesh.positions.size() / 3;
+    if (vertex_count > std::numeric_limits<std::uint32_t>::max() ||
+        triangle_count > std::numeric_limits<std::uint32_t>::max()) {
+      return absl::InvalidArgumentError("mesh is too large for 32-bit indices");
+    }
+    for (size_t i = 0; i < mesh.indices.size(); ++i) {
+      if (mesh.indices[i] >= vertex_count) {
+        return absl::InvalidArgumentError(absl::StrCat(
+            "triangle ", i / 3, " refers to vertex ", mesh.indices[i], " of ", vertex_count));
+      }
+    }
+    for (size_t t = 0; t < triangle_count; ++t) {
+      if (mesh.triangle_face[t] < 0) {
+        return absl::InvalidArgumentError(
+            absl::StrCat("triangle ", t, " has face index ", mesh.triangle_face[t]));
+      }
+    }
+    Box3 box;
+    double largest_coordinate = 0;
+    for (size_t v = 0; v < vertex_count; ++v) {
+      const Vec3 p{mesh.positions[3 * v], mesh.positions[3 * v + 1], mesh.positions[3 * v + 2]};
+      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
+        return absl::InvalidArgumentError(absl::StrCat("mesh vertex ", v, " is not finite"));
+      }
+      box.Add(p);
+      largest_coordinate =
+          std::max({largest_coordinate, std::abs(p.x), std::abs(p.y), std::abs(p.z)});
+    }
+    const double diagonal = box.Diagonal();
+    if (!(diagonal > 0)) {
+      return absl::InvalidArgumentError("mesh is degenerate: its bounding box has no extent");
+    }
+
+    absl::StatusOr<RTCDevice> device = SharedEmbreeDevice();
+    if (!device.ok()) return device.status();
+    // Drop any error left on this thread by an earlier, unrelated call.
+    (void)TakeEmbreeError(*device, "");
+
+    auto impl = std::make_unique<Impl>();
+    impl->triangle_face = mesh.triangle_face;
+    impl->scene = rtcNewScene(*device);
+    if (absl::Status s = TakeEmbreeError(*device, "rtcNewScene"); !s.ok()) return s;
+    // ROBUST: watertight traversal, so a ray through a shared triangle edge is never
+    // lost between the two triangles (AllHits counts crossings for parity checks).
+    rtcSetSceneFlags(impl->scene, RTC_SCENE_FLAG_ROBUST | RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION);
+    rtcSetSceneBuildQuality(impl->scene, kBuildQuality);
+
+    RTCGeometry geometry = rtcNewGeometry(*device, RTC_GEOMETRY_TYPE_TRIANGLE);
+    if (absl::Status s = TakeEmbreeError(*device, "rtcNewGeometry"); !s.ok()) return s;
+    // Embree-allocated buffers are aligned and padded as its SIMD loads require.
+    auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
+        geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), vertex_count));
+    auto* indices = static_cast<std::uint32_t*>(
+        rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                3 * sizeof(std::uint32_t), triangle_count));
+    if (absl::Status s = TakeEmbreeError(*device, "rtcSetNewGeometryBuffer");
+        !s.ok() || vertices == nullptr || indices == nullptr) {
+      rtcReleaseGeometry(geometry);
+      return s.ok() ? absl::ResourceExhaustedError("Embree returned no geometry buffer") : s;
+    }
+    std::copy(mesh.positions.begin(), mesh.positions.end(), vertices);
+    std::copy(mesh.indices.begin(), mesh.indices.end(), indices);
+    rtcSetGeometryBuildQuality(geometry, kBuildQuality);
+    rtcCommitGeometry(geometry);
+    rtcAttachGeometry(impl->scene, geometry);
+    rtcReleaseGeometry(geometry);  // the scene holds it now
+    if (absl::Status s = TakeEmbreeError(*device, "committing the triangle geometry"); !s.ok()) {
+      return s;
+    }
+    // Committed once; the scene is never modified afterwards, which is what makes the
+    // const queries safe to run from many threads.
+    rtcCommitScene(impl->scene);
+    if (absl::Status s = TakeEmbreeError(*device, "rtcCommitScene"); !s.ok()) return s;
+
+    impl->start_offset = static_cast<float>(kStartOffsetRel * diagonal +
+                                            kStartOffsetUlps * FLT_EPSILON * largest_coordinate);
+    impl->self_skip = static_cast<float>(kSelfSkipTolerances * tessellation_tolerance);
+    impl->merge_distance = tessellation_tolerance;
+
+    std::unique_ptr<RayCaster> caster(new RayCaster());
+    caster->start_offset_ = impl->start_offset;
+    caster->self_skip_ = impl->self_skip;
+    caster->tessellation_tolerance_ = tessellation_tolerance;
+    caster->impl_ = std::move(impl);
+    return caster;
+  } catch (const std::bad_alloc&) {
+    return absl::ResourceExhaustedError("out of memory building the ray caster");
+  } catch (const std::exception& e) {
+    return absl::InternalError(absl::StrCat("building the ray caster failed: ", e.what()));
+  } catch (...) {
+    return absl::InternalError("building the ray caster failed with an unknown exception");
+  }
+}
+
+RayCaster::~RayCaster() = default;
+
+RayHit RayCaster::FirstHit(const Ray& ray) const { return impl_->First(ray); }
+
+bool RayCaster::AnyHit(const Ray& ray) const { return impl_->Any(ray); }
+
+std::vector<RayHit> RayCaster::AllHits(const Ray& ray) const {
+  std::vector<RayHit> hits;
+  RTCRayHit ray_hit;
+  if (!impl_->SetUp(ray, &ray_hit.ray)) return hits;
+  ray_hit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  ray_hit.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  hits.reserve(16);
+  QueryContext ctx;
+  impl_->InitContext(ray, &hits, &ctx);
+  // The filter records and rejects every hit, so one traversal visits them all.
+  rtcIntersect1(impl_->scene, &ctx.embree, &ray_hit);
+  impl_->rays.fetch_add(1, std::memory_order_relaxed);
+
+  std::sort(hits.begin(), hits.end(), [](const RayHit& a, const RayHit& b) {
+    return a.distance < b.distance || (a.distance == b.distance && a.face < b.face);
+  });
+  // One crossing per cluster: the nearest hit stands for every hit within the
+  // tolerance after it (the two triangles of a shared edge, or the same triangle
+  // reported twice by a spatial-split BVH). Measured from the cluster's first hit so
+  // that a run of close hits never chains into one.
+  size_t kept = 0;
+  for (size_t i = 0; i < hits.size(); ++i) {
+    if (kept > 0 && hits[i].distance - hits[kept - 1].distance < impl_->merge_distance) continue;
+    hits[kept++] = hits[i];
+  }
+  hits.resize(kept);
+  return hits;
+}
+
+void RayCaster::FirstHits(absl::Span<const Ray> rays, absl::Span<RayHit> out) const {
+  const size_t n = std::min(rays.size(), out.size());
+  for (size_t i = 0; i < n; ++i) out[i] = impl_->First(rays[i]);
+}
+
+void RayCaster::AnyHits(absl::Span<const Ray> rays, absl::Span<bool> out) const {
+  const size_t n = std::min(rays.size(), out.size());
+  for (size_t i = 0; i < n; ++i) out[i] = impl_->Any(rays[i]);
+}
+
+size_t RayCaster::ray_count() const { return impl_->rays.load(std::memory_order_relaxed); }
+
+}  // namespace shellseg
