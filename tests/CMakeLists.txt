@@ -3,7 +3,8 @@
 include(GoogleTest)
 
 # The labeled-part generator (tests/gen) is a library plus a command-line tool.
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/gen/CMakeLists.txt)
+option(SHELLSEG_SKIP_GEN "Skip the labeled-part generator (developer builds)" OFF)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/gen/CMakeLists.txt AND NOT SHELLSEG_SKIP_GEN)
   add_subdirectory(gen)
 endif()
 

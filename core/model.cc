@@ -1,0 +1,616 @@
+#include "core/model.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numeric>
+
+#include <BRepAdaptor_Curve.hxx>
+#include <BRepAdaptor_Surface.hxx>
+#include <BRepBndLib.hxx>
+#include <BRepClass_FaceClassifier.hxx>
+#include <BRepGProp.hxx>
+#include <BRepLProp_SLProps.hxx>
+#include <BRepMesh_IncrementalMesh.hxx>
+#include <BRepTools.hxx>
+#include <BRep_Tool.hxx>
+#include <Bnd_Box.hxx>
+#include <GCPnts_AbscissaPoint.hxx>
+#include <GProp_GProps.hxx>
+#include <Geom2d_Curve.hxx>
+#include <Poly_Triangulation.hxx>
+#include <ShapeAnalysis_Surface.hxx>
+#include <Standard_Failure.hxx>
+#include <TopExp.hxx>
+#include <TopExp_Explorer.hxx>
+#include <TopTools_IndexedDataMapOfShapeListOfShape.hxx>
+#include <TopTools_IndexedMapOfShape.hxx>
+#include <TopTools_ListOfShape.hxx>
+#include <TopoDS.hxx>
+#include <TopoDS_Iterator.hxx>
+#include <TopoDS_Vertex.hxx>
+#include <TopoDS_Wire.hxx>
+#include <gp_Cone.hxx>
+#include <gp_Cylinder.hxx>
+#include <gp_Sphere.hxx>
+#include <gp_Torus.hxx>
+
+#include "absl/strings/str_cat.h"
+
+namespace shellseg {
+namespace {
+
+Vec3 ToVec(const gp_XYZ& p) { return {p.X(), p.Y(), p.Z()}; }
+Vec3 ToVec(const gp_Pnt& p) { return {p.X(), p.Y(), p.Z()}; }
+Vec3 ToVec(const gp_Dir& d) { return {d.X(), d.Y(), d.Z()}; }
+Vec3 ToVec(const gp_Vec& d) { return {d.X(), d.Y(), d.Z()}; }
+
+double MsSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+      .count();
+}
+
+SurfaceKind KindOf(GeomAbs_SurfaceType t) {
+  switch (t) {
+    case GeomAbs_Plane: return SurfaceKind::kPlane;
+    case GeomAbs_Cylinder: return SurfaceKind::kCylinder;
+    case GeomAbs_Cone: return SurfaceKind::kCone;
+    case GeomAbs_Sphere: return SurfaceKind::kSphere;
+    case GeomAbs_Torus: return SurfaceKind::kTorus;
+    case GeomAbs_BSplineSurface: return SurfaceKind::kBSpline;
+    case GeomAbs_BezierSurface: return SurfaceKind::kBezier;
+    case GeomAbs_SurfaceOfRevolution: return SurfaceKind::kRevolution;
+    case GeomAbs_SurfaceOfExtrusion: return SurfaceKind::kExtrusion;
+    case GeomAbs_OffsetSurface: return SurfaceKind::kOffset;
+    default: return SurfaceKind::kOther;
+  }
+}
+
+// Outward unit normal of `face` at (u, v): the surface normal, flipped for a
+// REVERSED face so it points out of the material. Returns false where undefined.
+bool OutwardNormal(const BRepAdaptor_Surface& surf, bool reversed, double u, double v,
+                   gp_Pnt* p, Vec3* n) {
+  gp_Vec du, dv;
+  surf.D1(u, v, *p, du, dv);
+  gp_Vec nv = du.Crossed(dv);
+  if (nv.Magnitude() < 1e-12) {
+    // Singular point (cone apex, sphere pole): take the normal slightly inside.
+    const double eu = 1e-4 * (surf.LastUParameter() - surf.FirstUParameter());
+    const double ev = 1e-4 * (surf.LastVParameter() - surf.FirstVParameter());
+    gp_Pnt q;
+    surf.D1(u + eu, v + ev, q, du, dv);
+    nv = du.Crossed(dv);
+    if (nv.Magnitude() < 1e-12) return false;
+  }
+  nv.Normalize();
+  if (reversed) nv.Reverse();
+  *n = ToVec(nv);
+  return true;
+}
+
+FaceSample MakeSample(const gp_Pnt& p, const Vec3& n, double weight) {
+  FaceSample s;
+  s.point = ToVec(p);
+  s.normal = n;
+  s.theta_deg = AngleDeg(n, Vec3{0, 0, 1});
+  s.weight = weight;
+  return s;
+}
+
+}  // namespace
+
+const char* SurfaceKindName(SurfaceKind k) {
+  switch (k) {
+    case SurfaceKind::kPlane: return "PLANE";
+    case SurfaceKind::kCylinder: return "CYLINDER";
+    case SurfaceKind::kCone: return "CONE";
+    case SurfaceKind::kSphere: return "SPHERE";
+    case SurfaceKind::kTorus: return "TORUS";
+    case SurfaceKind::kBSpline: return "BSPLINE";
+    case SurfaceKind::kBezier: return "BEZIER";
+    case SurfaceKind::kRevolution: return "REVOLUTION";
+    case SurfaceKind::kExtrusion: return "EXTRUSION";
+    case SurfaceKind::kOffset: return "OFFSET";
+    case SurfaceKind::kOther: return "OTHER";
+  }
+  return "OTHER";
+}
+
+// Builds a Model in phases; a friend of Model so the result stays immutable to users.
+class ModelBuilder {
+ public:
+  ModelBuilder(const TopoDS_Shape& shape, const Params& params)
+      : params_(params), model_(new Model()) {
+    model_->shape_ = shape;
+  }
+
+  absl::StatusOr<std::unique_ptr<Model>> Run() {
+    auto t0 = std::chrono::steady_clock::now();
+    TopExp::MapShapes(model_->shape_, TopAbs_FACE, face_map_);
+    TopExp::MapShapes(model_->shape_, TopAbs_EDGE, edge_map_);
+    TopExp::MapShapes(model_->shape_, TopAbs_VERTEX, vertex_map_);
+    if (face_map_.IsEmpty()) return absl::InvalidArgumentError("solid has no faces");
+    // The one place where OCCT's 1-based maps become 0-based indices.
+    for (int i = 1; i <= face_map_.Extent(); ++i) {
+      model_->occ_faces_.push_back(TopoDS::Face(face_map_(i)));
+    }
+    for (int i = 1; i <= edge_map_.Extent(); ++i) {
+      model_->occ_edges_.push_back(TopoDS::Edge(edge_map_(i)));
+    }
+    Bnd_Box bb;
+    BRepBndLib::Add(model_->shape_, bb, /*useTriangulation=*/false);
+    if (bb.IsVoid()) return absl::InvalidArgumentError("solid has an empty bounding box");
+    double x0, y0, z0, x1, y1, z1;
+    bb.Get(x0, y0, z0, x1, y1, z1);
+    model_->box_.Add(Vec3{x0, y0, z0});
+    model_->box_.Add(Vec3{x1, y1, z1});
+    diag_ = std::max(model_->box_.Diagonal(), 1e-9);
+
+    BuildVertices();
+    BuildFaceTopology();
+    BuildEdges();
+    model_->topology_ms = MsSince(t0);
+
+    t0 = std::chrono::steady_clock::now();
+    BRepMesh_IncrementalMesh mesher(model_->shape_, params_.linear_deflection_rel * diag_,
+                                    /*isRelative=*/false,
+                                    params_.angular_deflection_deg * M_PI / 180.0,
+                                    /*isInParallel=*/false);
+    (void)mesher;
+    model_->mesh_ms = MsSince(t0);
+
+    t0 = std::chrono::steady_clock::now();
+    BuildFaceGeometryAndMesh();
+    model_->topology_ms += MsSince(t0);
+    return std::move(model_);
+  }
+
+ private:
+  void BuildVertices() {
+    const int nv = vertex_map_.Extent();
+    model_->vertex_faces_.assign(nv, {});
+    model_->vertex_points_.resize(nv);
+    for (int i = 1; i <= nv; ++i) {
+      model_->vertex_points_[i - 1] = ToVec(BRep_Tool::Pnt(TopoDS::Vertex(vertex_map_(i))));
+    }
+  }
+
+  void BuildFaceTopology() {
+    const int nf = face_map_.Extent();
+    model_->faces_.resize(nf);
+    for (int fi = 0; fi < nf; ++fi) {
+      const TopoDS_Face& face = model_->occ_faces_[fi];
+      FaceInfo& info = model_->faces_[fi];
+      const TopoDS_Wire outer = BRepTools::OuterWire(face);
+      for (TopoDS_Iterator wit(face); wit.More(); wit.Next()) {
+        if (wit.Value().ShapeType() != TopAbs_WIRE) continue;
+        std::vector<int> loop;
+        for (TopExp_Explorer ex(wit.Value(), TopAbs_EDGE); ex.More(); ex.Next()) {
+          const int e = edge_map_.FindIndex(ex.Current()) - 1;
+          if (e >= 0 && std::find(loop.begin(), loop.end(), e) == loop.end()) loop.push_back(e);
+        }
+        if (wit.Value().IsSame(outer)) {
+          info.outer_loop = loop;
+        } else {
+          info.inner_loops.push_back(loop);
+        }
+        for (int e : loop) {
+          if (std::find(info.edges.begin(), info.edges.end(), e) == info.edges.end()) {
+            info.edges.push_back(e);
+          }
+        }
+      }
+      for (TopExp_Explorer ex(face, TopAbs_VERTEX); ex.More(); ex.Next()) {
+        const int v = vertex_map_.FindIndex(ex.Current()) - 1;
+        if (v >= 0 && std::find(info.vertices.begin(), info.vertices.end(), v) ==
+                          info.vertices.end()) {
+          info.vertices.push_back(v);
+          model_->vertex_faces_[v].push_back(fi);
+        }
+      }
+    }
+  }
+
+  // Orientation of edge `e` as it is used by face `f` (composed with the face's
+  // own orientation, which is what TopExp_Explorer returns).
+  TopAbs_Orientation EdgeOrientationIn(int f, const TopoDS_Edge& e) const {
+    for (TopExp_Explorer ex(model_->occ_faces_[f], TopAbs_EDGE); ex.More(); ex.Next()) {
+      if (ex.Current().IsSame(e)) return ex.Current().Orientation();
+    }
+    return TopAbs_FORWARD;
+  }
+
+  void BuildEdges() {
+    const int ne = edge_map_.Extent();
+    model_->edges_.resize(ne);
+    std::vector<std::vector<int>> edge_faces(ne);
+    for (int fi = 0; fi < static_cast<int>(model_->faces_.size()); ++fi) {
+      for (int e : model_->faces_[fi].edges) edge_faces[e].push_back(fi);
+    }
+    for (int ei = 0; ei < ne; ++ei) {
+      const TopoDS_Edge& edge = model_->occ_edges_[ei];
+      EdgeInfo& info = model_->edges_[ei];
+      TopoDS_Vertex v0, v1;
+      TopExp::Vertices(edge, v0, v1);
+      if (!v0.IsNull()) info.vertex0 = vertex_map_.FindIndex(v0) - 1;
+      if (!v1.IsNull()) info.vertex1 = vertex_map_.FindIndex(v1) - 1;
+      info.is_degenerate = BRep_Tool::Degenerated(edge);
+      const std::vector<int>& fs = edge_faces[ei];
+      if (!fs.empty()) info.face0 = fs[0];
+      if (fs.size() >= 2) info.face1 = fs[1];
+      if (fs.size() == 1 && BRep_Tool::IsClosed(edge, model_->occ_faces_[fs[0]])) {
+        info.face1 = fs[0];
+      }
+      info.is_seam = info.face0 >= 0 && info.face0 == info.face1;
+      if (info.is_degenerate) continue;
+      try {
+        BRepAdaptor_Curve curve(edge);
+        info.length = GCPnts_AbscissaPoint::Length(curve);
+        const double mid = 0.5 * (curve.FirstParameter() + curve.LastParameter());
+        info.midpoint = ToVec(curve.Value(mid));
+        if (info.face0 >= 0 && info.face1 >= 0 && !info.is_seam) MeasureDihedral(ei, curve);
+      } catch (const Standard_Failure&) {
+        // Leave the edge as G0/smooth with zero length; the recognizer treats it as
+        // a plain adjacency. Such edges are rare (broken pcurves) and are counted.
+        ++bad_edges_;
+      }
+    }
+    // Adjacency from the edge table (seams and free edges excluded).
+    for (const EdgeInfo& e : model_->edges_) {
+      if (e.face0 < 0 || e.face1 < 0 || e.face0 == e.face1) continue;
+      model_->faces_[e.face0].adjacent.push_back(e.face1);
+      model_->faces_[e.face1].adjacent.push_back(e.face0);
+    }
+    for (FaceInfo& f : model_->faces_) {
+      std::sort(f.adjacent.begin(), f.adjacent.end());
+      f.adjacent.erase(std::unique(f.adjacent.begin(), f.adjacent.end()), f.adjacent.end());
+    }
+  }
+
+  // Convexity and continuity measured geometrically at several points (the flags in
+  // files are often missing): at each point, n0 x t0 points into face0, and the edge
+  // is convex where face1's outward normal points away from face0 (n1 . (n0 x t0) < 0).
+  void MeasureDihedral(int ei, const BRepAdaptor_Curve& curve) {
+    EdgeInfo& info = model_->edges_[ei];
+    const TopoDS_Edge& edge = model_->occ_edges_[ei];
+    const TopoDS_Face& f0 = model_->occ_faces_[info.face0];
+    const TopoDS_Face& f1 = model_->occ_faces_[info.face1];
+    double a0, b0, a1, b1;
+    Handle(Geom2d_Curve) pc0 = BRep_Tool::CurveOnSurface(edge, f0, a0, b0);
+    Handle(Geom2d_Curve) pc1 = BRep_Tool::CurveOnSurface(edge, f1, a1, b1);
+    if (pc0.IsNull() || pc1.IsNull()) return;
+    BRepAdaptor_Surface s0(f0, false), s1(f1, false);
+    const bool rev0 = f0.Orientation() == TopAbs_REVERSED;
+    const bool rev1 = f1.Orientation() == TopAbs_REVERSED;
+    const bool edge_rev0 = EdgeOrientationIn(info.face0, edge) == TopAbs_REVERSED;
+    const int n = std::max(1, params_.edge_samples);
+    double max_angle = 0, convex_votes = 0, concave_votes = 0;
+    const double first = curve.FirstParameter(), last = curve.LastParameter();
+    for (int k = 0; k < n; ++k) {
+      const double t = first + (last - first) * (k + 0.5) / n;
+      gp_Pnt p;
+      gp_Vec tangent;
+      curve.D1(t, p, tangent);
+      if (tangent.Magnitude() < 1e-12) continue;
+      // The pcurves share the 3D curve's parameter (SameParameter edges).
+      const gp_Pnt2d uv0 = pc0->Value(a0 + (b0 - a0) * (t - first) / (last - first));
+      const gp_Pnt2d uv1 = pc1->Value(a1 + (b1 - a1) * (t - first) / (last - first));
+      gp_Pnt q0, q1;
+      Vec3 n0, n1;
+      if (!OutwardNormal(s0, rev0, uv0.X(), uv0.Y(), &q0, &n0)) continue;
+      if (!OutwardNormal(s1, rev1, uv1.X(), uv1.Y(), &q1, &n1)) continue;
+      Vec3 t0 = ToVec(tangent).Normalized();
+      if (edge_rev0) t0 = -t0;
+      const double angle = AngleDeg(n0, n1);
+      max_angle = std::max(max_angle, angle);
+      if (angle < params_.smooth_angle_deg) continue;
+      const double s = n1.Dot(n0.Cross(t0));
+      // Weight by the angle so near-tangent samples (noise) count little.
+      if (s < 0) convex_votes += angle; else concave_votes += angle;
+    }
+    info.normal_angle_deg = max_angle;
+    if (max_angle < params_.smooth_angle_deg) {
+      info.convexity = EdgeConvexity::kSmooth;
+      info.continuity = Continuity::kG1;
+    } else {
+      info.convexity =
+          convex_votes >= concave_votes ? EdgeConvexity::kConvex : EdgeConvexity::kConcave;
+      info.continuity = Continuity::kG0;
+    }
+    if (BRep_Tool::HasContinuity(edge, f0, f1)) {
+      const GeomAbs_Shape c = BRep_Tool::Continuity(edge, f0, f1);
+      if (c != GeomAbs_C0) {
+        info.continuity_from_file = true;
+        // A file's G1/G2 flag is trusted only where the measurement agrees it is tangent.
+        if (info.convexity == EdgeConvexity::kSmooth) {
+          info.continuity = (c == GeomAbs_G1 || c == GeomAbs_C1) ? Continuity::kG1
+                                                                   : Continuity::kG2;
+        }
+      }
+    }
+  }
+
+  // Area, centroid, on-face samples with outward normals, analytic data, and the
+  // tessellation copied out of OCCT's per-face triangulations.
+  void BuildFaceGeometryAndMesh() {
+    Mesh& mesh = model_->mesh_;
+    for (int fi = 0; fi < static_cast<int>(model_->faces_.size()); ++fi) {
+      const TopoDS_Face& face = model_->occ_faces_[fi];
+      FaceInfo& info = model_->faces_[fi];
+      try {
+        GProp_GProps props;
+        BRepGProp::SurfaceProperties(face, props);
+        info.area = props.Mass();
+        info.centroid = ToVec(props.CentreOfMass());
+        Bnd_Box fb;
+        BRepBndLib::Add(face, fb, false);
+        if (!fb.IsVoid()) {
+          double x0, y0, z0, x1, y1, z1;
+          fb.Get(x0, y0, z0, x1, y1, z1);
+          info.box.Add(Vec3{x0, y0, z0});
+          info.box.Add(Vec3{x1, y1, z1});
+        }
+        BRepAdaptor_Surface surf(face, true);
+        info.surface = KindOf(surf.GetType());
+        FillAnalytic(surf, &info);
+        std::vector<Candidate> candidates = AppendTriangles(fi, surf, &mesh);
+        ChooseSamples(face, surf, candidates, &info);
+      } catch (const Standard_Failure&) {
+        ++bad_faces_;
+      }
+      if (info.samples.empty()) {
+        // No usable geometry: keep the face, pointing nowhere in particular.
+        info.primary = MakeSample(gp_Pnt(info.centroid.x, info.centroid.y, info.centroid.z),
+                                  Vec3{0, 0, 1}, 1.0);
+        info.samples.push_back(info.primary);
+      }
+    }
+  }
+
+  void FillAnalytic(const BRepAdaptor_Surface& surf, FaceInfo* info) {
+    auto set_axis = [&](const gp_Ax1& ax) {
+      info->has_axis = true;
+      info->axis_origin = ToVec(ax.Location());
+      info->axis_dir = ToVec(ax.Direction());
+    };
+    switch (surf.GetType()) {
+      case GeomAbs_Cylinder: {
+        const gp_Cylinder c = surf.Cylinder();
+        set_axis(c.Axis());
+        info->radius = c.Radius();
+        break;
+      }
+      case GeomAbs_Cone: {
+        const gp_Cone c = surf.Cone();
+        set_axis(c.Axis());
+        info->radius = c.RefRadius();
+        break;
+      }
+      case GeomAbs_Sphere: {
+        const gp_Sphere s = surf.Sphere();
+        set_axis(s.Position().Axis());
+        info->radius = s.Radius();
+        break;
+      }
+      case GeomAbs_Torus: {
+        const gp_Torus t = surf.Torus();
+        set_axis(t.Axis());
+        info->radius = t.MinorRadius();
+        info->major_radius = t.MajorRadius();
+        break;
+      }
+      default:
+        break;
+    }
+  }
+
+  struct Candidate {
+    double u, v;   // parameters of a triangle's centroid
+    Vec3 point;    // the triangle centroid (on the mesh)
+    double area;
+  };
+
+  std::vector<Candidate> AppendTriangles(int fi, const BRepAdaptor_Surface& surf, Mesh* mesh) {
+    std::vector<Candidate> out;
+    const TopoDS_Face& face = model_->occ_faces_[fi];
+    TopLoc_Location loc;
+    Handle(Poly_Triangulation) tri = BRep_Tool::Triangulation(face, loc);
+    if (tri.IsNull() || tri->NbTriangles() == 0) {
+      ++unmeshed_faces_;
+      return out;
+    }
+    const gp_Trsf trsf = loc.Transformation();
+    const uint32_t base = static_cast<uint32_t>(mesh->positions.size() / 3);
+    std::vector<gp_Pnt> nodes(tri->NbNodes());
+    for (int i = 1; i <= tri->NbNodes(); ++i) {
+      gp_Pnt p = tri->Node(i).Transformed(trsf);
+      nodes[i - 1] = p;
+      mesh->positions.push_back(static_cast<float>(p.X()));
+      mesh->positions.push_back(static_cast<float>(p.Y()));
+      mesh->positions.push_back(static_cast<float>(p.Z()));
+    }
+    const bool has_uv = tri->HasUVNodes();
+    out.reserve(tri->NbTriangles());
+    for (int t = 1; t <= tri->NbTriangles(); ++t) {
+      int a, b, c;
+      tri->Triangle(t).Get(a, b, c);
+      mesh->indices.push_back(base + a - 1);
+      mesh->indices.push_back(base + b - 1);
+      mesh->indices.push_back(base + c - 1);
+      mesh->triangle_face.push_back(fi);
+      const gp_XYZ pa = nodes[a - 1].XYZ(), pb = nodes[b - 1].XYZ(), pc = nodes[c - 1].XYZ();
+      Candidate cand;
+      cand.area = 0.5 * (pb - pa).Crossed(pc - pa).Modulus();
+      cand.point = ToVec((pa + pb + pc) / 3.0);
+      if (has_uv) {
+        const gp_Pnt2d ua = tri->UVNode(a), ub = tri->UVNode(b), uc = tri->UVNode(c);
+        cand.u = (ua.X() + ub.X() + uc.X()) / 3.0;
+        cand.v = (ua.Y() + ub.Y() + uc.Y()) / 3.0;
+      } else {
+        cand.u = cand.v = std::nan("");
+      }
+      out.push_back(cand);
+    }
+    (void)surf;
+    return out;
+  }
+
+  // Primary sample: the area centroid when it projects inside the face, else the
+  // triangle centroid nearest to it. Further samples: farthest-point spread over the
+  // triangles, each weighted by the area of the triangles nearest to it.
+  void ChooseSamples(const TopoDS_Face& face, const BRepAdaptor_Surface& surf,
+                     std::vector<Candidate>& cands, FaceInfo* info) {
+    const bool reversed = face.Orientation() == TopAbs_REVERSED;
+    const double tol = 1e-7 * diag_ + BRep_Tool::Tolerance(face);
+    Handle(ShapeAnalysis_Surface) sas;
+    auto uv_of = [&](const Vec3& p) {
+      if (sas.IsNull()) sas = new ShapeAnalysis_Surface(BRep_Tool::Surface(face));
+      TopLoc_Location loc;
+      BRep_Tool::Surface(face, loc);
+      gp_Pnt q(p.x, p.y, p.z);
+      if (!loc.IsIdentity()) q.Transform(loc.Transformation().Inverted());
+      return sas->ValueOfUV(q, tol);
+    };
+    for (Candidate& c : cands) {
+      if (std::isnan(c.u)) {
+        const gp_Pnt2d uv = uv_of(c.point);
+        c.u = uv.X();
+        c.v = uv.Y();
+      }
+    }
+
+    // The area centroid, if it lies on the face.
+    bool have_primary = false;
+    {
+      const gp_Pnt2d uv = uv_of(info->centroid);
+      BRepClass_FaceClassifier classifier(face, uv, tol);
+      if (classifier.State() == TopAbs_IN) {
+        gp_Pnt p;
+        Vec3 n;
+        if (OutwardNormal(surf, reversed, uv.X(), uv.Y(), &p, &n) &&
+            (ToVec(p) - info->centroid).Norm() < 1e-3 * diag_) {
+          info->primary = MakeSample(p, n, 1.0);
+          FillCurvature(surf, uv.X(), uv.Y(), info);
+          have_primary = true;
+        }
+      }
+    }
+    if (cands.empty()) {
+      if (have_primary) info->samples.push_back(info->primary);
+      return;
+    }
+    double total_area = 0;
+    for (const Candidate& c : cands) total_area += c.area;
+    auto sample_at = [&](const Candidate& c, double weight, FaceSample* s) {
+      gp_Pnt p;
+      Vec3 n;
+      if (!OutwardNormal(surf, reversed, c.u, c.v, &p, &n)) return false;
+      *s = MakeSample(p, n, weight);
+      return true;
+    };
+    std::vector<int> chosen;  // candidate index of every centre after the first
+    Vec3 seed_point = info->centroid;
+    if (!have_primary) {
+      int best = -1;
+      double best_d = std::numeric_limits<double>::max();
+      for (int i = 0; i < static_cast<int>(cands.size()); ++i) {
+        const double d = (cands[i].point - info->centroid).Norm();
+        if (cands[i].area > 0 && d < best_d) best_d = d, best = i;
+      }
+      if (best < 0) best = 0;
+      if (sample_at(cands[best], 1.0, &info->primary)) {
+        FillCurvature(surf, cands[best].u, cands[best].v, info);
+        have_primary = true;
+        seed_point = cands[best].point;
+      }
+    }
+    if (!have_primary) return;
+    // Farthest-point spread: candidates are all triangles (capped for huge faces).
+    const int want = std::max(1, params_.samples_per_face);
+    std::vector<double> dist(cands.size());
+    for (size_t i = 0; i < cands.size(); ++i) dist[i] = (cands[i].point - seed_point).Norm();
+    std::vector<Vec3> centres = {seed_point};
+    while (static_cast<int>(centres.size()) < want) {
+      int far = -1;
+      double far_d = 0;
+      for (size_t i = 0; i < cands.size(); ++i) {
+        if (cands[i].area > 0 && dist[i] > far_d) far_d = dist[i], far = static_cast<int>(i);
+      }
+      if (far < 0 || far_d < 1e-6 * diag_) break;
+      chosen.push_back(far);
+      centres.push_back(cands[far].point);
+      for (size_t i = 0; i < cands.size(); ++i) {
+        dist[i] = std::min(dist[i], (cands[i].point - cands[far].point).Norm());
+      }
+    }
+    // Area share of each centre (nearest-centre assignment of triangles).
+    std::vector<double> share(centres.size(), 0.0);
+    for (const Candidate& c : cands) {
+      int best = 0;
+      double best_d = std::numeric_limits<double>::max();
+      for (size_t k = 0; k < centres.size(); ++k) {
+        const double d = (c.point - centres[k]).Norm();
+        if (d < best_d) best_d = d, best = static_cast<int>(k);
+      }
+      share[best] += c.area;
+    }
+    const double denom = total_area > 0 ? total_area : 1.0;
+    info->primary.weight = share[0] / denom;
+    info->samples.push_back(info->primary);
+    for (size_t k = 1; k < centres.size(); ++k) {
+      const int ci = chosen[k - 1];
+      FaceSample s;
+      if (sample_at(cands[ci], share[k] / denom, &s)) info->samples.push_back(s);
+    }
+  }
+
+  void FillCurvature(const BRepAdaptor_Surface& surf, double u, double v, FaceInfo* info) {
+    BRepLProp_SLProps props(surf, u, v, 2, 1e-9);
+    if (props.IsCurvatureDefined()) {
+      const double k1 = std::abs(props.MinCurvature()), k2 = std::abs(props.MaxCurvature());
+      info->min_curvature = std::min(k1, k2);
+      info->max_curvature = std::max(k1, k2);
+    }
+  }
+
+  const Params& params_;
+  std::unique_ptr<Model> model_;
+  TopTools_IndexedMapOfShape face_map_, edge_map_, vertex_map_;
+  double diag_ = 1;
+  int bad_edges_ = 0, bad_faces_ = 0, unmeshed_faces_ = 0;
+};
+
+absl::StatusOr<std::unique_ptr<Model>> Model::Build(const TopoDS_Shape& shape,
+                                                    const Params& params) {
+  if (shape.IsNull()) return absl::InvalidArgumentError("shape is null");
+  try {
+    return ModelBuilder(shape, params).Run();
+  } catch (const Standard_Failure& e) {
+    return absl::InternalError(
+        absl::StrCat("building the face/edge database failed: ", e.GetMessageString()));
+  }
+}
+
+std::vector<int> Model::EdgesBetween(int a, int b) const {
+  std::vector<int> out;
+  for (int e : faces_[a].edges) {
+    const EdgeInfo& ei = edges_[e];
+    if ((ei.face0 == a && ei.face1 == b) || (ei.face0 == b && ei.face1 == a)) out.push_back(e);
+  }
+  return out;
+}
+
+std::vector<int> Model::VertexNeighbours(int f) const {
+  std::vector<int> out;
+  for (int v : faces_[f].vertices) {
+    for (int g : vertex_faces_[v]) {
+      if (g != f) out.push_back(g);
+    }
+  }
+  for (int g : faces_[f].adjacent) out.push_back(g);
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+}  // namespace shellseg

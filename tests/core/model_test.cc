@@ -1,0 +1,198 @@
+#include "core/model.h"
+
+#include <BRepAlgoAPI_Cut.hxx>
+#include <BRepFilletAPI_MakeFillet.hxx>
+#include <BRepOffsetAPI_MakeThickSolid.hxx>
+#include <BRepBndLib.hxx>
+#include <BRepPrimAPI_MakeBox.hxx>
+#include <Bnd_Box.hxx>
+#include <BRepPrimAPI_MakeCylinder.hxx>
+#include <TopExp_Explorer.hxx>
+#include <TopTools_ListOfShape.hxx>
+#include <TopoDS.hxx>
+
+#include "core/step_loader.h"
+#include "gtest/gtest.h"
+
+namespace shellseg {
+namespace {
+
+std::unique_ptr<Model> BuildOrDie(const TopoDS_Shape& shape) {
+  auto model = Model::Build(shape, Params{});
+  EXPECT_TRUE(model.ok()) << model.status();
+  return model.ok() ? std::move(*model) : nullptr;
+}
+
+int CountConvexity(const Model& m, EdgeConvexity c) {
+  int n = 0;
+  for (const EdgeInfo& e : m.edges()) n += (e.convexity == c && !e.is_seam) ? 1 : 0;
+  return n;
+}
+
+int FaceWithNormal(const Model& m, Vec3 n) {
+  for (int f = 0; f < m.FaceCount(); ++f) {
+    if (AngleDeg(m.face(f).primary.normal, n) < 1e-3) return f;
+  }
+  return -1;
+}
+
+TEST(ModelTest, BoxHasTwelveConvexEdgesAndOutwardNormals) {
+  auto m = BuildOrDie(BRepPrimAPI_MakeBox(10, 20, 30).Shape());
+  ASSERT_NE(m, nullptr);
+  EXPECT_EQ(m->FaceCount(), 6);
+  EXPECT_EQ(m->EdgeCount(), 12);
+  EXPECT_EQ(CountConvexity(*m, EdgeConvexity::kConvex), 12);
+  for (const EdgeInfo& e : m->edges()) {
+    EXPECT_EQ(e.continuity, Continuity::kG0);
+    EXPECT_NEAR(e.normal_angle_deg, 90.0, 1e-6);
+  }
+  const int top = FaceWithNormal(*m, {0, 0, 1});
+  const int bottom = FaceWithNormal(*m, {0, 0, -1});
+  ASSERT_GE(top, 0);
+  ASSERT_GE(bottom, 0);
+  EXPECT_NEAR(m->face(top).primary.point.z, 30.0, 1e-9);
+  EXPECT_NEAR(m->face(top).primary.theta_deg, 0.0, 1e-9);
+  EXPECT_NEAR(m->face(bottom).primary.theta_deg, 180.0, 1e-9);
+  EXPECT_NEAR(m->face(top).area, 200.0, 1e-6);
+  EXPECT_EQ(m->face(top).adjacent.size(), 4u);
+  EXPECT_EQ(m->face(top).outer_loop.size(), 4u);
+  EXPECT_TRUE(m->face(top).inner_loops.empty());
+  EXPECT_GT(m->mesh().TriangleCount(), 11u);
+  EXPECT_NEAR(m->Diagonal(), std::sqrt(100.0 + 400 + 900), 1e-3);
+}
+
+TEST(ModelTest, PocketFloorEdgesAreConcave) {
+  TopoDS_Shape block = BRepPrimAPI_MakeBox(40, 40, 20).Shape();
+  TopoDS_Shape pocket = BRepPrimAPI_MakeBox(gp_Pnt(10, 10, 10), 20, 20, 20).Shape();
+  auto m = BuildOrDie(BRepAlgoAPI_Cut(block, pocket).Shape());
+  ASSERT_NE(m, nullptr);
+  // 12 outer box edges + 4 pocket mouth edges are convex; 4 floor + 4 pocket corner
+  // edges are concave.
+  EXPECT_EQ(CountConvexity(*m, EdgeConvexity::kConvex), 16);
+  EXPECT_EQ(CountConvexity(*m, EdgeConvexity::kConcave), 8);
+  EXPECT_EQ(CountConvexity(*m, EdgeConvexity::kConvex), 16);
+  int floor = -1;
+  for (int f = 0; f < m->FaceCount(); ++f) {
+    if (std::abs(m->face(f).primary.point.z - 10.0) < 1e-9 &&
+        AngleDeg(m->face(f).primary.normal, {0, 0, 1}) < 1e-6) {
+      floor = f;
+    }
+  }
+  ASSERT_GE(floor, 0);
+  for (int e : m->face(floor).edges) {
+    EXPECT_EQ(m->edge(e).convexity, EdgeConvexity::kConcave);
+  }
+  // The top face has the pocket mouth as an inner loop.
+  const int top = FaceWithNormal(*m, {0, 0, 1});
+  ASSERT_GE(top, 0);
+  EXPECT_NEAR(m->face(top).primary.point.z, 20.0, 1e-9);
+  EXPECT_EQ(m->face(top).inner_loops.size(), 1u);
+}
+
+TEST(ModelTest, FilletedBoxEdgesAreTangent) {
+  TopoDS_Shape box = BRepPrimAPI_MakeBox(20, 20, 20).Shape();
+  BRepFilletAPI_MakeFillet fillet(box);
+  for (TopExp_Explorer ex(box, TopAbs_EDGE); ex.More(); ex.Next()) {
+    fillet.Add(2.0, TopoDS::Edge(ex.Current()));
+  }
+  auto m = BuildOrDie(fillet.Shape());
+  ASSERT_NE(m, nullptr);
+  EXPECT_EQ(m->FaceCount(), 26);  // 6 flats + 12 edge blends + 8 corner blends
+  int smooth = 0, sharp = 0;
+  for (const EdgeInfo& e : m->edges()) {
+    if (e.is_seam || e.is_degenerate) continue;
+    if (e.convexity == EdgeConvexity::kSmooth) {
+      ++smooth;
+      EXPECT_NE(e.continuity, Continuity::kG0);
+    } else {
+      ++sharp;
+    }
+  }
+  EXPECT_EQ(sharp, 0);
+  EXPECT_GE(smooth, 48);
+  int cylinders = 0;
+  for (const FaceInfo& f : m->faces()) {
+    if (f.surface == SurfaceKind::kCylinder) {
+      ++cylinders;
+      EXPECT_NEAR(f.radius, 2.0, 1e-9);
+      EXPECT_TRUE(f.has_axis);
+    }
+  }
+  EXPECT_EQ(cylinders, 12);
+}
+
+TEST(ModelTest, CylinderWithCoaxialHole) {
+  TopoDS_Shape outer = BRepPrimAPI_MakeCylinder(10, 30).Shape();
+  TopoDS_Shape hole = BRepPrimAPI_MakeCylinder(4, 30).Shape();
+  auto m = BuildOrDie(BRepAlgoAPI_Cut(outer, hole).Shape());
+  ASSERT_NE(m, nullptr);
+  EXPECT_EQ(m->FaceCount(), 4);
+  int seams = 0;
+  for (const EdgeInfo& e : m->edges()) seams += e.is_seam ? 1 : 0;
+  EXPECT_EQ(seams, 2);
+  for (int f = 0; f < m->FaceCount(); ++f) {
+    const FaceInfo& fi = m->face(f);
+    if (fi.surface != SurfaceKind::kCylinder) continue;
+    // The sample lies on the face and its outward normal points away from the
+    // material: outward on the outer cylinder, towards the axis in the hole.
+    const Vec3 radial = Vec3{fi.primary.point.x, fi.primary.point.y, 0}.Normalized();
+    if (fi.radius > 5) {
+      EXPECT_NEAR(fi.primary.normal.Dot(radial), 1.0, 1e-6);
+    } else {
+      EXPECT_NEAR(fi.primary.normal.Dot(radial), -1.0, 1e-6);
+    }
+    EXPECT_NEAR(fi.primary.theta_deg, 90.0, 1e-6);
+    for (const FaceSample& s : fi.samples) {
+      EXPECT_NEAR(std::hypot(s.point.x, s.point.y), fi.radius, 1e-6);
+    }
+  }
+  // The hole mouth edges (annulus to hole cylinder) are convex; annulus-outer too.
+  EXPECT_EQ(CountConvexity(*m, EdgeConvexity::kConvex), 4);
+}
+
+TEST(ModelTest, NonConvexFaceGetsAnOnFaceSample) {
+  // An L-shaped top face: its area centroid lies outside the face.
+  TopoDS_Shape block = BRepPrimAPI_MakeBox(40, 40, 10).Shape();
+  TopoDS_Shape notch = BRepPrimAPI_MakeBox(gp_Pnt(5, 5, -1), 40, 40, 12).Shape();
+  auto m = BuildOrDie(BRepAlgoAPI_Cut(block, notch).Shape());
+  ASSERT_NE(m, nullptr);
+  const int top = FaceWithNormal(*m, {0, 0, 1});
+  ASSERT_GE(top, 0);
+  const FaceInfo& f = m->face(top);
+  const Vec3 p = f.primary.point;
+  const bool on_l = (p.x >= 0 && p.x <= 5 && p.y >= 0 && p.y <= 40) ||
+                    (p.y >= 0 && p.y <= 5 && p.x >= 0 && p.x <= 40);
+  EXPECT_TRUE(on_l) << p.x << "," << p.y;
+}
+
+TEST(ModelTest, ShelledBoxReadBackFromStep) {
+  TopoDS_Shape box = BRepPrimAPI_MakeBox(60, 40, 20).Shape();
+  TopoDS_Face top;
+  double zmax = -1;
+  for (TopExp_Explorer ex(box, TopAbs_FACE); ex.More(); ex.Next()) {
+    Bnd_Box b;
+    BRepBndLib::Add(ex.Current(), b);
+    double x0, y0, z0, x1, y1, z1;
+    b.Get(x0, y0, z0, x1, y1, z1);
+    if (z0 > zmax) zmax = z0, top = TopoDS::Face(ex.Current());
+  }
+  TopTools_ListOfShape removed;
+  removed.Append(top);
+  BRepOffsetAPI_MakeThickSolid thick;
+  thick.MakeThickSolidByJoin(box, removed, -2.0, 1e-3);
+  ASSERT_TRUE(thick.IsDone());
+  auto step = WriteStep(thick.Shape());
+  ASSERT_TRUE(step.ok());
+  auto loaded = LoadStep(*step);
+  ASSERT_TRUE(loaded.ok()) << loaded.status();
+  auto m = BuildOrDie(loaded->parts[0].shape);
+  ASSERT_NE(m, nullptr);
+  EXPECT_EQ(m->FaceCount(), 11);  // 5 outer + 5 inner + the planar rim
+  // Rim edges (outer wall to rim, inner wall to rim) and the outer box edges are
+  // convex; the inner corner edges (inner wall to inner wall and to the floor) concave.
+  EXPECT_EQ(CountConvexity(*m, EdgeConvexity::kConcave), 8);
+  EXPECT_EQ(CountConvexity(*m, EdgeConvexity::kConvex), 16);
+}
+
+}  // namespace
+}  // namespace shellseg
