@@ -1,0 +1,20 @@
+# shellseg_gen: the labeled thin-shell part generator (library) and the shellseg-gen tool.
+# Every tests/gen/*.cc except *_test.cc is part of the library. GEN-B's family files are
+# optional: the family table lists their families only when the files exist, so either
+# engineer can build without the other's work.
+file(GLOB SHELLSEG_GEN_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+list(FILTER SHELLSEG_GEN_SOURCES EXCLUDE REGEX ".*_test\\.cc$")
+add_library(shellseg_gen STATIC ${SHELLSEG_GEN_SOURCES})
+target_include_directories(shellseg_gen PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(shellseg_gen
+  PUBLIC shellseg_core shellseg_occt absl::status absl::statusor absl::strings
+  PRIVATE shellseg_warnings nlohmann_json::nlohmann_json)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/families_outer.cc)
+  target_compile_definitions(shellseg_gen PRIVATE SHELLSEG_GEN_HAS_OUTER=1)
+endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/families_rim.cc)
+  target_compile_definitions(shellseg_gen PRIVATE SHELLSEG_GEN_HAS_RIM=1)
+endif()
+
+add_executable(shellseg-gen ${CMAKE_CURRENT_SOURCE_DIR}/tool/shellseg_gen_main.cc)
+target_link_libraries(shellseg-gen PRIVATE shellseg_gen shellseg_warnings)

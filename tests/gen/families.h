@@ -1,0 +1,36 @@
+// One function per family. Each builds variant `variant` from `seed` (its own Rng from
+// (family, variant, seed)) and returns FinishPart(...) of its labeled shape.
+// GEN-A: families_*.cc except the two below; GEN-B: families_outer.cc, families_rim.cc.
+#ifndef SHELLSEG_TESTS_GEN_FAMILIES_H_
+#define SHELLSEG_TESTS_GEN_FAMILIES_H_
+
+#include <cstdint>
+
+#include "absl/status/statusor.h"
+#include "tests/gen/generator.h"
+
+namespace shellseg::gen {
+
+// GEN-A (families_box.cc, families_features.cc, families_curved.cc, families_large.cc)
+absl::StatusOr<LabeledPart> BuildOpenBox(int variant, uint32_t seed);
+absl::StatusOr<LabeledPart> BuildRibsBosses(int variant, uint32_t seed);
+absl::StatusOr<LabeledPart> BuildThroughHoles(int variant, uint32_t seed);
+absl::StatusOr<LabeledPart> BuildStepWall(int variant, uint32_t seed);
+absl::StatusOr<LabeledPart> BuildCurved(int variant, uint32_t seed);
+absl::StatusOr<LabeledPart> BuildFreeform(int variant, uint32_t seed);
+absl::StatusOr<LabeledPart> BuildLarge(int variant, uint32_t seed);
+
+// GEN-B (families_outer.cc: compiled when it exists, SHELLSEG_GEN_HAS_OUTER)
+absl::StatusOr<LabeledPart> BuildOuterSparse(int variant, uint32_t seed);
+absl::StatusOr<LabeledPart> BuildOuterRibs(int variant, uint32_t seed);
+absl::StatusOr<LabeledPart> BuildFlange(int variant, uint32_t seed);
+absl::StatusOr<LabeledPart> BuildConcaveBottom(int variant, uint32_t seed);
+// GEN-B (families_rim.cc: compiled when it exists, SHELLSEG_GEN_HAS_RIM)
+absl::StatusOr<LabeledPart> BuildRimStep(int variant, uint32_t seed);
+absl::StatusOr<LabeledPart> BuildRimOpenStep(int variant, uint32_t seed);
+absl::StatusOr<LabeledPart> BuildRimExtrudedRidge(int variant, uint32_t seed);
+absl::StatusOr<LabeledPart> BuildRimDepressedRidge(int variant, uint32_t seed);
+
+}  // namespace shellseg::gen
+
+#endif  // SHELLSEG_TESTS_GEN_FAMILIES_H_
