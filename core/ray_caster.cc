@@ -25,11 +25,25 @@
 namespace shellseg {
 namespace {
 
-// Hits on the face a ray leaves are ignored up to this multiple of the tessellation
-// tolerance. The ray starts on the exact surface and the mesh lies within the
-// tolerance of it along the normal, so along a ray up to ~75 degrees off the normal
-// the mesh of its own face is crossed within 1/cos(75°) ≈ 3.9 tolerances.
+// Self-hits. A ray leaving a face starts on the face's exact surface, but the mesh
+// lies up to the tessellation tolerance off it along the normal, so the ray may cross
+// its own face's triangles near the start: a false self-hit.
+//  - Hits on the own face closer than self_skip (this many tolerances, along the ray)
+//    are always ignored; 4x leaves room for the start offset and rounding.
 constexpr double kSelfSkipTolerances = 4.0;
+//  - Farther out, a normal offset of self_skip stretches along the ray by 1/|cos| of
+//    the angle between the ray and the triangle normal: a ray leaving a curved face
+//    nearly tangentially (a +Z ray from a wall with a few degrees of draft, paper
+//    4.1) crosses its own chords far from the start. Within that window (|cos|
+//    floored at this value, 87 degrees, to keep it bounded) an own-face crossing is
+//    ignored only if it crosses the mesh in the same sense (into or out of the
+//    material) as the nearest own-face crossing: a false self-hit always crosses in
+//    the sense the ray left in, a real re-hit of the same face (across a concave face,
+//    out through a convex one) in the opposite sense.
+constexpr float kSelfSkipMinCosine = 0.05f;
+// Own-face crossings kept per query for that decision; more than a handful inside
+// the window means the ray runs along the face, and the extra ones are ignored.
+constexpr int kMaxWindowCrossings = 16;
 // A ray leaving a face starts this fraction of the part's diagonal off it, so a hit
 // on a neighbour at the start point (a concave edge) is not reported at distance 0.
 constexpr double kStartOffsetRel = 1e-6;
@@ -42,6 +56,13 @@ constexpr double kStartOffsetUlps = 16.0;
 // not pay back in query time at the ray counts of one recognition.
 constexpr RTCBuildQuality kBuildQuality = RTC_BUILD_QUALITY_MEDIUM;
 
+// An own-face crossing inside the self-skip window.
+struct WindowCrossing {
+  float distance;
+  bool entering;  // direction . triangle normal < 0 (the sense is all that matters:
+                  // one face's triangles are wound consistently)
+};
+
 // The per-query state handed to the filter. Embree passes the context pointer
 // through unchanged, so it is extended by putting RTCIntersectContext first.
 struct QueryContext {
@@ -50,14 +71,32 @@ struct QueryContext {
   int from_face = -1;
   float self_skip = 0;
   std::vector<RayHit>* collected = nullptr;  // AllHits: every accepted crossing
+  WindowCrossing window[kMaxWindowCrossings];
+  int window_count = 0;
+
+  // The real re-hits of the own face among the window crossings, nearest first:
+  // beyond self_skip and crossing in the other sense than the nearest one.
+  template <typename Visit>
+  void ForEachRealWindowHit(Visit visit) {
+    std::sort(window, window + window_count,
+              [](const WindowCrossing& a, const WindowCrossing& b) {
+                return a.distance < b.distance;
+              });
+    for (int i = 1; i < window_count; ++i) {
+      if (window[i].distance >= self_skip && window[i].entering != window[0].entering) {
+        if (!visit(window[i].distance)) return;
+      }
+    }
+  }
 };
 static_assert(offsetof(QueryContext, embree) == 0,
               "Embree hands back the RTCIntersectContext pointer");
 
 // Runs inside Embree's traversal for every candidate hit (the ray's tfar holds the
-// candidate's distance). Rejects hits on the ray's own face closer than self_skip;
-// in AllHits mode records every other hit and rejects it so traversal goes on.
-// Must not throw: an exception must never unwind through Embree's C frames.
+// candidate's distance). Own-face hits inside the self-skip window are recorded and
+// rejected (resolved after traversal); in AllHits mode every other hit is recorded
+// and rejected so that traversal goes on. Must not throw: an exception must never
+// unwind through Embree's C frames.
 void FilterHits(const RTCFilterFunctionNArguments* args) noexcept {
   auto* ctx = reinterpret_cast<QueryContext*>(args->context);
   for (unsigned i = 0; i < args->N; ++i) {
@@ -65,9 +104,23 @@ void FilterHits(const RTCFilterFunctionNArguments* args) noexcept {
     const unsigned prim = RTCHitN_primID(args->hit, args->N, i);
     const float t = RTCRayN_tfar(args->ray, args->N, i);
     const int face = ctx->triangle_face[prim];
-    if (face == ctx->from_face && t < ctx->self_skip) {
-      args->valid[i] = 0;
-      continue;
+    if (face == ctx->from_face && t < ctx->self_skip / kSelfSkipMinCosine) {
+      // Geometric normal of the triangle (not normalized) against the unit direction.
+      const float nx = RTCHitN_Ng_x(args->hit, args->N, i);
+      const float ny = RTCHitN_Ng_y(args->hit, args->N, i);
+      const float nz = RTCHitN_Ng_z(args->hit, args->N, i);
+      const float n = std::sqrt(nx * nx + ny * ny + nz * nz);
+      const float along = nx * RTCRayN_dir_x(args->ray, args->N, i) +
+                          ny * RTCRayN_dir_y(args->ray, args->N, i) +
+                          nz * RTCRayN_dir_z(args->ray, args->N, i);
+      const float cosine = n > 0 ? std::abs(along) / n : 0.0f;
+      if (t * std::max(cosine, kSelfSkipMinCosine) < ctx->self_skip) {
+        if (ctx->window_count < kMaxWindowCrossings) {
+          ctx->window[ctx->window_count++] = WindowCrossing{t, along < 0};
+        }
+        args->valid[i] = 0;
+        continue;
+      }
     }
     if (ctx->collected != nullptr) {
       // A hit lost to out-of-memory is dropped: nothing may unwind through Embree.
@@ -137,8 +190,17 @@ struct RayCaster::Impl {
     InitContext(ray, nullptr, &ctx);
     rtcIntersect1(scene, &ctx.embree, &ray_hit);
     rays.fetch_add(1, std::memory_order_relaxed);
-    if (ray_hit.hit.geomID == RTC_INVALID_GEOMETRY_ID) return RayHit{};
-    return RayHit{triangle_face[ray_hit.hit.primID], ray_hit.ray.tfar};
+    RayHit best;
+    if (ray_hit.hit.geomID != RTC_INVALID_GEOMETRY_ID) {
+      best = RayHit{triangle_face[ray_hit.hit.primID], ray_hit.ray.tfar};
+    }
+    // Every window crossing nearer than `best` was seen: Embree only culls beyond the
+    // current nearest hit.
+    ctx.ForEachRealWindowHit([&](float distance) {
+      if (distance < best.distance) best = RayHit{ray.from_face, distance};
+      return false;
+    });
+    return best;
   }
 
   bool Any(const Ray& ray) const {
@@ -149,15 +211,23 @@ struct RayCaster::Impl {
     rtcOccluded1(scene, &ctx.embree, &embree_ray);
     rays.fetch_add(1, std::memory_order_relaxed);
     // Embree marks an occluded ray by setting tfar to -inf.
-    return embree_ray.tfar < 0;
+    if (embree_ray.tfar < 0) return true;
+    bool real_window_hit = false;
+    ctx.ForEachRealWindowHit([&](float) {
+      real_window_hit = true;
+      return false;
+    });
+    return real_window_hit;
   }
 };
 
 absl::StatusOr<std::unique_ptr<RayCaster>> RayCaster::Build(const Model& model) {
-  // The tolerance is what the mesher recorded on each face (BRepMesh stores the
-  // linear deflection it met in Poly_Triangulation), so it matches the mesh even
-  // if the caller tessellated with non-default Params.
-  double tolerance = 0;
+  // The tolerance is the default linear deflection (Params, relative to the part's
+  // diagonal), raised to the largest deflection BRepMesh recorded on a face when the
+  // mesh is coarser than that. The recorded value alone is no floor: BRepMesh stores
+  // the deflection it actually met, ~1e-14 on planar faces, which would leave no
+  // margin for single-precision rounding.
+  double tolerance = Params{}.linear_deflection_rel * model.Diagonal();
   try {
     for (int f = 0; f < model.FaceCount(); ++f) {
       TopLoc_Location location;
@@ -171,7 +241,6 @@ absl::StatusOr<std::unique_ptr<RayCaster>> RayCaster::Build(const Model& model) 
     return absl::InternalError(
         absl::StrCat("reading the face triangulations failed: ", e.GetMessageString()));
   }
-  if (!(tolerance > 0)) tolerance = Params{}.linear_deflection_rel * model.Diagonal();
   return Build(model.mesh(), tolerance);
 }
 
@@ -307,6 +376,10 @@ std::vector<RayHit> RayCaster::AllHits(const Ray& ray) const {
   // The filter records and rejects every hit, so one traversal visits them all.
   rtcIntersect1(impl_->scene, &ctx.embree, &ray_hit);
   impl_->rays.fetch_add(1, std::memory_order_relaxed);
+  ctx.ForEachRealWindowHit([&](float distance) {
+    hits.push_back(RayHit{ray.from_face, distance});
+    return true;
+  });
 
   std::sort(hits.begin(), hits.end(), [](const RayHit& a, const RayHit& b) {
     return a.distance < b.distance || (a.distance == b.distance && a.face < b.face);

@@ -45,7 +45,11 @@ class RayCaster {
   RayCaster& operator=(const RayCaster&) = delete;
 
   // First face along the ray. A ray leaving `from_face` starts just off it, so it
-  // never hits itself there (it may still hit the same face farther on).
+  // never hits itself there (it may still hit the same face farther on): hits on
+  // from_face closer than self_skip() are ignored, and so are those within self_skip
+  // of the start along the triangle normal (up to 20 x self_skip along the ray) that
+  // cross the mesh in the same sense as the nearest own-face crossing (the mesh's
+  // deviation from the exact surface; a real re-hit crosses in the other sense).
   RayHit FirstHit(const Ray& ray) const;
   // Does the ray hit anything? (false: it reaches the bounding-box plane.)
   bool AnyHit(const Ray& ray) const;
