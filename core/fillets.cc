@@ -1,0 +1,356 @@
+#include "core/fillets.h"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <numeric>
+
+#include <BRepAdaptor_Surface.hxx>
+#include <BRepLProp_SLProps.hxx>
+#include <BRepTools.hxx>
+#include <BRep_Tool.hxx>
+#include <Geom2d_Curve.hxx>
+#include <Standard_Failure.hxx>
+#include <TopoDS.hxx>
+#include <gp_Pnt2d.hxx>
+#include <gp_Vec2d.hxx>
+
+namespace shellseg {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// Points per parameter direction at which a face's curvature is sampled, as fractions
+// of its UV bounds: away from the trimmed border, where exported B-spline blends may
+// run over their boundary curves.
+constexpr double kSampleFractions[] = {0.2, 0.5, 0.8};
+// An edge runs along a blend's spine ("long side") when its tangent makes more than
+// 60 degrees with the direction of strongest curvature (|cos| < 0.5); an edge along
+// that direction is an end of the blend (an arc of its cross-section).
+constexpr double kSideEdgeMaxCos = 0.5;
+// Principal curvatures within 20% of each other: the point is (nearly) umbilic, as on
+// a spherical corner patch, and has no spine direction.
+constexpr double kUmbilicRatio = 0.8;
+// A concave blend whose cross-section turns through (nearly) 180 degrees joins two
+// parallel faces that face each other: there was no edge to blend; it is the round
+// end of a slot or groove, left to hole recognition.
+constexpr double kSlotEndSpanDeg = 175.0;
+// A VBF meets at least this many edge blends (paper section 3: three fillets meeting
+// at a vertex).
+constexpr int kVertexBlendMinFillets = 3;
+
+Vec3 ToVec(const gp_Vec& v) { return {v.X(), v.Y(), v.Z()}; }
+
+// What sampling a curved face says about it as a blend.
+struct BlendProbe {
+  bool valid = false;
+  double radius_mm = kInf;  // median over samples of 1/|strongest curvature|
+  bool convex = false;      // majority of samples bulge outward
+};
+
+// Strongest principal curvature at (u, v): signed value and its direction.
+struct PrincipalCurvature {
+  bool defined = false;
+  bool umbilic = false;
+  double value = 0;  // signed, w.r.t. the surface's own normal D1u x D1v
+  gp_Dir direction;
+  gp_Dir surface_normal;
+};
+
+PrincipalCurvature StrongestCurvature(const BRepAdaptor_Surface& surface, double u,
+                                      double v) {
+  PrincipalCurvature pc;
+  BRepLProp_SLProps props(surface, u, v, 2, Precision::Confusion());
+  if (!props.IsNormalDefined() || !props.IsCurvatureDefined()) return pc;
+  const double kmax = props.MaxCurvature(), kmin = props.MinCurvature();
+  gp_Dir dmax, dmin;
+  if (props.IsUmbilic()) {
+    pc.umbilic = true;
+  } else {
+    props.CurvatureDirections(dmax, dmin);
+  }
+  const bool max_is_strongest = std::abs(kmax) >= std::abs(kmin);
+  pc.value = max_is_strongest ? kmax : kmin;
+  const double weaker = max_is_strongest ? std::abs(kmin) : std::abs(kmax);
+  if (weaker >= kUmbilicRatio * std::abs(pc.value)) pc.umbilic = true;
+  if (!pc.umbilic) pc.direction = max_is_strongest ? dmax : dmin;
+  pc.surface_normal = props.Normal();
+  pc.defined = true;
+  return pc;
+}
+
+// Convex w.r.t. the outward normal: OCCT's normal curvature is D2 . n / |D1|^2, so a
+// surface bending away from n (centre of curvature on the -n side) has k < 0.
+bool BulgesOutward(const PrincipalCurvature& pc, double orientation_sign) {
+  return pc.value * orientation_sign < 0;
+}
+
+BlendProbe ProbeFace(const TopoDS_Face& face, double orientation_sign) {
+  BlendProbe probe;
+  try {
+    BRepAdaptor_Surface surface(face, /*R=*/true);
+    double u0, u1, v0, v1;
+    BRepTools::UVBounds(face, u0, u1, v0, v1);
+    std::vector<double> radii;
+    int convex_votes = 0, votes = 0;
+    for (double fu : kSampleFractions) {
+      for (double fv : kSampleFractions) {
+        const PrincipalCurvature pc =
+            StrongestCurvature(surface, u0 + fu * (u1 - u0), v0 + fv * (v1 - v0));
+        if (!pc.defined) continue;
+        radii.push_back(std::abs(pc.value) > 1e-12 ? 1.0 / std::abs(pc.value) : kInf);
+        if (std::abs(pc.value) > 1e-12) {
+          ++votes;
+          convex_votes += BulgesOutward(pc, orientation_sign) ? 1 : 0;
+        }
+      }
+    }
+    if (radii.empty()) return probe;
+    std::nth_element(radii.begin(), radii.begin() + radii.size() / 2, radii.end());
+    probe.radius_mm = radii[radii.size() / 2];
+    probe.convex = 2 * convex_votes > votes;
+    probe.valid = true;
+  } catch (const Standard_Failure&) {
+    probe.valid = false;
+  }
+  return probe;
+}
+
+// How a tangent edge sits on a candidate blend face.
+struct EdgeOnBlend {
+  bool valid = false;
+  bool side = false;  // runs along the spine (a long side)
+  Vec3 normal;        // outward face normal at the edge's middle
+};
+
+EdgeOnBlend ClassifyEdge(const TopoDS_Edge& edge, const TopoDS_Face& face,
+                         const BRepAdaptor_Surface& surface, double orientation_sign) {
+  EdgeOnBlend out;
+  try {
+    double first, last;
+    Handle(Geom2d_Curve) pcurve = BRep_Tool::CurveOnSurface(edge, face, first, last);
+    if (pcurve.IsNull()) return out;
+    gp_Pnt2d uv;
+    gp_Vec2d duv;
+    pcurve->D1(0.5 * (first + last), uv, duv);
+    gp_Pnt p;
+    gp_Vec su, sv;
+    surface.D1(uv.X(), uv.Y(), p, su, sv);
+    const gp_Vec tangent = su * duv.X() + sv * duv.Y();
+    if (tangent.Magnitude() < 1e-12) return out;
+    const PrincipalCurvature pc = StrongestCurvature(surface, uv.X(), uv.Y());
+    if (!pc.defined) return out;
+    out.side = !pc.umbilic &&
+               std::abs(gp_Vec(pc.direction).Dot(tangent.Normalized())) < kSideEdgeMaxCos;
+    out.normal = ToVec(gp_Vec(pc.surface_normal) * orientation_sign);
+    out.valid = true;
+  } catch (const Standard_Failure&) {
+    out.valid = false;
+  }
+  return out;
+}
+
+struct UnionFind {
+  std::vector<int> parent;
+  explicit UnionFind(int n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
+  int Find(int x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  }
+  void Union(int a, int b) { parent[Find(a)] = Find(b); }
+};
+
+void SortUnique(std::vector<int>* v) {
+  std::sort(v->begin(), v->end());
+  v->erase(std::unique(v->begin(), v->end()), v->end());
+}
+
+}  // namespace
+
+bool IsTangentEdge(const EdgeInfo& e) {
+  // length 0: the model could not measure the edge (it leaves such edges "smooth").
+  if (e.is_degenerate || e.is_seam || e.face0 < 0 || e.face1 < 0 || e.face0 == e.face1 ||
+      e.length <= 0) {
+    return false;
+  }
+  return e.convexity == EdgeConvexity::kSmooth || e.continuity != Continuity::kG0;
+}
+
+FilletSet RecognizeFillets(const Model& model, const Params& params) {
+  const auto start = std::chrono::steady_clock::now();
+  const int nf = model.FaceCount();
+  const int ne = model.EdgeCount();
+  const double r_max = params.fillet_max_radius_mm;
+  FilletSet result;
+  result.fillet_of_face.assign(nf, -1);
+
+  // 1. Probe every curved face that has a tangent edge (a blend has at least one).
+  std::vector<BlendProbe> probe(nf);
+  std::vector<double> orientation(nf, 1.0);
+  std::vector<char> probed(nf, 0);
+  for (int f = 0; f < nf; ++f) {
+    const FaceInfo& fi = model.face(f);
+    if (fi.surface == SurfaceKind::kPlane) continue;
+    const bool has_tangent = std::any_of(fi.edges.begin(), fi.edges.end(), [&](int e) {
+      return IsTangentEdge(model.edge(e));
+    });
+    if (!has_tangent) continue;
+    orientation[f] = model.occ_face(f).Orientation() == TopAbs_REVERSED ? -1.0 : 1.0;
+    probe[f] = ProbeFace(model.occ_face(f), orientation[f]);
+    probed[f] = probe[f].valid && probe[f].radius_mm <= r_max;
+  }
+
+  // 2. Classify the tangent edges of the probed faces as sides or ends. side_on[e][k]
+  // is for edge e seen from face0 (k = 0) or face1 (k = 1): -1 not classified.
+  std::vector<std::array<signed char, 2>> side_on(ne, {-1, -1});
+  std::vector<char> candidate(nf, 0);
+  for (int f = 0; f < nf; ++f) {
+    if (!probed[f]) continue;
+    const TopoDS_Face& face = model.occ_face(f);
+    std::vector<Vec3> side_normals;
+    try {
+      BRepAdaptor_Surface surface(face, /*R=*/true);
+      for (int e : model.face(f).edges) {
+        const EdgeInfo& ei = model.edge(e);
+        if (!IsTangentEdge(ei)) continue;
+        const EdgeOnBlend c = ClassifyEdge(model.occ_edge(e), face, surface, orientation[f]);
+        if (!c.valid) continue;
+        side_on[e][ei.face0 == f ? 0 : 1] = c.side ? 1 : 0;
+        if (c.side) side_normals.push_back(c.normal);
+      }
+    } catch (const Standard_Failure&) {
+      continue;
+    }
+    if (side_normals.empty()) continue;
+    double span = 0;
+    for (size_t i = 0; i < side_normals.size(); ++i) {
+      for (size_t j = i + 1; j < side_normals.size(); ++j) {
+        span = std::max(span, AngleDeg(side_normals[i], side_normals[j]));
+      }
+    }
+    if (!probe[f].convex && span > kSlotEndSpanDeg) continue;
+    candidate[f] = 1;
+  }
+  auto is_side = [&](int e, int f) {
+    return side_on[e][model.edge(e).face0 == f ? 0 : 1] == 1;
+  };
+
+  // 3. Chains across the blend: candidates sharing an edge that is a side for both.
+  UnionFind chains(nf);
+  for (int e = 0; e < ne; ++e) {
+    const EdgeInfo& ei = model.edge(e);
+    if (!IsTangentEdge(ei) || !candidate[ei.face0] || !candidate[ei.face1]) continue;
+    if (is_side(e, ei.face0) && is_side(e, ei.face1)) chains.Union(ei.face0, ei.face1);
+  }
+  // Terminals of a chain: faces met along members' sides that are not members.
+  std::vector<std::vector<int>> terminals(nf);  // indexed by chain root
+  for (int f = 0; f < nf; ++f) {
+    if (!candidate[f]) continue;
+    const int root = chains.Find(f);
+    for (int e : model.face(f).edges) {
+      const EdgeInfo& ei = model.edge(e);
+      if (!IsTangentEdge(ei) || !is_side(e, f)) continue;
+      const int g = ei.Other(f);
+      if (!candidate[g] || chains.Find(g) != root) terminals[root].push_back(g);
+    }
+  }
+  std::vector<char> edge_blend(nf, 0);
+  for (int f = 0; f < nf; ++f) {
+    if (!candidate[f]) continue;
+    std::vector<int>& t = terminals[chains.Find(f)];
+    SortUnique(&t);
+    // A chain that reaches fewer than two outside faces closes on itself (a hole or
+    // pin cylinder in pieces) or hangs free: not a blend between faces.
+    edge_blend[f] = t.size() >= 2;
+  }
+
+  // 4. Vertex blends: curved faces with radius <= r_max meeting >= 3 EBFs at the
+  // EBFs' ends. An EBF whose chain reaches only fillets (>= 3) is a corner patch too.
+  std::vector<char> vertex_blend(nf, 0);
+  for (int f = 0; f < nf; ++f) {
+    if (!probed[f] || edge_blend[f]) continue;
+    std::vector<int> met;
+    for (int e : model.face(f).edges) {
+      const EdgeInfo& ei = model.edge(e);
+      if (!IsTangentEdge(ei)) continue;
+      const int g = ei.Other(f);
+      if (edge_blend[g] && !is_side(e, g)) met.push_back(g);
+    }
+    SortUnique(&met);
+    vertex_blend[f] = static_cast<int>(met.size()) >= kVertexBlendMinFillets;
+  }
+  std::vector<char> is_fillet(nf, 0);
+  for (int f = 0; f < nf; ++f) is_fillet[f] = edge_blend[f] || vertex_blend[f];
+  for (int f = 0; f < nf; ++f) {
+    if (!edge_blend[f]) continue;
+    const std::vector<int>& t = terminals[chains.Find(f)];
+    const bool all_fillets =
+        std::all_of(t.begin(), t.end(), [&](int g) { return is_fillet[g]; });
+    if (all_fillets && static_cast<int>(t.size()) >= kVertexBlendMinFillets) {
+      vertex_blend[f] = 1;
+    }
+  }
+  for (int f = 0; f < nf; ++f) {
+    if (vertex_blend[f]) edge_blend[f] = 0;
+  }
+
+  // 5. Joins. An EBF chain joins its terminals, with fillet terminals replaced by what
+  // they join in turn (a blend running into the side of another blend).
+  std::vector<std::vector<int>> chain_joins(nf);  // by chain root, memoised
+  std::vector<char> chain_state(nf, 0);           // 0 new, 1 in progress, 2 done
+  std::function<const std::vector<int>&(int)> joins_of_chain =
+      [&](int root) -> const std::vector<int>& {
+    if (chain_state[root] != 0) return chain_joins[root];  // done, or a cycle: partial
+    chain_state[root] = 1;
+    std::vector<int> joins;
+    for (int g : terminals[root]) {
+      if (!is_fillet[g]) {
+        joins.push_back(g);
+      } else if (edge_blend[g]) {
+        const std::vector<int>& sub = joins_of_chain(chains.Find(g));
+        joins.insert(joins.end(), sub.begin(), sub.end());
+      }
+    }
+    SortUnique(&joins);
+    chain_joins[root] = std::move(joins);
+    chain_state[root] = 2;
+    return chain_joins[root];
+  };
+
+  for (int f = 0; f < nf; ++f) {
+    if (!is_fillet[f]) continue;
+    Fillet fillet;
+    fillet.face = f;
+    fillet.vertex_blend = vertex_blend[f];
+    fillet.radius_mm = probe[f].radius_mm;
+    fillet.convex = probe[f].convex;
+    if (edge_blend[f]) {
+      fillet.joins = joins_of_chain(chains.Find(f));
+    } else {
+      // A VBF joins what its neighbouring blends join, and any non-fillet it touches
+      // tangentially.
+      for (int e : model.face(f).edges) {
+        const EdgeInfo& ei = model.edge(e);
+        if (!IsTangentEdge(ei)) continue;
+        const int g = ei.Other(f);
+        if (!is_fillet[g]) {
+          fillet.joins.push_back(g);
+        } else if (edge_blend[g]) {
+          const std::vector<int>& sub = joins_of_chain(chains.Find(g));
+          fillet.joins.insert(fillet.joins.end(), sub.begin(), sub.end());
+        }
+      }
+      SortUnique(&fillet.joins);
+    }
+    result.fillet_of_face[f] = static_cast<int>(result.fillets.size());
+    result.fillets.push_back(std::move(fillet));
+  }
+  result.recognize_ms = std::chrono::duration<double, std::milli>(
+                            std::chrono::steady_clock::now() - start)
+                            .count();
+  return result;
+}
+
+}  // namespace shellseg

@@ -1,0 +1,471 @@
+#include "core/holes.h"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <numeric>
+
+#include "core/loops.h"
+
+namespace shellseg {
+namespace {
+
+// --- Thresholds of the geometric tests (documented where they are used). ---
+// A region whose sample normals all lie within this angle of each other is flat-ish
+// (one plane, or a plane with tiny blends): it cannot surround an axis.
+constexpr double kFlatRegionSpreadDeg = 10.0;
+// Share of the wall area (normals across the axis) that must face the axis for the
+// region to enclose a void.
+constexpr double kMinInwardWallShare = 0.8;
+// The wall (normals across the axis) must be at least this share of the region's area:
+// a region that is nearly all floor is a shallow recess in a face, not a ring.
+constexpr double kMinWallAreaShare = 0.05;
+// A mouth must span an area of at least this share of a circle of the same perimeter:
+// a loop that folds back on itself (the two sides of a notch cut into a rim) spans
+// almost none.
+constexpr double kMinMouthAreaShare = 0.05;
+// Samples whose normal is within ~25 degrees of the mouth normal are floor, not wall,
+// when the axis is estimated from the wall normals.
+constexpr double kFloorNormalCos = 0.9;
+// Wall normals confined to a plane (smallest eigenvalue of sum n n^T below this share
+// of the trace): the axis is that plane's normal.
+constexpr double kPlanarNormalsShare = 0.1;
+// A loop is coaxial with an axis when its centroid lies within this share of its
+// equivalent radius from the axis and its normal is within ~72 degrees of it (mouths
+// cut obliquely across a filleted edge tilt a lot).
+constexpr double kCoaxialOffsetShare = 0.5;
+constexpr double kCoaxialNormalCos = 0.3;
+// Two adjacent hole regions are one coaxial hole when their axes are this parallel.
+constexpr double kCoaxialMaxAngleDeg = 15.0;
+// A "hole" whose mouth spans this share of the part's extent in both directions across
+// its axis is the inside of the part itself (an open box's inner side), not a hole.
+constexpr double kMaxPartExtentShare = 0.7;
+
+struct UnionFind {
+  std::vector<int> parent;
+  explicit UnionFind(int n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
+  int Find(int x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  }
+  void Union(int a, int b) { parent[Find(a)] = Find(b); }
+};
+
+// Whether a fillet face rounds a convex edge.
+bool IsConvexFillet(const FilletSet& fillets, int f) {
+  return f >= 0 && fillets.IsFillet(f) && fillets.Of(f).convex;
+}
+
+// Whether an edge connects two faces of the same hole-wall region. Hole walls meet each
+// other concavely (the corners of a window, a floor, a counterbore's step) or
+// tangentially (two half-cylinders, a slot's planes and round ends, a concave fillet
+// at the floor). A convex edge is a mouth; so is a tangent edge onto a convex fillet,
+// which is a rounded convex edge (a filleted mouth). Two convex fillets tangent to each
+// other are one compound rounding and stay together.
+bool JoinsWallRegion(const EdgeInfo& e, const FilletSet& fillets) {
+  if (e.is_degenerate || e.face0 < 0 || e.face1 < 0 || e.face0 == e.face1) return false;
+  if (IsTangentEdge(e)) {
+    return IsConvexFillet(fillets, e.face0) == IsConvexFillet(fillets, e.face1);
+  }
+  return e.convexity == EdgeConvexity::kConcave;
+}
+
+double LoopRadius(const EdgeLoop& loop) { return std::sqrt(loop.vector_area.Norm() / M_PI); }
+
+bool SpansArea(const EdgeLoop& loop) {
+  return loop.measured && loop.vector_area.Norm() >=
+                              kMinMouthAreaShare * loop.length_mm * loop.length_mm / (4 * M_PI);
+}
+
+double DistanceToLine(const Vec3& p, const Vec3& origin, const Vec3& dir) {
+  const Vec3 d = p - origin;
+  return (d - dir * d.Dot(dir)).Norm();
+}
+
+// Eigenvector of the smallest eigenvalue of a symmetric 3x3 matrix (Jacobi rotations),
+// and that eigenvalue's share of the trace.
+Vec3 SmallestEigenvector(std::array<std::array<double, 3>, 3> a, double* share) {
+  std::array<std::array<double, 3>, 3> v{{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
+  for (int sweep = 0; sweep < 30; ++sweep) {
+    const double off = std::abs(a[0][1]) + std::abs(a[0][2]) + std::abs(a[1][2]);
+    if (off < 1e-15) break;
+    for (int p = 0; p < 2; ++p) {
+      for (int q = p + 1; q < 3; ++q) {
+        if (std::abs(a[p][q]) < 1e-300) continue;
+        const double theta = (a[q][q] - a[p][p]) / (2 * a[p][q]);
+        const double t = (theta >= 0 ? 1 : -1) / (std::abs(theta) + std::sqrt(theta * theta + 1));
+        const double c = 1 / std::sqrt(t * t + 1), s = t * c;
+        for (int k = 0; k < 3; ++k) {
+          const double akp = a[k][p], akq = a[k][q];
+          a[k][p] = c * akp - s * akq;
+          a[k][q] = s * akp + c * akq;
+        }
+        for (int k = 0; k < 3; ++k) {
+          const double apk = a[p][k], aqk = a[q][k];
+          a[p][k] = c * apk - s * aqk;
+          a[q][k] = s * apk + c * aqk;
+        }
+        for (int k = 0; k < 3; ++k) {
+          const double vkp = v[k][p], vkq = v[k][q];
+          v[k][p] = c * vkp - s * vkq;
+          v[k][q] = s * vkp + c * vkq;
+        }
+      }
+    }
+  }
+  int m = 0;
+  for (int i = 1; i < 3; ++i) {
+    if (a[i][i] < a[m][m]) m = i;
+  }
+  const double trace = a[0][0] + a[1][1] + a[2][2];
+  *share = trace > 0 ? a[m][m] / trace : 1.0;
+  return Vec3{v[0][m], v[1][m], v[2][m]}.Normalized();
+}
+
+// One region of faces joined by JoinsWallRegion, and what the tests said about it.
+struct Region {
+  std::vector<int> faces;
+  std::vector<EdgeLoop> loops;
+  int mouth = -1;           // index into loops: the longest closed loop
+  bool too_big = false;     // mouth longer than l_max, or spanning the part
+  bool hole = false;        // passes every test of a hole (or a coaxial part of one)
+  Vec3 axis, center;
+  double radius = 0;        // equivalent radius of the mouth
+  bool has_non_fillet = false;
+};
+
+class HoleFinder {
+ public:
+  HoleFinder(const Model& model, const FilletSet& fillets, const Params& params)
+      : model_(model), fillets_(fillets), params_(params) {}
+
+  HoleSet Run() {
+    const int nf = model_.FaceCount();
+    HoleSet result;
+    result.hole_of_face.assign(nf, -1);
+    BuildRegions();
+    for (Region& r : regions_) Analyse(&r);
+    DropMouthRingsOfBigRegions();
+    MergeCoaxial(&result);
+    return result;
+  }
+
+ private:
+  void BuildRegions() {
+    const int nf = model_.FaceCount();
+    UnionFind uf(nf);
+    for (const EdgeInfo& e : model_.edges()) {
+      if (JoinsWallRegion(e, fillets_)) uf.Union(e.face0, e.face1);
+    }
+    region_of_.assign(nf, -1);
+    std::vector<int> id_of_root(nf, -1);
+    for (int f = 0; f < nf; ++f) {
+      const int root = uf.Find(f);
+      if (id_of_root[root] < 0) {
+        id_of_root[root] = static_cast<int>(regions_.size());
+        regions_.emplace_back();
+      }
+      region_of_[f] = id_of_root[root];
+      regions_[region_of_[f]].faces.push_back(f);
+    }
+  }
+
+  // Sample normals of a region spread over more than kFlatRegionSpreadDeg.
+  bool IsCurvedOrFolded(const Region& r) const {
+    const Vec3* first = nullptr;
+    for (int f : r.faces) {
+      for (const FaceSample& s : model_.face(f).samples) {
+        if (first == nullptr) {
+          first = &s.normal;
+        } else if (AngleDeg(*first, s.normal) > kFlatRegionSpreadDeg) {
+          return true;
+        }
+      }
+    }
+    return false;
+  }
+
+  Vec3 AreaCentroid(const std::vector<int>& faces) const {
+    Vec3 sum;
+    double area = 0;
+    for (int f : faces) {
+      sum = sum + model_.face(f).centroid * model_.face(f).area;
+      area += model_.face(f).area;
+    }
+    return area > 0 ? sum * (1.0 / area) : sum;
+  }
+
+  // The axis of a region: the axis of its largest cylinder/cone when it has one
+  // (exact for drilled holes), else the normal of the plane its wall normals lie in
+  // (windows, slots), else the normal of its mouth.
+  void EstimateAxis(Region* r) const {
+    const EdgeLoop& mouth = r->loops[r->mouth];
+    const Vec3 mouth_normal = mouth.vector_area.Normalized();
+    int analytic = -1;
+    for (int f : r->faces) {
+      const FaceInfo& fi = model_.face(f);
+      if (!fi.has_axis ||
+          (fi.surface != SurfaceKind::kCylinder && fi.surface != SurfaceKind::kCone)) {
+        continue;
+      }
+      if (analytic < 0 || fi.area > model_.face(analytic).area) analytic = f;
+    }
+    Vec3 axis = mouth_normal;
+    Vec3 center = mouth.centroid;
+    if (analytic >= 0) {
+      const FaceInfo& fa = model_.face(analytic);
+      axis = fa.axis_dir.Normalized();
+      // All round walls on one axis (a drilled or stepped hole): centre on that axis.
+      // Otherwise (a slot's two ends) the mouth's centre is the better centre.
+      bool one_axis = true;
+      const double tol = 1e-3 * std::max(fa.radius, 1e-3);
+      for (int f : r->faces) {
+        const FaceInfo& fi = model_.face(f);
+        if (!fi.has_axis || f == analytic ||
+            (fi.surface != SurfaceKind::kCylinder && fi.surface != SurfaceKind::kCone)) {
+          continue;
+        }
+        if (std::abs(std::abs(fi.axis_dir.Normalized().Dot(axis)) - 1) > 1e-6 ||
+            DistanceToLine(fi.axis_origin, fa.axis_origin, axis) > tol) {
+          one_axis = false;
+        }
+      }
+      if (one_axis) {
+        const Vec3 d = mouth.centroid - fa.axis_origin;
+        center = fa.axis_origin + axis * d.Dot(axis);
+      }
+    } else {
+      std::array<std::array<double, 3>, 3> m{};
+      double weight = 0;
+      for (int f : r->faces) {
+        const FaceInfo& fi = model_.face(f);
+        for (const FaceSample& s : fi.samples) {
+          if (std::abs(s.normal.Dot(mouth_normal)) > kFloorNormalCos) continue;
+          const double w = s.weight * fi.area;
+          for (int i = 0; i < 3; ++i) {
+            for (int j = 0; j < 3; ++j) m[i][j] += w * s.normal[i] * s.normal[j];
+          }
+          weight += w;
+        }
+      }
+      if (weight > 0) {
+        double share = 1;
+        const Vec3 v = SmallestEigenvector(m, &share);
+        if (share <= kPlanarNormalsShare) axis = v;
+      }
+    }
+    // Point the axis out of the part at the mouth.
+    if ((mouth.centroid - AreaCentroid(r->faces)).Dot(axis) < 0) axis = -axis;
+    r->axis = axis;
+    r->center = center;
+    r->radius = LoopRadius(mouth);
+  }
+
+  // The "void inside the ring" rule. Take r = the vector from the axis to a wall point,
+  // square to the axis. A hole's wall bounds empty space around the axis, so its
+  // outward (material-to-air) normal points back toward the axis: n . r < 0. A boss's
+  // or a pin's wall has the material around the axis and n . r > 0. Samples are
+  // weighted by the area they stand for and by how much their normal lies across the
+  // axis (floor samples, with n along the axis, say nothing about it).
+  bool EnclosesVoid(const Region& r) const {
+    double total = 0, wall = 0, inward = 0;
+    for (int f : r.faces) {
+      const FaceInfo& fi = model_.face(f);
+      for (const FaceSample& s : fi.samples) {
+        const double w = s.weight * fi.area;
+        total += w;
+        const Vec3 d = s.point - r.center;
+        const Vec3 radial = d - r.axis * d.Dot(r.axis);
+        const Vec3 across = s.normal - r.axis * s.normal.Dot(r.axis);
+        if (radial.Norm() < 1e-9 * model_.Diagonal()) continue;
+        const double ww = w * across.Norm();
+        wall += ww;
+        if (s.normal.Dot(radial) < 0) inward += ww;
+      }
+    }
+    return total > 0 && wall >= kMinWallAreaShare * total && inward >= kMinInwardWallShare * wall;
+  }
+
+  // Extent of the mouth across the axis against the part's extent in the same
+  // directions (the part's box corners projected: conservative for a rotated part).
+  bool SpansThePart(const Region& r) const {
+    const EdgeLoop& mouth = r.loops[r.mouth];
+    const Vec3 a = r.axis;
+    const Vec3 helper = std::abs(a.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
+    const Vec3 u = a.Cross(helper).Normalized();
+    const Vec3 v = a.Cross(u);
+    auto extent = [](const std::vector<Vec3>& pts, const Vec3& dir) {
+      double lo = 1e300, hi = -1e300;
+      for (const Vec3& p : pts) {
+        lo = std::min(lo, p.Dot(dir));
+        hi = std::max(hi, p.Dot(dir));
+      }
+      return hi - lo;
+    };
+    const Box3& b = model_.box();
+    std::vector<Vec3> corners;
+    for (int i = 0; i < 8; ++i) {
+      corners.push_back({(i & 1) ? b.max.x : b.min.x, (i & 2) ? b.max.y : b.min.y,
+                         (i & 4) ? b.max.z : b.min.z});
+    }
+    return extent(mouth.points, u) >= kMaxPartExtentShare * extent(corners, u) &&
+           extent(mouth.points, v) >= kMaxPartExtentShare * extent(corners, v);
+  }
+
+  void Analyse(Region* r) {
+    for (int f : r->faces) r->has_non_fillet |= !fillets_.IsFillet(f);
+    if (!IsCurvedOrFolded(*r)) return;
+    r->loops = BoundaryLoops(model_, r->faces, region_of_, RegionId(*r));
+    for (size_t i = 0; i < r->loops.size(); ++i) {
+      if (!r->loops[i].closed) continue;
+      if (r->mouth < 0 || r->loops[i].length_mm > r->loops[r->mouth].length_mm) {
+        r->mouth = static_cast<int>(i);
+      }
+    }
+    if (r->mouth < 0) return;
+    // l_max (paper 5): the perimeter of the opening bounds what is a hole or pocket.
+    if (r->loops[r->mouth].length_mm > params_.hole_max_perimeter_mm) {
+      r->too_big = true;
+      return;
+    }
+    for (EdgeLoop& loop : r->loops) MeasureLoop(model_, &loop);
+    const EdgeLoop& mouth = r->loops[r->mouth];
+    if (!SpansArea(mouth)) return;
+    EstimateAxis(r);
+    if (SpansThePart(*r)) {
+      r->too_big = true;
+      return;
+    }
+    r->hole = EnclosesVoid(*r);
+  }
+
+  int RegionId(const Region& r) const { return region_of_[r.faces.front()]; }
+
+  // A ring at the mouth of a region too big to be a hole (the rounded or chamfered
+  // inner rim of an open box) is part of that opening, not a hole of its own.
+  void DropMouthRingsOfBigRegions() {
+    std::vector<char> big_mouth_edge(model_.EdgeCount(), 0);
+    for (const Region& r : regions_) {
+      if (!r.too_big || r.mouth < 0) continue;
+      for (int e : r.loops[r.mouth].edges) big_mouth_edge[e] = 1;
+    }
+    for (Region& r : regions_) {
+      if (!r.hole) continue;
+      for (const EdgeLoop& loop : r.loops) {
+        for (int e : loop.edges) {
+          if (big_mouth_edge[e]) r.hole = false;
+        }
+      }
+    }
+  }
+
+  bool Coaxial(const Region& a, const Region& b) const {
+    if (AngleDeg(a.axis, b.axis) > kCoaxialMaxAngleDeg &&
+        AngleDeg(a.axis, -b.axis) > kCoaxialMaxAngleDeg) {
+      return false;
+    }
+    const double tol = kCoaxialOffsetShare * std::min(a.radius, b.radius) + 1e-6 * model_.Diagonal();
+    return DistanceToLine(b.center, a.center, a.axis) <= tol &&
+           DistanceToLine(a.center, b.center, b.axis) <= tol;
+  }
+
+  bool LoopIsCoaxial(const EdgeLoop& loop, const Vec3& center, const Vec3& axis) const {
+    if (!SpansArea(loop)) return false;
+    if (std::abs(loop.vector_area.Normalized().Dot(axis)) < kCoaxialNormalCos) return false;
+    return DistanceToLine(loop.centroid, center, axis) <=
+           kCoaxialOffsetShare * LoopRadius(loop) + 1e-6 * model_.Diagonal();
+  }
+
+  void MergeCoaxial(HoleSet* result) {
+    const int nr = static_cast<int>(regions_.size());
+    UnionFind groups(nr);
+    for (int i = 0; i < nr; ++i) {
+      if (!regions_[i].hole) continue;
+      for (const EdgeLoop& loop : regions_[i].loops) {
+        for (int g : loop.outside_faces) {
+          const int j = region_of_[g];
+          if (j != i && regions_[j].hole && Coaxial(regions_[i], regions_[j])) {
+            groups.Union(i, j);
+          }
+        }
+      }
+    }
+    std::vector<std::vector<int>> members(nr);
+    for (int i = 0; i < nr; ++i) {
+      if (regions_[i].hole) members[groups.Find(i)].push_back(i);
+    }
+    std::vector<int> group_of(model_.FaceCount(), -1);
+    for (int root = 0; root < nr; ++root) {
+      if (members[root].empty()) continue;
+      Hole hole;
+      int widest = members[root].front();  // the member with the longest mouth
+      int parts_with_walls = 0;
+      for (int i : members[root]) {
+        const Region& r = regions_[i];
+        hole.faces.insert(hole.faces.end(), r.faces.begin(), r.faces.end());
+        if (r.loops[r.mouth].length_mm > regions_[widest].loops[regions_[widest].mouth].length_mm) {
+          widest = i;
+        }
+        parts_with_walls += r.has_non_fillet ? 1 : 0;
+      }
+      std::sort(hole.faces.begin(), hole.faces.end());
+      for (int f : hole.faces) group_of[f] = root;
+      hole.coaxial_group = parts_with_walls >= 2;
+      const Region& main = regions_[widest];
+      hole.axis = main.axis;
+      hole.center = main.center;
+      std::vector<EdgeLoop> loops =
+          members[root].size() == 1 ? main.loops : BoundaryLoops(model_, hole.faces, group_of, root);
+      std::vector<int> mouths;  // loops coaxial with the hole's axis
+      for (size_t k = 0; k < loops.size(); ++k) {
+        if (!loops[k].measured && loops[k].closed) MeasureLoop(model_, &loops[k]);
+        if (loops[k].closed && LoopIsCoaxial(loops[k], hole.center, hole.axis)) {
+          mouths.push_back(static_cast<int>(k));
+        }
+        hole.perimeter_mm = std::max(hole.perimeter_mm, loops[k].closed ? loops[k].length_mm : 0);
+        hole.boundary_loops.push_back(loops[k].edges);
+      }
+      // Through (a tube open at both ends): two coaxial loops at different heights
+      // along the axis that open onto different faces (two skins of the shell).
+      const double axial_tol = 1e-6 * model_.Diagonal();
+      for (size_t x = 0; x < mouths.size() && !hole.through; ++x) {
+        for (size_t y = x + 1; y < mouths.size() && !hole.through; ++y) {
+          const EdgeLoop& lx = loops[mouths[x]];
+          const EdgeLoop& ly = loops[mouths[y]];
+          std::vector<int> common;
+          std::set_intersection(lx.outside_faces.begin(), lx.outside_faces.end(),
+                                ly.outside_faces.begin(), ly.outside_faces.end(),
+                                std::back_inserter(common));
+          if (common.empty() &&
+              std::abs((lx.centroid - ly.centroid).Dot(hole.axis)) > axial_tol) {
+            hole.through = true;
+          }
+        }
+      }
+      for (int k : mouths) hole.across_faces |= loops[k].outside_faces.size() >= 2;
+      const int index = static_cast<int>(result->holes.size());
+      for (int f : hole.faces) result->hole_of_face[f] = index;
+      result->holes.push_back(std::move(hole));
+    }
+  }
+
+  const Model& model_;
+  const FilletSet& fillets_;
+  const Params& params_;
+  std::vector<Region> regions_;
+  std::vector<int> region_of_;
+};
+
+}  // namespace
+
+HoleSet RecognizeHoles(const Model& model, const FilletSet& fillets, const Params& params) {
+  const auto start = std::chrono::steady_clock::now();
+  HoleSet result = HoleFinder(model, fillets, params).Run();
+  result.recognize_ms = std::chrono::duration<double, std::milli>(
+                            std::chrono::steady_clock::now() - start)
+                            .count();
+  return result;
+}
+
+}  // namespace shellseg
