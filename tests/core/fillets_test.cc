@@ -1,0 +1,270 @@
+// Fillet recognition on parts modelled with OCCT whose blends are known by
+// construction, and over every real part of the corpus (invariants).
+#include "core/fillets.h"
+
+#include <BRepAlgoAPI_Cut.hxx>
+#include <BRepAlgoAPI_Fuse.hxx>
+#include <BRepBuilderAPI_NurbsConvert.hxx>
+#include <BRepFilletAPI_MakeFillet.hxx>
+#include <BRepPrimAPI_MakeBox.hxx>
+#include <BRepPrimAPI_MakeCylinder.hxx>
+#include <TopExp.hxx>
+#include <TopExp_Explorer.hxx>
+#include <TopTools_IndexedMapOfShape.hxx>
+#include <TopoDS.hxx>
+#include <BRep_Tool.hxx>
+#include <gp_Ax2.hxx>
+
+#include <algorithm>
+#include <chrono>
+#include <functional>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "core/step_loader.h"
+#include "gtest/gtest.h"
+
+namespace shellseg {
+namespace {
+
+std::unique_ptr<Model> BuildOrDie(const TopoDS_Shape& shape) {
+  auto model = Model::Build(shape, Params{});
+  EXPECT_TRUE(model.ok()) << model.status();
+  return model.ok() ? std::move(*model) : nullptr;
+}
+
+// Faces of the model whose primary normal is (nearly) n and that are planes.
+int PlaneWithNormal(const Model& m, Vec3 n) {
+  for (int f = 0; f < m.FaceCount(); ++f) {
+    if (m.face(f).surface == SurfaceKind::kPlane && AngleDeg(m.face(f).primary.normal, n) < 1e-3) {
+      return f;
+    }
+  }
+  return -1;
+}
+
+// Fillets every edge of `shape` for which keep(edge midpoint) is true.
+TopoDS_Shape FilletEdges(const TopoDS_Shape& shape, double radius,
+                         const std::function<bool(const gp_Pnt&)>& keep) {
+  BRepFilletAPI_MakeFillet mk(shape);
+  TopTools_IndexedMapOfShape edges;
+  TopExp::MapShapes(shape, TopAbs_EDGE, edges);
+  for (int i = 1; i <= edges.Extent(); ++i) {
+    const TopoDS_Edge& e = TopoDS::Edge(edges(i));
+    TopoDS_Vertex a, b;
+    TopExp::Vertices(e, a, b);
+    const gp_Pnt pa = BRep_Tool::Pnt(a), pb = BRep_Tool::Pnt(b);
+    if (keep(gp_Pnt((pa.XYZ() + pb.XYZ()) * 0.5))) mk.Add(radius, e);
+  }
+  mk.Build();
+  EXPECT_TRUE(mk.IsDone());
+  return mk.Shape();
+}
+
+bool VerticalEdge(const gp_Pnt& mid, double height) {
+  return std::abs(mid.Z() - height / 2) < 1e-6;
+}
+
+std::vector<int> Sorted(std::vector<int> v) {
+  std::sort(v.begin(), v.end());
+  return v;
+}
+
+TEST(FilletsTest, BoxWithFourFilletedVerticalEdges) {
+  const TopoDS_Shape shape = FilletEdges(BRepPrimAPI_MakeBox(40, 30, 20).Shape(), 3.0,
+                                         [](const gp_Pnt& p) { return VerticalEdge(p, 20); });
+  auto m = BuildOrDie(shape);
+  ASSERT_NE(m, nullptr);
+  ASSERT_EQ(m->FaceCount(), 10);
+  const FilletSet fs = RecognizeFillets(*m, Params{});
+  ASSERT_EQ(fs.fillets.size(), 4u);
+  const int xm = PlaneWithNormal(*m, {-1, 0, 0}), xp = PlaneWithNormal(*m, {1, 0, 0});
+  const int ym = PlaneWithNormal(*m, {0, -1, 0}), yp = PlaneWithNormal(*m, {0, 1, 0});
+  ASSERT_TRUE(xm >= 0 && xp >= 0 && ym >= 0 && yp >= 0);
+  std::vector<std::vector<int>> joins;
+  for (const Fillet& f : fs.fillets) {
+    EXPECT_FALSE(f.vertex_blend);
+    EXPECT_TRUE(f.convex);
+    EXPECT_NEAR(f.radius_mm, 3.0, 1e-6);
+    EXPECT_EQ(m->face(f.face).surface, SurfaceKind::kCylinder);
+    EXPECT_TRUE(fs.IsFillet(f.face));
+    joins.push_back(f.joins);
+  }
+  std::sort(joins.begin(), joins.end());
+  std::vector<std::vector<int>> expected = {Sorted({xm, ym}), Sorted({xm, yp}),
+                                            Sorted({xp, ym}), Sorted({xp, yp})};
+  std::sort(expected.begin(), expected.end());
+  EXPECT_EQ(joins, expected);
+  // Top and bottom are not fillets.
+  EXPECT_FALSE(fs.IsFillet(PlaneWithNormal(*m, {0, 0, 1})));
+  EXPECT_FALSE(fs.IsFillet(PlaneWithNormal(*m, {0, 0, -1})));
+}
+
+TEST(FilletsTest, BoxWithAllEdgesFilletedHasTwelveEdgeAndEightVertexBlends) {
+  const TopoDS_Shape shape = FilletEdges(BRepPrimAPI_MakeBox(40, 30, 20).Shape(), 2.0,
+                                         [](const gp_Pnt&) { return true; });
+  auto m = BuildOrDie(shape);
+  ASSERT_NE(m, nullptr);
+  ASSERT_EQ(m->FaceCount(), 26);
+  const FilletSet fs = RecognizeFillets(*m, Params{});
+  int ebf = 0, vbf = 0;
+  for (const Fillet& f : fs.fillets) {
+    EXPECT_NEAR(f.radius_mm, 2.0, 1e-6);
+    EXPECT_TRUE(f.convex);
+    if (f.vertex_blend) {
+      ++vbf;
+      EXPECT_EQ(m->face(f.face).surface, SurfaceKind::kSphere);
+      EXPECT_EQ(f.joins.size(), 3u);  // the three box faces at the corner
+    } else {
+      ++ebf;
+      EXPECT_EQ(f.joins.size(), 2u);
+    }
+    for (int j : f.joins) {
+      EXPECT_EQ(m->face(j).surface, SurfaceKind::kPlane);
+      EXPECT_FALSE(fs.IsFillet(j));
+    }
+  }
+  EXPECT_EQ(ebf, 12);
+  EXPECT_EQ(vbf, 8);
+}
+
+TEST(FilletsTest, ConcaveFilletInAnLBlock) {
+  // L-block: 40 x 20 x 30 with the upper front quarter removed; the inner corner edge
+  // runs along X at y = 10, z = 15.
+  const TopoDS_Shape block = BRepPrimAPI_MakeBox(40, 20, 30).Shape();
+  const TopoDS_Shape notch = BRepPrimAPI_MakeBox(gp_Pnt(-1, -1, 15), 42, 11, 16).Shape();
+  const TopoDS_Shape l_block = BRepAlgoAPI_Cut(block, notch).Shape();
+  const TopoDS_Shape shape = FilletEdges(l_block, 4.0, [](const gp_Pnt& p) {
+    return std::abs(p.Y() - 10) < 1e-6 && std::abs(p.Z() - 15) < 1e-6;
+  });
+  auto m = BuildOrDie(shape);
+  ASSERT_NE(m, nullptr);
+  const FilletSet fs = RecognizeFillets(*m, Params{});
+  ASSERT_EQ(fs.fillets.size(), 1u);
+  const Fillet& f = fs.fillets[0];
+  EXPECT_FALSE(f.convex);
+  EXPECT_FALSE(f.vertex_blend);
+  EXPECT_NEAR(f.radius_mm, 4.0, 1e-6);
+  // It joins the notch floor (z = 15, facing up) and the notch wall (y = 10, facing -Y).
+  ASSERT_EQ(f.joins.size(), 2u);
+  for (int j : f.joins) {
+    const FaceInfo& fi = m->face(j);
+    ASSERT_EQ(fi.surface, SurfaceKind::kPlane);
+    const bool floor = AngleDeg(fi.primary.normal, {0, 0, 1}) < 1e-3 &&
+                       std::abs(fi.primary.point.z - 15) < 1e-6;
+    const bool wall = AngleDeg(fi.primary.normal, {0, -1, 0}) < 1e-3 &&
+                      std::abs(fi.primary.point.y - 10) < 1e-6;
+    EXPECT_TRUE(floor || wall) << "joined face " << j;
+  }
+}
+
+TEST(FilletsTest, RoundLargerThanRmaxIsNotAFillet) {
+  const TopoDS_Shape shape = FilletEdges(BRepPrimAPI_MakeBox(60, 50, 20).Shape(), 10.0,
+                                         [](const gp_Pnt& p) { return VerticalEdge(p, 20); });
+  auto m = BuildOrDie(shape);
+  ASSERT_NE(m, nullptr);
+  EXPECT_TRUE(RecognizeFillets(*m, Params{}).fillets.empty());
+  // With r_max raised above the radius, the same faces are fillets.
+  Params wide;
+  wide.fillet_max_radius_mm = 12;
+  EXPECT_EQ(RecognizeFillets(*m, wide).fillets.size(), 4u);
+}
+
+TEST(FilletsTest, HoleCylindersAreNotFillets) {
+  // A plate with a one-face hole (seam) and a hole whose wall is two half-cylinders
+  // tangent to each other: both have radius < r_max and tangent edges, neither blends
+  // two faces.
+  TopoDS_Shape plate = BRepPrimAPI_MakeBox(60, 40, 5).Shape();
+  plate = BRepAlgoAPI_Cut(plate, BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(15, 20, -1), gp::DZ()),
+                                                         3, 7).Shape())
+              .Shape();
+  const TopoDS_Shape half_a =
+      BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(45, 20, -1), gp::DZ(), gp::DX()), 3, 7, M_PI).Shape();
+  const TopoDS_Shape half_b =
+      BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(45, 20, -1), gp::DZ(), -gp::DX()), 3, 7, M_PI)
+          .Shape();
+  BRepAlgoAPI_Fuse tool(half_a, half_b);
+  plate = BRepAlgoAPI_Cut(plate, tool.Shape()).Shape();
+  auto m = BuildOrDie(plate);
+  ASSERT_NE(m, nullptr);
+  int cylinders = 0;
+  for (const FaceInfo& fi : m->faces()) cylinders += fi.surface == SurfaceKind::kCylinder;
+  ASSERT_GE(cylinders, 3);  // one for the first hole, two (or more) for the second
+  EXPECT_TRUE(RecognizeFillets(*m, Params{}).fillets.empty());
+}
+
+TEST(FilletsTest, BSplineFilletsAreRecognized) {
+  // The filleted box converted to NURBS: every face (planes too) is a B-spline, as
+  // some CAD systems export them.
+  const TopoDS_Shape filleted = FilletEdges(BRepPrimAPI_MakeBox(40, 30, 20).Shape(), 3.0,
+                                            [](const gp_Pnt& p) { return VerticalEdge(p, 20); });
+  BRepBuilderAPI_NurbsConvert convert(filleted, /*Copy=*/true);
+  auto m = BuildOrDie(convert.Shape());
+  ASSERT_NE(m, nullptr);
+  int bsplines = 0;
+  for (const FaceInfo& fi : m->faces()) bsplines += fi.surface == SurfaceKind::kBSpline;
+  ASSERT_EQ(bsplines, 10);
+  const FilletSet fs = RecognizeFillets(*m, Params{});
+  ASSERT_EQ(fs.fillets.size(), 4u);
+  for (const Fillet& f : fs.fillets) {
+    EXPECT_NEAR(f.radius_mm, 3.0, 0.05);
+    EXPECT_TRUE(f.convex);
+    EXPECT_EQ(f.joins.size(), 2u);
+  }
+}
+
+// Every real part: no crash, invariants hold, counts printed.
+TEST(FilletsTest, CorpusInvariants) {
+  const std::filesystem::path dir =
+      std::filesystem::path(SHELLSEG_SOURCE_DIR) / ".." / "shared" / "corpus" / "real";
+  ASSERT_TRUE(std::filesystem::exists(dir)) << dir;
+  std::vector<std::filesystem::path> files;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    const std::string ext = entry.path().extension().string();
+    if (ext == ".step" || ext == ".stp" || ext == ".STEP") files.push_back(entry.path());
+  }
+  std::sort(files.begin(), files.end());
+  ASSERT_FALSE(files.empty());
+  const Params params;
+  int total_fillets = 0;
+  for (const auto& file : files) {
+    std::ifstream in(file, std::ios::binary);
+    std::stringstream buffer;
+    buffer << in.rdbuf();
+    auto loaded = LoadStep(buffer.str());
+    ASSERT_TRUE(loaded.ok()) << file << ": " << loaded.status();
+    for (const Part& part : loaded->parts) {
+      auto m = Model::Build(part.shape, params);
+      ASSERT_TRUE(m.ok()) << file << ": " << m.status();
+      const Model& model = **m;
+      const FilletSet fs = RecognizeFillets(model, params);
+      ASSERT_EQ(static_cast<int>(fs.fillet_of_face.size()), model.FaceCount());
+      int ebf = 0, vbf = 0, bspline = 0;
+      for (size_t i = 0; i < fs.fillets.size(); ++i) {
+        const Fillet& f = fs.fillets[i];
+        EXPECT_EQ(fs.fillet_of_face[f.face], static_cast<int>(i));
+        EXPECT_LE(f.radius_mm, params.fillet_max_radius_mm);
+        EXPECT_GT(f.radius_mm, 0);
+        EXPECT_NE(model.face(f.face).surface, SurfaceKind::kPlane);
+        for (int j : f.joins) {
+          EXPECT_FALSE(fs.IsFillet(j)) << file << " fillet " << f.face << " joins " << j;
+        }
+        (f.vertex_blend ? vbf : ebf)++;
+        bspline += model.face(f.face).surface == SurfaceKind::kBSpline;
+      }
+      int mapped = 0;
+      for (int k : fs.fillet_of_face) mapped += k >= 0;
+      EXPECT_EQ(mapped, static_cast<int>(fs.fillets.size()));
+      total_fillets += static_cast<int>(fs.fillets.size());
+      std::printf("%-55s solid %d: %4d faces, %3d EBF, %3d VBF (%3d B-spline), %.2f ms\n",
+                  file.filename().c_str(), part.solid_index, model.FaceCount(), ebf, vbf,
+                  bspline, fs.recognize_ms);
+    }
+  }
+  EXPECT_GT(total_fillets, 0);
+}
+
+}  // namespace
+}  // namespace shellseg
