@@ -1,0 +1,29 @@
+# shellseg-server and its worker mode. Everything but main() is in
+# shellseg_server_lib so the throughput benchmark links the same code.
+add_library(shellseg_worker_ipc STATIC worker_ipc.proto)
+protobuf_generate(TARGET shellseg_worker_ipc LANGUAGE cpp
+                  IMPORT_DIRS ${PROJECT_SOURCE_DIR}/proto
+                  PROTOC_OUT_DIR ${CMAKE_CURRENT_BINARY_DIR})
+target_include_directories(shellseg_worker_ipc PUBLIC ${PROJECT_BINARY_DIR})
+target_link_libraries(shellseg_worker_ipc PUBLIC shellseg_proto protobuf::libprotobuf)
+
+find_package(prometheus-cpp CONFIG REQUIRED)
+
+add_library(shellseg_server_lib STATIC
+  flags.cc frame_io.cc logging.cc metrics.cc service.cc worker.cc worker_pool.cc)
+target_include_directories(shellseg_server_lib PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(shellseg_server_lib
+  PUBLIC shellseg_worker_ipc shellseg_proto shellseg_core gRPC::grpc++
+         prometheus-cpp::core prometheus-cpp::pull spdlog::spdlog nlohmann_json::nlohmann_json
+         absl::flags absl::flags_parse absl::flags_reflection absl::flags_usage absl::time
+         absl::strings absl::status absl::statusor Threads::Threads
+  PRIVATE shellseg_warnings)
+
+add_executable(shellseg-server main.cc)
+target_link_libraries(shellseg-server PRIVATE shellseg_server_lib gRPC::grpc++_reflection
+                      shellseg_warnings)
+install(TARGETS shellseg-server RUNTIME DESTINATION bin)
+
+# Throughput of the worker-process pool against threads in one process.
+add_executable(shellseg-throughput-bench throughput_bench.cc)
+target_link_libraries(shellseg-throughput-bench PRIVATE shellseg_server_lib shellseg_warnings)

@@ -1,0 +1,212 @@
+// Throughput of the two ways to run recognition jobs concurrently:
+//   process: the server's design, WorkerPool with one supervised worker process
+//            per concurrent job (jobs cross a socket as in production);
+//   thread:  the in-process alternative, threads calling the same RunJob, where
+//            LoadStep serializes OCCT's non-re-entrant STEP reader with a mutex.
+// Both serialize every response as the server would put it on the wire. Prints
+// jobs/s and latency percentiles per mode and file; the figures are in
+// docs/SERVICE.md.
+//
+//   shellseg-throughput-bench [--concurrency=N] [--jobs=M] [--modes=process,thread]
+//                             FILE.step...
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <climits>
+#include <condition_variable>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <mutex>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "absl/flags/flag.h"
+#include "absl/flags/parse.h"
+#include "absl/strings/str_split.h"
+#include "absl/time/clock.h"
+#include "absl/time/time.h"
+#include "server/logging.h"
+#include "server/worker.h"
+#include "server/worker_pool.h"
+
+ABSL_FLAG(int, concurrency, 2, "Jobs run at once (workers or threads)");
+ABSL_FLAG(int, jobs, 20, "Jobs per file and mode");
+ABSL_FLAG(std::string, modes, "process,thread", "Comma-separated: process, thread");
+
+namespace shellseg {
+namespace {
+
+struct RunResult {
+  double seconds = 0;
+  std::vector<double> latencies_ms;
+  int failures = 0;
+  std::string first_error;
+};
+
+double Percentile(std::vector<double> values, double p) {
+  if (values.empty()) return 0;
+  std::sort(values.begin(), values.end());
+  const size_t i = std::min(values.size() - 1, static_cast<size_t>(p * (values.size() - 1) + 0.5));
+  return values[i];
+}
+
+// Counts a job's output and wakes the producer when it is done.
+class CountingSink : public JobSink {
+ public:
+  CountingSink(std::mutex* mu, std::condition_variable* cv, int* outstanding, RunResult* result)
+      : mu_(mu), cv_(cv), outstanding_(outstanding), result_(result), started_(absl::Now()) {}
+  void OnJobResponse(v1::RecognizeResponse response) override {
+    bytes_ += response.SerializeAsString().size();
+  }
+  void OnJobDone(const absl::Status& status, const JobStats&) override {
+    std::lock_guard<std::mutex> lock(*mu_);
+    result_->latencies_ms.push_back(absl::ToDoubleMilliseconds(absl::Now() - started_));
+    if (!status.ok()) {
+      if (result_->failures++ == 0) result_->first_error = std::string(status.message());
+    }
+    --*outstanding_;
+    cv_->notify_all();
+  }
+
+ private:
+  std::mutex* mu_;
+  std::condition_variable* cv_;
+  int* outstanding_;
+  RunResult* result_;
+  absl::Time started_;
+  size_t bytes_ = 0;
+};
+
+RunResult RunProcessMode(const std::string& step, int concurrency, int jobs,
+                         const std::string& self) {
+  PoolConfig config;
+  config.workers = concurrency;
+  config.queue_length = jobs;
+  config.worker_binary = self;
+  WorkerPool pool(config, nullptr);
+  pool.Start();
+  // Let the workers start before the clock runs, as in a server that is up.
+  while (static_cast<int>(pool.WorkerPids().size()) < concurrency) {
+    absl::SleepFor(absl::Milliseconds(5));
+  }
+  absl::SleepFor(absl::Milliseconds(200));
+
+  RunResult result;
+  std::mutex mu;
+  std::condition_variable cv;
+  int outstanding = 0;
+  std::vector<std::unique_ptr<CountingSink>> sinks;
+  const absl::Time start = absl::Now();
+  for (int i = 0; i < jobs; ++i) {
+    absl::StatusOr<std::unique_ptr<WorkerPool::Ticket>> ticket = pool.Admit();
+    if (!ticket.ok()) {
+      std::cerr << "admit failed: " << ticket.status() << "\n";
+      break;
+    }
+    {
+      std::lock_guard<std::mutex> lock(mu);
+      ++outstanding;
+    }
+    sinks.push_back(std::make_unique<CountingSink>(&mu, &cv, &outstanding, &result));
+    pool.Submit(std::move(*ticket), v1::RecognizeOptions(), step, sinks.back().get());
+  }
+  std::unique_lock<std::mutex> lock(mu);
+  cv.wait(lock, [&] { return outstanding == 0; });
+  result.seconds = absl::ToDoubleSeconds(absl::Now() - start);
+  lock.unlock();
+  pool.Stop();
+  return result;
+}
+
+struct ThreadEmitContext {
+  size_t bytes = 0;
+  bool ok = false;
+  std::string error;
+};
+
+bool EmitSerialized(void* context, const worker::v1::WorkerEvent& event) {
+  auto* c = static_cast<ThreadEmitContext*>(context);
+  c->bytes += event.SerializeAsString().size();
+  if (event.has_done()) {
+    c->ok = event.done().code() == 0;
+    c->error = event.done().message();
+  }
+  return true;
+}
+
+RunResult RunThreadMode(const std::string& step, int concurrency, int jobs) {
+  RunResult result;
+  std::mutex mu;
+  std::atomic<int> next{0};
+  const absl::Time start = absl::Now();
+  std::vector<std::thread> threads;
+  for (int t = 0; t < concurrency; ++t) {
+    threads.emplace_back([&] {
+      while (next.fetch_add(1) < jobs) {
+        const absl::Time job_start = absl::Now();
+        ThreadEmitContext context;
+        RunJob(v1::RecognizeOptions(), step, &EmitSerialized, &context);
+        std::lock_guard<std::mutex> lock(mu);
+        result.latencies_ms.push_back(absl::ToDoubleMilliseconds(absl::Now() - job_start));
+        if (!context.ok && result.failures++ == 0) result.first_error = context.error;
+      }
+    });
+  }
+  for (std::thread& t : threads) t.join();
+  result.seconds = absl::ToDoubleSeconds(absl::Now() - start);
+  return result;
+}
+
+std::string SelfExecutable() {
+  char path[PATH_MAX];
+  const ssize_t n = readlink("/proc/self/exe", path, sizeof(path) - 1);
+  return n > 0 ? std::string(path, static_cast<size_t>(n)) : std::string();
+}
+
+int Main(int argc, char** argv) {
+  std::vector<char*> files = absl::ParseCommandLine(argc, argv);
+  files.erase(files.begin());
+  if (files.empty()) {
+    std::cerr << "usage: shellseg-throughput-bench [--concurrency=N] [--jobs=M] FILE.step...\n";
+    return 2;
+  }
+  InitLogging("warn");
+  const int concurrency = absl::GetFlag(FLAGS_concurrency);
+  const int jobs = absl::GetFlag(FLAGS_jobs);
+  const std::vector<std::string> modes = absl::StrSplit(absl::GetFlag(FLAGS_modes), ',');
+  std::printf("%-45s %-8s %4s %5s %9s %9s %9s %5s\n", "file", "mode", "conc", "jobs", "jobs/s",
+              "p50_ms", "p95_ms", "fail");
+  for (const char* file : files) {
+    std::ifstream in(file, std::ios::binary);
+    std::ostringstream contents;
+    contents << in.rdbuf();
+    const std::string step = contents.str();
+    std::string name = file;
+    name = name.substr(name.find_last_of('/') + 1);
+    for (const std::string& mode : modes) {
+      RunResult r = mode == "process" ? RunProcessMode(step, concurrency, jobs, SelfExecutable())
+                                      : RunThreadMode(step, concurrency, jobs);
+      std::printf("%-45s %-8s %4d %5d %9.2f %9.1f %9.1f %5d\n", name.c_str(), mode.c_str(),
+                  concurrency, jobs, r.latencies_ms.size() / r.seconds,
+                  Percentile(r.latencies_ms, 0.5), Percentile(r.latencies_ms, 0.95), r.failures);
+      if (r.failures > 0) std::printf("  first error: %s\n", r.first_error.c_str());
+      std::fflush(stdout);
+    }
+  }
+  return 0;
+}
+
+}  // namespace
+}  // namespace shellseg
+
+int main(int argc, char** argv) {
+  // The pool starts this same binary as its workers.
+  if (argc == 3 && argv[1] == shellseg::kWorkerModeArg) {
+    return shellseg::RunWorker(shellseg::kWorkerSocketFd, std::atoi(argv[2]));
+  }
+  return shellseg::Main(argc, argv);
+}
