@@ -51,9 +51,11 @@ constexpr double kStartOffsetRel = 1e-6;
 // single precision in Embree, so a smaller offset would be lost in rounding.
 constexpr double kStartOffsetUlps = 16.0;
 
-// BVH quality: measured on meshes of 1k..200k triangles with 10k rays (see the
-// report in tests/core/ray_caster_test.cc, RayCasterSpeed) HIGH's longer build did
-// not pay back in query time at the ray counts of one recognition.
+// BVH quality, measured on real corpus parts (1k..30k triangles, ~15 rays per face
+// from the face samples along +Z, -Z and the inward normal): HIGH (spatial splits)
+// took 1.5-5x MEDIUM's build time without a consistent query gain at these ray
+// counts; LOW built fastest but traced up to 2x slower. 8-wide packets were no faster
+// than single rays for these incoherent rays, so the batch forms loop rtcIntersect1.
 constexpr RTCBuildQuality kBuildQuality = RTC_BUILD_QUALITY_MEDIUM;
 
 // An own-face crossing inside the self-skip window.

@@ -15,6 +15,8 @@
 #include <vector>
 
 #include <BRepAlgoAPI_Cut.hxx>
+#include <BRepBuilderAPI_MakeFace.hxx>
+#include <BRepBuilderAPI_MakePolygon.hxx>
 #include <BRepBuilderAPI_MakeVertex.hxx>
 #include <BRepExtrema_DistShapeShape.hxx>
 #include <BRepOffsetAPI_MakeThickSolid.hxx>
@@ -36,6 +38,7 @@
 #include <TopoDS_Compound.hxx>
 #include <gp_Ax2.hxx>
 #include <gp_Lin.hxx>
+#include <gp_Pln.hxx>
 
 #include "core/model.h"
 #include "core/params.h"
@@ -672,6 +675,22 @@ TEST(RayCasterTest, TolerancesScaleWithPartSize) {
   EXPECT_NEAR(b.caster->self_skip(), 4 * b.caster->tessellation_tolerance(), 1e-6);
   EXPECT_GT(b.caster->start_offset(), 1e-6 * diagonal * 0.99);
   EXPECT_LT(b.caster->start_offset(), b.caster->self_skip());
+}
+
+// A model whose only face is a zero-area polygon: Model::Build succeeds, BRepMesh makes
+// no triangle, and RayCaster::Build says so instead of building an empty scene.
+TEST(RayCasterTest, ModelWithoutTrianglesIsRejectedAtBuild) {
+  BRepBuilderAPI_MakePolygon degenerate(gp_Pnt(0, 0, 0), gp_Pnt(10, 0, 0), gp_Pnt(20, 0, 0),
+                                        /*Close=*/Standard_True);
+  BRepBuilderAPI_MakeFace face(gp_Pln(), degenerate.Wire());
+  ASSERT_TRUE(face.IsDone());
+  absl::StatusOr<std::unique_ptr<Model>> model = Model::Build(face.Shape(), Params{});
+  ASSERT_TRUE(model.ok()) << model.status();
+  ASSERT_EQ((*model)->mesh().TriangleCount(), 0u);
+  const absl::StatusOr<std::unique_ptr<RayCaster>> caster = RayCaster::Build(**model);
+  ASSERT_FALSE(caster.ok());
+  EXPECT_EQ(caster.status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_THAT(std::string(caster.status().message()), ::testing::HasSubstr("no triangles"));
 }
 
 TEST(RayCasterTest, EmptyMeshIsRejectedAtBuild) {
