@@ -33,7 +33,8 @@ class RayCaster {
  public:
   // Builds the Embree scene from model.mesh(), every triangle mapped to its face.
   // The tessellation tolerance (the mesh's largest deviation from the exact surface)
-  // is the linear deflection BRepMesh recorded on the model's faces.
+  // is Params' default linear deflection x the diagonal, raised to the largest
+  // deflection BRepMesh recorded on a face if the mesh is coarser.
   // Errors: InvalidArgument for a mesh with no triangles or inconsistent arrays,
   // Internal/ResourceExhausted when Embree fails.
   static absl::StatusOr<std::unique_ptr<RayCaster>> Build(const Model& model);
