@@ -34,6 +34,7 @@ absl::Status Params::Validate() const {
       {"samples_per_face", static_cast<double>(samples_per_face), 1, 64},
       {"smooth_angle_deg", smooth_angle_deg, 0.01, 20.0},
       {"edge_samples", static_cast<double>(edge_samples), 1, 64},
+      {"grazing_ray_lift_rel", grazing_ray_lift_rel, 0.0, 0.05},
   };
   for (const Check& c : checks) {
     if (absl::Status s = CheckRange(c.name, c.value, c.lo, c.hi); !s.ok()) return s;

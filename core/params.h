@@ -41,6 +41,10 @@ struct Params {
   double smooth_angle_deg = 2.0;
   // Points measured along each edge for convexity and continuity.
   int edge_samples = 5;
+  // A ray that grazes its own face (e.g. ±X from a horizontal bottom) starts lifted off
+  // the face along its outward normal by this fraction of the bounding-box diagonal,
+  // so it does not run along the face into the neighbouring edge.
+  double grazing_ray_lift_rel = 1e-3;
 
   // Returns InvalidArgument naming the first field that is out of range or NaN.
   absl::Status Validate() const;

@@ -1,0 +1,75 @@
+// Per-face ray checks with several sample points and a weighted majority vote
+// (the paper takes one point per face; its Fig. 18a, b failures come from that).
+// Measuring only: which faces the rays meet. The rules that turn these answers into
+// face types live in the stage files.
+//
+// Results are memoised per (face, direction) because the stages ask the same
+// question (e.g. "does the ray along +Z from f escape?") several times. A FaceRays
+// belongs to one recognition run; it is not shared between threads.
+#ifndef SHELLSEG_CORE_FACE_RAYS_H_
+#define SHELLSEG_CORE_FACE_RAYS_H_
+
+#include <array>
+#include <vector>
+
+#include "core/geom.h"
+#include "core/model.h"
+#include "core/ray_caster.h"
+
+namespace shellseg {
+
+enum class RayDir { kPosX, kNegX, kPosY, kNegY, kPosZ, kNegZ, kNormal, kAntiNormal };
+inline constexpr int kRayDirCount = 8;
+
+// The axis direction (paper's Max(n_b): one of ±X, ±Y, ±Z) closest to n.
+RayDir ClosestAxis(const Vec3& n);
+Vec3 AxisVector(RayDir d);
+
+class FaceRays {
+ public:
+  // `lift` is Params::grazing_ray_lift_rel x the part diagonal, in mm.
+  FaceRays(const Model& model, const RayCaster& rays, double lift);
+
+  // First hit of each sample of face f along d (for kNormal/kAntiNormal: along each
+  // sample's own outward normal, or against it).
+  const std::vector<RayHit>& SampleHits(int f, RayDir d) const;
+
+  // Weighted share of f's samples whose ray along d hits some face.
+  double HitShare(int f, RayDir d) const;
+  // Majority verdict: does "the line from f along d" intersect the model?
+  bool Hits(int f, RayDir d) const { return HitShare(f, d) > 0.5; }
+  // Weighted share of samples whose first hit satisfies pred(face).
+  template <typename Pred>
+  double ShareWhere(int f, RayDir d, Pred pred) const {
+    const std::vector<RayHit>& hits = SampleHits(f, d);
+    const std::vector<FaceSample>& s = model_.face(f).samples;
+    double w = 0, total = 0;
+    for (size_t i = 0; i < hits.size(); ++i) {
+      total += s[i].weight;
+      if (hits[i].hit() && pred(hits[i].face)) w += s[i].weight;
+    }
+    return total > 0 ? w / total : 0.0;
+  }
+  // The closest face along d by weighted vote over the samples (the face hit by the
+  // largest share of samples; -1 when most samples escape). `distance` gets the
+  // primary-most sample's distance to it.
+  int ClosestFace(int f, RayDir d, double* distance = nullptr) const;
+
+  // A ray from an arbitrary point (not cached).
+  RayHit Cast(const Vec3& origin, const Vec3& dir, int from_face) const;
+
+  const Model& model() const { return model_; }
+  size_t rays_cast() const { return rays_cast_; }
+
+ private:
+  const Model& model_;
+  const RayCaster& rays_;
+  mutable std::vector<std::array<std::vector<RayHit>, kRayDirCount>> cache_;
+  mutable std::vector<std::array<bool, kRayDirCount>> cached_;
+  mutable size_t rays_cast_ = 0;
+  double lift_ = 0;
+};
+
+}  // namespace shellseg
+
+#endif  // SHELLSEG_CORE_FACE_RAYS_H_

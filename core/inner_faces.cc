@@ -1,0 +1,312 @@
+#include "core/inner_faces.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+
+namespace shellseg {
+namespace {
+
+using Types = std::vector<std::optional<FaceType>>;
+
+struct InnerState {
+  const StageContext& ctx;
+  const SeparationResult& sep;
+  Types type;
+
+  bool Inner(int f) const { return sep.side[f] == Side::kInner; }
+  bool Undetermined(int f) const { return Inner(f) && !type[f].has_value(); }
+  bool Is(int f, FaceType t) const { return type[f].has_value() && *type[f] == t; }
+  bool Outer(int f) const { return f >= 0 && sep.side[f] == Side::kOuter; }
+};
+
+// 4.3.1 Wall faces.
+void RecognizeWalls(InnerState& s) {
+  const StageContext& ctx = s.ctx;
+  const int n = ctx.FaceCount();
+  std::vector<int> g_rw;
+  // (1) initial walls: connected to a transition face by a convex edge.
+  for (int f = 0; f < n; ++f) {
+    if (!s.Undetermined(f)) continue;
+    for (int a : ctx.face(f).adjacent) {
+      if (s.Is(a, FaceType::kTransition) && ConnectedConvexly(ctx, a, f) &&
+          ctx.Theta(f) > ctx.params.inclined_angle_deg) {
+        g_rw.push_back(f);
+        break;
+      }
+    }
+  }
+  std::set<int> rw(g_rw.begin(), g_rw.end());
+  // (2) grow across convex edges to faces steeper than θ_t.
+  std::vector<int> stack = g_rw;
+  while (!stack.empty()) {
+    const int f = stack.back();
+    stack.pop_back();
+    for (int a : ctx.face(f).adjacent) {
+      if (rw.count(a) || !s.Undetermined(a)) continue;
+      if (ConnectedConvexly(ctx, f, a) && ctx.Theta(a) > ctx.params.inclined_angle_deg) {
+        rw.insert(a);
+        stack.push_back(a);
+      }
+    }
+  }
+  // (3a) a wall has the outer shell right behind it: the ray along -n_f must meet an
+  // outer face first.
+  std::map<int, std::vector<std::pair<double, int>>> by_outer;
+  for (int f : rw) {
+    double d = 0;
+    const int fo = ctx.rays.ClosestFace(f, RayDir::kAntiNormal, &d);
+    if (s.Outer(fo)) by_outer[fo].push_back({d, f});
+  }
+  // (3b) several walls pointing at one outer face: the closest stays. Faces at the
+  // same distance (a wall split into pieces) all stay; deeper layers (step walls)
+  // do not. "Same" allows 25% of the distance.
+  for (auto& [fo, list] : by_outer) {
+    double dmin = std::numeric_limits<double>::infinity();
+    for (const auto& [d, f] : list) dmin = std::min(dmin, d);
+    for (const auto& [d, f] : list) {
+      if (d <= dmin * 1.25 + 1e-4 * ctx.model.Diagonal()) s.type[f] = FaceType::kInnerWall;
+    }
+  }
+}
+
+bool AdjacentToHole(const StageContext& ctx, int e) {
+  const EdgeInfo& ei = ctx.edge(e);
+  for (int f : {ei.face0, ei.face1}) {
+    if (f >= 0 && ctx.holes.IsHoleFace(f)) return true;
+  }
+  return false;
+}
+
+// 4.3.2 Bottom faces.
+void RecognizeBottoms(InnerState& s) {
+  const StageContext& ctx = s.ctx;
+  const Model& m = ctx.model;
+  const int n = ctx.FaceCount();
+  std::set<int> g_rb;
+  // (1) initial bottoms: not fillets, nearly horizontal (θ_f <= θ_t; the paper's
+  // "θ_f > θ_t" contradicts "most bottom faces are horizontal"), and every edge of
+  // the outer loop concave, except those onto hole faces.
+  for (int f = 0; f < n; ++f) {
+    if (!s.Undetermined(f) || ctx.IsFillet(f) || ctx.holes.IsHoleFace(f)) continue;
+    if (ctx.Theta(f) > ctx.params.inclined_angle_deg) continue;
+    bool all_concave = !ctx.face(f).outer_loop.empty();
+    for (int e : ctx.face(f).outer_loop) {
+      const EdgeInfo& ei = m.edge(e);
+      if (ei.is_seam || ei.face1 < 0 || AdjacentToHole(ctx, e)) continue;
+      if (!ConnectedConcavely(ctx, f, ei.Other(f))) {
+        all_concave = false;
+        break;
+      }
+    }
+    if (all_concave) g_rb.insert(f);
+  }
+  // (2) fillets touching the bottoms' outer-loop vertices, and small non-fillet faces
+  // joined convexly to a bottom. A fillet qualifies only when it blends a bottom face
+  // (fillets between two walls touch the bottom fillets' corners too).
+  bool grown = true;
+  while (grown) {
+    grown = false;
+    for (int b : std::vector<int>(g_rb.begin(), g_rb.end())) {
+      for (int f : m.VertexNeighbours(b)) {
+        if (g_rb.count(f) || !s.Undetermined(f)) continue;
+        bool add = false;
+        if (ctx.IsFillet(f)) {
+          for (int j : ctx.fillets.fillets[ctx.fillets.fillet_of_face[f]].joins) {
+            add |= g_rb.count(j) > 0 && !ctx.IsFillet(j);
+          }
+        } else {
+          add = ConnectedConvexly(ctx, b, f) && ctx.Theta(f) <= ctx.params.inclined_angle_deg;
+        }
+        if (add) {
+          g_rb.insert(f);
+          grown = true;
+        }
+      }
+    }
+  }
+  // (3) isolated bottom fillets between a wall and a rib.
+  for (int f = 0; f < n; ++f) {
+    if (!s.Undetermined(f) || !ctx.IsFillet(f) || g_rb.count(f)) continue;
+    bool wall = false, rib = false;
+    for (int a : ctx.face(f).adjacent) {
+      wall |= s.Is(a, FaceType::kInnerWall);
+      rib |= s.Undetermined(a) && !ctx.IsFillet(a) && !g_rb.count(a) &&
+             ctx.Theta(a) > ctx.params.inclined_angle_deg;
+    }
+    // The fillet must also lie on the bottom level (face up-ish), not on a rib top.
+    if (wall && rib && ctx.Theta(f) <= 45.0) g_rb.insert(f);
+  }
+  // (4) two bottoms joined sharply and concavely: the higher one is a protrusion.
+  for (int f : std::vector<int>(g_rb.begin(), g_rb.end())) {
+    if (!g_rb.count(f)) continue;
+    for (int a : ctx.face(f).adjacent) {
+      if (!g_rb.count(a) || !AnyEdgeBetween(m, f, a, EdgeConvexity::kConcave)) continue;
+      const int higher = ctx.face(f).centroid.z > ctx.face(a).centroid.z ? f : a;
+      g_rb.erase(higher);
+      s.type[higher] = FaceType::kInnerProtrusion;
+    }
+  }
+  for (int f : g_rb) s.type[f] = FaceType::kInnerBottom;
+}
+
+// 4.3.3 Step-wall faces.
+void RecognizeStepWalls(InnerState& s) {
+  const StageContext& ctx = s.ctx;
+  const int n = ctx.FaceCount();
+  std::set<int> refs;
+  for (int f = 0; f < n; ++f) {
+    if (!s.Undetermined(f)) continue;
+    for (int a : ctx.face(f).adjacent) {
+      if (s.Is(a, FaceType::kInnerWall)) refs.insert(f);
+    }
+  }
+  if (refs.empty()) return;
+  double h_r = -std::numeric_limits<double>::infinity();
+  for (int f : refs) h_r = std::max(h_r, ctx.face(f).centroid.z);
+  // (1) the other undetermined faces, grouped across convex connections.
+  std::vector<std::vector<int>> groups;
+  std::vector<int> group_of(n, -1);
+  for (int seed = 0; seed < n; ++seed) {
+    if (!s.Undetermined(seed) || refs.count(seed) || group_of[seed] >= 0) continue;
+    const int g = static_cast<int>(groups.size());
+    groups.push_back({});
+    std::vector<int> stack = {seed};
+    group_of[seed] = g;
+    while (!stack.empty()) {
+      const int f = stack.back();
+      stack.pop_back();
+      groups[g].push_back(f);
+      for (int a : ctx.face(f).adjacent) {
+        if (group_of[a] >= 0 || !s.Undetermined(a) || refs.count(a)) continue;
+        if (!ConnectedConvexly(ctx, f, a)) continue;
+        group_of[a] = g;
+        stack.push_back(a);
+      }
+    }
+  }
+  for (const auto& g : groups) {
+    // Only groups hanging off the reference faces are step-wall candidates.
+    bool touches_ref = false;
+    for (int f : g) {
+      for (int a : ctx.face(f).adjacent) touches_ref |= refs.count(a) > 0;
+    }
+    if (!touches_ref) continue;
+    // (2) the shell behind every face is the outer skin: any inner face right behind
+    // means a protrusion (a rib's other side).
+    bool behind_inner = false;
+    for (int f : g) {
+      const int fc = ctx.rays.ClosestFace(f, RayDir::kAntiNormal);
+      if (fc >= 0 && s.Inner(fc)) behind_inner = true;
+    }
+    if (behind_inner) continue;
+    // (3) heights: a step wall lies below the reference faces.
+    double h_g = -std::numeric_limits<double>::infinity();
+    for (int f : g) h_g = std::max(h_g, ctx.face(f).centroid.z);
+    if (h_g < h_r) {
+      for (int f : g) s.type[f] = FaceType::kInnerStepWall;
+    }
+  }
+}
+
+// 4.3.4 Protrusion faces.
+void RecognizeProtrusions(InnerState& s) {
+  const StageContext& ctx = s.ctx;
+  const Model& m = ctx.model;
+  auto groups = ConnectedGroups(m, [&](int f) { return s.Undetermined(f); },
+                                [](int) { return true; });
+  for (const auto& g : groups) {
+    std::set<int> members(g.begin(), g.end());
+    // (2) the face right behind any member is inner or a hole: a protrusion.
+    bool protrusion = false;
+    for (int f : g) {
+      const int fc = ctx.rays.ClosestFace(f, RayDir::kAntiNormal);
+      if (fc >= 0 && (s.Inner(fc) || ctx.holes.IsHoleFace(fc))) protrusion = true;
+    }
+    FaceType result = FaceType::kInnerProtrusion;
+    if (!protrusion) {
+      // (c)-(g) flag k.
+      bool k = false;
+      if (g.size() < 2) {
+        k = true;
+      } else {
+        int escaping = -1;
+        for (int f : g) {
+          if (!ctx.rays.Hits(f, RayDir::kNormal)) {
+            escaping = f;
+            break;
+          }
+        }
+        if (escaping < 0) {
+          k = true;
+        } else {
+          for (int a : ctx.face(escaping).adjacent) k |= s.Is(a, FaceType::kInnerBottom);
+        }
+      }
+      if (k) {
+        bool wall_neighbour = false;
+        for (int f : g) {
+          for (int a : ctx.face(f).adjacent) wall_neighbour |= s.Is(a, FaceType::kInnerWall);
+        }
+        // (k)-(l): vertical faces next to walls are walls, the rest bottoms.
+        for (int f : g) {
+          const bool vertical = ctx.Theta(f) > 90.0 - ctx.params.inclined_angle_deg &&
+                                ctx.Theta(f) < 90.0 + ctx.params.inclined_angle_deg;
+          s.type[f] = (wall_neighbour && vertical) ? FaceType::kInnerWall
+                                                    : FaceType::kInnerBottom;
+        }
+        continue;
+      }
+    }
+    for (int f : g) s.type[f] = result;
+  }
+}
+
+// 4.3 intro and 4.3.4: a fillet between two inner types takes protrusion, then
+// bottom, then wall.
+void ApplyFilletPriority(InnerState& s) {
+  const StageContext& ctx = s.ctx;
+  auto rank = [](FaceType t) {
+    switch (t) {
+      case FaceType::kInnerProtrusion: return 4;
+      case FaceType::kInnerBottom: return 3;
+      case FaceType::kInnerStepWall: return 2;
+      case FaceType::kInnerWall: return 1;
+      default: return 0;
+    }
+  };
+  for (int f = 0; f < ctx.FaceCount(); ++f) {
+    if (!s.Inner(f) || !ctx.IsFillet(f) || s.Is(f, FaceType::kTransition)) continue;
+    int best = s.type[f] ? rank(*s.type[f]) : 0;
+    FaceType best_type = s.type[f].value_or(FaceType::kInnerProtrusion);
+    for (int j : ctx.fillets.fillets[ctx.fillets.fillet_of_face[f]].joins) {
+      if (!s.Inner(j) || !s.type[j]) continue;
+      const int r = rank(*s.type[j]);
+      if (r > best) {
+        best = r;
+        best_type = *s.type[j];
+      }
+    }
+    s.type[f] = best_type;
+  }
+}
+
+}  // namespace
+
+InnerResult RecognizeInnerFaces(const StageContext& ctx, const SeparationResult& sep,
+                                const TransitionResult& transition) {
+  InnerState s{ctx, sep, Types(ctx.FaceCount())};
+  for (int f = 0; f < ctx.FaceCount(); ++f) {
+    if (transition.is_transition[f]) s.type[f] = FaceType::kTransition;
+  }
+  RecognizeWalls(s);
+  if (ctx.Cancelled()) return {std::move(s.type)};
+  RecognizeBottoms(s);
+  RecognizeStepWalls(s);
+  RecognizeProtrusions(s);
+  ApplyFilletPriority(s);
+  return {std::move(s.type)};
+}
+
+}  // namespace shellseg

@@ -1,0 +1,567 @@
+#include "core/outer_faces.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+
+namespace shellseg {
+namespace {
+
+constexpr RayDir kSideDirs[] = {RayDir::kPosX, RayDir::kNegX, RayDir::kPosY, RayDir::kNegY};
+
+struct OuterState {
+  const StageContext& ctx;
+  const SeparationResult& sep;
+  const TransitionResult& transition;
+  std::vector<std::optional<FaceType>> type;
+  std::vector<bool> on_parting_line;  // outer faces with a parting-line edge
+
+  bool Outer(int f) const { return sep.side[f] == Side::kOuter; }
+  bool Is(int f, FaceType t) const { return type[f].has_value() && *type[f] == t; }
+  bool IsTransition(int f) const {
+    return (sep.side[f] == Side::kInner && transition.is_transition[f]) ||
+           Is(f, FaceType::kTransition);
+  }
+  bool IsInnerFace(int f) const { return f >= 0 && sep.side[f] == Side::kInner; }
+};
+
+std::vector<std::vector<int>> GroupsOf(const OuterState& s, FaceType t) {
+  return ConnectedGroups(s.ctx.model, [&](int f) { return s.Outer(f) && s.Is(f, t); },
+                         [](int) { return true; });
+}
+
+bool AdjacentToType(const OuterState& s, int f, FaceType t) {
+  for (int a : s.ctx.face(f).adjacent) {
+    if (t == FaceType::kTransition ? s.IsTransition(a) : s.Is(a, t)) return true;
+  }
+  return false;
+}
+
+// C5 over ±X, ±Y, -Z (any face) for one face: 5 means enclosed.
+int C5(const StageContext& ctx, int f) {
+  int c = 0;
+  for (RayDir d : {RayDir::kPosX, RayDir::kNegX, RayDir::kPosY, RayDir::kNegY, RayDir::kNegZ}) {
+    c += ctx.rays.Hits(f, d) ? 1 : 0;
+  }
+  return c;
+}
+
+// 4.4.1 Initial outer wall / bottom split.
+void InitialWallBottom(OuterState& s) {
+  const StageContext& ctx = s.ctx;
+  const double eps = ctx.params.draft_angle_deg;
+  for (int f = 0; f < ctx.FaceCount(); ++f) {
+    if (!s.Outer(f)) continue;
+    if (s.on_parting_line[f]) {
+      s.type[f] = FaceType::kOuterWall;  // (1)
+      continue;
+    }
+    const double th = ctx.Theta(f);
+    if (th <= 90.0 + eps) {
+      s.type[f] = C5(ctx, f) == 5 ? FaceType::kOuterBottom : FaceType::kOuterWall;
+      continue;
+    }
+    // Region II: C4 counts ±X, ±Y rays whose first hit is an inner face.
+    int c4 = 0;
+    for (RayDir d : kSideDirs) {
+      c4 += ctx.rays.ShareWhere(f, d, [&](int h) { return s.IsInnerFace(h); }) > 0.5 ? 1 : 0;
+    }
+    bool bottom;
+    if (c4 == 0) {
+      bottom = true;
+    } else if (c4 == 1) {
+      bottom = th > ctx.params.facing_down_angle_deg;
+    } else {
+      bottom = C5(ctx, f) == 5;
+    }
+    s.type[f] = bottom ? FaceType::kOuterBottom : FaceType::kOuterWall;
+  }
+}
+
+// Boundary loops of a face set: connected chains of edges with one side in the set.
+int BoundaryLoopCount(const StageContext& ctx, const std::vector<int>& faces) {
+  std::set<int> in(faces.begin(), faces.end());
+  std::vector<int> boundary;
+  for (int f : faces) {
+    for (int e : ctx.face(f).edges) {
+      const EdgeInfo& ei = ctx.edge(e);
+      if (ei.is_seam || ei.face1 < 0) continue;
+      if (!in.count(ei.Other(f))) boundary.push_back(e);
+    }
+  }
+  std::sort(boundary.begin(), boundary.end());
+  boundary.erase(std::unique(boundary.begin(), boundary.end()), boundary.end());
+  std::vector<bool> closed;
+  return static_cast<int>(EdgeLoops(ctx.model, boundary, &closed).size());
+}
+
+// 4.4.2 Concave or non-concave bottom; returns the concave-wall faces G_cw.
+std::vector<int> DetectConcaveBottom(OuterState& s, std::set<int>* g_cb_out) {
+  const StageContext& ctx = s.ctx;
+  // (1) G_ow: outer walls connected to those on the parting line.
+  std::set<int> g_ow;
+  std::vector<int> stack;
+  for (int f = 0; f < ctx.FaceCount(); ++f) {
+    if (s.Outer(f) && s.on_parting_line[f] && s.Is(f, FaceType::kOuterWall)) {
+      g_ow.insert(f);
+      stack.push_back(f);
+    }
+  }
+  while (!stack.empty()) {
+    const int f = stack.back();
+    stack.pop_back();
+    for (int a : ctx.face(f).adjacent) {
+      if (s.Outer(a) && s.Is(a, FaceType::kOuterWall) && !g_ow.count(a)) {
+        g_ow.insert(a);
+        stack.push_back(a);
+      }
+    }
+  }
+  // (2) G_cb: facing-down bottoms touching G_ow; the rest is G_ncb.
+  std::vector<int> g_cb;
+  std::set<int> g_ncb;
+  for (int f = 0; f < ctx.FaceCount(); ++f) {
+    if (!s.Outer(f) || !s.Is(f, FaceType::kOuterBottom)) continue;
+    bool touches = false;
+    for (int a : ctx.face(f).adjacent) touches |= g_ow.count(a) > 0;
+    if (touches && ctx.Theta(f) > ctx.params.facing_down_angle_deg) {
+      g_cb.push_back(f);
+    } else {
+      g_ncb.insert(f);
+    }
+  }
+  g_cb_out->insert(g_cb.begin(), g_cb.end());
+  if (g_cb.empty() || BoundaryLoopCount(ctx, g_cb) <= 1) return {};  // (3)
+  // (5) Faces inside the ring that rise into the part: starting next to G_cb, faces
+  // whose ray along -n_f meets the outer walls of G_ow (they are the sunken region's
+  // walls, parallel to the outer walls) are concave-wall faces G_cw. Besides G_ncb,
+  // the outer walls outside G_ow next to G_cb qualify: they bound the sunken region.
+  std::set<int> cb(g_cb.begin(), g_cb.end()), g_cw;
+  std::vector<int> seeds;
+  for (int f : g_cb) {
+    for (int a : ctx.face(f).adjacent) {
+      if (s.Outer(a) && !cb.count(a) && !g_ow.count(a) &&
+          !s.Is(a, FaceType::kFlange)) {
+        seeds.push_back(a);
+      }
+    }
+  }
+  const double ring_z = [&] {
+    double z = -std::numeric_limits<double>::infinity();
+    for (int f : g_cb) z = std::max(z, ctx.face(f).box.max.z);
+    return z;
+  }();
+  std::set<int> seen;
+  while (!seeds.empty()) {
+    const int f = seeds.back();
+    seeds.pop_back();
+    if (!seen.insert(f).second) continue;
+    // A sunken-region face lies above the ring and is concavely connected inwards.
+    if (ctx.face(f).centroid.z <= ring_z) continue;
+    g_cw.insert(f);
+    for (int a : ctx.face(f).adjacent) {
+      if (s.Outer(a) && !cb.count(a) && !g_ow.count(a)) seeds.push_back(a);
+    }
+  }
+  return std::vector<int>(g_cw.begin(), g_cw.end());
+}
+
+// 4.4.3.1 (A) Step 3: a first layer of near-horizontal outer faces on the parting line
+// belongs to the transition (a "step" rim).
+bool UpdateTransition(OuterState& s) {
+  const StageContext& ctx = s.ctx;
+  std::vector<int> g_f;
+  for (int f = 0; f < ctx.FaceCount(); ++f) {
+    if (s.Outer(f) && s.on_parting_line[f]) g_f.push_back(f);
+  }
+  if (g_f.empty()) return false;
+  // The paper's condition (3)-(4) plus its premise: the layer is close to horizontal.
+  for (int f : g_f) {
+    if (!s.Is(f, FaceType::kOuterWall)) return false;
+    if (!ctx.IsFillet(f) && ctx.Theta(f) > ctx.params.inclined_angle_deg) return false;
+  }
+  std::set<int> gf(g_f.begin(), g_f.end());
+  std::vector<int> next;
+  for (int f : g_f) {
+    for (int a : ctx.face(f).adjacent) {
+      if (!s.Outer(a) || gf.count(a) || !s.Is(a, FaceType::kOuterWall)) continue;
+      bool adjacent_to_all = true;
+      for (int g : g_f) {
+        const auto& adj = ctx.face(g).adjacent;
+        adjacent_to_all &= std::binary_search(adj.begin(), adj.end(), a);
+      }
+      if (adjacent_to_all) next.push_back(a);
+    }
+  }
+  if (next.empty()) return false;
+  for (int f : g_f) s.type[f] = FaceType::kTransition;
+  for (int f : next) s.type[f] = FaceType::kTransition;
+  // Fillets between the moved faces and the transition follow them.
+  for (int f = 0; f < ctx.FaceCount(); ++f) {
+    if (!s.Outer(f) || !ctx.IsFillet(f) || s.Is(f, FaceType::kTransition)) continue;
+    int joined = 0;
+    for (int j : ctx.fillets.fillets[ctx.fillets.fillet_of_face[f]].joins) {
+      joined += s.IsTransition(j) ? 1 : 0;
+    }
+    if (joined >= 2) s.type[f] = FaceType::kTransition;
+  }
+  return true;
+}
+
+// Exit plane of an escaping ray from p along d: true if it leaves the bounding box
+// through the -Z plane.
+bool ExitsThroughBottom(const Box3& box, const Vec3& p, const Vec3& d) {
+  if (d.z >= -1e-9) return false;
+  const double tz = (box.min.z - p.z) / d.z;
+  for (int axis = 0; axis < 2; ++axis) {
+    const double di = d[axis];
+    if (std::abs(di) < 1e-12) continue;
+    const double bound = di > 0 ? (axis == 0 ? box.max.x : box.max.y)
+                                : (axis == 0 ? box.min.x : box.min.y);
+    const double t = (bound - p[axis]) / di;
+    if (t < tz) return false;
+  }
+  return true;
+}
+
+std::vector<int> MaxBottomGroupByArea(const OuterState& s) {
+  std::vector<int> best;
+  double best_area = -1;
+  for (auto& g : GroupsOf(s, FaceType::kOuterBottom)) {
+    double a = 0;
+    for (int f : g) a += s.ctx.face(f).area;
+    if (a > best_area) best_area = a, best = g;
+  }
+  return best;
+}
+
+// 4.4.3.2 (B) Step 4: correct bottoms by neighbourhood, walls that look at -Z.
+void ModifyBottomAndWall(OuterState& s, std::set<int>* max_gb) {
+  const StageContext& ctx = s.ctx;
+  std::vector<int> max_group = MaxBottomGroupByArea(s);
+  for (int f : max_group) {
+    if (ctx.Theta(f) > ctx.params.facing_down_angle_deg) continue;  // (3)
+    const auto& adj = ctx.face(f).adjacent;
+    if (adj.empty()) continue;
+    int bottoms = 0;
+    for (int a : adj) bottoms += s.Is(a, FaceType::kOuterBottom) ? 1 : 0;
+    const double r = static_cast<double>(bottoms) / adj.size();
+    if (r > 0.5) continue;  // (5)
+    bool to_wall = r < 0.5;  // (6)
+    if (!to_wall) {
+      // (7) tie: by the share of edge length shared with outer walls.
+      double wall_len = 0, all_len = 0;
+      for (int e : ctx.face(f).edges) {
+        const EdgeInfo& ei = ctx.edge(e);
+        if (ei.is_seam || ei.face1 < 0) continue;
+        all_len += ei.length;
+        if (s.Is(ei.Other(f), FaceType::kOuterWall)) wall_len += ei.length;
+      }
+      to_wall = all_len > 0 && wall_len / all_len >= 0.5;
+    }
+    if (to_wall) s.type[f] = FaceType::kOuterWall;
+  }
+  max_gb->clear();
+  for (int f : max_group) {
+    if (s.Is(f, FaceType::kOuterBottom)) max_gb->insert(f);
+  }
+  // (9)-(12) walls next to the main bottom whose normal ray leaves through -Z.
+  std::vector<int> stack(max_gb->begin(), max_gb->end());
+  while (!stack.empty()) {
+    const int b = stack.back();
+    stack.pop_back();
+    for (int f : ctx.face(b).adjacent) {
+      if (!s.Outer(f) || !s.Is(f, FaceType::kOuterWall) || ctx.IsFillet(f) ||
+          s.on_parting_line[f]) {
+        continue;
+      }
+      const FaceSample& p = ctx.face(f).primary;
+      if (ctx.rays.Hits(f, RayDir::kNormal) ||
+          !ExitsThroughBottom(ctx.model.box(), p.point, p.normal)) {
+        continue;
+      }
+      s.type[f] = FaceType::kOuterBottom;
+      max_gb->insert(f);
+      stack.push_back(f);
+    }
+  }
+}
+
+// 4.4.3.3 (C) Step 5: flange faces seen from transition faces (-Z rays) and from
+// outer bottoms (+Z rays towards transition faces).
+void RecognizeFlanges(OuterState& s, const std::set<int>& max_gb) {
+  const StageContext& ctx = s.ctx;
+  const double d_z = 0.5 * ctx.model.box().Size().z;
+  std::set<int> flange, candidate;
+  auto points_of = [&](int f) {
+    // One point for faces of at most 4 edges, two otherwise.
+    const size_t want = ctx.face(f).edges.size() <= 4 ? 1 : 2;
+    return std::min(want, ctx.face(f).samples.size());
+  };
+  for (int t = 0; t < ctx.FaceCount(); ++t) {
+    if (!s.IsTransition(t)) continue;
+    const auto& hits = ctx.rays.SampleHits(t, RayDir::kNegZ);
+    for (size_t i = 0; i < points_of(t) && i < hits.size(); ++i) {
+      const int fc = hits[i].face;
+      if (fc < 0 || !s.Outer(fc) || s.Is(fc, FaceType::kTransition)) continue;
+      if (hits[i].distance >= d_z) continue;
+      const double th = ctx.Theta(fc);
+      if (th >= ctx.params.facing_down_angle_deg) {
+        flange.insert(fc);
+      } else if (th > 100.0) {
+        candidate.insert(fc);
+      }
+    }
+  }
+  for (int b = 0; b < ctx.FaceCount(); ++b) {
+    if (!s.Outer(b) || !s.Is(b, FaceType::kOuterBottom) || max_gb.count(b)) continue;
+    const auto& hits = ctx.rays.SampleHits(b, RayDir::kPosZ);
+    for (size_t i = 0; i < points_of(b) && i < hits.size(); ++i) {
+      const int fc = hits[i].face;
+      if (fc < 0 || !s.IsTransition(fc) || hits[i].distance >= d_z) continue;
+      const double th = ctx.Theta(b);
+      if (th >= ctx.params.facing_down_angle_deg) {
+        flange.insert(b);
+      } else if (th > 100.0) {
+        candidate.insert(b);
+      }
+    }
+  }
+  for (int f : flange) s.type[f] = FaceType::kFlange;
+  // (d)-(e) candidate groups touching a flange become flanges.
+  auto groups = ConnectedGroups(
+      ctx.model, [&](int f) { return candidate.count(f) > 0 && !flange.count(f); },
+      [](int) { return true; });
+  for (const auto& g : groups) {
+    bool touches = false;
+    for (int f : g) touches |= AdjacentToType(s, f, FaceType::kFlange);
+    if (touches) {
+      for (int f : g) s.type[f] = FaceType::kFlange;
+    }
+  }
+}
+
+// 4.4.3.4 (D) Step 6: final outer wall / bottom.
+void FinalWallBottom(OuterState& s) {
+  // (1) wall groups touching neither flange nor transition are bottom.
+  for (const auto& g : GroupsOf(s, FaceType::kOuterWall)) {
+    bool touches = false;
+    for (int f : g) {
+      touches |= AdjacentToType(s, f, FaceType::kFlange) ||
+                 AdjacentToType(s, f, FaceType::kTransition) || s.on_parting_line[f];
+    }
+    if (!touches) {
+      for (int f : g) s.type[f] = FaceType::kOuterBottom;
+    }
+  }
+  // (2) only the bottom group with the most faces stays bottom.
+  auto bottoms = GroupsOf(s, FaceType::kOuterBottom);
+  size_t best = 0;
+  for (size_t i = 1; i < bottoms.size(); ++i) {
+    if (bottoms[i].size() > bottoms[best].size()) best = i;
+  }
+  for (size_t i = 0; i < bottoms.size(); ++i) {
+    if (i == best) continue;
+    for (int f : bottoms[i]) s.type[f] = FaceType::kOuterWall;
+  }
+  // (3)-(5) wall groups between flange and transition are flange; isolated wall groups
+  // are bottom.
+  for (const auto& g : GroupsOf(s, FaceType::kOuterWall)) {
+    bool flange = false, transition = false, bottom = false;
+    for (int f : g) {
+      flange |= AdjacentToType(s, f, FaceType::kFlange);
+      transition |= AdjacentToType(s, f, FaceType::kTransition) || s.on_parting_line[f];
+      bottom |= AdjacentToType(s, f, FaceType::kOuterBottom);
+    }
+    if (flange && transition) {
+      for (int f : g) s.type[f] = FaceType::kFlange;
+    } else if (!flange && !transition && !bottom) {
+      for (int f : g) s.type[f] = FaceType::kOuterBottom;
+    }
+  }
+}
+
+// 4.4.3.5 (E) Step 7: concave wall type from the candidate inner groups left outside.
+ConcavityType WallType(const OuterState& s) {
+  const StageContext& ctx = s.ctx;
+  for (const auto& g : s.sep.outer_candidate_inner_groups) {
+    std::set<int> members(g.begin(), g.end());
+    bool facing_up = false;
+    int n_cif = 0;
+    for (int f : g) {
+      facing_up |= ctx.Theta(f) <= ctx.params.draft_angle_deg;
+      const int hit = ctx.rays.ClosestFace(f, RayDir::kNormal);
+      if (hit >= 0 && hit != f && members.count(hit)) ++n_cif;
+    }
+    if (facing_up && n_cif > 2) return ConcavityType::kConcave;
+  }
+  return ConcavityType::kNonConcave;
+}
+
+bool IsShellOuterType(const OuterState& s, int f) {
+  return s.Outer(f) && (s.Is(f, FaceType::kOuterWall) || s.Is(f, FaceType::kOuterBottom) ||
+                        s.Is(f, FaceType::kFlange));
+}
+
+// 4.4.5.1 (5): a fillet between protrusion and other outer faces goes with the side
+// it shares more faces (then more edge length) with.
+void ReassignOuterFillets(OuterState& s) {
+  const StageContext& ctx = s.ctx;
+  for (int f = 0; f < ctx.FaceCount(); ++f) {
+    if (!s.Outer(f) || !ctx.IsFillet(f) || !IsShellOuterType(s, f)) continue;
+    int c_p = 0, c_w = 0;
+    double l_p = 0, l_w = 0;
+    for (int a : ctx.face(f).adjacent) {
+      double len = 0;
+      for (int e : ctx.model.EdgesBetween(f, a)) len += ctx.edge(e).length;
+      if (s.Is(a, FaceType::kOuterProtrusion)) {
+        ++c_p;
+        l_p += len;
+      } else if (s.Is(a, FaceType::kOuterWall)) {
+        ++c_w;
+        l_w += len;
+      }
+    }
+    if (c_p == 0) continue;
+    if (c_p > c_w || (c_p == c_w && l_p >= l_w)) s.type[f] = FaceType::kOuterProtrusion;
+  }
+}
+
+// 4.4.5.1 Step 9-1 (concave wall type).
+void ProtrusionsConcaveWall(OuterState& s) {
+  const StageContext& ctx = s.ctx;
+  // (1) the face behind is another outer face: a protrusion.
+  for (int f = 0; f < ctx.FaceCount(); ++f) {
+    if (!IsShellOuterType(s, f)) continue;
+    const int fc = ctx.rays.ClosestFace(f, RayDir::kAntiNormal);
+    if (fc >= 0 && s.Outer(fc)) s.type[f] = FaceType::kOuterProtrusion;
+  }
+  // (2) an outer wall on top of a protrusion: more convex than concave edges to it.
+  std::vector<int> to_protrusion;
+  for (int f = 0; f < ctx.FaceCount(); ++f) {
+    if (!s.Outer(f) || !s.Is(f, FaceType::kOuterWall)) continue;
+    int c_v = 0, c_c = 0;
+    for (int a : ctx.face(f).adjacent) {
+      if (!s.Is(a, FaceType::kOuterProtrusion)) continue;
+      c_v += ConnectedConvexly(ctx, f, a) ? 1 : 0;
+      c_c += ConnectedConcavely(ctx, f, a) ? 1 : 0;
+    }
+    if (c_v + c_c > 0 && c_v >= c_c) to_protrusion.push_back(f);
+  }
+  for (int f : to_protrusion) s.type[f] = FaceType::kOuterProtrusion;
+  ReassignOuterFillets(s);
+  // (11)-(13) a protrusion group none of whose faces sees a face of the same group
+  // behind it is no protrusion: it is outer bottom.
+  for (const auto& g : GroupsOf(s, FaceType::kOuterProtrusion)) {
+    std::set<int> members(g.begin(), g.end());
+    bool c = false;
+    for (int f : g) {
+      const int fc = ctx.rays.ClosestFace(f, RayDir::kAntiNormal);
+      c |= fc >= 0 && members.count(fc) > 0;
+    }
+    if (!c) {
+      for (int f : g) s.type[f] = FaceType::kOuterBottom;
+    }
+  }
+}
+
+// 4.4.5.2 Step 9-2 (non-concave wall type).
+void ProtrusionsNonConcaveWall(OuterState& s, const std::set<int>& max_gb) {
+  const StageContext& ctx = s.ctx;
+  std::set<int> g1, g2;
+  for (int f = 0; f < ctx.FaceCount(); ++f) {
+    const bool outer_hole = s.Outer(f) && ctx.holes.IsHoleFace(f);
+    if (!IsShellOuterType(s, f) && !outer_hole) continue;
+    const int fc = ctx.rays.ClosestFace(f, RayDir::kAntiNormal);
+    if (outer_hole) {
+      if (fc >= 0 && s.Outer(fc)) g2.insert(f);  // (d)
+      continue;
+    }
+    if (AdjacentToType(s, f, FaceType::kTransition) || s.on_parting_line[f]) continue;  // (a)
+    if (fc >= 0 && (s.Outer(fc) || fc == f)) g1.insert(f);  // (b), (c)
+  }
+  // (B) members whose ray meets another member are protrusion faces.
+  std::set<int> protrusion;
+  for (const std::set<int>* stack : {&g1, &g2}) {
+    for (int f : *stack) {
+      const int fc = ctx.rays.ClosestFace(f, RayDir::kAntiNormal);
+      if (fc >= 0 && stack->count(fc)) protrusion.insert(f);
+    }
+  }
+  for (int f : protrusion) s.type[f] = FaceType::kOuterProtrusion;
+  // (C) grow across convex connections (a boss's top from its side). The main
+  // bottom and faces on the parting line are shell faces and never grow in.
+  std::vector<int> stack(protrusion.begin(), protrusion.end());
+  while (!stack.empty()) {
+    const int f = stack.back();
+    stack.pop_back();
+    for (int a : ctx.face(f).adjacent) {
+      if (!IsShellOuterType(s, a) || max_gb.count(a) || s.on_parting_line[a]) continue;
+      if (!ConnectedConvexly(ctx, f, a)) continue;
+      s.type[a] = FaceType::kOuterProtrusion;
+      stack.push_back(a);
+    }
+  }
+  ReassignOuterFillets(s);
+}
+
+}  // namespace
+
+OuterResult RecognizeOuterFaces(const StageContext& ctx, const SeparationResult& sep,
+                                const TransitionResult& transition) {
+  const int n = ctx.FaceCount();
+  OuterState s{ctx, sep, transition, std::vector<std::optional<FaceType>>(n),
+               std::vector<bool>(n, false)};
+  for (int e : sep.parting_line) {
+    const EdgeInfo& ei = ctx.edge(e);
+    for (int f : {ei.face0, ei.face1}) {
+      if (f >= 0 && s.Outer(f)) s.on_parting_line[f] = true;
+    }
+  }
+  OuterResult r;
+  InitialWallBottom(s);
+  std::set<int> g_cb;
+  const std::vector<int> g_cw = DetectConcaveBottom(s, &g_cb);
+  std::set<int> max_gb;
+  if (g_cw.empty()) {
+    r.bottom_type = ConcavityType::kNonConcave;
+    r.step_transition = UpdateTransition(s);
+    if (r.step_transition) {
+      // The parting line moved outward: the next layer is on it now.
+      for (int f = 0; f < n; ++f) {
+        if (!s.Outer(f) || s.Is(f, FaceType::kTransition)) continue;
+        for (int a : ctx.face(f).adjacent) {
+          if (s.Is(a, FaceType::kTransition) && s.Outer(a)) s.on_parting_line[f] = true;
+        }
+      }
+    }
+    ModifyBottomAndWall(s, &max_gb);
+    RecognizeFlanges(s, max_gb);
+    FinalWallBottom(s);
+  } else {
+    // 4.4.4 Concave bottom: the ring G_cb is the first bottom region; the sunken
+    // region (G_cw and beyond) is split again into wall / bottom by facing (as in
+    // steps 1, 4, 5), then flanges as for the non-concave type.
+    r.bottom_type = ConcavityType::kConcave;
+    for (int f : g_cw) {
+      s.type[f] = ctx.Theta(f) > ctx.params.facing_down_angle_deg ? FaceType::kOuterBottom
+                                                                   : FaceType::kOuterWall;
+    }
+    max_gb = g_cb;
+    for (int f : g_cw) {
+      if (s.Is(f, FaceType::kOuterBottom)) max_gb.insert(f);
+    }
+    RecognizeFlanges(s, max_gb);
+  }
+  r.wall_type = WallType(s);
+  if (r.wall_type == ConcavityType::kConcave) {
+    ProtrusionsConcaveWall(s);
+  } else {
+    ProtrusionsNonConcaveWall(s, max_gb);
+  }
+  r.type = std::move(s.type);
+  return r;
+}
+
+}  // namespace shellseg

@@ -1,0 +1,195 @@
+// The composite recognizer: runs the stages in the paper's order (Fig. 4).
+#include <chrono>
+#include <cmath>
+
+#include <Standard_Failure.hxx>
+#include <TopLoc_Location.hxx>
+#include <gp_Ax1.hxx>
+#include <gp_Trsf.hxx>
+
+#include "absl/strings/str_cat.h"
+#include "core/face_rays.h"
+#include "core/fillets.h"
+#include "core/holes.h"
+#include "core/inner_faces.h"
+#include "core/model.h"
+#include "core/outer_faces.h"
+#include "core/protrusion_groups.h"
+#include "core/ray_caster.h"
+#include "core/recognition.h"
+#include "core/separation.h"
+#include "core/stage_context.h"
+#include "core/transition.h"
+
+namespace shellseg {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+class StageClock {
+ public:
+  StageClock(const Progress& progress, Recognition* out) : progress_(progress), out_(out) {}
+  // Starts `stage`; returns false if the caller asked to stop.
+  bool Begin(const char* stage, double fraction) {
+    End();
+    if (progress_.cancelled && progress_.cancelled()) return false;
+    if (progress_.report) progress_.report(stage, fraction);
+    stage_ = stage;
+    t0_ = Clock::now();
+    return true;
+  }
+  void End() {
+    if (stage_.empty()) return;
+    out_->timings.push_back(
+        {stage_, std::chrono::duration<double, std::milli>(Clock::now() - t0_).count()});
+    stage_.clear();
+  }
+
+ private:
+  const Progress& progress_;
+  Recognition* out_;
+  std::string stage_;
+  Clock::time_point t0_;
+};
+
+// Rotation taking the mold opening direction to +Z (paper 4.1 assumes +Z).
+TopoDS_Shape AlignToOpening(const TopoDS_Shape& shape, const Vec3& opening) {
+  const Vec3 d = opening.Normalized();
+  if (AngleDeg(d, {0, 0, 1}) < 1e-9) return shape;
+  gp_Trsf trsf;
+  if (AngleDeg(d, {0, 0, -1}) < 1e-9) {
+    trsf.SetRotation(gp_Ax1(gp_Pnt(0, 0, 0), gp_Dir(1, 0, 0)), M_PI);
+  } else {
+    const Vec3 axis = d.Cross({0, 0, 1}).Normalized();
+    trsf.SetRotation(gp_Ax1(gp_Pnt(0, 0, 0), gp_Dir(axis.x, axis.y, axis.z)),
+                     AngleDeg(d, {0, 0, 1}) * M_PI / 180.0);
+  }
+  // Moved() keeps the same TShapes, so the face index contract is unchanged.
+  return shape.Moved(TopLoc_Location(trsf));
+}
+
+absl::StatusOr<Recognition> RunStages(const Part& part, const Params& params,
+                                      const Progress& progress) {
+  Recognition out;
+  StageClock clock(progress, &out);
+  const absl::Status cancelled = absl::CancelledError("recognition cancelled");
+
+  if (!clock.Begin("model", 0.0)) return cancelled;
+  auto model_or = Model::Build(AlignToOpening(part.shape, params.opening_direction), params);
+  if (!model_or.ok()) return model_or.status();
+  const Model& model = **model_or;
+  clock.End();
+  // Split the model build into its own two timings.
+  out.timings.back().stage = "topology";
+  out.timings.back().ms = model.topology_ms;
+  out.timings.push_back({"tessellation", model.mesh_ms});
+
+  if (!clock.Begin("fillets", 0.30)) return cancelled;
+  const FilletSet fillets = RecognizeFillets(model, params);
+  if (!clock.Begin("holes", 0.35)) return cancelled;
+  const HoleSet holes = RecognizeHoles(model, fillets, params);
+  if (!clock.Begin("bvh", 0.40)) return cancelled;
+  auto rays_or = RayCaster::Build(model);
+  if (!rays_or.ok()) return rays_or.status();
+  const FaceRays rays(model, **rays_or, params.grazing_ray_lift_rel * model.Diagonal());
+  const std::vector<std::vector<int>> across = NeighboursAcrossFillets(model, fillets);
+  StageContext ctx{model, fillets, holes, rays, params, across, progress.cancelled};
+
+  if (!clock.Begin("separation", 0.45)) return cancelled;
+  const SeparationResult sep = SeparateInnerOuter(ctx);
+  if (!clock.Begin("transition", 0.60)) return cancelled;
+  const TransitionResult transition = ClassifyTransition(ctx, sep);
+  if (!clock.Begin("inner", 0.65)) return cancelled;
+  const InnerResult inner = RecognizeInnerFaces(ctx, sep, transition);
+  if (!clock.Begin("outer", 0.75)) return cancelled;
+  const OuterResult outer = RecognizeOuterFaces(ctx, sep, transition);
+  if (!clock.Begin("groups", 0.95)) return cancelled;
+
+  const int n = model.FaceCount();
+  std::vector<FaceType> types(n, FaceType::kInnerProtrusion);
+  int unsettled = 0;
+  for (int f = 0; f < n; ++f) {
+    if (sep.side[f] == Side::kThroughHole) {
+      types[f] = FaceType::kThroughHole;
+    } else if (sep.side[f] == Side::kInner) {
+      if (inner.type[f]) {
+        types[f] = *inner.type[f];
+      } else {
+        ++unsettled;
+      }
+    } else if (outer.type[f]) {
+      types[f] = *outer.type[f];
+    } else {
+      types[f] = FaceType::kOuterProtrusion;
+      ++unsettled;
+    }
+  }
+  if (unsettled > 0) {
+    out.warnings.push_back(absl::StrCat(unsettled, " face(s) left untyped by the rules were "
+                                                   "reported as protrusions"));
+  }
+  out.transition = transition.type;
+  if (outer.step_transition && out.transition == TransitionType::kSimple) {
+    out.transition = TransitionType::kStep;  // 4.2: the step type is settled in 4.4.3.1
+  }
+  out.outer_bottom = outer.bottom_type;
+  out.outer_wall = outer.wall_type;
+  out.parting_line = sep.parting_line;
+  out.parting_line_closed = sep.parting_line_closed;
+  out.protrusion_groups = GroupProtrusions(model, types);
+  std::vector<int> group_of(n, -1);
+  for (const ProtrusionGroup& g : out.protrusion_groups) {
+    for (int f : g.faces) group_of[f] = g.id;
+  }
+  for (size_t h = 0; h < holes.holes.size(); ++h) {
+    const Hole& hole = holes.holes[h];
+    out.holes.push_back(HoleResult{static_cast<int>(h), hole.through, hole.faces,
+                                   hole.perimeter_mm, hole.across_faces});
+  }
+  for (const Fillet& fl : fillets.fillets) {
+    out.fillets.push_back(FilletResult{fl.face, fl.vertex_blend, fl.radius_mm, fl.joins});
+  }
+  out.faces.resize(n);
+  for (int f = 0; f < n; ++f) {
+    FaceResult& r = out.faces[f];
+    r.index = f;
+    r.type = types[f];
+    r.side = SideOf(types[f]);
+    r.is_fillet = fillets.IsFillet(f);
+    r.hole_id = holes.hole_of_face[f];
+    r.protrusion_group_id = group_of[f];
+    r.centroid = model.face(f).centroid;
+    r.area = model.face(f).area;
+  }
+  out.face_count = n;
+  out.edge_count = model.EdgeCount();
+  for (const std::string& w : sep.warnings) out.warnings.push_back(w);
+  for (const std::string& w : outer.warnings) out.warnings.push_back(w);
+  clock.End();
+  if (progress.report) progress.report("done", 1.0);
+  return out;
+}
+
+}  // namespace
+
+std::vector<int> Recognition::CountsByType() const {
+  std::vector<int> counts(kFaceTypeCount, 0);
+  for (const FaceResult& f : faces) ++counts[static_cast<int>(f.type)];
+  return counts;
+}
+
+absl::StatusOr<Recognition> Recognize(const Part& part, const Params& params,
+                                      const Progress& progress) {
+  if (absl::Status s = params.Validate(); !s.ok()) return s;
+  if (part.shape.IsNull()) return absl::InvalidArgumentError("part has no shape");
+  try {
+    return RunStages(part, params, progress);
+  } catch (const Standard_Failure& e) {
+    return absl::InternalError(absl::StrCat("geometry kernel failure during recognition: ",
+                                            e.GetMessageString()));
+  } catch (const std::exception& e) {
+    return absl::InternalError(absl::StrCat("recognition failed: ", e.what()));
+  }
+}
+
+}  // namespace shellseg

@@ -1,0 +1,117 @@
+#include "core/stage_context.h"
+
+#include <algorithm>
+
+namespace shellseg {
+
+std::vector<std::vector<int>> ConnectedGroups(const Model& model,
+                                              const std::function<bool(int)>& in_set,
+                                              const std::function<bool(int)>& crossable) {
+  const int n = model.FaceCount();
+  std::vector<int> group(n, -1);
+  std::vector<std::vector<int>> out;
+  std::vector<int> stack;
+  for (int s = 0; s < n; ++s) {
+    if (group[s] >= 0 || !in_set(s)) continue;
+    const int g = static_cast<int>(out.size());
+    out.emplace_back();
+    group[s] = g;
+    stack.push_back(s);
+    while (!stack.empty()) {
+      const int f = stack.back();
+      stack.pop_back();
+      out[g].push_back(f);
+      for (int e : model.face(f).edges) {
+        const EdgeInfo& ei = model.edge(e);
+        if (ei.face0 < 0 || ei.face1 < 0 || ei.is_seam) continue;
+        const int o = ei.Other(f);
+        if (group[o] >= 0 || !in_set(o) || !crossable(e)) continue;
+        group[o] = g;
+        stack.push_back(o);
+      }
+    }
+    std::sort(out[g].begin(), out[g].end());
+  }
+  return out;
+}
+
+std::vector<std::vector<int>> NeighboursAcrossFillets(const Model& model,
+                                                     const FilletSet& fillets) {
+  std::vector<std::vector<int>> out(model.FaceCount());
+  for (int f = 0; f < model.FaceCount(); ++f) {
+    std::vector<int>& n = out[f];
+    for (int a : model.face(f).adjacent) {
+      n.push_back(a);
+      if (fillets.IsFillet(a)) {
+        for (int j : fillets.Of(a).joins) n.push_back(j);
+      }
+    }
+    std::sort(n.begin(), n.end());
+    n.erase(std::unique(n.begin(), n.end()), n.end());
+    n.erase(std::remove(n.begin(), n.end(), f), n.end());
+  }
+  return out;
+}
+
+bool AnyEdgeBetween(const Model& model, int a, int b, EdgeConvexity c) {
+  for (int e : model.EdgesBetween(a, b)) {
+    if (model.edge(e).convexity == c) return true;
+  }
+  return false;
+}
+
+bool BulgesOutward(const Model& model, int f) {
+  const FaceInfo& fi = model.face(f);
+  if (fi.surface == SurfaceKind::kPlane) return false;
+  if (fi.has_axis && fi.surface != SurfaceKind::kSphere) {
+    // Cylinder/cone/torus: outward normal pointing away from the axis bulges out.
+    const Vec3 d = fi.primary.point - fi.axis_origin;
+    const Vec3 radial = d - fi.axis_dir * d.Dot(fi.axis_dir);
+    if (fi.surface == SurfaceKind::kTorus) {
+      // For a torus the blend radius is about the tube's centre circle.
+      const Vec3 rdir = radial.Normalized();
+      const Vec3 tube_centre = fi.axis_origin + rdir * fi.major_radius;
+      return fi.primary.normal.Dot(fi.primary.point - tube_centre) > 0;
+    }
+    return fi.primary.normal.Dot(radial) > 0;
+  }
+  if (fi.has_axis) return fi.primary.normal.Dot(fi.primary.point - fi.axis_origin) > 0;
+  // Free-form: normals diverge between samples on a bulging face.
+  double score = 0;
+  for (size_t i = 0; i < fi.samples.size(); ++i) {
+    for (size_t j = i + 1; j < fi.samples.size(); ++j) {
+      score += (fi.samples[j].normal - fi.samples[i].normal)
+                   .Dot(fi.samples[j].point - fi.samples[i].point);
+    }
+  }
+  return score > 0;
+}
+
+namespace {
+
+bool ConnectedWith(const StageContext& ctx, int a, int b, EdgeConvexity want) {
+  for (int e : ctx.model.EdgesBetween(a, b)) {
+    const EdgeInfo& ei = ctx.model.edge(e);
+    if (ei.convexity == want) return true;
+    if (ei.convexity == EdgeConvexity::kSmooth) {
+      for (int f : {a, b}) {
+        if (ctx.IsFillet(f) &&
+            ctx.fillets.Of(f).convex == (want == EdgeConvexity::kConvex)) {
+          return true;
+        }
+      }
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+bool ConnectedConvexly(const StageContext& ctx, int a, int b) {
+  return ConnectedWith(ctx, a, b, EdgeConvexity::kConvex);
+}
+bool ConnectedConcavely(const StageContext& ctx, int a, int b) {
+  return ConnectedWith(ctx, a, b, EdgeConvexity::kConcave);
+}
+
+}  // namespace shellseg

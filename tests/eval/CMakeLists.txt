@@ -1,0 +1,11 @@
+# Accuracy evaluation against the generator's labels (docs/ACCURACY.md).
+add_library(shellseg_eval STATIC accuracy.cc)
+target_include_directories(shellseg_eval PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(shellseg_eval PUBLIC shellseg_core shellseg_gen absl::strings
+                      absl::str_format PRIVATE shellseg_warnings)
+add_executable(shellseg-eval eval_main.cc)
+target_link_libraries(shellseg-eval PRIVATE shellseg_eval absl::flags absl::flags_parse
+                      absl::flags_usage shellseg_warnings)
+add_executable(shellseg-debug debug_main.cc)
+target_link_libraries(shellseg-debug PRIVATE shellseg_eval absl::flags absl::flags_parse
+                      shellseg_warnings)
