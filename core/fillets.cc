@@ -205,11 +205,13 @@ FilletSet RecognizeFillets(const Model& model, const Params& params) {
   // 2. Classify the tangent edges of the probed faces as sides or ends. side_on[e][k]
   // is for edge e seen from face0 (k = 0) or face1 (k = 1): -1 not classified.
   std::vector<std::array<signed char, 2>> side_on(ne, {-1, -1});
+  // Outward normal of the probed face at the middle of each of its side edges.
+  std::vector<std::array<Vec3, 2>> side_normal(ne);
   std::vector<char> candidate(nf, 0);
   for (int f = 0; f < nf; ++f) {
     if (!probed[f]) continue;
     const TopoDS_Face& face = model.occ_face(f);
-    std::vector<Vec3> side_normals;
+    bool has_side = false;
     try {
       BRepAdaptor_Surface surface(face, /*R=*/true);
       for (int e : model.face(f).edges) {
@@ -217,21 +219,15 @@ FilletSet RecognizeFillets(const Model& model, const Params& params) {
         if (!IsTangentEdge(ei)) continue;
         const EdgeOnBlend c = ClassifyEdge(model.occ_edge(e), face, surface, orientation[f]);
         if (!c.valid) continue;
-        side_on[e][ei.face0 == f ? 0 : 1] = c.side ? 1 : 0;
-        if (c.side) side_normals.push_back(c.normal);
+        const int k = ei.face0 == f ? 0 : 1;
+        side_on[e][k] = c.side ? 1 : 0;
+        side_normal[e][k] = c.normal;
+        has_side |= c.side;
       }
     } catch (const Standard_Failure&) {
       continue;
     }
-    if (side_normals.empty()) continue;
-    double span = 0;
-    for (size_t i = 0; i < side_normals.size(); ++i) {
-      for (size_t j = i + 1; j < side_normals.size(); ++j) {
-        span = std::max(span, AngleDeg(side_normals[i], side_normals[j]));
-      }
-    }
-    if (!probe[f].convex && span > kSlotEndSpanDeg) continue;
-    candidate[f] = 1;
+    candidate[f] = has_side;
   }
   auto is_side = [&](int e, int f) {
     return side_on[e][model.edge(e).face0 == f ? 0 : 1] == 1;
@@ -246,25 +242,40 @@ FilletSet RecognizeFillets(const Model& model, const Params& params) {
   }
   // Terminals of a chain: faces met along members' sides that are not members.
   std::vector<std::vector<int>> terminals(nf);  // indexed by chain root
+  std::vector<std::vector<Vec3>> terminal_normals(nf);
+  std::vector<int> concave_members(nf, 0), members(nf, 0);
   for (int f = 0; f < nf; ++f) {
     if (!candidate[f]) continue;
     const int root = chains.Find(f);
+    ++members[root];
+    concave_members[root] += probe[f].convex ? 0 : 1;
     for (int e : model.face(f).edges) {
       const EdgeInfo& ei = model.edge(e);
       if (!IsTangentEdge(ei) || !is_side(e, f)) continue;
       const int g = ei.Other(f);
-      if (!candidate[g] || chains.Find(g) != root) terminals[root].push_back(g);
+      if (!candidate[g] || chains.Find(g) != root) {
+        terminals[root].push_back(g);
+        terminal_normals[root].push_back(side_normal[e][ei.face0 == f ? 0 : 1]);
+      }
     }
   }
   std::vector<char> edge_blend(nf, 0);
-  for (int f = 0; f < nf; ++f) {
-    if (!candidate[f]) continue;
-    std::vector<int>& t = terminals[chains.Find(f)];
-    SortUnique(&t);
+  std::vector<char> chain_ok(nf, 0);
+  for (int root = 0; root < nf; ++root) {
+    if (members[root] == 0) continue;
+    SortUnique(&terminals[root]);
     // A chain that reaches fewer than two outside faces closes on itself (a hole or
     // pin cylinder in pieces) or hangs free: not a blend between faces.
-    edge_blend[f] = t.size() >= 2;
+    if (terminals[root].size() < 2) continue;
+    const std::vector<Vec3>& n = terminal_normals[root];
+    double span = 0;
+    for (size_t i = 0; i < n.size(); ++i) {
+      for (size_t j = i + 1; j < n.size(); ++j) span = std::max(span, AngleDeg(n[i], n[j]));
+    }
+    if (2 * concave_members[root] > members[root] && span > kSlotEndSpanDeg) continue;
+    chain_ok[root] = 1;
   }
+  for (int f = 0; f < nf; ++f) edge_blend[f] = candidate[f] && chain_ok[chains.Find(f)];
 
   // 4. Vertex blends: curved faces with radius <= r_max meeting >= 3 EBFs at the
   // EBFs' ends. An EBF whose chain reaches only fillets (>= 3) is a corner patch too.

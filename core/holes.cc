@@ -40,7 +40,7 @@ constexpr double kCoaxialNormalCos = 0.3;
 constexpr double kCoaxialMaxAngleDeg = 15.0;
 // A "hole" whose mouth spans this share of the part's extent in both directions across
 // its axis is the inside of the part itself (an open box's inner side), not a hole.
-constexpr double kMaxPartExtentShare = 0.7;
+constexpr double kMaxPartExtentShare = 0.5;
 
 struct UnionFind {
   std::vector<int> parent;
@@ -129,6 +129,7 @@ struct Region {
   std::vector<EdgeLoop> loops;
   int mouth = -1;           // index into loops: the longest closed loop
   bool too_big = false;     // mouth longer than l_max, or spanning the part
+  bool big_depression = false;  // too big, and enclosing a void (an open box's inside)
   bool hole = false;        // passes every test of a hole (or a coaxial part of one)
   Vec3 axis, center;
   double radius = 0;        // equivalent radius of the mouth
@@ -325,19 +326,23 @@ class HoleFinder {
     }
     if (r->mouth < 0) return;
     // l_max (paper 5): the perimeter of the opening bounds what is a hole or pocket.
-    if (r->loops[r->mouth].length_mm > params_.hole_max_perimeter_mm) {
-      r->too_big = true;
-      return;
+    // A region over the limit is still measured (its mouth only) to know whether it is
+    // a depression, whose mouth rings must not become holes of their own.
+    r->too_big = r->loops[r->mouth].length_mm > params_.hole_max_perimeter_mm;
+    if (r->too_big) {
+      MeasureLoop(model_, &r->loops[r->mouth]);
+    } else {
+      for (EdgeLoop& loop : r->loops) MeasureLoop(model_, &loop);
     }
-    for (EdgeLoop& loop : r->loops) MeasureLoop(model_, &loop);
-    const EdgeLoop& mouth = r->loops[r->mouth];
-    if (!SpansArea(mouth)) return;
+    if (!SpansArea(r->loops[r->mouth])) return;
     EstimateAxis(r);
-    if (SpansThePart(*r)) {
-      r->too_big = true;
+    const bool void_inside = EnclosesVoid(*r);
+    if (!r->too_big && SpansThePart(*r)) r->too_big = true;
+    if (r->too_big) {
+      r->big_depression = void_inside;
       return;
     }
-    r->hole = EnclosesVoid(*r);
+    r->hole = void_inside;
   }
 
   int RegionId(const Region& r) const { return region_of_[r.faces.front()]; }
@@ -347,7 +352,7 @@ class HoleFinder {
   void DropMouthRingsOfBigRegions() {
     std::vector<char> big_mouth_edge(model_.EdgeCount(), 0);
     for (const Region& r : regions_) {
-      if (!r.too_big || r.mouth < 0) continue;
+      if (!r.big_depression) continue;
       for (int e : r.loops[r.mouth].edges) big_mouth_edge[e] = 1;
     }
     for (Region& r : regions_) {
