@@ -9,6 +9,7 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 #include "absl/strings/str_replace.h"
+#include "absl/strings/str_split.h"
 #include "client/exit_codes.h"
 #include "core/params.h"
 
@@ -127,6 +128,20 @@ std::string DisplayDefault(const absl::CommandLineFlag& flag) {
   return d.empty() ? "\"\"" : d;
 }
 
+// Word-wraps `text` to `width` columns, each line indented by `indent`.
+std::string Wrap(absl::string_view text, int indent, int width) {
+  std::string out, line;
+  for (absl::string_view word : absl::StrSplit(text, ' ', absl::SkipEmpty())) {
+    if (!line.empty() && static_cast<int>(indent + line.size() + 1 + word.size()) > width) {
+      absl::StrAppend(&out, std::string(indent, ' '), line, "\n");
+      line.clear();
+    }
+    absl::StrAppend(&line, line.empty() ? "" : " ", word);
+  }
+  if (!line.empty()) absl::StrAppend(&out, std::string(indent, ' '), line, "\n");
+  return out;
+}
+
 }  // namespace
 
 bool IsBatchOnlyFlag(absl::string_view name) {
@@ -231,8 +246,8 @@ std::string HelpText(absl::string_view program) {
     for (const char* name : group.names) {
       const absl::CommandLineFlag* flag = absl::FindCommandLineFlag(name);
       if (flag == nullptr) continue;
-      absl::StrAppendFormat(&out, "    --%s (default %s)\n        %s\n", name,
-                            DisplayDefault(*flag), flag->Help());
+      absl::StrAppendFormat(&out, "    --%s (default %s)\n%s", name, DisplayDefault(*flag),
+                            Wrap(flag->Help(), 8, 88));
     }
   }
   absl::StrAppend(&out, "\n", ExitCodeTable(), "\n");

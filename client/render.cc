@@ -38,7 +38,7 @@ std::string IdList(const google::protobuf::RepeatedField<int32_t>& ids, size_t l
   return out;
 }
 
-nlohmann::json MessageToJson(const google::protobuf::Message& message) {
+nlohmann::ordered_json MessageToJson(const google::protobuf::Message& message) {
   google::protobuf::util::JsonPrintOptions options;
   options.preserve_proto_field_names = true;
   options.always_print_primitive_fields = true;
@@ -46,8 +46,8 @@ nlohmann::json MessageToJson(const google::protobuf::Message& message) {
   // Printing a well-formed message cannot fail; the status is checked anyway so a
   // library surprise shows as an error in the output rather than as silence.
   const auto status = google::protobuf::util::MessageToJsonString(message, &text, options);
-  if (!status.ok()) return nlohmann::json{{"error", std::string(status.message())}};
-  return nlohmann::json::parse(text);
+  if (!status.ok()) return nlohmann::ordered_json{{"error", std::string(status.message())}};
+  return nlohmann::ordered_json::parse(text);
 }
 
 void RenderSolid(const PartResult& part, const SolidResult& solid, std::string* out) {
@@ -150,16 +150,17 @@ std::string RenderTable(const PartResult& result) {
 }
 
 std::string RenderJson(const PartResult& result) {
-  nlohmann::json solids = nlohmann::json::array();
+  // ordered_json keeps the .proto's field order rather than sorting keys.
+  nlohmann::ordered_json solids = nlohmann::ordered_json::array();
   for (const SolidResult& solid : result.solids) {
-    nlohmann::json faces = nlohmann::json::array();
+    nlohmann::ordered_json faces = nlohmann::ordered_json::array();
     for (const v1::FaceResult& face : solid.faces) faces.push_back(MessageToJson(face));
     solids.push_back({{"summary", MessageToJson(solid.summary)}, {"faces", std::move(faces)}});
   }
-  const nlohmann::json document = {{"file", result.file}, {"solids", std::move(solids)}};
+  const nlohmann::ordered_json document = {{"file", result.file}, {"solids", std::move(solids)}};
   // Solid names and paths come from outside and need not be UTF-8; replace bad
   // bytes rather than fail.
-  return document.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
+  return document.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";
 }
 
 }  // namespace shellseg::cli

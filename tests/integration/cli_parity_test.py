@@ -1,0 +1,102 @@
+"""The same part gives the same answer embedded (`shellseg recognize`), through the
+service with the C++ CLI (`shellseg --server`) and through the service with the
+independent Python client: per-face results and the summary, field by field."""
+
+import json
+import unittest
+
+import grpc
+
+import harness
+import shellseg_client
+
+
+def recognize_cli(test, part, *flags):
+    result = harness.run_cli(["recognize", part, "--json", *flags])
+    test.assertEqual(result.returncode, harness.EXIT_OK, f"{part} {flags}: {result.stderr}")
+    return json.loads(result.stdout)
+
+
+def recognize_python(address, part, solids=(), params=None, chunk_size=64 * 1024):
+    with grpc.insecure_channel(address) as channel:
+        summaries, faces = shellseg_client.recognize(
+            channel, part, shellseg_client.make_options(solids, params), chunk_size,
+            timeout=harness.CALL_TIMEOUT_S)
+    return shellseg_client.to_document(part, summaries, faces)
+
+
+def table_without_timings(text):
+    return [line for line in text.splitlines() if "timings (ms)" not in line]
+
+
+class ParityTest(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.parts = harness.test_parts()
+        if not cls.parts:
+            raise AssertionError("no STEP parts in tests/data or examples/")
+        cls.server = harness.ServerProcess().start()
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.server.stop()
+
+    def test_embedded_remote_cpp_and_remote_python_agree(self):
+        for part in self.parts:
+            with self.subTest(part=part):
+                embedded = recognize_cli(self, part)
+                self.assertGreater(len(embedded["solids"]), 0)
+                remote = recognize_cli(self, part, f"--server={self.server.address}")
+                harness.assert_same_result(self, embedded, remote, "remote C++")
+                # Small chunks: the upload is split across hundreds of messages.
+                remote_small = recognize_cli(self, part, f"--server={self.server.address}",
+                                             "--chunk-size=4096")
+                harness.assert_same_result(self, embedded, remote_small, "remote C++ 4 KiB")
+                python = recognize_python(self.server.address, part)
+                harness.assert_same_result(self, embedded, python, "remote Python")
+
+    def test_parameters_reach_the_recognizer_in_every_mode(self):
+        part = self.parts[0]
+        # Flipping the mold opening direction swaps what is inner and outer, so a
+        # mode that dropped the parameter could not agree with the others.
+        flipped_flags = ["--opening_direction=0,0,-1", "--samples_per_face=3"]
+        flipped_params = {"opening_direction": (0, 0, -1), "samples_per_face": 3}
+        default = recognize_cli(self, part)
+        embedded = recognize_cli(self, part, *flipped_flags)
+        self.assertNotEqual([f["type"] for s in default["solids"] for f in s["faces"]],
+                            [f["type"] for s in embedded["solids"] for f in s["faces"]],
+                            "flipping the opening direction changed nothing")
+        remote = recognize_cli(self, part, f"--server={self.server.address}", *flipped_flags)
+        harness.assert_same_result(self, embedded, remote, "remote C++ flipped")
+        python = recognize_python(self.server.address, part, params=flipped_params)
+        harness.assert_same_result(self, embedded, python, "remote Python flipped")
+
+    def test_solid_selection_returns_exactly_the_requested_solids(self):
+        for part in self.parts:
+            with self.subTest(part=part):
+                everything = recognize_cli(self, part)
+                count = everything["solids"][0]["summary"]["solid_count"]
+                last = count - 1
+                wanted = sorted({0, last})
+                flag = "--solids=" + ",".join(str(i) for i in wanted)
+                expected = {"solids": [s for s in everything["solids"]
+                                       if s["summary"]["solid_index"] in wanted]}
+                for args in ([flag], [flag, f"--server={self.server.address}"]):
+                    got = recognize_cli(self, part, *args)
+                    self.assertEqual([s["summary"]["solid_index"] for s in got["solids"]], wanted)
+                    harness.assert_same_result(self, expected, got, f"{args}")
+                python = recognize_python(self.server.address, part, solids=wanted)
+                harness.assert_same_result(self, expected, python, "Python --solids")
+
+    def test_table_is_the_same_embedded_and_remote(self):
+        part = self.parts[0]
+        embedded = harness.run_cli(["recognize", part])
+        remote = harness.run_cli(["recognize", part, f"--server={self.server.address}"])
+        self.assertEqual(embedded.returncode, 0, embedded.stderr)
+        self.assertEqual(remote.returncode, 0, remote.stderr)
+        self.assertEqual(table_without_timings(embedded.stdout),
+                         table_without_timings(remote.stdout))
+
+
+if __name__ == "__main__":
+    unittest.main()
