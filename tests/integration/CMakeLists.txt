@@ -3,6 +3,16 @@
 # here from the .proto) against the same server. Each test is a Python unittest
 # module run by ctest; each starts and stops its own server.
 
+# Unit tests of the CLI's parser, exit codes and batch rules (C++, gtest).
+file(GLOB _cli_unit_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli_*_test.cc)
+foreach(_src ${_cli_unit_tests})
+  get_filename_component(_name ${_src} NAME_WE)
+  add_executable(integration_${_name} ${_src})
+  target_link_libraries(integration_${_name} PRIVATE shellseg_client GTest::gtest GTest::gmock
+                        GTest::gtest_main shellseg_warnings)
+  gtest_discover_tests(integration_${_name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+endforeach()
+
 # The Python that has Debian's grpcio: /usr/bin/python3 even when a different
 # python3 comes first on PATH (pyenv, venv).
 find_program(SHELLSEG_TEST_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
