@@ -4,15 +4,22 @@
 # engineer can build without the other's work.
 file(GLOB SHELLSEG_GEN_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 list(FILTER SHELLSEG_GEN_SOURCES EXCLUDE REGEX ".*_test\\.cc$")
+# Lets one engineer build while the other's optional family file is mid-edit.
+option(SHELLSEG_GEN_SKIP_OPTIONAL_FAMILIES "Build shellseg_gen without families_outer.cc / families_rim.cc" OFF)
+set(_gen_outer ${CMAKE_CURRENT_SOURCE_DIR}/families_outer.cc)
+set(_gen_rim ${CMAKE_CURRENT_SOURCE_DIR}/families_rim.cc)
+if(SHELLSEG_GEN_SKIP_OPTIONAL_FAMILIES)
+  list(REMOVE_ITEM SHELLSEG_GEN_SOURCES ${_gen_outer} ${_gen_rim})
+endif()
 add_library(shellseg_gen STATIC ${SHELLSEG_GEN_SOURCES})
 target_include_directories(shellseg_gen PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(shellseg_gen
   PUBLIC shellseg_core shellseg_occt absl::status absl::statusor absl::strings
   PRIVATE shellseg_warnings nlohmann_json::nlohmann_json)
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/families_outer.cc)
+if(${_gen_outer} IN_LIST SHELLSEG_GEN_SOURCES)
   target_compile_definitions(shellseg_gen PRIVATE SHELLSEG_GEN_HAS_OUTER=1)
 endif()
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/families_rim.cc)
+if(${_gen_rim} IN_LIST SHELLSEG_GEN_SOURCES)
   target_compile_definitions(shellseg_gen PRIVATE SHELLSEG_GEN_HAS_RIM=1)
 endif()
 

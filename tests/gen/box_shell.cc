@@ -20,12 +20,26 @@ BoxShellParams RandomBoxShellParams(Rng& rng) {
   p.fillet_before_shell = rng.Chance(0.5);
   const double t = p.thickness;
   // Outer radii above the thickness, so the offset keeps a real inner fillet
-  // (radius - t >= 1 mm) instead of a degenerate edge.
-  p.vertical_fillet = rng.Chance(0.85) ? rng.Uniform(t + 1, t + std::min(12.0, p.width / 6)) : 0;
-  p.bottom_fillet = rng.Chance(0.85) ? rng.Uniform(t + 1, t + std::min(8.0, p.height / 5)) : 0;
+  // (radius - t >= 1 mm) instead of a degenerate edge. Molded boxes always have rounded
+  // vertical corners and at least one rounded bottom edge loop (which also keeps every
+  // variant above 20 faces).
+  p.vertical_fillet = rng.Uniform(t + 1, t + std::min(12.0, p.width / 6));
+  p.bottom_fillet = rng.Uniform(t + 1, t + std::min(8.0, p.height / 5));
   if (!p.fillet_before_shell) {
-    p.inner_vertical_fillet = rng.Chance(0.8) ? rng.Uniform(1, std::min(8.0, p.width / 8)) : 0;
-    p.inner_bottom_fillet = rng.Chance(0.8) ? rng.Uniform(1, std::min(6.0, p.height / 6)) : 0;
+    // Shelled sharp, then filleted: outer radius = inner radius + t keeps the wall
+    // uniformly thick (a larger outer radius would cut through the inner corner).
+    p.inner_vertical_fillet = rng.Uniform(1, std::min(8.0, p.width / 8));
+    p.inner_bottom_fillet = rng.Uniform(1, std::min(6.0, p.height / 6));
+    p.vertical_fillet = p.inner_vertical_fillet + t;
+    p.bottom_fillet = p.inner_bottom_fillet + t;
+    // Either bottom loop may stay sharp, not both; a round outer edge over a sharp
+    // inner one stays below the thickness.
+    const int sharp = rng.UniformInt(0, 3);  // 1: outer sharp, 2: inner sharp, else none
+    if (sharp == 1) p.bottom_fillet = 0;
+    if (sharp == 2) {
+      p.inner_bottom_fillet = 0;
+      p.bottom_fillet = rng.Uniform(0.5, 1.0) * t;
+    }
   }
   // Rim fillets stay below half the thickness so the flat rim face survives.
   p.rim_outer_fillet = rng.Chance(0.5) ? rng.Uniform(0.2, 0.45) * t : 0;

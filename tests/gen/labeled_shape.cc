@@ -6,6 +6,7 @@
 #include <set>
 
 #include <BRepAdaptor_Surface.hxx>
+#include <BRepAlgoAPI_Common.hxx>
 #include <BRepAlgoAPI_Cut.hxx>
 #include <BRepAlgoAPI_Fuse.hxx>
 #include <BRepBndLib.hxx>
@@ -275,6 +276,10 @@ absl::StatusOr<LabeledShape> Cut(const LabeledShape& a, const LabeledShape& tool
   return Boolean<BRepAlgoAPI_Cut>(a, tool, "Cut");
 }
 
+absl::StatusOr<LabeledShape> Common(const LabeledShape& a, const LabeledShape& b) {
+  return Boolean<BRepAlgoAPI_Common>(a, b, "Common");
+}
+
 absl::StatusOr<LabeledShape> Unify(const LabeledShape& s) {
   try {
     ShapeUpgrade_UnifySameDomain unify(s.shape, /*UnifyEdges=*/true, /*UnifyFaces=*/true,
@@ -349,9 +354,13 @@ absl::StatusOr<LabeledShape> FilletEdges(const LabeledShape& s,
       const TopTools_ListOfShape& generated = fillet.Generated(blended_vertices(i));
       if (generated.IsEmpty()) continue;
       std::optional<FaceRole> role;
+      std::vector<std::string> around;
       for (const TopoDS_Shape& f : vertex_faces.FindFromKey(blended_vertices(i))) {
         const FaceRole* r = s.RoleOf(f);
         if (r == nullptr) return absl::InternalError("FilletEdges: input face without role");
+        if (std::find(around.begin(), around.end(), r->origin) == around.end()) {
+          around.push_back(r->origin);
+        }
         if (!role.has_value()) {
           role = *r;
           continue;
@@ -362,7 +371,7 @@ absl::StatusOr<LabeledShape> FilletEdges(const LabeledShape& s,
       }
       if (!role.has_value()) continue;
       role->fillet = true;
-      role->origin = absl::StrCat("corner blend: ", role->origin);
+      role->origin = absl::StrCat("corner blend of ", absl::StrJoin(around, " / "));
       for (const TopoDS_Shape& g : generated) {
         if (g.ShapeType() != TopAbs_FACE || !result_faces.Contains(g)) continue;
         if (absl::Status st = Assign(g, *role, "FilletEdges", &roles); !st.ok()) return st;
@@ -533,6 +542,8 @@ struct FaceKey {
   double area = 0;
   gp_Pnt centroid;
   Bnd_Box box;
+  double size = 0;               // diagonal of `box`
+  std::vector<gp_Pnt> vertices;  // STEP keeps vertex points exactly (to ~1e-12 relative)
 };
 
 FaceKey KeyOf(const TopoDS_Face& f) {
@@ -543,7 +554,23 @@ FaceKey KeyOf(const TopoDS_Face& f) {
   k.area = props.Mass();
   k.centroid = props.CentreOfMass();
   BRepBndLib::AddOptimal(f, k.box, /*useTriangulation=*/false, /*useShapeTolerance=*/false);
+  k.size = k.box.IsVoid() ? 0 : std::sqrt(k.box.SquareExtent());
+  TopTools_IndexedMapOfShape vertices;
+  TopExp::MapShapes(f, TopAbs_VERTEX, vertices);
+  for (int i = 1; i <= vertices.Extent(); ++i) {
+    k.vertices.push_back(BRep_Tool::Pnt(TopoDS::Vertex(vertices(i))));
+  }
   return k;
+}
+
+bool SameVertices(const FaceKey& a, const FaceKey& b, double tol) {
+  if (a.vertices.size() != b.vertices.size()) return false;
+  for (const gp_Pnt& p : a.vertices) {
+    bool found = false;
+    for (const gp_Pnt& q : b.vertices) found = found || p.Distance(q) <= tol;
+    if (!found) return false;
+  }
+  return true;
 }
 
 bool BoxesClose(const Bnd_Box& a, const Bnd_Box& b, double tol) {
@@ -679,20 +706,52 @@ absl::StatusOr<LabeledPart> FinishPart(std::string_view family, int variant, uin
     out.faces.resize(theirs.Extent());
     for (int i = 1; i <= theirs.Extent(); ++i) {
       const FaceKey k = KeyOf(TopoDS::Face(theirs(i)));
-      std::vector<int> candidates;
-      for (size_t j = 0; j < mine.size(); ++j) {
-        const FaceKey& m = my_keys[j];
-        if (used[j] || m.type != k.type) continue;
-        if (std::abs(m.area - k.area) > area_tol_rel * std::max(m.area, k.area) + pos_tol * pos_tol)
-          continue;
-        if (m.centroid.Distance(k.centroid) > pos_tol) continue;
-        if (!BoxesClose(m.box, k.box, 10 * pos_tol)) continue;
-        candidates.push_back(static_cast<int>(j));
+      // Strict: every property equal to STEP precision. Loose: same vertices, area and
+      // centroid within a few percent of the face -- for offset and B-spline faces, whose
+      // area and centroid OCCT integrates numerically and which drift by up to ~2% on
+      // read-back. A loose match must be unique among the unmatched faces.
+      auto find_candidates = [&](bool strict) {
+        std::vector<int> found;
+        for (size_t j = 0; j < mine.size(); ++j) {
+          const FaceKey& m = my_keys[j];
+          if (used[j] || m.type != k.type || !SameVertices(m, k, pos_tol)) continue;
+          const double area_tol = strict ? area_tol_rel : 0.05;
+          const double centroid_tol = strict ? pos_tol : pos_tol + 0.05 * m.size;
+          if (std::abs(m.area - k.area) > area_tol * std::max(m.area, k.area) + pos_tol * pos_tol) {
+            continue;
+          }
+          if (m.centroid.Distance(k.centroid) > centroid_tol) continue;
+          if (strict && !BoxesClose(m.box, k.box, 10 * pos_tol)) continue;
+          found.push_back(static_cast<int>(j));
+        }
+        return found;
+      };
+      std::vector<int> candidates = find_candidates(/*strict=*/true);
+      if (candidates.empty()) {
+        candidates = find_candidates(/*strict=*/false);
+        if (candidates.size() > 1) {
+          return fail(absl::InternalError(absl::StrCat(
+              "read-back face ", i - 1, " matches ", candidates.size(),
+              " generated faces only loosely; the mapping would be a guess")));
+        }
       }
       if (candidates.empty()) {
+        // Name the nearest generated face, to tell a tolerance problem from a real one.
+        int nearest = -1;
+        for (size_t j = 0; j < mine.size(); ++j) {
+          if (nearest < 0 || my_keys[j].centroid.Distance(k.centroid) <
+                                 my_keys[nearest].centroid.Distance(k.centroid)) {
+            nearest = static_cast<int>(j);
+          }
+        }
+        const FaceKey& n = my_keys[nearest];
         return fail(absl::InternalError(absl::StrCat(
-            "read-back face ", i - 1, " matches no generated face (centroid ",
-            k.centroid.X(), ",", k.centroid.Y(), ",", k.centroid.Z(), ", area ", k.area, ")")));
+            "read-back face ", i - 1, " (surface type ", static_cast<int>(k.type), ", centroid ",
+            k.centroid.X(), ",", k.centroid.Y(), ",", k.centroid.Z(), ", area ", k.area,
+            ") matches no generated face; nearest: ", s.RoleOf(mine[nearest])->origin,
+            " (type ", static_cast<int>(n.type), ", used ", static_cast<int>(used[nearest]),
+            ", centroid off by ", n.centroid.Distance(k.centroid), ", area ", n.area,
+            ", tolerance ", pos_tol, ")")));
       }
       // Several candidates only for congruent coincident faces; harmless iff they carry
       // the same label, otherwise the mapping would be a guess.

@@ -112,6 +112,8 @@ absl::StatusOr<LabeledShape> Fuse(const LabeledShape& a, const LabeledShape& b);
 // Boolean difference. Faces of `tool` that end up in the result (hole sides, pocket
 // walls) carry the tool's roles.
 absl::StatusOr<LabeledShape> Cut(const LabeledShape& a, const LabeledShape& tool);
+// Boolean intersection (e.g. clipping a rib to the region between a shell's skins).
+absl::StatusOr<LabeledShape> Common(const LabeledShape& a, const LabeledShape& b);
 // Merges coplanar / same-domain faces (ShapeUpgrade_UnifySameDomain) with history.
 // Faces merged together must have equal accepted sets, else an error (the merge
 // would hide a boundary between two types).
