@@ -33,6 +33,32 @@ double SampleVote(const StageContext& ctx, int f, Pred pred) {
 
 }  // namespace
 
+bool IsOuterSkinByVisibility(const StageContext& ctx, int f) {
+  // A face whose view towards Max(n_b) is open to the outside, with a thin shell
+  // behind it whose other side looks into a cavity, is the outer skin even when no
+  // candidate outer face touches it (an outer wall cut off from the bottom by an outer
+  // rib, Fig. 3a). Tall inner protrusions that see over the rim fail the second test
+  // (their far side sees out as well), inner walls seeing out through a window fail
+  // the first (most samples hit the opposite wall) or the second.
+  if (ctx.IsFillet(f)) return false;
+  const FaceInfo& fi = ctx.face(f);
+  double open = 0, total = 0;
+  for (size_t s = 0; s < fi.samples.size(); ++s) {
+    const FaceSample& fs = fi.samples[s];
+    total += fs.weight;
+    if (fs.theta_deg > 90.0 + ctx.params.draft_angle_deg) continue;
+    const RayDir axis = ClosestAxis(fs.normal);
+    if (axis == RayDir::kPosZ || axis == RayDir::kNegZ) continue;
+    if (!ctx.rays.SampleHits(f, axis)[s].hit()) open += fs.weight;
+  }
+  if (total <= 0 || open / total < 0.7) return false;
+  double d = 0;
+  const int behind = ctx.rays.ClosestFace(f, RayDir::kAntiNormal, &d);
+  if (behind < 0 || behind == f || d > 0.1 * ctx.model.Diagonal()) return false;
+  const int across = ctx.rays.ClosestFace(behind, RayDir::kNormal);
+  return across >= 0 && across != f;
+}
+
 std::vector<Candidate> ClassifyCandidates(const StageContext& ctx, std::vector<bool>* marked) {
   const int n = ctx.FaceCount();
   const Params& p = ctx.params;
@@ -47,10 +73,25 @@ std::vector<Candidate> ClassifyCandidates(const StageContext& ctx, std::vector<b
       cand[f] = Candidate::kOuter;
     }
   }
-  for (int f = 0; f < n; ++f) {
-    if (cand[f] != Candidate::kInner) continue;
-    bool adjacent_to_outer = false;
-    for (int g : ctx.across_fillets[f]) adjacent_to_outer |= cand[g] == Candidate::kOuter;
+  // Region II first (C5 needs no neighbours), then Region I, which asks whether the
+  // face touches the outer shell. The paper asks for a candidate outer neighbour; a
+  // real outer wall often reaches the bottom only through a large blend (radius above
+  // r_max, so no fillet) that is itself a candidate wall, so touching a candidate wall
+  // through a non-concave edge counts too, evaluated to a fixed point. Fillets do not
+  // pass it on (the rim's outer fillet must stay on the inner side, 4.1.3 (3)).
+  std::vector<double> wall_share(n, 0.0), marked_share(n, 0.0);
+  auto decide = [&](int f, bool region_one) {
+    bool touches_outer = false;
+    for (int g : ctx.across_fillets[f]) touches_outer |= cand[g] == Candidate::kOuter;
+    if (!touches_outer && !ctx.IsFillet(f)) {
+      for (int g : ctx.face(f).adjacent) {
+        if (cand[g] == Candidate::kWall &&
+            !AnyEdgeBetween(ctx.model, f, g, EdgeConvexity::kConcave)) {
+          touches_outer = true;
+        }
+      }
+      if (!touches_outer && region_one) touches_outer = IsOuterSkinByVisibility(ctx, f);
+    }
     // Each sample decides with its own normal (a long curved face may cross regions,
     // Fig. 18a); the face takes the weighted majority.
     double wall = 0, marked_vote = 0, total = 0;
@@ -58,9 +99,11 @@ std::vector<Candidate> ClassifyCandidates(const StageContext& ctx, std::vector<b
     for (size_t s = 0; s < samples.size(); ++s) {
       const FaceSample& fs = samples[s];
       total += fs.weight;
-      if (fs.theta_deg <= 90.0 + p.draft_angle_deg) {
+      const bool sample_region_one = fs.theta_deg <= 90.0 + p.draft_angle_deg;
+      if (sample_region_one != region_one) continue;
+      if (sample_region_one) {
         // Region I: C2 is the ray towards Max(n_b).
-        if (!adjacent_to_outer) continue;  // (1) candidate inner
+        if (!touches_outer) continue;  // (1) candidate inner
         const RayDir axis = ClosestAxis(fs.normal);
         const bool c2 = ctx.rays.SampleHits(f, axis)[s].hit();
         if (axis != RayDir::kPosZ && !c2) {
@@ -78,10 +121,36 @@ std::vector<Candidate> ClassifyCandidates(const StageContext& ctx, std::vector<b
         if (c5 < 5) wall += fs.weight;
       }
     }
-    if (total > 0 && wall / total > 0.5) {
-      cand[f] = Candidate::kWall;
-    } else if (total > 0 && marked_vote > 0) {
-      (*marked)[f] = marked_vote >= wall;
+    wall_share[f] = total > 0 ? wall / total : 0;
+    marked_share[f] = total > 0 ? marked_vote / total : 0;
+  };
+  std::vector<bool> settled(n, false);
+  for (bool region_one : {false, true}) {
+    bool changed = true;
+    while (changed) {
+      changed = false;
+      for (int f = 0; f < n; ++f) {
+        if (cand[f] == Candidate::kOuter || cand[f] == Candidate::kThroughHole) continue;
+        const bool face_region_one = ctx.Theta(f) <= 90.0 + p.draft_angle_deg;
+        if (face_region_one != region_one || settled[f]) continue;
+        // Mixed-region faces: both passes add their samples' votes.
+        wall_share[f] = marked_share[f] = 0;
+        decide(f, true);
+        const double w1 = wall_share[f], m1 = marked_share[f];
+        decide(f, false);
+        wall_share[f] += w1;
+        marked_share[f] += m1;
+        const bool wall = wall_share[f] > 0.5;
+        if (wall) {
+          cand[f] = Candidate::kWall;
+          settled[f] = true;
+          changed = true;
+        } else {
+          cand[f] = Candidate::kInner;
+          (*marked)[f] = marked_share[f] > 0 && marked_share[f] >= wall_share[f];
+        }
+      }
+      if (!region_one) break;  // Region II needs no fixed point
     }
   }
   return cand;
@@ -120,6 +189,7 @@ void ModifyCandidates(const StageContext& ctx, std::vector<Candidate>* cand) {
     bool touches_outer = false;
     for (int f : g) {
       for (int a : ctx.across_fillets[f]) touches_outer |= (*cand)[a] == Candidate::kOuter;
+      touches_outer = touches_outer || IsOuterSkinByVisibility(ctx, f);
     }
     if (!touches_outer) {
       for (int f : g) (*cand)[f] = Candidate::kInner;
@@ -181,8 +251,13 @@ std::vector<bool> CandidateTransitionEdges(const StageContext& ctx,
 }
 
 // 4.1.4: groups bounded by candidate transition edges and through holes; a group is
-// inner when one of its faces faces up (θ_f <= ε) and sees nothing above it.
+// inner when one of its faces faces up (θ_f <= ε) and sees nothing above it. Real
+// parts add a case the paper's rule misses: up-facing tops of outer protrusions (a
+// pad on the outer wall) satisfy it too, so a group is inner only if such faces
+// outweigh (by area) the candidate outer faces in it: faces seen from below are
+// outer by definition (4.1.1), and the cavity side has none.
 std::vector<Side> SplitInnerOuter(const StageContext& ctx, const std::vector<bool>& te,
+                                  const std::vector<Candidate>& cand,
                                   std::vector<std::vector<int>>* groups) {
   const Model& m = ctx.model;
   std::vector<Side> side(m.FaceCount(), Side::kOuter);
@@ -191,17 +266,37 @@ std::vector<Side> SplitInnerOuter(const StageContext& ctx, const std::vector<boo
   }
   *groups = ConnectedGroups(
       m, [&](int f) { return !ctx.IsThroughHole(f); }, [&](int e) { return !te[e]; });
-  for (const auto& g : *groups) {
-    bool inner = false;
-    for (int f : g) {
+  // Pockets between outer ribs face up and see the sky too (they are the paper's G_cif,
+  // 4.4.3.5); the cavity's floor is also walled in on every side. When some group has
+  // such an enclosed floor, only groups with one are inner.
+  struct GroupScore {
+    bool qualifies = false;
+    double enclosed_area = 0;
+  };
+  std::vector<GroupScore> score(groups->size());
+  bool any_enclosed = false;
+  for (size_t gi = 0; gi < groups->size(); ++gi) {
+    double open_up_area = 0, outer_area = 0;
+    for (int f : (*groups)[gi]) {
       // (a) and (b) are asked of the same face: an up-facing face open to +Z.
       if (ctx.Theta(f) <= ctx.params.draft_angle_deg && !ctx.rays.Hits(f, RayDir::kPosZ)) {
-        inner = true;
-        break;
+        open_up_area += ctx.face(f).area;
+        bool walled = true;
+        for (RayDir d : {RayDir::kPosX, RayDir::kNegX, RayDir::kPosY, RayDir::kNegY}) {
+          walled = walled && ctx.rays.Hits(f, d);
+        }
+        if (walled) score[gi].enclosed_area += ctx.face(f).area;
       }
+      if (cand[f] == Candidate::kOuter) outer_area += ctx.face(f).area;
     }
+    score[gi].qualifies = open_up_area > 0 && open_up_area > outer_area;
+    any_enclosed = any_enclosed || (score[gi].qualifies && score[gi].enclosed_area > 0);
+  }
+  for (size_t gi = 0; gi < groups->size(); ++gi) {
+    const bool inner =
+        score[gi].qualifies && (!any_enclosed || score[gi].enclosed_area > 0);
     if (inner) {
-      for (int f : g) side[f] = Side::kInner;
+      for (int f : (*groups)[gi]) side[f] = Side::kInner;
     }
   }
   return side;
@@ -287,7 +382,7 @@ SeparationResult SeparateInnerOuter(const StageContext& ctx) {
   std::vector<std::vector<int>> groups;
   for (bool relaxed : {false, true}) {
     const std::vector<bool> te = CandidateTransitionEdges(ctx, r.candidate, r.marked, relaxed);
-    r.side = SplitInnerOuter(ctx, te, &groups);
+    r.side = SplitInnerOuter(ctx, te, r.candidate, &groups);
     r.transition_edges = InnerOuterEdges(m, r.side);
     // 4.1.5 (a): no loop at all means ambiguous transition edges; retry step 3
     // with condition (1').

@@ -33,6 +33,8 @@ SeparationResult SeparateInnerOuter(const StageContext& ctx);
 
 // Pieces exposed for tests.
 std::vector<Candidate> ClassifyCandidates(const StageContext& ctx, std::vector<bool>* marked);
+// 4.1.1 extension: the outer skin recognized by what it sees (see the .cc).
+bool IsOuterSkinByVisibility(const StageContext& ctx, int f);
 // Loops of the given edges (connected through shared vertices), longest first.
 std::vector<std::vector<int>> EdgeLoops(const Model& model, const std::vector<int>& edges,
                                         std::vector<bool>* closed);
