@@ -21,6 +21,9 @@ constexpr double kMinInwardWallShare = 0.8;
 // The wall (normals across the axis) must be at least this share of the region's area:
 // a region that is nearly all floor is a shallow recess in a face, not a ring.
 constexpr double kMinWallAreaShare = 0.05;
+// The mouth of a hole goes once around its axis: winding number at least this (a
+// trough's or a notch's boundary goes forth and back, winding 0).
+constexpr double kMinMouthWinding = 0.75;
 // A mouth must span an area of at least this share of a circle of the same perimeter:
 // a loop that folds back on itself (the two sides of a notch cut into a rim) spans
 // almost none.
@@ -197,7 +200,13 @@ class HoleFinder {
     return area > 0 ? sum * (1.0 / area) : sum;
   }
 
-  // The axis of a region: the axis of its largest cylinder/cone when it has one
+  // Cylinders, cones and tori (a rounded mouth) have the hole's axis as theirs.
+  static bool IsRevolvedAboutAxis(const FaceInfo& fi) {
+    return fi.has_axis && (fi.surface == SurfaceKind::kCylinder ||
+                           fi.surface == SurfaceKind::kCone || fi.surface == SurfaceKind::kTorus);
+  }
+
+  // The axis of a region: the axis of its largest cylinder/cone/torus when it has one
   // (exact for drilled holes), else the normal of the plane its wall normals lie in
   // (windows, slots), else the normal of its mouth.
   void EstimateAxis(Region* r) const {
@@ -206,10 +215,7 @@ class HoleFinder {
     int analytic = -1;
     for (int f : r->faces) {
       const FaceInfo& fi = model_.face(f);
-      if (!fi.has_axis ||
-          (fi.surface != SurfaceKind::kCylinder && fi.surface != SurfaceKind::kCone)) {
-        continue;
-      }
+      if (!IsRevolvedAboutAxis(fi)) continue;
       if (analytic < 0 || fi.area > model_.face(analytic).area) analytic = f;
     }
     Vec3 axis = mouth_normal;
@@ -223,10 +229,7 @@ class HoleFinder {
       const double tol = 1e-3 * std::max(fa.radius, 1e-3);
       for (int f : r->faces) {
         const FaceInfo& fi = model_.face(f);
-        if (!fi.has_axis || f == analytic ||
-            (fi.surface != SurfaceKind::kCylinder && fi.surface != SurfaceKind::kCone)) {
-          continue;
-        }
+        if (f == analytic || !IsRevolvedAboutAxis(fi)) continue;
         if (std::abs(std::abs(fi.axis_dir.Normalized().Dot(axis)) - 1) > 1e-6 ||
             DistanceToLine(fi.axis_origin, fa.axis_origin, axis) > tol) {
           one_axis = false;
@@ -288,6 +291,59 @@ class HoleFinder {
     return total > 0 && wall >= kMinWallAreaShare * total && inward >= kMinInwardWallShare * wall;
   }
 
+  // Winding number of the loop's projection on the plane square to the axis, around
+  // the axis point.
+  static double Winding(const EdgeLoop& loop, const Vec3& center, const Vec3& axis) {
+    const Vec3 helper = std::abs(axis.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
+    const Vec3 u = axis.Cross(helper).Normalized();
+    const Vec3 v = axis.Cross(u);
+    double turned = 0;
+    const std::vector<Vec3>& p = loop.points;
+    for (size_t i = 0; i < p.size(); ++i) {
+      const Vec3 a = p[i] - center, b = p[(i + 1) % p.size()] - center;
+      const double ta = std::atan2(a.Dot(v), a.Dot(u)), tb = std::atan2(b.Dot(v), b.Dot(u));
+      double d = tb - ta;
+      while (d > M_PI) d -= 2 * M_PI;
+      while (d < -M_PI) d += 2 * M_PI;
+      turned += d;
+    }
+    return turned / (2 * M_PI);
+  }
+
+  // The walls (faces not facing along the axis: not floors or steps) must close into
+  // a ring around the opening, each wall meeting walls on two sides (or closing on
+  // itself across a seam). Two facing walls over a floor are a groove open at its
+  // ends, three walls a notch: their wall normals cancel as a ring's do, but they do
+  // not surround a void.
+  bool WallsFormARing(const Region& r) const {
+    bool any_wall = false;
+    const int id = RegionId(r);
+    auto is_wall = [&](int f) {
+      const FaceInfo& fi = model_.face(f);
+      double along = 0, weight = 0;
+      for (const FaceSample& s : fi.samples) {
+        along += s.weight * std::abs(s.normal.Dot(r.axis));
+        weight += s.weight;
+      }
+      return weight > 0 && along <= kFloorNormalCos * weight;
+    };
+    for (int f : r.faces) {
+      if (!is_wall(f)) continue;
+      any_wall = true;
+      int wall_edges = 0;
+      bool closed_on_itself = false;
+      for (int e : model_.face(f).edges) {
+        const EdgeInfo& ei = model_.edge(e);
+        if (ei.is_seam) closed_on_itself = true;
+        const int g = ei.Other(f);
+        if (ei.is_seam || ei.is_degenerate || g < 0 || region_of_[g] != id) continue;
+        if (JoinsWallRegion(ei, fillets_) && is_wall(g)) ++wall_edges;
+      }
+      if (!closed_on_itself && wall_edges < 2) return false;
+    }
+    return any_wall;
+  }
+
   // Extent of the mouth across the axis against the part's extent in the same
   // directions (the part's box corners projected: conservative for a rotated part).
   bool SpansThePart(const Region& r) const {
@@ -342,7 +398,8 @@ class HoleFinder {
       r->big_depression = void_inside;
       return;
     }
-    r->hole = void_inside;
+    r->hole = void_inside && WallsFormARing(*r) &&
+              std::abs(Winding(r->loops[r->mouth], r->center, r->axis)) >= kMinMouthWinding;
   }
 
   int RegionId(const Region& r) const { return region_of_[r.faces.front()]; }
@@ -414,6 +471,9 @@ class HoleFinder {
         }
         parts_with_walls += r.has_non_fillet ? 1 : 0;
       }
+      // A ring of blends alone (a rounded mouth whose hole wall did not qualify) is
+      // not a hole: holes own the fillets at their mouths, not the other way round.
+      if (parts_with_walls == 0) continue;
       std::sort(hole.faces.begin(), hole.faces.end());
       for (int f : hole.faces) group_of[f] = root;
       hole.coaxial_group = parts_with_walls >= 2;
