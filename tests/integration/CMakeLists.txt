@@ -56,3 +56,6 @@ foreach(_test ${_cli_tests})
     ENVIRONMENT "PYTHONPATH=${_pythonpath};PYTHONDONTWRITEBYTECODE=1;SHELLSEG_CLI=$<TARGET_FILE:shellseg>;SHELLSEG_SERVER=$<TARGET_FILE:shellseg-server>;SHELLSEG_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
     LABELS integration)
 endforeach()
+
+# Server tests with the generated C++ client (tests/integration/server/, owned by the server).
+add_subdirectory(server)

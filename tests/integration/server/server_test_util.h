@@ -34,8 +34,8 @@ std::string ReadSourceFile(std::string_view relative_path);
 inline constexpr char kTwoSolidPart[] = "tests/data/ut61e-adaptor-enclosure-fusion.step";
 inline constexpr char kOneSolidPart[] = "tests/data/gp-bench-display-enclosure-fusion.step";
 
-// A STEP file with `copies` translated copies of the two-solid part (2 * copies
-// solids), written by OCCT: a real part that keeps a worker busy long enough to
+// A STEP file with `copies` translated deep copies of the two-solid part
+// (2 * copies solids), written by OCCT: a real part that keeps a worker busy long enough to
 // cancel, time out or kill mid-job. Cached per `copies` within the process.
 const std::string& ManySolidsStep(int copies);
 // A valid STEP file whose only shape is a planar face: no solid.
