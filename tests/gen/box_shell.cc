@@ -58,8 +58,9 @@ absl::StatusOr<LabeledShape> MakeBoxBlank(const BoxShellParams& p) {
   make.Build();
   const TopoDS_Face bottom = make.BottomFace();
   const TopoDS_Face top = make.TopFace();
-  const TopoDS_Face sides[4] = {make.LeftFace(), make.RightFace(), make.FrontFace(),
-                                make.BackFace()};
+  // BRepPrimAPI_MakeBox: Back = X min, Front = X max, Left = Y min, Right = Y max.
+  const TopoDS_Face sides[4] = {make.BackFace(), make.FrontFace(), make.LeftFace(),
+                                make.RightFace()};
   const char* side_names[4] = {"-X", "+X", "-Y", "+Y"};
   absl::StatusOr<LabeledShape> box =
       LabelShape(make.Shape(), [&](const TopoDS_Face& f) -> std::optional<FaceRole> {

@@ -3,12 +3,17 @@
 #include "absl/strings/str_cat.h"
 #include "tests/gen/box_shell.h"
 #include "tests/gen/families.h"
+#include "tests/gen/plans.h"
 
 namespace shellseg::gen {
 
-absl::StatusOr<LabeledPart> BuildOpenBox(int variant, uint32_t seed) {
+BoxShellParams PlanOpenBox(int variant, uint32_t seed) {
   Rng rng("open_box", variant, seed);
-  const BoxShellParams p = RandomBoxShellParams(rng);
+  return RandomBoxShellParams(rng);
+}
+
+absl::StatusOr<LabeledPart> BuildOpenBox(int variant, uint32_t seed) {
+  const BoxShellParams p = PlanOpenBox(variant, seed);
   absl::StatusOr<LabeledShape> shell = MakeBoxShell(p);
   if (!shell.ok()) {
     return absl::Status(shell.status().code(),

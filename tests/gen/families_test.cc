@@ -8,6 +8,7 @@
 #include "tests/gen/box_shell.h"
 #include "tests/gen/generator.h"
 #include "tests/gen/part_checks.h"
+#include "tests/gen/plans.h"
 
 namespace shellseg::gen {
 namespace {
@@ -20,8 +21,20 @@ using T = FaceType;
 
 constexpr uint32_t kSeed = 1;
 
-// Geometry of the plain (non-fillet) faces of a box shell built from `p`.
-void ExpectBoxShellGeometry(const LabeledPart& part, const BoxShellParams& p) {
+// A wall's origin ends with the side it was made from ("... wall +X"); its normal points
+// that way (outer skin, sign +1) or the opposite way (inner offset, sign -1).
+void ExpectOriginNamesSide(const std::string& origin, const gp_Dir& normal, int sign) {
+  ASSERT_GE(origin.size(), 2u);
+  const std::string side = origin.substr(origin.size() - 2);
+  const double along = side[1] == 'X' ? normal.X() : normal.Y();
+  const double expected_sign = (side[0] == '+' ? 1 : -1) * sign;
+  EXPECT_GT(along * expected_sign, 0.9) << origin;
+}
+
+// Geometry of the plain (non-fillet) faces of a box shell built from `p`. With
+// `inner_features`, faces of ribs/bosses are skipped and the inner bottom may be split.
+void ExpectBoxShellGeometry(const LabeledPart& part, const BoxShellParams& p,
+                            bool inner_features = false) {
   SCOPED_TRACE(part.name);
   const TopTools_IndexedMapOfShape faces = FaceMapOf(part);
   const double tol = 1e-6 * (p.length + p.width + p.height);
@@ -29,7 +42,7 @@ void ExpectBoxShellGeometry(const LabeledPart& part, const BoxShellParams& p) {
   int rims = 0, outer_bottoms = 0, inner_bottoms = 0, outer_walls = 0, inner_walls = 0;
   for (int i = 0; i < faces.Extent(); ++i) {
     const FaceLabel& l = part.faces[i];
-    if (l.fillet) continue;
+    if (l.fillet || (inner_features && IsExactly(l, T::kInnerProtrusion))) continue;
     const testing::FaceGeometry g = GeometryOf(TopoDS::Face(faces(i + 1)));
     if (IsExactly(l, T::kTransition)) {
       ++rims;
@@ -50,18 +63,24 @@ void ExpectBoxShellGeometry(const LabeledPart& part, const BoxShellParams& p) {
       // part releases along +Z.
       EXPECT_NEAR(g.normal.Z(), -sin_draft, 1e-6);
       EXPECT_GT(g.normal.X() * g.centroid.X() + g.normal.Y() * g.centroid.Y(), 0);
+      ExpectOriginNamesSide(l.origin, g.normal, +1);
     } else if (IsExactly(l, T::kInnerWall)) {
       ++inner_walls;
       EXPECT_NEAR(g.normal.Z(), sin_draft, 1e-6);
       EXPECT_LT(g.normal.X() * g.centroid.X() + g.normal.Y() * g.centroid.Y(), 0)
           << "inner wall faces the cavity";
+      ExpectOriginNamesSide(l.origin, g.normal, -1);
     } else {
       ADD_FAILURE() << "unexpected plain face " << i << " " << l.origin;
     }
   }
   EXPECT_EQ(rims, 1);
   EXPECT_EQ(outer_bottoms, 1);
-  EXPECT_EQ(inner_bottoms, 1);
+  if (inner_features) {
+    EXPECT_GE(inner_bottoms, 1);  // ribs wall to wall split the inner bottom
+  } else {
+    EXPECT_EQ(inner_bottoms, 1);
+  }
   EXPECT_EQ(outer_walls, 4);
   EXPECT_EQ(inner_walls, 4);
 }
@@ -81,8 +100,7 @@ int ExpectedTransitionFaces(const BoxShellParams& p) {
 TEST(OpenBoxTest, TransitionFacesAreTheRimAndItsFillets) {
   int with_rim_fillets = 0;
   for (int v = 0; v < 6; ++v) {
-    Rng rng("open_box", v, kSeed);
-    const BoxShellParams p = RandomBoxShellParams(rng);
+    const BoxShellParams p = PlanOpenBox(v, kSeed);
     const LabeledPart* part = testing::CachedPart("open_box", v, kSeed);
     ASSERT_NE(part, nullptr);
     EXPECT_EQ(part->transition, TransitionType::kSimple);
@@ -99,8 +117,7 @@ TEST(OpenBoxTest, TransitionFacesAreTheRimAndItsFillets) {
 
 TEST(OpenBoxTest, FilletTypesFollowThePaperPriorities) {
   for (int v = 0; v < 6; ++v) {
-    Rng rng("open_box", v, kSeed);
-    const BoxShellParams p = RandomBoxShellParams(rng);
+    const BoxShellParams p = PlanOpenBox(v, kSeed);
     const LabeledPart* part = testing::CachedPart("open_box", v, kSeed);
     ASSERT_NE(part, nullptr);
     const TopTools_IndexedMapOfShape faces = FaceMapOf(*part);
@@ -127,6 +144,91 @@ TEST(OpenBoxTest, FilletTypesFollowThePaperPriorities) {
       }
     }
   }
+}
+
+// Faces adjacent to face i (read-back indices).
+std::vector<int> Neighbours(const LabeledPart& part, int i) {
+  const TopTools_IndexedMapOfShape faces = FaceMapOf(part);
+  TopTools_IndexedDataMapOfShapeListOfShape edge_faces;
+  TopExp::MapShapesAndAncestors(part.part.shape, TopAbs_EDGE, TopAbs_FACE, edge_faces);
+  std::vector<int> out;
+  for (TopExp_Explorer ex(faces(i + 1), TopAbs_EDGE); ex.More(); ex.Next()) {
+    for (const TopoDS_Shape& n : edge_faces.FindFromKey(ex.Current())) {
+      const int ni = faces.FindIndex(n) - 1;
+      if (ni != i && std::find(out.begin(), out.end(), ni) == out.end()) out.push_back(ni);
+    }
+  }
+  return out;
+}
+
+int GroupOf(const LabeledPart& part, int face) {
+  for (size_t g = 0; g < part.protrusion_groups.size(); ++g) {
+    const std::vector<int>& f = part.protrusion_groups[g].faces;
+    if (std::find(f.begin(), f.end(), face) != f.end()) return static_cast<int>(g);
+  }
+  return -1;
+}
+
+// Ribs span the cavity, so every rib along X crosses every rib along Y: all ribs form
+// one group if both directions exist, else one group per rib. Bosses stand clear of
+// ribs and of each other: one group each.
+int ExpectedInnerGroups(const InnerLayout& layout) {
+  int along_x = 0, along_y = 0;
+  for (const RibSpec& r : layout.ribs) (r.along_x ? along_x : along_y)++;
+  const int rib_groups = (along_x > 0 && along_y > 0) ? 1 : along_x + along_y;
+  return rib_groups + static_cast<int>(layout.bosses.size());
+}
+
+TEST(RibsBossesTest, FeaturesAreInnerProtrusionGroupsBuriedInTheShell) {
+  int with_foot_fillets = 0, with_holes = 0;
+  for (int v = 0; v < 4; ++v) {
+    const RibsBossesPlan plan = PlanRibsBosses(v, kSeed);
+    const LabeledPart* part = testing::CachedPart("ribs_bosses", v, kSeed);
+    ASSERT_NE(part, nullptr);
+    SCOPED_TRACE(part->name);
+    const BoxShellParams& p = plan.box;
+    ExpectBoxShellGeometry(*part, p, /*inner_features=*/true);
+    // Features stay below the rim: the transition is the open box's.
+    EXPECT_EQ(testing::CountAccepting(*part, T::kTransition), ExpectedTransitionFaces(p));
+    EXPECT_EQ(static_cast<int>(part->protrusion_groups.size()), ExpectedInnerGroups(plan.layout));
+    for (const GroupLabel& g : part->protrusion_groups) EXPECT_EQ(g.side, Side::kInner);
+
+    const TopTools_IndexedMapOfShape faces = FaceMapOf(*part);
+    int hole_faces = 0, foot_fillets = 0;
+    for (int i = 0; i < faces.Extent(); ++i) {
+      const FaceLabel& l = part->faces[i];
+      if (!IsExactly(l, T::kInnerProtrusion)) continue;
+      SCOPED_TRACE("face " + std::to_string(i) + " " + l.origin);
+      // Buried: a feature touches inner faces only, never the outer skin or the rim.
+      for (int n : Neighbours(*part, i)) {
+        EXPECT_EQ(SideOf(part->faces[n].accepted[0]), Side::kInner);
+        EXPECT_FALSE(IsExactly(part->faces[n], T::kTransition));
+      }
+      const testing::FaceGeometry g = GeometryOf(TopoDS::Face(faces(i + 1)));
+      EXPECT_GT(g.centroid.Z(), p.thickness);
+      EXPECT_LT(g.centroid.Z(), p.height - p.thickness);
+      foot_fillets += l.fillet;
+      if (l.origin.find("blind hole") != std::string::npos) {
+        ++hole_faces;
+        // 4.3.4 (1): the hole is in its boss's group.
+        const std::string boss = l.origin.substr(0, l.origin.find(", blind hole"));
+        bool grouped_with_boss = false;
+        for (int j = 0; j < faces.Extent(); ++j) {
+          grouped_with_boss = grouped_with_boss ||
+                              (part->faces[j].origin == boss && GroupOf(*part, j) == GroupOf(*part, i));
+        }
+        EXPECT_TRUE(grouped_with_boss);
+      }
+    }
+    int holes = 0;
+    for (const BossSpec& b : plan.layout.bosses) holes += b.hole_radius > 0;
+    EXPECT_EQ(hole_faces, 2 * holes) << "a blind hole is its side and its floor";
+    EXPECT_EQ(foot_fillets > 0, plan.foot_fillet > 0);
+    with_foot_fillets += plan.foot_fillet > 0;
+    with_holes += holes > 0;
+  }
+  EXPECT_GT(with_foot_fillets, 0);
+  EXPECT_GT(with_holes, 0);
 }
 
 }  // namespace

@@ -25,6 +25,7 @@ struct Family {
 const std::vector<Family>& Families() {
   static const std::vector<Family>* const kFamilies = new std::vector<Family>{
       {"open_box", &BuildOpenBox},
+      {"ribs_bosses", &BuildRibsBosses},
 #ifdef SHELLSEG_GEN_HAS_OUTER
       {"outer_sparse", &BuildOuterSparse},
       {"outer_ribs", &BuildOuterRibs},

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 #include <set>
+#include <sstream>
 
 #include <BRepAdaptor_Surface.hxx>
 #include <BRepAlgoAPI_Common.hxx>
@@ -253,7 +254,9 @@ absl::StatusOr<LabeledShape> Boolean(const LabeledShape& a, const LabeledShape& 
   try {
     Op op(a.shape, b.shape);
     if (!op.IsDone() || op.HasErrors()) {
-      return absl::InternalError(absl::StrCat(name, " failed"));
+      std::ostringstream report;
+      op.DumpErrors(report);
+      return absl::InternalError(absl::StrCat(name, " failed: ", report.str()));
     }
     const TopoDS_Shape result = op.Shape();
     const TopTools_IndexedMapOfShape result_faces = FaceMap(result);
@@ -563,6 +566,12 @@ FaceKey KeyOf(const TopoDS_Face& f) {
   return k;
 }
 
+bool IsGeneralForm(GeomAbs_SurfaceType t) {
+  return t == GeomAbs_SurfaceOfRevolution || t == GeomAbs_SurfaceOfExtrusion ||
+         t == GeomAbs_BSplineSurface || t == GeomAbs_BezierSurface ||
+         t == GeomAbs_OffsetSurface || t == GeomAbs_OtherSurface;
+}
+
 bool SameVertices(const FaceKey& a, const FaceKey& b, double tol) {
   if (a.vertices.size() != b.vertices.size()) return false;
   for (const gp_Pnt& p : a.vertices) {
@@ -714,7 +723,13 @@ absl::StatusOr<LabeledPart> FinishPart(std::string_view family, int variant, uin
         std::vector<int> found;
         for (size_t j = 0; j < mine.size(); ++j) {
           const FaceKey& m = my_keys[j];
-          if (used[j] || m.type != k.type || !SameVertices(m, k, pos_tol)) continue;
+          if (used[j] || !SameVertices(m, k, pos_tol)) continue;
+          // STEP may re-encode a surface (e.g. a torus whose minor radius exceeds its
+          // major one comes back as a surface of revolution): a strict match needs the
+          // same type unless one side is such a general form.
+          if (m.type != k.type && !(strict && (IsGeneralForm(m.type) || IsGeneralForm(k.type)))) {
+            continue;
+          }
           const double area_tol = strict ? area_tol_rel : 0.05;
           const double centroid_tol = strict ? pos_tol : pos_tol + 0.05 * m.size;
           if (std::abs(m.area - k.area) > area_tol * std::max(m.area, k.area) + pos_tol * pos_tol) {
