@@ -40,6 +40,9 @@ constexpr double kSlotEndSpanDeg = 175.0;
 // A VBF meets at least this many edge blends (paper section 3: three fillets meeting
 // at a vertex).
 constexpr int kVertexBlendMinFillets = 3;
+// Faces whose curvature at their primary point is below this share of 1/r_max (radius
+// above twice r_max there) are not probed further.
+constexpr double kPrefilterCurvatureShare = 0.5;
 
 Vec3 ToVec(const gp_Vec& v) { return {v.X(), v.Y(), v.Z()}; }
 
@@ -87,12 +90,22 @@ bool BulgesOutward(const PrincipalCurvature& pc, double orientation_sign) {
   return pc.value * orientation_sign < 0;
 }
 
-BlendProbe ProbeFace(const TopoDS_Face& face, double orientation_sign) {
+BlendProbe ProbeFace(const TopoDS_Face& face, double orientation_sign, double r_max) {
   BlendProbe probe;
   try {
     BRepAdaptor_Surface surface(face, /*R=*/true);
     double u0, u1, v0, v1;
     BRepTools::UVBounds(face, u0, u1, v0, v1);
+    // The centre first: a blend is most curved across its middle (G2 blends flatten
+    // toward their edges), so a centre flatter than r_max settles it in one evaluation.
+    // Most curved faces of a part are walls and leave here.
+    const PrincipalCurvature centre =
+        StrongestCurvature(surface, 0.5 * (u0 + u1), 0.5 * (v0 + v1));
+    if (centre.defined && std::abs(centre.value) * r_max < 1) {
+      probe.valid = true;
+      probe.radius_mm = std::abs(centre.value) > 1e-12 ? 1.0 / std::abs(centre.value) : kInf;
+      return probe;
+    }
     std::vector<double> radii;
     int convex_votes = 0, votes = 0;
     for (double fu : kSampleFractions) {
@@ -115,6 +128,39 @@ BlendProbe ProbeFace(const TopoDS_Face& face, double orientation_sign) {
   } catch (const Standard_Failure&) {
     probe.valid = false;
   }
+  return probe;
+}
+
+// Cylinders, spheres and tori: the blend radius is the model's (tube radius for a
+// torus), and the face bulges outward when its outward normal points away from the
+// centre of curvature (the axis, the centre, the tube's centre circle).
+BlendProbe ProbeAnalytic(const FaceInfo& fi) {
+  BlendProbe probe;
+  if (!fi.has_axis || fi.radius <= 0) return probe;
+  const Vec3& p = fi.primary.point;
+  const Vec3& n = fi.primary.normal;
+  const Vec3 a = fi.axis_dir.Normalized();
+  const Vec3& o = fi.axis_origin;
+  Vec3 centre;
+  switch (fi.surface) {
+    case SurfaceKind::kCylinder:
+      centre = o + a * (p - o).Dot(a);
+      break;
+    case SurfaceKind::kSphere:
+      centre = o;
+      break;
+    case SurfaceKind::kTorus: {
+      const Vec3 in_plane = (p - a * (p - o).Dot(a)) - o;
+      if (in_plane.Norm() < 1e-12) return probe;
+      centre = o + in_plane.Normalized() * fi.major_radius;
+      break;
+    }
+    default:
+      return probe;
+  }
+  probe.radius_mm = fi.radius;
+  probe.convex = n.Dot(p - centre) > 0;
+  probe.valid = true;
   return probe;
 }
 
@@ -182,14 +228,17 @@ FilletSet RecognizeFillets(const Model& model, const Params& params) {
   const auto start = std::chrono::steady_clock::now();
   const int nf = model.FaceCount();
   const int ne = model.EdgeCount();
+  // Sizes of the per-face and per-edge tables (never negative).
+  const size_t face_slots = static_cast<size_t>(std::max(nf, 0));
+  const size_t edge_slots = static_cast<size_t>(std::max(ne, 0));
   const double r_max = params.fillet_max_radius_mm;
   FilletSet result;
-  result.fillet_of_face.assign(nf, -1);
+  result.fillet_of_face.assign(face_slots, -1);
 
   // 1. Probe every curved face that has a tangent edge (a blend has at least one).
-  std::vector<BlendProbe> probe(nf);
-  std::vector<double> orientation(nf, 1.0);
-  std::vector<char> probed(nf, 0);
+  std::vector<BlendProbe> probe(face_slots);
+  std::vector<double> orientation(face_slots, 1.0);
+  std::vector<char> probed(face_slots, 0);
   for (int f = 0; f < nf; ++f) {
     const FaceInfo& fi = model.face(f);
     if (fi.surface == SurfaceKind::kPlane) continue;
@@ -198,16 +247,21 @@ FilletSet RecognizeFillets(const Model& model, const Params& params) {
     });
     if (!has_tangent) continue;
     orientation[f] = model.occ_face(f).Orientation() == TopAbs_REVERSED ? -1.0 : 1.0;
-    probe[f] = ProbeFace(model.occ_face(f), orientation[f]);
+    // The model's curvature at the face's primary point (on the face, near its middle)
+    // rejects most walls without an OCCT call; 0 may mean "undefined", so it decides
+    // nothing.
+    if (fi.max_curvature > 0 && fi.max_curvature * r_max < kPrefilterCurvatureShare) continue;
+    probe[f] = ProbeAnalytic(fi);
+    if (!probe[f].valid) probe[f] = ProbeFace(model.occ_face(f), orientation[f], r_max);
     probed[f] = probe[f].valid && probe[f].radius_mm <= r_max;
   }
 
   // 2. Classify the tangent edges of the probed faces as sides or ends. side_on[e][k]
   // is for edge e seen from face0 (k = 0) or face1 (k = 1): -1 not classified.
-  std::vector<std::array<signed char, 2>> side_on(ne, {-1, -1});
+  std::vector<std::array<signed char, 2>> side_on(edge_slots, {-1, -1});
   // Outward normal of the probed face at the middle of each of its side edges.
-  std::vector<std::array<Vec3, 2>> side_normal(ne);
-  std::vector<char> candidate(nf, 0);
+  std::vector<std::array<Vec3, 2>> side_normal(edge_slots);
+  std::vector<char> candidate(face_slots, 0);
   for (int f = 0; f < nf; ++f) {
     if (!probed[f]) continue;
     const TopoDS_Face& face = model.occ_face(f);
@@ -241,9 +295,9 @@ FilletSet RecognizeFillets(const Model& model, const Params& params) {
     if (is_side(e, ei.face0) && is_side(e, ei.face1)) chains.Union(ei.face0, ei.face1);
   }
   // Terminals of a chain: faces met along members' sides that are not members.
-  std::vector<std::vector<int>> terminals(nf);  // indexed by chain root
-  std::vector<std::vector<Vec3>> terminal_normals(nf);
-  std::vector<int> concave_members(nf, 0), members(nf, 0);
+  std::vector<std::vector<int>> terminals(face_slots);  // indexed by chain root
+  std::vector<std::vector<Vec3>> terminal_normals(face_slots);
+  std::vector<int> concave_members(face_slots, 0), members(face_slots, 0);
   for (int f = 0; f < nf; ++f) {
     if (!candidate[f]) continue;
     const int root = chains.Find(f);
@@ -259,8 +313,8 @@ FilletSet RecognizeFillets(const Model& model, const Params& params) {
       }
     }
   }
-  std::vector<char> edge_blend(nf, 0);
-  std::vector<char> chain_ok(nf, 0);
+  std::vector<char> edge_blend(face_slots, 0);
+  std::vector<char> chain_ok(face_slots, 0);
   for (int root = 0; root < nf; ++root) {
     if (members[root] == 0) continue;
     SortUnique(&terminals[root]);
@@ -279,7 +333,7 @@ FilletSet RecognizeFillets(const Model& model, const Params& params) {
 
   // 4. Vertex blends: curved faces with radius <= r_max meeting >= 3 EBFs at the
   // EBFs' ends. An EBF whose chain reaches only fillets (>= 3) is a corner patch too.
-  std::vector<char> vertex_blend(nf, 0);
+  std::vector<char> vertex_blend(face_slots, 0);
   for (int f = 0; f < nf; ++f) {
     if (!probed[f] || edge_blend[f]) continue;
     std::vector<int> met;
@@ -292,7 +346,7 @@ FilletSet RecognizeFillets(const Model& model, const Params& params) {
     SortUnique(&met);
     vertex_blend[f] = static_cast<int>(met.size()) >= kVertexBlendMinFillets;
   }
-  std::vector<char> is_fillet(nf, 0);
+  std::vector<char> is_fillet(face_slots, 0);
   for (int f = 0; f < nf; ++f) is_fillet[f] = edge_blend[f] || vertex_blend[f];
   for (int f = 0; f < nf; ++f) {
     if (!edge_blend[f]) continue;
@@ -309,8 +363,8 @@ FilletSet RecognizeFillets(const Model& model, const Params& params) {
 
   // 5. Joins. An EBF chain joins its terminals, with fillet terminals replaced by what
   // they join in turn (a blend running into the side of another blend).
-  std::vector<std::vector<int>> chain_joins(nf);  // by chain root, memoised
-  std::vector<char> chain_state(nf, 0);           // 0 new, 1 in progress, 2 done
+  std::vector<std::vector<int>> chain_joins(face_slots);  // by chain root, memoised
+  std::vector<char> chain_state(face_slots, 0);           // 0 new, 1 in progress, 2 done
   std::function<const std::vector<int>&(int)> joins_of_chain =
       [&](int root) -> const std::vector<int>& {
     if (chain_state[root] != 0) return chain_joins[root];  // done, or a cycle: partial
