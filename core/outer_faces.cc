@@ -167,31 +167,39 @@ std::vector<int> DetectConcaveBottom(OuterState& s, std::set<int>* g_cb_out) {
   return std::vector<int>(g_cw.begin(), g_cw.end());
 }
 
-// 4.4.3.1 (A) Step 3: a first layer of near-horizontal outer faces on the parting line
-// belongs to the transition (a "step" rim).
+// 4.4.3.1 (A) Step 3: when the layer next to the first layer of outer walls is close
+// to horizontal (the lower face of a "step" rim, Fig. 2b), the parting line moves
+// outward and both layers become transition faces. Adjacency is taken across fillets
+// (the step's faces meet through small blends); the layer must lie within d_w below
+// the parting line, so an outer rib's top far down the wall never qualifies.
 bool UpdateTransition(OuterState& s) {
   const StageContext& ctx = s.ctx;
   std::vector<int> g_f;
+  double pl_zmin = std::numeric_limits<double>::infinity();
+  for (int e : s.sep.parting_line) pl_zmin = std::min(pl_zmin, ctx.edge(e).midpoint.z);
   for (int f = 0; f < ctx.FaceCount(); ++f) {
     if (s.Outer(f) && s.on_parting_line[f]) g_f.push_back(f);
   }
   if (g_f.empty()) return false;
-  // The paper's condition (3)-(4) plus its premise: the layer is close to horizontal.
   for (int f : g_f) {
-    if (!s.Is(f, FaceType::kOuterWall)) return false;
-    if (!ctx.IsFillet(f) && ctx.Theta(f) > ctx.params.inclined_angle_deg) return false;
+    if (!s.Is(f, FaceType::kOuterWall)) return false;  // (3)
   }
   std::set<int> gf(g_f.begin(), g_f.end());
-  std::vector<int> next;
+  std::set<int> next;
   for (int f : g_f) {
-    for (int a : ctx.face(f).adjacent) {
-      if (!s.Outer(a) || gf.count(a) || !s.Is(a, FaceType::kOuterWall)) continue;
-      bool adjacent_to_all = true;
+    for (int a : ctx.across_fillets[f]) {
+      if (!s.Outer(a) || gf.count(a) || ctx.IsFillet(a) || !s.Is(a, FaceType::kOuterWall)) {
+        continue;
+      }
+      if (ctx.Theta(a) > ctx.params.inclined_angle_deg) continue;
+      if (ctx.face(a).box.max.z < pl_zmin - ctx.params.ridge_max_width_mm) continue;
+      bool adjacent_to_all = true;  // (4)
       for (int g : g_f) {
-        const auto& adj = ctx.face(g).adjacent;
+        if (ctx.IsFillet(g)) continue;
+        const auto& adj = ctx.across_fillets[g];
         adjacent_to_all &= std::binary_search(adj.begin(), adj.end(), a);
       }
-      if (adjacent_to_all) next.push_back(a);
+      if (adjacent_to_all) next.insert(a);
     }
   }
   if (next.empty()) return false;
@@ -200,11 +208,11 @@ bool UpdateTransition(OuterState& s) {
   // Fillets between the moved faces and the transition follow them.
   for (int f = 0; f < ctx.FaceCount(); ++f) {
     if (!s.Outer(f) || !ctx.IsFillet(f) || s.Is(f, FaceType::kTransition)) continue;
-    int joined = 0;
-    for (int j : ctx.fillets.fillets[ctx.fillets.fillet_of_face[f]].joins) {
-      joined += s.IsTransition(j) ? 1 : 0;
-    }
-    if (joined >= 2) s.type[f] = FaceType::kTransition;
+    // A fillet blending a moved face belongs to the transition, as the fillets of a
+    // simple transition do (4.2.4).
+    bool blends_moved = false;
+    for (int j : ctx.fillets.Of(f).joins) blends_moved |= next.count(j) > 0 || gf.count(j) > 0;
+    if (blends_moved) s.type[f] = FaceType::kTransition;
   }
   return true;
 }

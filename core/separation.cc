@@ -42,6 +42,12 @@ bool IsOuterSkinByVisibility(const StageContext& ctx, int f) {
   // the first (most samples hit the opposite wall) or the second.
   if (ctx.IsFillet(f)) return false;
   const FaceInfo& fi = ctx.face(f);
+  // Only shell-sized faces: short risers and ridge sides on the rim are transition
+  // features (4.2), settled by the transition stage.
+  const double part_height = ctx.model.box().Size().z;
+  if (fi.box.Size().z < std::min(ctx.params.ridge_max_width_mm, 0.2 * part_height)) {
+    return false;
+  }
   double open = 0, total = 0;
   for (size_t s = 0; s < fi.samples.size(); ++s) {
     const FaceSample& fs = fi.samples[s];

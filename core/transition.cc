@@ -4,6 +4,8 @@
 #include <cmath>
 #include <set>
 
+#include "absl/strings/str_cat.h"
+
 namespace shellseg {
 namespace {
 
@@ -49,9 +51,6 @@ double SeparationAlong(const FaceInfo& a, const FaceInfo& b) {
   return std::abs((b.primary.point - a.primary.point).Dot(a.primary.normal));
 }
 
-bool NearlyVertical(const StageContext& ctx, int f) {
-  return std::abs(ctx.Theta(f) - 90.0) <= ctx.params.draft_angle_deg + 1e-9;
-}
 bool FacingUp(const StageContext& ctx, int f) {
   return ctx.Theta(f) <= ctx.params.draft_angle_deg + 1e-9;
 }
@@ -60,7 +59,8 @@ bool FacingUp(const StageContext& ctx, int f) {
 // every such face of G_dtr (G_ut); their neighbours that see the bounding box (G_out)
 // must all touch G_dtr, those that see inner faces (G_in) must not.
 bool DetectOpenStep(const StageContext& ctx, const SeparationResult& sep,
-                    const std::vector<int>& g_dtr, std::set<int>* faces) {
+                    const std::vector<int>& g_dtr, std::set<int>* faces,
+                    std::vector<std::string>* notes) {
   const double ztop = ctx.model.box().max.z;
   double d_min = std::numeric_limits<double>::infinity();
   for (int f : g_dtr) {
@@ -74,12 +74,19 @@ bool DetectOpenStep(const StageContext& ctx, const SeparationResult& sep,
     if (!IsInner(sep, f) || dtr.count(f) || !FacingUp(ctx, f)) continue;
     if (ztop - ctx.face(f).primary.point.z < d_min - tol) g_ut.push_back(f);
   }
-  if (g_ut.empty()) return false;  // (a)
+  if (g_ut.empty()) {
+    notes->push_back("open step: G_ut empty");
+    return false;  // (a)
+  }
   std::set<int> ut(g_ut.begin(), g_ut.end()), g_out, g_in;
   for (int f : g_ut) {
     for (int n : ctx.face(f).adjacent) {
-      if (ut.count(n) || ctx.IsThroughHole(n)) continue;
-      const int hit = ctx.rays.ClosestFace(n, RayDir::kNormal);
+      // Fillets are judged by the faces they blend, not on their own: the inner
+      // corner fillets under a tongue that ends inside them touch G_dtr too.
+      if (ut.count(n) || ctx.IsThroughHole(n) || ctx.IsFillet(n)) continue;
+      // Towards Max(n_b) rather than along the drafted normal: a drafted inner wall's
+      // normal rises over the lowered rim opposite and would seem to see out.
+      const int hit = ctx.rays.ClosestFace(n, ClosestAxis(ctx.face(n).primary.normal));
       if (hit < 0) {
         g_out.insert(n);
       } else if (IsInner(sep, hit)) {
@@ -95,12 +102,21 @@ bool DetectOpenStep(const StageContext& ctx, const SeparationResult& sep,
   };
   // (b) G_out must exist: upper faces of inner protrusions (boss tops above the rim)
   // have no neighbour that sees the bounding box, and are not an open step.
-  if (g_out.empty()) return false;
+  if (g_out.empty()) {
+    notes->push_back("open step: G_ut has no neighbour seeing the bounding box");
+    return false;
+  }
   for (int f : g_out) {
-    if (!touches_dtr(f)) return false;
+    if (!touches_dtr(f)) {
+      notes->push_back(absl::StrCat("open step: G_out face ", f, " does not touch G_dtr"));
+      return false;
+    }
   }
   for (int f : g_in) {
-    if (touches_dtr(f) && !dtr.count(f)) return false;
+    if (touches_dtr(f) && !dtr.count(f)) {
+      notes->push_back(absl::StrCat("open step: G_in face ", f, " touches G_dtr"));
+      return false;
+    }
   }
   faces->insert(g_dtr.begin(), g_dtr.end());
   faces->insert(g_out.begin(), g_out.end());
@@ -108,168 +124,144 @@ bool DetectOpenStep(const StageContext& ctx, const SeparationResult& sep,
   return true;
 }
 
-// 4.2.2 Extruded ridge: grow G_dtr across convex connections to faces with
-// 0 < θ <= 90° (+ε for drafted sides); a ridge is a pair of back-to-back near-vertical
-// faces in that set (material between them) closer than d_w, standing on a rim face
-// that faces up on each side. The shell's own wall pair (inner and outer wall) is not
-// a ridge: its lower neighbours face down or are walls, not up-facing rim faces.
-bool DetectExtrudedRidge(const StageContext& ctx, const SeparationResult& sep,
-                         const std::vector<int>& g_dtr, std::set<int>* faces) {
-  std::set<int> frs(g_dtr.begin(), g_dtr.end());
+// The rim zone: the inner faces reachable from G_dtr through up-facing faces, short
+// near-vertical faces (risers, ridge and groove sides: lower than d_w) and fillets, all
+// within d_w of the parting line's height. The inner walls (tall) bound it. The ridge
+// and step types are read off the cross-section this zone describes (4.2.2, 4.2.3).
+std::set<int> RimZone(const StageContext& ctx, const SeparationResult& sep,
+                      const std::vector<int>& g_dtr) {
+  const double d_w = ctx.params.ridge_max_width_mm;
+  double z_lo = std::numeric_limits<double>::infinity(), z_hi = -z_lo;
+  for (int e : sep.parting_line) {
+    z_lo = std::min(z_lo, ctx.edge(e).midpoint.z);
+    z_hi = std::max(z_hi, ctx.edge(e).midpoint.z);
+  }
+  std::set<int> zone(g_dtr.begin(), g_dtr.end());
   std::vector<int> stack(g_dtr.begin(), g_dtr.end());
   while (!stack.empty()) {
     const int f = stack.back();
     stack.pop_back();
     for (int n : ctx.face(f).adjacent) {
-      if (frs.count(n) || !IsInner(sep, n)) continue;
-      const double th = ctx.Theta(n);
-      if ((ConnectedConvexly(ctx, f, n) || ctx.IsFillet(n)) && th > 0 &&
-          th <= 90.0 + ctx.params.draft_angle_deg) {
-        frs.insert(n);
-        stack.push_back(n);
-      }
+      if (zone.count(n) || !IsInner(sep, n) || ctx.IsThroughHole(n)) continue;
+      const Box3& b = ctx.face(n).box;
+      if (b.min.z < z_lo - d_w || b.max.z > z_hi + d_w) continue;
+      const bool up = ctx.Theta(n) <= ctx.params.inclined_angle_deg;
+      const bool short_side = b.Size().z < d_w;
+      if (!(up || short_side || ctx.IsFillet(n))) continue;
+      if (!up && !short_side) continue;  // tall fillets run down the inner corners
+      zone.insert(n);
+      stack.push_back(n);
     }
   }
-  // A ridge side stands on an up-facing face joined concavely (directly or via a
-  // concave fillet).
-  auto stands_on_flat = [&](int side) {
-    for (int n : ctx.face(side).adjacent) {
-      if (FacingUp(ctx, n) && ConnectedConcavely(ctx, side, n) && IsInner(sep, n)) return true;
-      if (ctx.IsFillet(n) && ConnectedConcavely(ctx, side, n)) {
-        for (int m : ctx.face(n).adjacent) {
-          if (m != side && FacingUp(ctx, m) && IsInner(sep, m)) return true;
-        }
-      }
-    }
-    return false;
-  };
+  return zone;
+}
+
+struct RimSides {
+  std::vector<std::pair<int, int>> back_to_back;  // ridge sides (material between)
+  std::vector<std::pair<int, int>> face_to_face;  // groove sides (air between)
+  bool too_wide = false;                          // a pair at or beyond d_w
+};
+
+// Pairs of parallel, opposite, near-vertical faces of the zone (4.2.2 (a), 4.2.3 (a)).
+RimSides PairSides(const StageContext& ctx, const std::set<int>& zone) {
   std::vector<int> sides;
-  for (int f : frs) {
-    if (NearlyVertical(ctx, f) && !ctx.IsFillet(f) && stands_on_flat(f)) sides.push_back(f);
+  for (int f : zone) {
+    if (!ctx.IsFillet(f) && std::abs(ctx.Theta(f) - 90.0) <= ctx.params.inclined_angle_deg) {
+      sides.push_back(f);
+    }
   }
-  int pairs = 0;
-  std::set<int> ridge;
-  for (size_t i = 0; i < sides.size(); ++i) {
-    for (size_t j = i + 1; j < sides.size(); ++j) {
-      const FaceInfo& a = ctx.face(sides[i]);
-      const FaceInfo& b = ctx.face(sides[j]);
-      if (a.primary.normal.Dot(b.primary.normal) > -0.95) continue;  // not parallel
-      // Back to back: each lies behind the other's outward normal.
-      if ((b.primary.point - a.primary.point).Dot(a.primary.normal) >= 0) continue;
+  RimSides r;
+  // Each side pairs with its nearest opposite side across the rim (the other side of
+  // the same cross-section); the paper's distance check is over those pairs.
+  std::set<std::pair<int, int>> seen;
+  for (int a_face : sides) {
+    const FaceInfo& a = ctx.face(a_face);
+    int best = -1;
+    double best_d = std::numeric_limits<double>::infinity();
+    for (int b_face : sides) {
+      if (b_face == a_face) continue;
+      const FaceInfo& b = ctx.face(b_face);
+      if (a.primary.normal.Dot(b.primary.normal) > -0.9) continue;
+      const Vec3 ab = b.primary.point - a.primary.point;
+      const Vec3 lateral = ab - a.primary.normal * ab.Dot(a.primary.normal);
+      if (lateral.Norm() > 0.5 * std::max(a.box.Diagonal(), b.box.Diagonal())) continue;
       const double d = SeparationAlong(a, b);
-      if (d >= ctx.params.ridge_max_width_mm) return false;  // (a): all must be < d_w
-      ++pairs;
-      ridge.insert(sides[i]);
-      ridge.insert(sides[j]);
+      if (d < best_d) best_d = d, best = b_face;
     }
-  }
-  if (pairs == 0) return false;
-  // Transition faces: the ridge set with its fillets, and the flats on both sides.
-  for (int f : frs) faces->insert(f);
-  for (int s : ridge) {
-    for (int n : ctx.face(s).adjacent) {
-      if (!IsInner(sep, n)) continue;
-      if (ctx.IsFillet(n) || FacingUp(ctx, n)) faces->insert(n);
-      if (ctx.IsFillet(n)) {
-        for (int m : ctx.face(n).adjacent) {
-          if (IsInner(sep, m) && FacingUp(ctx, m)) faces->insert(m);
-        }
-      }
+    if (best < 0) continue;
+    if (best_d >= ctx.params.ridge_max_width_mm) {
+      r.too_wide = true;
+      continue;
     }
-  }
-  // Inner walls reached by the convex growth are not transition faces: keep only
-  // faces within the ridge's height band above the lowest flat.
-  double flat_z = std::numeric_limits<double>::infinity();
-  for (int f : *faces) {
-    if (FacingUp(ctx, f)) flat_z = std::min(flat_z, ctx.face(f).box.min.z);
-  }
-  for (auto it = faces->begin(); it != faces->end();) {
-    if (ctx.face(*it).box.min.z < flat_z - 1e-3 * ctx.model.Diagonal()) {
-      it = faces->erase(it);
+    const auto key = std::minmax(a_face, best);
+    if (!seen.insert(key).second) continue;
+    const Vec3 ab = ctx.face(best).primary.point - a.primary.point;
+    if (ab.Dot(a.primary.normal) < 0) {
+      r.back_to_back.push_back(key);
     } else {
-      ++it;
+      r.face_to_face.push_back(key);
+    }
+  }
+  return r;
+}
+
+// A side that stands on an up-facing face (concave at its foot), e.g. a ridge side on
+// its ledge; a groove side whose top meets an up-facing land convexly.
+bool HasUpFacingNeighbour(const StageContext& ctx, const std::set<int>& zone, int side,
+                          bool below, bool concave) {
+  for (int n : ctx.across_fillets[side]) {
+    if (!zone.count(n) || ctx.IsFillet(n) || !FacingUp(ctx, n)) continue;
+    const double nz = ctx.face(n).primary.point.z;
+    const double sz = ctx.face(side).centroid.z;
+    if (below != (nz < sz)) continue;
+    const bool c = concave ? !ConnectedConvexly(ctx, side, n) : !ConnectedConcavely(ctx, side, n);
+    if (c) return true;
+  }
+  return false;
+}
+
+// 4.2.2 Extruded ridge: a narrow convex ridge standing on the rim (back-to-back sides
+// closer than d_w, each standing on a ledge).
+bool DetectExtrudedRidge(const StageContext& ctx, const std::set<int>& zone,
+                         const RimSides& sides) {
+  if (sides.back_to_back.empty()) return false;
+  for (const auto& [a, b] : sides.back_to_back) {
+    if (!HasUpFacingNeighbour(ctx, zone, a, /*below=*/true, /*concave=*/true) ||
+        !HasUpFacingNeighbour(ctx, zone, b, true, true)) {
+      return false;
     }
   }
   return true;
 }
 
-// 4.2.3 Depressed ridge: from G_dtr, faces joined convexly (F_rs); a near-vertical
-// face f_rs in F_rs whose normal ray meets a facing face f_re closer than d_w (the
-// groove's two sides), both above a groove bottom.
-bool DetectDepressedRidge(const StageContext& ctx, const SeparationResult& sep,
-                          const std::vector<int>& g_dtr, std::set<int>* faces) {
-  std::set<int> frs(g_dtr.begin(), g_dtr.end());
-  for (int f : g_dtr) {
-    for (int n : ctx.face(f).adjacent) {
-      if (IsInner(sep, n) && (ConnectedConvexly(ctx, f, n) || ctx.IsFillet(n))) frs.insert(n);
-    }
-  }
-  // Grow once more through convex fillets to reach a groove side behind a fillet.
-  for (int f : std::vector<int>(frs.begin(), frs.end())) {
-    if (!ctx.IsFillet(f)) continue;
-    for (int n : ctx.face(f).adjacent) {
-      if (IsInner(sep, n) && ConnectedConvexly(ctx, f, n)) frs.insert(n);
-    }
-  }
-  int pairs = 0;
-  std::set<int> groove;
-  for (int rs : frs) {
-    if (!NearlyVertical(ctx, rs) || ctx.IsFillet(rs)) continue;
-    double d = 0;
-    const int re = ctx.rays.ClosestFace(rs, RayDir::kNormal, &d);
-    if (re < 0 || !IsInner(sep, re) || !NearlyVertical(ctx, re)) continue;
-    if (ctx.face(rs).primary.normal.Dot(ctx.face(re).primary.normal) > -0.95) continue;
-    // The far side must be the groove's other wall (its top also meets an up-facing
-    // rim face convexly), not the opposite inner wall of the part.
-    bool re_top_on_rim = false;
-    for (int n : ctx.face(re).adjacent) {
-      if (IsInner(sep, n) && (FacingUp(ctx, n) || ctx.IsFillet(n)) &&
-          ConnectedConvexly(ctx, re, n)) {
-        re_top_on_rim = true;
-      }
-    }
-    if (!re_top_on_rim) continue;
-    // Shared groove floor: an up-facing face joined concavely to both (directly or
-    // through fillets) lower than both.
-    bool floor = false;
-    for (int n : ctx.face(rs).adjacent) {
-      if (!IsInner(sep, n)) continue;
-      std::vector<int> cands = {n};
-      if (ctx.IsFillet(n)) {
-        for (int m : ctx.face(n).adjacent) cands.push_back(m);
-      }
-      for (int c : cands) {
-        if (c == rs || c == re || !FacingUp(ctx, c)) continue;
-        for (int m : ctx.face(re).adjacent) {
-          if (m == c || (ctx.IsFillet(m) && std::count(ctx.face(m).adjacent.begin(),
-                                                       ctx.face(m).adjacent.end(), c))) {
-            floor = true;
-            groove.insert(c);
-            if (ctx.IsFillet(n)) groove.insert(n);
-            if (ctx.IsFillet(m)) groove.insert(m);
-          }
-        }
-      }
-    }
-    if (!floor) continue;
-    if (d >= ctx.params.ridge_max_width_mm) return false;
-    ++pairs;
-    groove.insert(rs);
-    groove.insert(re);
-  }
-  if (pairs == 0) return false;
-  faces->insert(g_dtr.begin(), g_dtr.end());
-  faces->insert(groove.begin(), groove.end());
-  // The flats outside and inside the groove, with their fillets.
-  for (int g : std::vector<int>(groove.begin(), groove.end())) {
-    for (int n : ctx.face(g).adjacent) {
-      if (IsInner(sep, n) && !groove.count(n) && (FacingUp(ctx, n) || ctx.IsFillet(n)) &&
-          ctx.face(n).box.min.z >= ctx.face(g).box.min.z - 1e-6) {
-        faces->insert(n);
-      }
+// 4.2.3 Depressed ridge: a groove in the rim (face-to-face sides closer than d_w whose
+// tops meet the lands).
+bool DetectDepressedRidge(const StageContext& ctx, const std::set<int>& zone,
+                          const RimSides& sides) {
+  if (sides.face_to_face.empty()) return false;
+  for (const auto& [a, b] : sides.face_to_face) {
+    if (!HasUpFacingNeighbour(ctx, zone, a, /*below=*/false, /*concave=*/false) ||
+        !HasUpFacingNeighbour(ctx, zone, b, false, false)) {
+      return false;
     }
   }
   return true;
+}
+
+// Step (Fig. 2b) with the lower face on the inside (a rebate): a short riser facing the
+// cavity between an upper rim face (convex at its top) and a lower one (concave at its
+// foot). The outward step, whose riser is an outer face, is settled in 4.4.3.1.
+bool DetectInwardStep(const StageContext& ctx, const std::set<int>& zone) {
+  for (int f : zone) {
+    if (ctx.IsFillet(f) || std::abs(ctx.Theta(f) - 90.0) > ctx.params.inclined_angle_deg) {
+      continue;
+    }
+    if (HasUpFacingNeighbour(ctx, zone, f, /*below=*/false, /*concave=*/false) &&
+        HasUpFacingNeighbour(ctx, zone, f, /*below=*/true, /*concave=*/true)) {
+      return true;
+    }
+  }
+  return false;
 }
 
 }  // namespace
@@ -291,12 +283,19 @@ TransitionResult ClassifyTransition(const StageContext& ctx, const SeparationRes
   if (r.g_dtr.empty()) return r;
 
   std::set<int> faces;
-  if (DetectOpenStep(ctx, sep, r.g_dtr, &faces)) {
+  const std::set<int> zone = RimZone(ctx, sep, r.g_dtr);
+  const RimSides sides = PairSides(ctx, zone);
+  if (DetectOpenStep(ctx, sep, r.g_dtr, &faces, &r.notes)) {
     r.type = TransitionType::kOpenStep;
-  } else if (faces.clear(), DetectExtrudedRidge(ctx, sep, r.g_dtr, &faces)) {
+  } else if (!sides.too_wide && DetectExtrudedRidge(ctx, zone, sides)) {
     r.type = TransitionType::kExtrudedRidge;
-  } else if (faces.clear(), DetectDepressedRidge(ctx, sep, r.g_dtr, &faces)) {
+    faces = zone;
+  } else if (!sides.too_wide && DetectDepressedRidge(ctx, zone, sides)) {
     r.type = TransitionType::kDepressedRidge;
+    faces = zone;
+  } else if (DetectInwardStep(ctx, zone)) {
+    r.type = TransitionType::kStep;
+    faces = zone;
   } else {
     faces.clear();
     r.type = TransitionType::kSimple;

@@ -2,6 +2,7 @@
 #ifndef SHELLSEG_CORE_TRANSITION_H_
 #define SHELLSEG_CORE_TRANSITION_H_
 
+#include <string>
 #include <vector>
 
 #include "core/face_type.h"
@@ -14,6 +15,7 @@ struct TransitionResult {
   TransitionType type = TransitionType::kSimple;
   std::vector<bool> is_transition;  // per face
   std::vector<int> g_dtr;           // inner faces on the parting line (G_dtr)
+  std::vector<std::string> notes;   // why each type was rejected (for debugging)
 };
 
 // Open step (4.2.1), extruded ridge (4.2.2), depressed ridge (4.2.3) in that order,

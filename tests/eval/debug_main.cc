@@ -49,6 +49,7 @@ int main(int argc, char** argv) {
                                std::string(TransitionTypeName(tr.type)),
                                sep.parting_line.size(), sep.parting_line_closed,
                                sep.loops.size());
+  for (const std::string& note : tr.notes) std::cout << "note: " << note << "\n";
   for (int f = 0; f < m.FaceCount(); ++f) {
     const FaceInfo& fi = m.face(f);
     std::string type = "-";
