@@ -149,7 +149,14 @@ void FinishChild(Child& child, int wait_status, BatchItem& item) {
     item.error = "still running past --deadline; killed";
   } else if (WIFEXITED(wait_status)) {
     item.exit_code = WEXITSTATUS(wait_status);
-    if (item.exit_code != kExitOk) item.error = LastLine(child.stderr_text);
+    if (item.exit_code != kExitOk) {
+      // "shellseg: error: <input>: <message>" -> "<message>": the row names the file.
+      std::string line = LastLine(child.stderr_text);
+      absl::string_view message = line;
+      absl::ConsumePrefix(&message, "shellseg: error: ");
+      absl::ConsumePrefix(&message, absl::StrCat(item.input, ": "));
+      item.error = std::string(message);
+    }
   } else if (WIFSIGNALED(wait_status)) {
     item.exit_code = kExitServerError;
     item.error = absl::StrCat("recognizer process died: signal ", WTERMSIG(wait_status), " (",

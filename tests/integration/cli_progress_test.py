@@ -15,8 +15,7 @@ import harness
 def run_with_terminal_stderr(args, timeout_s=harness.CALL_TIMEOUT_S):
     """Runs shellseg with stderr on a pseudo-terminal; returns (code, stdout, stderr)."""
     master, slave = pty.openpty()
-    process = subprocess.Popen([harness.CLI] + args, stdout=subprocess.PIPE, stderr=slave,
-                               preexec_fn=harness._die_with_parent)
+    process = subprocess.Popen([harness.CLI] + args, stdout=subprocess.PIPE, stderr=slave)
     os.close(slave)
     terminal = b""
     deadline = time.monotonic() + timeout_s

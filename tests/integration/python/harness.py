@@ -3,27 +3,34 @@ shellseg-server on a loopback port, a fake server for failure modes the real one
 cannot be made to produce on demand, and result comparison.
 
 Every process started here is bounded: subprocess timeouts on each call, and the
-server gets SIGTERM when the test process dies (PR_SET_PDEATHSIG), so a test
+server gets SIGTERM when the test process dies (setpriv --pdeathsig), so a test
 killed by ctest's TIMEOUT leaves nothing behind.
+
+No subprocess here uses preexec_fn: that makes Python fork() rather than vfork(),
+and grpcio's fork handlers then deadlock against its own threads.
 """
 
 import concurrent.futures
-import ctypes
 import glob
 import json
 import math
 import os
+import shutil
 import signal
 import subprocess
 import threading
 import time
 
-import grpc
+# Belt and braces for the note above: grpcio's fork support is for programs that
+# fork while using gRPC; these tests only spawn.
+os.environ.setdefault("GRPC_ENABLE_FORK_SUPPORT", "false")
 
-from grpc_health_v1 import health_pb2
-from grpc_health_v1 import health_pb2_grpc
-from shellseg.v1 import shellseg_pb2
-from shellseg.v1 import shellseg_pb2_grpc
+import grpc  # noqa: E402
+
+from grpc_health_v1 import health_pb2  # noqa: E402
+from grpc_health_v1 import health_pb2_grpc  # noqa: E402
+from shellseg.v1 import shellseg_pb2  # noqa: E402,F401
+from shellseg.v1 import shellseg_pb2_grpc  # noqa: E402
 
 CLI = os.environ.get("SHELLSEG_CLI", "")
 SERVER = os.environ.get("SHELLSEG_SERVER", "")
@@ -55,15 +62,17 @@ def test_parts():
     return sorted(set(parts))
 
 
-def _die_with_parent():
-    # 1 = PR_SET_PDEATHSIG: the child gets SIGTERM when the test process exits.
-    ctypes.CDLL("libc.so.6", use_errno=True).prctl(1, signal.SIGTERM)
+def die_with_test(command):
+    """`command` prefixed so that it gets SIGTERM if the test process dies
+    (util-linux setpriv sets PR_SET_PDEATHSIG and execs the command)."""
+    setpriv = shutil.which("setpriv")
+    return ([setpriv, "--pdeathsig", "SIGTERM", "--"] if setpriv else []) + list(command)
 
 
 def run_cli(args, timeout=CALL_TIMEOUT_S, **kwargs):
-    """Runs `shellseg ARGS`; returns the CompletedProcess (text mode)."""
+    """Runs `shellseg ARGS` (killed after `timeout`); returns the CompletedProcess."""
     return subprocess.run([CLI] + list(args), capture_output=True, text=True, timeout=timeout,
-                          preexec_fn=_die_with_parent, **kwargs)
+                          **kwargs)
 
 
 class ServerProcess:
@@ -100,9 +109,8 @@ class ServerProcess:
                 self._serving.set()
 
     def start(self):
-        self.process = subprocess.Popen(self.args, stdout=subprocess.DEVNULL,
-                                        stderr=subprocess.PIPE, text=True,
-                                        preexec_fn=_die_with_parent)
+        self.process = subprocess.Popen(die_with_test(self.args), stdout=subprocess.DEVNULL,
+                                        stderr=subprocess.PIPE, text=True)
         self._reader = threading.Thread(target=self._read_log, daemon=True)
         self._reader.start()
         if not self._serving.wait(self.startup_timeout_s):

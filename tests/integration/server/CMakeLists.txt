@@ -35,5 +35,5 @@ foreach(_src ${_server_tests})
                         GTest::gtest_main shellseg_warnings)
   add_dependencies(${_target} shellseg-server)
   gtest_discover_tests(${_target} DISCOVERY_TIMEOUT 60
-                       PROPERTIES TIMEOUT 300 LABELS "integration;server")
+                       PROPERTIES TIMEOUT 300 LABELS integration)
 endforeach()
