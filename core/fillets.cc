@@ -22,10 +22,12 @@ namespace shellseg {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-// Points per parameter direction at which a face's curvature is sampled, as fractions
-// of its UV bounds: away from the trimmed border, where exported B-spline blends may
-// run over their boundary curves.
-constexpr double kSampleFractions[] = {0.2, 0.5, 0.8};
+// Where a face's curvature is sampled, as fractions of its UV bounds: a plus through
+// the middle, away from the trimmed border where exported B-spline blends may run over
+// their boundary curves. Whichever parameter runs along a blend's spine, three of the
+// five points lie on the middle line of its cross-section, so the median is the
+// radius there.
+constexpr double kSamplePlus[][2] = {{0.5, 0.2}, {0.5, 0.8}, {0.2, 0.5}, {0.8, 0.5}};
 // An edge runs along a blend's spine ("long side") when its tangent makes more than
 // 60 degrees with the direction of strongest curvature (|cos| < 0.5); an edge along
 // that direction is an end of the blend (an arc of its cross-section).
@@ -108,17 +110,17 @@ BlendProbe ProbeFace(const TopoDS_Face& face, double orientation_sign, double r_
     }
     std::vector<double> radii;
     int convex_votes = 0, votes = 0;
-    for (double fu : kSampleFractions) {
-      for (double fv : kSampleFractions) {
-        const PrincipalCurvature pc =
-            StrongestCurvature(surface, u0 + fu * (u1 - u0), v0 + fv * (v1 - v0));
-        if (!pc.defined) continue;
-        radii.push_back(std::abs(pc.value) > 1e-12 ? 1.0 / std::abs(pc.value) : kInf);
-        if (std::abs(pc.value) > 1e-12) {
-          ++votes;
-          convex_votes += BulgesOutward(pc, orientation_sign) ? 1 : 0;
-        }
+    auto add = [&](const PrincipalCurvature& pc) {
+      if (!pc.defined) return;
+      radii.push_back(std::abs(pc.value) > 1e-12 ? 1.0 / std::abs(pc.value) : kInf);
+      if (std::abs(pc.value) > 1e-12) {
+        ++votes;
+        convex_votes += BulgesOutward(pc, orientation_sign) ? 1 : 0;
       }
+    };
+    add(centre);
+    for (const auto& uv : kSamplePlus) {
+      add(StrongestCurvature(surface, u0 + uv[0] * (u1 - u0), v0 + uv[1] * (v1 - v0)));
     }
     if (radii.empty()) return probe;
     std::nth_element(radii.begin(), radii.begin() + radii.size() / 2, radii.end());
