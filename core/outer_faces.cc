@@ -300,7 +300,12 @@ void ModifyBottomAndWall(OuterState& s, std::set<int>* max_gb) {
 // outer bottoms (+Z rays towards transition faces).
 void RecognizeFlanges(OuterState& s, const std::set<int>& max_gb) {
   const StageContext& ctx = s.ctx;
-  const double d_z = 0.5 * ctx.model.box().Size().z;
+  // d_z (half the part height) is the paper's bound. A flange lies right under the
+  // transition: the -Z ray crosses one lip of material. A ray that travels down inside
+  // a wall and leaves through an outer pad's underside is no flange, so the distance is
+  // also bounded by a few shell thicknesses.
+  const double d_z = std::min(0.5 * ctx.model.box().Size().z,
+                              4.0 * EstimateShellThickness(ctx, s.sep.side));
   std::set<int> flange, candidate;
   auto points_of = [&](int f) {
     // One point for faces of at most 4 edges, two otherwise.
@@ -490,11 +495,13 @@ void ProtrusionsNonConcaveWall(OuterState& s, const std::set<int>& max_gb) {
     if (fc >= 0 && (s.Outer(fc) || fc == f)) g1.insert(f);  // (b), (c)
   }
   // (B) members whose ray meets another member are protrusion faces.
+  // A boss with a blind hole: its outer side sees the hole (G2) behind it and the hole
+  // sees the side (G1), so each stack is checked against both.
   std::set<int> protrusion;
   for (const std::set<int>* stack : {&g1, &g2}) {
     for (int f : *stack) {
       const int fc = ctx.rays.ClosestFace(f, RayDir::kAntiNormal);
-      if (fc >= 0 && stack->count(fc)) protrusion.insert(f);
+      if (fc >= 0 && (g1.count(fc) || g2.count(fc))) protrusion.insert(f);
     }
   }
   for (int f : protrusion) s.type[f] = FaceType::kOuterProtrusion;

@@ -1,6 +1,7 @@
 #include "core/stage_context.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace shellseg {
 
@@ -51,6 +52,27 @@ std::vector<std::vector<int>> NeighboursAcrossFillets(const Model& model,
     n.erase(std::remove(n.begin(), n.end(), f), n.end());
   }
   return out;
+}
+
+double EstimateShellThickness(const StageContext& ctx, const std::vector<Side>& side) {
+  std::vector<std::pair<double, double>> samples;  // (distance, area)
+  double total = 0;
+  for (int f = 0; f < ctx.FaceCount(); ++f) {
+    if (side[f] != Side::kInner || ctx.IsFillet(f)) continue;
+    double d = 0;
+    const int hit = ctx.rays.ClosestFace(f, RayDir::kAntiNormal, &d);
+    if (hit < 0 || side[hit] != Side::kOuter || !std::isfinite(d)) continue;
+    samples.push_back({d, ctx.face(f).area});
+    total += ctx.face(f).area;
+  }
+  if (samples.empty()) return 0.01 * ctx.model.Diagonal();
+  std::sort(samples.begin(), samples.end());
+  double acc = 0;
+  for (const auto& [d, a] : samples) {
+    acc += a;
+    if (acc >= 0.5 * total) return d;
+  }
+  return samples.back().first;
 }
 
 bool AnyEdgeBetween(const Model& model, int a, int b, EdgeConvexity c) {

@@ -11,6 +11,7 @@
 #include "core/fillets.h"
 #include "core/holes.h"
 #include "core/model.h"
+#include "core/face_type.h"
 #include "core/params.h"
 
 namespace shellseg {
@@ -46,6 +47,10 @@ std::vector<std::vector<int>> ConnectedGroups(const Model& model,
 
 std::vector<std::vector<int>> NeighboursAcrossFillets(const Model& model,
                                                      const FilletSet& fillets);
+
+// Typical wall thickness: area-weighted median distance from inner faces, along -n_f,
+// to the outer face behind them. Falls back to 1% of the part diagonal.
+double EstimateShellThickness(const StageContext& ctx, const std::vector<Side>& side);
 
 // True when some edge shared by faces a and b has convexity c.
 bool AnyEdgeBetween(const Model& model, int a, int b, EdgeConvexity c);
