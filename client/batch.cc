@@ -13,10 +13,9 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <thread>
-
-#include <nlohmann/json.hpp>
 
 #include "absl/flags/flag.h"
 #include "absl/strings/ascii.h"
@@ -41,8 +40,8 @@ namespace fs = std::filesystem;
 
 // Face type names in proto enum order, for the CSV header.
 constexpr const char* kFaceTypeColumns[] = {
-    "TRANSITION",  "INNER_WALL",   "INNER_STEP_WALL", "INNER_BOTTOM",     "INNER_PROTRUSION",
-    "OUTER_WALL",  "OUTER_BOTTOM", "FLANGE",          "OUTER_PROTRUSION", "THROUGH_HOLE"};
+    "TRANSITION", "INNER_WALL",   "INNER_STEP_WALL", "INNER_BOTTOM",     "INNER_PROTRUSION",
+    "OUTER_WALL", "OUTER_BOTTOM", "FLANGE",          "OUTER_PROTRUSION", "THROUGH_HOLE"};
 
 // A child past --deadline should have stopped itself; this much later it is killed
 // (embedded OCCT can hang where the recognizer cannot poll the clock).
@@ -106,7 +105,7 @@ struct Child {
 // Starts `shellseg recognize INPUT --json --out JSON ...` with its stderr on a pipe.
 absl::StatusOr<Child> SpawnChild(const std::string& self, const BatchItem& item,
                                  const std::vector<std::string>& forwarded_flags) {
-  std::vector<std::string> args = {self,  "recognize", "--json",
+  std::vector<std::string> args = {self, "recognize", "--json",
                                    absl::StrCat("--out=", item.json_path), "--noprogress"};
   args.insert(args.end(), forwarded_flags.begin(), forwarded_flags.end());
   if (!item.request_id.empty()) args.push_back(absl::StrCat("--request_id=", item.request_id));
@@ -178,8 +177,8 @@ void RunChildren(const std::string& self, const std::vector<std::string>& forwar
     if (show_progress) std::fputs("\r\033[K", stderr);
     if (item.exit_code != kExitOk) {
       ++failed;
-      absl::FPrintF(stderr, "shellseg batch: FAILED %s: %s (exit %d, %s)\n", item.input,
-                    item.error, item.exit_code, ExitCodeName(item.exit_code));
+      absl::FPrintF(stderr, "shellseg batch: FAILED %s: %s (exit %d, %s)\n", item.input, item.error,
+                    item.exit_code, ExitCodeName(item.exit_code));
     }
     if (show_progress) {
       absl::FPrintF(stderr, "[%d/%d] done, %d failed", done, items.size(), failed);
@@ -227,8 +226,8 @@ void RunChildren(const std::string& self, const std::vector<std::string>& forwar
         it->killed_for_deadline = true;
       }
       int wait_status = 0;
-      const pid_t reaped =
-          it->stderr_fd < 0 ? waitpid(it->pid, &wait_status, 0) : waitpid(it->pid, &wait_status, WNOHANG);
+      const pid_t reaped = it->stderr_fd < 0 ? waitpid(it->pid, &wait_status, 0)
+                                             : waitpid(it->pid, &wait_status, WNOHANG);
       if (reaped == it->pid) {
         if (it->stderr_fd >= 0) {
           // The child is gone; whatever is left in the pipe is all there is.
@@ -277,7 +276,8 @@ absl::StatusOr<std::vector<CsvRow>> RowsFromJson(const std::string& json_path) {
     for (const nlohmann::json& c : s.value("face_type_counts", nlohmann::json::array())) {
       const std::string type = c.value("type", "");
       for (size_t i = 0; i < std::size(kFaceTypeColumns); ++i) {
-        if (type == absl::StrCat("FACE_TYPE_", kFaceTypeColumns[i])) row.counts[i] += c.value("count", 0);
+        if (type == absl::StrCat("FACE_TYPE_", kFaceTypeColumns[i]))
+          row.counts[i] += c.value("count", 0);
       }
     }
     const std::string transition_name = s.value("transition_type", "");
@@ -317,8 +317,8 @@ std::string SummaryCsv(std::vector<BatchItem>& items) {
     if (item.exit_code != kExitOk) {
       absl::StrAppend(&csv, CsvField(item.input), ",,,");
       for (size_t i = 0; i < std::size(kFaceTypeColumns); ++i) csv += ",";
-      absl::StrAppendFormat(&csv, ",,,%.1f,%s,%d,%s\n", item.wall_ms,
-                            ExitCodeName(item.exit_code), item.exit_code, CsvField(item.error));
+      absl::StrAppendFormat(&csv, ",,,%.1f,%s,%d,%s\n", item.wall_ms, ExitCodeName(item.exit_code),
+                            item.exit_code, CsvField(item.error));
     }
   }
   return csv;
@@ -327,7 +327,8 @@ std::string SummaryCsv(std::vector<BatchItem>& items) {
 absl::StatusOr<std::string> SelfExecutable() {
   std::error_code error;
   const fs::path self = fs::read_symlink("/proc/self/exe", error);
-  if (error) return absl::InternalError(absl::StrCat("cannot find own executable: ", error.message()));
+  if (error)
+    return absl::InternalError(absl::StrCat("cannot find own executable: ", error.message()));
   return self.string();
 }
 
@@ -343,7 +344,8 @@ absl::StatusOr<std::vector<std::string>> ExpandBatchInputs(
       continue;
     }
     std::vector<std::string> found;
-    for (fs::directory_iterator it(argument, error), end; !error && it != end; it.increment(error)) {
+    for (fs::directory_iterator it(argument, error), end; !error && it != end;
+         it.increment(error)) {
       if (it->is_regular_file() && IsStepFileName(it->path())) found.push_back(it->path().string());
     }
     if (error) {

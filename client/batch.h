@@ -19,12 +19,12 @@ namespace shellseg::cli {
 
 // One input of the batch and what became of it.
 struct BatchItem {
-  std::string input;      // path as found
-  std::string json_path;  // OUT/<stem>.json
-  std::string request_id; // sent to the server; empty: the child makes one
-  int exit_code = -1;     // the child's exit code (kExitServerError if it crashed)
-  std::string error;      // the child's last error line, or how it died
-  double wall_ms = 0;     // the child's wall-clock time
+  std::string input;       // path as found
+  std::string json_path;   // OUT/<stem>.json
+  std::string request_id;  // sent to the server; empty: the child makes one
+  int exit_code = -1;      // the child's exit code (kExitServerError if it crashed)
+  std::string error;       // the child's last error line, or how it died
+  double wall_ms = 0;      // the child's wall-clock time
 };
 
 // Files named on the command line, and the *.step / *.stp files (any case) of

@@ -60,8 +60,8 @@ absl::StatusOr<PartResult> RecognizeEmbedded(const std::string& path,
     try {
       recognition = Recognize(part, *params, hooks);
     } catch (const Standard_Failure& failure) {
-      return absl::InternalError(absl::StrCat("OCCT failed recognizing solid ", solid_index,
-                                              ": ", failure.GetMessageString()));
+      return absl::InternalError(absl::StrCat("OCCT failed recognizing solid ", solid_index, ": ",
+                                              failure.GetMessageString()));
     }
     if (!recognition.ok()) {
       // The recognizer reports a stop requested through `cancelled` as Cancelled;

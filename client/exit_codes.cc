@@ -20,33 +20,53 @@ absl::string_view ExitCodeTable() {
 
 absl::string_view ExitCodeName(int code) {
   switch (code) {
-    case kExitOk: return "ok";
-    case kExitOtherError: return "error";
-    case kExitUsage: return "usage";
-    case kExitFileUnreadable: return "file_unreadable";
-    case kExitBadInput: return "bad_input";
-    case kExitServerUnavailable: return "server_unavailable";
-    case kExitServerError: return "server_error";
-    case kExitDeadline: return "deadline_exceeded";
-    case kExitResourceExhausted: return "resource_exhausted";
-    case kExitCancelled: return "cancelled";
-    case kExitBatchFailures: return "batch_failures";
-    default: return "error";
+    case kExitOk:
+      return "ok";
+    case kExitOtherError:
+      return "error";
+    case kExitUsage:
+      return "usage";
+    case kExitFileUnreadable:
+      return "file_unreadable";
+    case kExitBadInput:
+      return "bad_input";
+    case kExitServerUnavailable:
+      return "server_unavailable";
+    case kExitServerError:
+      return "server_error";
+    case kExitDeadline:
+      return "deadline_exceeded";
+    case kExitResourceExhausted:
+      return "resource_exhausted";
+    case kExitCancelled:
+      return "cancelled";
+    case kExitBatchFailures:
+      return "batch_failures";
+    default:
+      return "error";
   }
 }
 
 int ExitCodeForStatus(const absl::Status& status) {
   switch (status.code()) {
-    case absl::StatusCode::kOk: return kExitOk;
+    case absl::StatusCode::kOk:
+      return kExitOk;
     case absl::StatusCode::kNotFound:
-    case absl::StatusCode::kPermissionDenied: return kExitFileUnreadable;
+    case absl::StatusCode::kPermissionDenied:
+      return kExitFileUnreadable;
     case absl::StatusCode::kInvalidArgument:
-    case absl::StatusCode::kOutOfRange: return kExitBadInput;
-    case absl::StatusCode::kUnavailable: return kExitServerUnavailable;
-    case absl::StatusCode::kDeadlineExceeded: return kExitDeadline;
-    case absl::StatusCode::kResourceExhausted: return kExitResourceExhausted;
-    case absl::StatusCode::kCancelled: return kExitCancelled;
-    default: return kExitServerError;
+    case absl::StatusCode::kOutOfRange:
+      return kExitBadInput;
+    case absl::StatusCode::kUnavailable:
+      return kExitServerUnavailable;
+    case absl::StatusCode::kDeadlineExceeded:
+      return kExitDeadline;
+    case absl::StatusCode::kResourceExhausted:
+      return kExitResourceExhausted;
+    case absl::StatusCode::kCancelled:
+      return kExitCancelled;
+    default:
+      return kExitServerError;
   }
 }
 

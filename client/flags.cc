@@ -35,8 +35,7 @@ ABSL_FLAG(bool, json, false,
 ABSL_FLAG(std::string, out, "",
           "recognize: write the result to this file instead of stdout. "
           "batch: the output directory (required).");
-ABSL_FLAG(bool, progress, true,
-          "Show a progress bar on stderr when stderr is a terminal.");
+ABSL_FLAG(bool, progress, true, "Show a progress bar on stderr when stderr is a terminal.");
 ABSL_FLAG(int, concurrency, 0,
           "batch: parts processed at once. Default 0: the number of CPU cores.");
 ABSL_FLAG(bool, strict, false,
@@ -87,10 +86,9 @@ const std::vector<FlagGroup>& FlagGroups() {
       {"Output", {"json", "out", "progress"}},
       {"batch", {"concurrency", "strict"}},
       {"Recognizer parameters (unset: the paper's default, core/params.h)",
-       {"draft_angle_deg", "inclined_angle_deg", "facing_down_angle_deg",
-        "fillet_max_radius_mm", "hole_max_perimeter_mm", "ridge_max_width_mm",
-        "opening_direction", "linear_deflection_rel", "angular_deflection_deg",
-        "samples_per_face", "smooth_angle_deg", "edge_samples"}},
+       {"draft_angle_deg", "inclined_angle_deg", "facing_down_angle_deg", "fillet_max_radius_mm",
+        "hole_max_perimeter_mm", "ridge_max_width_mm", "opening_direction", "linear_deflection_rel",
+        "angular_deflection_deg", "samples_per_face", "smooth_angle_deg", "edge_samples"}},
   };
   return *groups;
 }
@@ -233,10 +231,14 @@ std::string HelpText(absl::string_view program) {
       "shellseg: recognize the inner and outer faces of injection-molded thin-shell parts\n"
       "(Lai et al., sections 3 and 4).\n\n"
       "Usage:\n"
-      "  ", program, " recognize PART.step [flags]\n"
+      "  ",
+      program,
+      " recognize PART.step [flags]\n"
       "      Recognize every face of the part's solids; print a table, or JSON with --json.\n"
       "      In this process by default; with --server HOST:PORT through shellseg-server.\n"
-      "  ", program, " batch DIR|FILES... --out DIR [flags]\n"
+      "  ",
+      program,
+      " batch DIR|FILES... --out DIR [flags]\n"
       "      Recognize many parts (*.step, *.stp in DIR), --concurrency at a time, each in\n"
       "      its own process: DIR/<part>.json per part plus DIR/summary.csv. A failed part\n"
       "      is listed in summary.csv and on stderr and does not stop the batch.\n\n"

@@ -44,17 +44,17 @@ absl::StatusOr<v1::RecognizeOptions> OptionsFromFlags() {
       ok = absl::SimpleAtod(absl::StripAsciiWhitespace(parts[i]), &xyz[i]);
     }
     if (!ok) {
-      return absl::InvalidArgumentError(absl::StrCat(
-          "--opening_direction: '", *direction, "' is not three numbers X,Y,Z"));
+      return absl::InvalidArgumentError(
+          absl::StrCat("--opening_direction: '", *direction, "' is not three numbers X,Y,Z"));
     }
     options.mutable_opening_direction()->set_x(xyz[0]);
     options.mutable_opening_direction()->set_y(xyz[1]);
     options.mutable_opening_direction()->set_z(xyz[2]);
   }
 
-#define SHELLSEG_SET_IF_GIVEN(field) \
+#define SHELLSEG_SET_IF_GIVEN(field)                                      \
   if (const auto value = absl::GetFlag(FLAGS_##field); value.has_value()) \
-    options.set_##field(*value)
+  options.set_##field(*value)
   SHELLSEG_SET_IF_GIVEN(draft_angle_deg);
   SHELLSEG_SET_IF_GIVEN(inclined_angle_deg);
   SHELLSEG_SET_IF_GIVEN(facing_down_angle_deg);

@@ -29,8 +29,7 @@ void ProgressBar::Update(int solid_index, int solid_count, absl::string_view sta
   }
   // \r and "erase to end of line" redraw in place.
   absl::FPrintF(stderr, "\r\033[K[%s%s] %3d%%  %s  %s", std::string(filled, '#'),
-                std::string(kWidth - filled, '.'), static_cast<int>(f * 100 + 0.5), where,
-                stage);
+                std::string(kWidth - filled, '.'), static_cast<int>(f * 100 + 0.5), where, stage);
   std::fflush(stderr);
   drawn_ = true;
 }

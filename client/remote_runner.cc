@@ -1,15 +1,15 @@
 // Remote mode: one Recognize call per part. A writer thread uploads the options and
 // the file's chunks while this thread reads the answer, so progress shows during
 // long uploads and an early rejection (queue full, too large) ends the upload.
-#include <algorithm>
-#include <map>
-#include <mutex>
-#include <thread>
-
 #include <grpcpp/client_context.h>
 #include <grpcpp/create_channel.h>
 #include <grpcpp/security/credentials.h>
 #include <grpcpp/support/channel_arguments.h>
+
+#include <algorithm>
+#include <map>
+#include <mutex>
+#include <thread>
 
 #include "absl/strings/str_cat.h"
 #include "absl/time/clock.h"
@@ -80,8 +80,8 @@ class ResultCollector {
     std::vector<int> received;
     for (const SolidResult& solid : solids_) received.push_back(solid.summary.solid_index());
     if (received != expected || expected.empty()) {
-      return ContractError(absl::StrCat("got results for ", received.size(),
-                                        " solid(s), expected ", expected.size()));
+      return ContractError(absl::StrCat("got results for ", received.size(), " solid(s), expected ",
+                                        expected.size()));
     }
     return std::move(solids_);
   }
@@ -97,16 +97,17 @@ class ResultCollector {
       result.faces = std::move(it->second);
       pending_.erase(it);
     }
-    std::sort(result.faces.begin(), result.faces.end(),
-              [](const v1::FaceResult& a, const v1::FaceResult& b) { return a.index() < b.index(); });
+    std::sort(
+        result.faces.begin(), result.faces.end(),
+        [](const v1::FaceResult& a, const v1::FaceResult& b) { return a.index() < b.index(); });
     if (static_cast<int>(result.faces.size()) != summary.face_count()) {
       return ContractError(absl::StrCat("solid ", solid, " has ", summary.face_count(),
                                         " faces but ", result.faces.size(), " results"));
     }
     for (size_t i = 0; i < result.faces.size(); ++i) {
       if (result.faces[i].index() != static_cast<int>(i)) {
-        return ContractError(absl::StrCat("solid ", solid, ": face ", i,
-                                          " missing or repeated in the results"));
+        return ContractError(
+            absl::StrCat("solid ", solid, ": face ", i, " missing or repeated in the results"));
       }
     }
     result.summary = std::move(summary);
@@ -129,8 +130,8 @@ absl::Status ServerStatus(const grpc::Status& status) {
     return absl::UnknownError(
         absl::StrCat("server answered ", absl::StatusCodeToString(s.code()), ": ", s.message()));
   }
-  return absl::Status(s.code(), absl::StrCat("server: ", absl::StatusCodeToString(s.code()),
-                                             ": ", s.message()));
+  return absl::Status(
+      s.code(), absl::StrCat("server: ", absl::StatusCodeToString(s.code()), ": ", s.message()));
 }
 
 }  // namespace
@@ -157,9 +158,8 @@ absl::StatusOr<std::shared_ptr<grpc::Channel>> ConnectToServer(const RemoteConfi
 
 absl::StatusOr<PartResult> RecognizeRemote(const std::shared_ptr<grpc::Channel>& channel,
                                            const std::string& path,
-                                           const v1::RecognizeOptions& options,
-                                           size_t chunk_size, absl::Time deadline,
-                                           const ProgressFn& progress) {
+                                           const v1::RecognizeOptions& options, size_t chunk_size,
+                                           absl::Time deadline, const ProgressFn& progress) {
   absl::StatusOr<InputFile> file = InputFile::Open(path);
   if (!file.ok()) return file.status();
 
@@ -209,8 +209,7 @@ absl::StatusOr<PartResult> RecognizeRemote(const std::shared_ptr<grpc::Channel>&
   }
   if (!contract_status.ok()) return contract_status;
   if (!status.ok()) {
-    if (status.error_code() == grpc::StatusCode::DEADLINE_EXCEEDED &&
-        absl::Now() >= deadline) {
+    if (status.error_code() == grpc::StatusCode::DEADLINE_EXCEEDED && absl::Now() >= deadline) {
       return absl::DeadlineExceededError("--deadline passed before the server finished");
     }
     return ServerStatus(status);

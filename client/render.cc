@@ -17,8 +17,7 @@ namespace {
 constexpr int kFaceTypeCount = v1::FaceType_MAX;  // FACE_TYPE_TRANSITION .. THROUGH_HOLE
 
 std::string FaceTypeLabel(int value) {
-  return std::string(EnumSuffix(v1::FaceType_Name(static_cast<v1::FaceType>(value)),
-                                "FACE_TYPE_"));
+  return std::string(EnumSuffix(v1::FaceType_Name(static_cast<v1::FaceType>(value)), "FACE_TYPE_"));
 }
 
 std::string SideLabel(v1::Side side) {
@@ -52,9 +51,11 @@ nlohmann::ordered_json MessageToJson(const google::protobuf::Message& message) {
 
 void RenderSolid(const PartResult& part, const SolidResult& solid, std::string* out) {
   const v1::SolidSummary& s = solid.summary;
-  absl::StrAppendFormat(out, "%s  solid %d of %d  \"%s\"  %d faces, %d edges (unit %s)\n",
-                        part.file, s.solid_index(), s.solid_count(), s.solid_name(),
-                        s.face_count(), s.edge_count(), s.length_unit());
+  absl::StrAppendFormat(out,
+                        "%s  solid %d (of %d in the file)  \"%s\"  "
+                        "%d faces, %d edges (unit %s)\n",
+                        part.file, s.solid_index(), s.solid_count(), s.solid_name(), s.face_count(),
+                        s.edge_count(), s.length_unit());
 
   const std::vector<int> counts = CountsByType(s);
   int total = 0;
@@ -75,9 +76,8 @@ void RenderSolid(const PartResult& part, const SolidResult& solid, std::string* 
   absl::StrAppendFormat(
       out, "  outer bottom type      %s\n",
       EnumSuffix(v1::ConcavityType_Name(s.outer_bottom_type()), "CONCAVITY_TYPE_"));
-  absl::StrAppendFormat(
-      out, "  outer wall type        %s\n",
-      EnumSuffix(v1::ConcavityType_Name(s.outer_wall_type()), "CONCAVITY_TYPE_"));
+  absl::StrAppendFormat(out, "  outer wall type        %s\n",
+                        EnumSuffix(v1::ConcavityType_Name(s.outer_wall_type()), "CONCAVITY_TYPE_"));
   absl::StrAppendFormat(out, "  parting line           %d edges%s\n", s.parting_line_edges_size(),
                         s.parting_line_edges_size() == 0 ? ""
                         : s.parting_line_closed()        ? ", closed"
@@ -120,6 +120,7 @@ void RenderSolid(const PartResult& part, const SolidResult& solid, std::string* 
     stages.push_back(absl::StrFormat("%s %.1f", t.stage(), t.ms()));
     total_ms += t.ms();
   }
+  // The file's read times are shared by its solids; the total includes them.
   absl::StrAppendFormat(out, "  timings (ms)           %s; total %.1f\n",
                         absl::StrJoin(stages, ", "), total_ms);
 }

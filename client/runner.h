@@ -4,12 +4,12 @@
 #ifndef SHELLSEG_CLIENT_RUNNER_H_
 #define SHELLSEG_CLIENT_RUNNER_H_
 
+#include <grpcpp/channel.h>
+
 #include <functional>
 #include <memory>
 #include <string>
 #include <vector>
-
-#include <grpcpp/channel.h>
 
 #include "absl/status/statusor.h"
 #include "absl/strings/string_view.h"
@@ -29,8 +29,7 @@ struct PartResult {
 };
 
 // Told each stage as it starts. `solid_index` is -1 while the file is read.
-using ProgressFn =
-    std::function<void(int solid_index, absl::string_view stage, double fraction)>;
+using ProgressFn = std::function<void(int solid_index, absl::string_view stage, double fraction)>;
 
 // Embedded: ReadWholeFile, LoadStep, SelectSolids, then Recognize per solid.
 // `deadline` bounds the whole run (absl::InfiniteFuture() for none); the
@@ -58,9 +57,8 @@ absl::StatusOr<std::shared_ptr<grpc::Channel>> ConnectToServer(const RemoteConfi
 // reply that breaks the contract.
 absl::StatusOr<PartResult> RecognizeRemote(const std::shared_ptr<grpc::Channel>& channel,
                                            const std::string& path,
-                                           const v1::RecognizeOptions& options,
-                                           size_t chunk_size, absl::Time deadline,
-                                           const ProgressFn& progress);
+                                           const v1::RecognizeOptions& options, size_t chunk_size,
+                                           absl::Time deadline, const ProgressFn& progress);
 
 }  // namespace shellseg::cli
 

@@ -34,8 +34,8 @@ int RunRecognize(const CommandLine& command_line) {
   if (!options.ok()) return Fail(kExitUsage, options.status().message());
   const int64_t chunk_size = absl::GetFlag(FLAGS_chunk_size);
   if (chunk_size < 1 || chunk_size > kMaxChunkSize) {
-    return Fail(kExitUsage, absl::StrFormat("--chunk_size %d is out of range [1, %d]",
-                                            chunk_size, kMaxChunkSize));
+    return Fail(kExitUsage, absl::StrFormat("--chunk_size %d is out of range [1, %d]", chunk_size,
+                                            kMaxChunkSize));
   }
   const absl::Duration deadline_flag = absl::GetFlag(FLAGS_deadline);
   if (deadline_flag <= absl::ZeroDuration()) {
@@ -64,7 +64,8 @@ int RunRecognize(const CommandLine& command_line) {
     config.connect_timeout = absl::GetFlag(FLAGS_connect_timeout);
     if (const std::string ca = absl::GetFlag(FLAGS_tls_ca_cert); !ca.empty()) {
       absl::StatusOr<std::string> pem = ReadWholeFile(ca);
-      if (!pem.ok()) return Fail(kExitUsage, absl::StrCat("--tls_ca_cert: ", pem.status().message()));
+      if (!pem.ok())
+        return Fail(kExitUsage, absl::StrCat("--tls_ca_cert: ", pem.status().message()));
       config.ca_cert_pem = *pem;
     }
     // Check the input before connecting: a missing file is the user's to fix first.

@@ -16,6 +16,7 @@ PACKAGES=(
   prometheus-cpp-dev libcivetweb-dev
   python3 python3-grpcio python3-protobuf python3-grpc-tools
   gnuplot-nox curl
+  openssl util-linux  # CLI TLS test certificates; setpriv --pdeathsig in integration tests
 )
 
 missing=()

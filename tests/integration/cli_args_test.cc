@@ -1,11 +1,11 @@
 // Unit tests of the CLI's pieces that the end-to-end tests reach only partly: the
 // command-line parser, the exit-code mapping, batch's exit rule and input listing.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-
-#include <gmock/gmock.h>
-#include <gtest/gtest.h>
 
 #include "absl/flags/flag.h"
 #include "client/batch.h"
@@ -86,8 +86,9 @@ TEST_F(FlagReset, HelpAndVersion) {
 }
 
 TEST_F(FlagReset, OptionsCarryOnlyTheGivenParameters) {
-  ASSERT_TRUE(Parse({"recognize", "--solids=2,0", "--opening_direction=0,-2,0",
-                     "--draft_angle_deg=5"}).ok());
+  ASSERT_TRUE(
+      Parse({"recognize", "--solids=2,0", "--opening_direction=0,-2,0", "--draft_angle_deg=5"})
+          .ok());
   absl::StatusOr<v1::RecognizeOptions> options = OptionsFromFlags();
   ASSERT_TRUE(options.ok()) << options.status();
   EXPECT_THAT(options->solids(), ElementsAre(2, 0));
@@ -128,13 +129,12 @@ TEST(Batch, ExitRule) {
   EXPECT_EQ(BatchExitCode({Item(kExitOk), Item(kExitBadInput)}, false), kExitOk);
   EXPECT_EQ(BatchExitCode({Item(kExitOk), Item(kExitBadInput)}, true), kExitBatchFailures);
   EXPECT_EQ(BatchExitCode({Item(kExitBadInput), Item(kExitBadInput)}, false), kExitBadInput);
-  EXPECT_EQ(BatchExitCode({Item(kExitBadInput), Item(kExitDeadline)}, false),
-            kExitBatchFailures);
+  EXPECT_EQ(BatchExitCode({Item(kExitBadInput), Item(kExitDeadline)}, false), kExitBatchFailures);
 }
 
 TEST(Batch, ExpandsDirectoriesToTheirStepFilesSorted) {
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / ("shellseg-cli-args-test-" + std::to_string(getpid()));
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                    ("shellseg-cli-args-test-" + std::to_string(getpid()));
   std::filesystem::create_directories(dir);
   for (const char* name : {"b.STP", "a.step", "notes.txt", "c.Step"}) {
     std::ofstream(dir / name) << "x";

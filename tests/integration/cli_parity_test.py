@@ -76,9 +76,10 @@ class ParityTest(unittest.TestCase):
             with self.subTest(part=part):
                 everything = recognize_cli(self, part)
                 count = everything["solids"][0]["summary"]["solid_count"]
-                last = count - 1
-                wanted = sorted({0, last})
-                flag = "--solids=" + ",".join(str(i) for i in wanted)
+                # The last solid only: a strict subset for multi-solid files. Named
+                # twice, since duplicates are to be ignored.
+                wanted = [count - 1]
+                flag = f"--solids={count - 1},{count - 1}"
                 expected = {"solids": [s for s in everything["solids"]
                                        if s["summary"]["solid_index"] in wanted]}
                 for args in ([flag], [flag, f"--server={self.server.address}"]):

@@ -82,11 +82,13 @@ class ServerProcess:
     ready once grpc.health.v1 says SERVING.
     """
 
-    def __init__(self, extra_args=(), workers=2, queue_length=8, startup_timeout_s=60):
+    def __init__(self, extra_args=(), workers=2, queue_length=8, startup_timeout_s=60,
+                 credentials=None):
         self.args = [SERVER, "--listen=127.0.0.1:0", "--metrics_listen=127.0.0.1:0",
                      f"--workers={workers}", f"--queue_length={queue_length}"]
         self.args += list(extra_args)
         self.startup_timeout_s = startup_timeout_s
+        self.credentials = credentials  # grpc.ChannelCredentials for a TLS server
         self.process = None
         self.port = None
         self.log_lines = []
@@ -117,7 +119,9 @@ class ServerProcess:
             self.stop()
             raise RuntimeError("shellseg-server did not start:\n" + "".join(self.log_lines))
         deadline = time.monotonic() + self.startup_timeout_s
-        with grpc.insecure_channel(self.address) as channel:
+        channel = (grpc.secure_channel(self.address, self.credentials) if self.credentials
+                   else grpc.insecure_channel(self.address))
+        with channel:
             stub = health_pb2_grpc.HealthStub(channel)
             while True:
                 try:

@@ -41,11 +41,14 @@ class ServerErrorsTest : public ::testing::Test {
 TestServer* ServerErrorsTest::server_ = nullptr;
 
 TEST_F(ServerErrorsTest, NotStep) {
+  const std::vector<pid_t> workers_before = server_->WorkerPids();
   CallSpec spec;
   spec.step = "solid cube\n  facet normal 0 0 1\nendsolid cube\n";  // an STL, not STEP
   const CallResult r = Call(spec);
   EXPECT_EQ(r.status.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
   EXPECT_THAT(r.status.error_message(), HasSubstr("not a STEP file"));
+  // Rejected input does not cost a worker restart.
+  EXPECT_EQ(server_->WorkerPids(), workers_before);
 }
 
 TEST_F(ServerErrorsTest, EmptyFile) {
