@@ -3,12 +3,12 @@
 //            per concurrent job (jobs cross a socket as in production);
 //   thread:  the in-process alternative, threads calling the same RunJob, where
 //            LoadStep serializes OCCT's non-re-entrant STEP reader with a mutex.
-// Both serialize every response as the server would put it on the wire. Prints
-// jobs/s and latency percentiles per mode and file; the figures are in
-// docs/SERVICE.md.
+// Both serialize every response as the server would put it on the wire. All jobs
+// are queued at once; the figure is completed jobs per second (and the wall time
+// per job and slot, concurrency / throughput). The figures are in docs/SERVICE.md.
 //
-//   shellseg-throughput-bench [--concurrency=N] [--jobs=M] [--modes=process,thread]
-//                             FILE.step...
+//   shellseg-throughput-bench [--concurrency=N] [--jobs=M] [--rounds=R]
+//                             [--modes=process,thread] FILE.step...
 #include <unistd.h>
 
 #include <algorithm>
@@ -36,6 +36,9 @@
 ABSL_FLAG(int, concurrency, 2, "Jobs run at once (workers or threads)");
 ABSL_FLAG(int, jobs, 20, "Jobs per file and mode");
 ABSL_FLAG(std::string, modes, "process,thread", "Comma-separated: process, thread");
+ABSL_FLAG(int, rounds, 3,
+          "Rounds per file; the modes alternate within a round and the median round is "
+          "reported, so load from other processes affects both modes alike");
 
 namespace shellseg {
 namespace {
@@ -45,13 +48,12 @@ struct RunResult {
   std::vector<double> latencies_ms;
   int failures = 0;
   std::string first_error;
+  size_t response_bytes = 0;  // serialized output, the same in both modes
 };
 
-double Percentile(std::vector<double> values, double p) {
-  if (values.empty()) return 0;
+double Median(std::vector<double> values) {
   std::sort(values.begin(), values.end());
-  const size_t i = std::min(values.size() - 1, static_cast<size_t>(p * (values.size() - 1) + 0.5));
-  return values[i];
+  return values.empty() ? 0 : values[values.size() / 2];
 }
 
 // Counts a job's output and wakes the producer when it is done.
@@ -65,6 +67,7 @@ class CountingSink : public JobSink {
   void OnJobDone(const absl::Status& status, const JobStats&) override {
     std::lock_guard<std::mutex> lock(*mu_);
     result_->latencies_ms.push_back(absl::ToDoubleMilliseconds(absl::Now() - started_));
+    result_->response_bytes += bytes_;
     if (!status.ok()) {
       if (result_->failures++ == 0) result_->first_error = std::string(status.message());
     }
@@ -152,6 +155,7 @@ RunResult RunThreadMode(const std::string& step, int concurrency, int jobs) {
         RunJob(v1::RecognizeOptions(), step, &EmitSerialized, &context);
         std::lock_guard<std::mutex> lock(mu);
         result.latencies_ms.push_back(absl::ToDoubleMilliseconds(absl::Now() - job_start));
+        result.response_bytes += context.bytes;
         if (!context.ok && result.failures++ == 0) result.first_error = context.error;
       }
     });
@@ -178,8 +182,9 @@ int Main(int argc, char** argv) {
   const int concurrency = absl::GetFlag(FLAGS_concurrency);
   const int jobs = absl::GetFlag(FLAGS_jobs);
   const std::vector<std::string> modes = absl::StrSplit(absl::GetFlag(FLAGS_modes), ',');
-  std::printf("%-45s %-8s %4s %5s %9s %9s %9s %5s\n", "file", "mode", "conc", "jobs", "jobs/s",
-              "p50_ms", "p95_ms", "fail");
+  const int rounds = std::max(1, absl::GetFlag(FLAGS_rounds));
+  std::printf("%-40s %-8s %4s %5s %6s %9s %12s %5s\n", "file", "mode", "conc", "jobs", "rounds",
+              "jobs/s", "ms/job/slot", "fail");
   for (const char* file : files) {
     std::ifstream in(file, std::ios::binary);
     std::ostringstream contents;
@@ -187,15 +192,27 @@ int Main(int argc, char** argv) {
     const std::string step = contents.str();
     std::string name = file;
     name = name.substr(name.find_last_of('/') + 1);
-    for (const std::string& mode : modes) {
-      RunResult r = mode == "process" ? RunProcessMode(step, concurrency, jobs, SelfExecutable())
-                                      : RunThreadMode(step, concurrency, jobs);
-      std::printf("%-45s %-8s %4d %5d %9.2f %9.1f %9.1f %5d\n", name.c_str(), mode.c_str(),
-                  concurrency, jobs, r.latencies_ms.size() / r.seconds,
-                  Percentile(r.latencies_ms, 0.5), Percentile(r.latencies_ms, 0.95), r.failures);
-      if (r.failures > 0) std::printf("  first error: %s\n", r.first_error.c_str());
-      std::fflush(stdout);
+    std::vector<std::vector<double>> throughput(modes.size());
+    std::vector<int> failures(modes.size(), 0);
+    std::vector<std::string> errors(modes.size());
+    for (int round = 0; round < rounds; ++round) {
+      for (size_t m = 0; m < modes.size(); ++m) {
+        RunResult r = modes[m] == "process"
+                          ? RunProcessMode(step, concurrency, jobs, SelfExecutable())
+                          : RunThreadMode(step, concurrency, jobs);
+        throughput[m].push_back(r.latencies_ms.size() / r.seconds);
+        failures[m] += r.failures;
+        if (r.failures > 0) errors[m] = r.first_error;
+      }
     }
+    for (size_t m = 0; m < modes.size(); ++m) {
+      const double jobs_per_s = Median(throughput[m]);
+      std::printf("%-40s %-8s %4d %5d %6d %9.2f %12.1f %5d\n", name.c_str(), modes[m].c_str(),
+                  concurrency, jobs, rounds, jobs_per_s, concurrency * 1000.0 / jobs_per_s,
+                  failures[m]);
+      if (failures[m] > 0) std::printf("  first error: %s\n", errors[m].c_str());
+    }
+    std::fflush(stdout);
   }
   return 0;
 }

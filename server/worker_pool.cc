@@ -165,6 +165,7 @@ void WorkerPool::Slot::Run() {
 }
 
 absl::Status WorkerPool::Slot::Spawn() {
+  const absl::Time spawn_started = absl::Now();
   int fds[2];
   if (socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, fds) != 0) {
     return absl::InternalError(absl::StrCat("socketpair: ", std::strerror(errno)));
@@ -258,7 +259,10 @@ absl::Status WorkerPool::Slot::Spawn() {
           absl::StrCat("worker ended during start-up: ", DescribeWaitStatus(wait_status)));
     }
   }
-  LogEvent(spdlog::level::debug, "worker_started", {{"slot", id_}, {"pid", pid}});
+  LogEvent(spdlog::level::debug, "worker_started",
+           {{"slot", id_},
+            {"pid", pid},
+            {"start_ms", absl::ToDoubleMilliseconds(absl::Now() - spawn_started)}});
   return absl::OkStatus();
 }
 
@@ -478,12 +482,19 @@ void WorkerPool::Slot::RunJob(const std::shared_ptr<Job>& job) {
     }
   }
   ++jobs_served_;
-  // A failed job may have left OCCT's process-wide state inconsistent; a fresh
-  // worker costs little next to a wrong answer for the next client.
-  if (pid_ >= 0 && (!status.ok() || jobs_served_ >= pool_->config_.worker_max_jobs)) {
+  // The client hears the answer first; replacing the worker is the slot's own
+  // business and does not delay it.
+  pool_->Complete(job, status, stats);
+  // An unexpected failure (an OCCT exception inside recognition, say) may have
+  // left process-wide state inconsistent: replace the worker (~0.3 s) rather than
+  // risk a wrong answer for the next client. Rejected input (INVALID_ARGUMENT)
+  // does not: the reader's state lives in per-call objects, and Interface_Static
+  // is only written at start-up. Crashed, hung and cancelled workers are already
+  // gone.
+  const bool suspect = !status.ok() && !absl::IsInvalidArgument(status);
+  if (pid_ >= 0 && (suspect || jobs_served_ >= pool_->config_.worker_max_jobs)) {
     RetireWorker();
   }
-  pool_->Complete(job, status, stats);
 }
 
 WorkerPool::Ticket::~Ticket() { pool_->Release(); }

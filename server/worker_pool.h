@@ -39,7 +39,8 @@ struct PoolConfig {
   // Longest a job may run in its worker before it is killed (DEADLINE_EXCEEDED).
   absl::Duration job_time_limit = absl::Seconds(120);
   // A worker is replaced after this many jobs, bounding what OCCT's allocator
-  // may accumulate over time. Failed jobs always replace their worker.
+  // may accumulate over time. Jobs failing other than INVALID_ARGUMENT replace
+  // their worker at once.
   int worker_max_jobs = 100;
   // The executable started as `<worker_binary> --worker <server pid>`.
   std::string worker_binary;
