@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,7 @@
 #include <TopTools_IndexedDataMapOfShapeListOfShape.hxx>
 #include <TopoDS.hxx>
 #include <gp_Ax2.hxx>
+#include <gp_Pnt2d.hxx>
 #include <gp_Pln.hxx>
 
 #include "absl/strings/match.h"
@@ -443,14 +445,11 @@ absl::StatusOr<LabeledPart> BuildOuterSparse(int variant, uint32_t seed) {
     } else {
       st = add_feature(
           [&] {
-            // Local frame: X along the wall normal, Z up, Y = Z x X along the wall.
+            // Local frame: X along the wall normal, Z up, Y = Z x X along the wall; the
+            // pad is centred on (fp.u, fp.v).
             const gp_Dir y_dir = gp_Dir(0, 0, 1).Crossed(w.normal);
-            const gp_Pnt corner(
-                w.normal.X() * span.start + y_dir.X() * (fp.u * (y_dir.Dot(w.tangent))) -
-                    y_dir.X() * half_u,
-                w.normal.Y() * span.start + y_dir.Y() * (fp.u * (y_dir.Dot(w.tangent))) -
-                    y_dir.Y() * half_u,
-                fp.v - half_z);
+            const gp_Pnt corner = OnWall(w, span.start, fp.u, fp.v)
+                                      .Translated(gp_Vec(y_dir) * -half_u + gp_Vec(0, 0, -half_z));
             return BRepPrimAPI_MakeBox(gp_Ax2(corner, gp_Dir(0, 0, 1), w.normal), span.length,
                                        2 * half_u, 2 * half_z)
                 .Shape();
@@ -792,9 +791,11 @@ absl::StatusOr<LabeledPart> BuildConcaveBottom(int variant, uint32_t seed) {
   const double recess_y = shell_blocks::HalfExtentAt(recess_plan.half_y, recess_plan, 0, depth);
   const double root_z = depth + 0.4 * t;
   std::vector<Footprint> placed;
+  std::optional<double> rib_x;  // bosses keep off the rib's line
+  const double rib_w = rng.Uniform(1.2, 2.5);
   if (rng.Chance(0.5)) {
     // A rib across the recess (along Y), rooted in the skirt at both ends.
-    const double w = rng.Uniform(1.2, 2.5);
+    const double w = rib_w;
     const double x = rng.Uniform(-0.5, 0.5) * (recess_x - recess_plan.corner_radius - w);
     const double h = rng.Uniform(0.4, 0.8) * depth;
     const double half_y = d.plan.half_y - 0.5 * t;
@@ -807,7 +808,7 @@ absl::StatusOr<LabeledPart> BuildConcaveBottom(int variant, uint32_t seed) {
     if (!rib.ok()) return rib.status();
     part = Fuse(*part, *rib);
     if (!part.ok()) return part.status();
-    placed.push_back({Surface::kBottom, x, 0, 0});  // bosses keep off the rib's line
+    rib_x = x;
   }
   const int bosses = rng.Chance(0.6) ? rng.UniformInt(1, 3) : 0;
   for (int i = 0, attempts = 0; i < bosses && attempts < 40; ++attempts) {
@@ -816,12 +817,8 @@ absl::StatusOr<LabeledPart> BuildConcaveBottom(int variant, uint32_t seed) {
     const double room_y = recess_y - recess_plan.corner_radius - r - 3;
     if (room_x <= 0 || room_y <= 0) break;
     const Footprint fp{Surface::kBottom, rng.Uniform(-room_x, room_x), rng.Uniform(-room_y, room_y), r};
-    bool clash = Overlaps(placed, fp, 3);
-    if (!placed.empty() && placed.front().radius == 0 &&
-        std::abs(fp.u - placed.front().u) < r + 4) {
-      clash = true;
-    }
-    if (clash) continue;
+    if (Overlaps(placed, fp, 3)) continue;
+    if (rib_x.has_value() && std::abs(fp.u - *rib_x) < r + rib_w / 2 + 3) continue;
     const double h = rng.Uniform(0.4, 0.85) * depth;
     absl::StatusOr<LabeledShape> boss = ToolSolid(
         [&] {

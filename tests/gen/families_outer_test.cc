@@ -217,6 +217,32 @@ void ExpectSimpleRimOnTop(const std::vector<Face>& faces, double zmax, double to
   EXPECT_EQ(rims, 1);
 }
 
+// The shell's own faces (paper 3, Fig. 1) have the orientation their type implies: walls
+// upright, outer walls facing away from the part's axis and inner walls towards it,
+// bottoms facing down (outer) or up (inner). Outer walls below `inward_below` may face
+// the axis (the concave walls of a sunken bottom, Fig. 3c).
+void ExpectShellOrientation(const std::vector<Face>& faces, double inward_below) {
+  for (const Face& f : faces) {
+    if (f.label->fillet || !f.planar() || f.label->accepted.size() != 1) continue;
+    const double outward = f.g.normal.X() * f.g.centroid.X() + f.g.normal.Y() * f.g.centroid.Y();
+    switch (f.label->accepted[0]) {
+      case T::kInnerWall:
+        EXPECT_TRUE(f.upright()) << f.index;
+        EXPECT_LT(outward, 0) << "inner wall " << f.index << " faces away from the cavity";
+        break;
+      case T::kOuterWall:
+        EXPECT_TRUE(f.upright()) << f.index;
+        if (f.g.centroid.Z() >= inward_below) {
+          EXPECT_GT(outward, 0) << "outer wall " << f.index << " faces the axis";
+        }
+        break;
+      case T::kInnerBottom: EXPECT_TRUE(f.facing_up()) << f.index; break;
+      case T::kOuterBottom: EXPECT_TRUE(f.facing_down()) << f.index; break;
+      default: break;
+    }
+  }
+}
+
 class GenBFamilyTest : public ::testing::TestWithParam<std::tuple<std::string, int>> {
  protected:
   const LabeledPart& part() { return PartOf(std::get<0>(GetParam()), std::get<1>(GetParam())); }
@@ -240,6 +266,12 @@ TEST_P(GenBFamilyTest, LabelsMatchTheFamilyGeometry) {
   box.Get(x0, y0, z0, x1, y1, z1);
   const double tol = 1e-6 * std::sqrt(box.SquareExtent());
   const std::string& family = p.family;
+  // Concave walls of concave_bottom sit below its sunken bottom (at most 10 mm up).
+  ExpectShellOrientation(faces, family == "concave_bottom" ? z0 + 10.5 : z0 - 1);
+  EXPECT_EQ(CountExactly(p, T::kInnerBottom, /*fillet_only=*/false) -
+                CountExactly(p, T::kInnerBottom, /*fillet_only=*/true),
+            1)
+      << "one plain inner bottom face";
   std::vector<const Face*> plain_transition;
   for (const Face& f : faces) {
     if (!f.label->fillet && IsExactly(*f.label, T::kTransition)) plain_transition.push_back(&f);
