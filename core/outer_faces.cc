@@ -183,6 +183,11 @@ bool UpdateTransition(OuterState& s) {
   if (g_f.empty()) return false;
   for (int f : g_f) {
     if (!s.Is(f, FaceType::kOuterWall)) return false;  // (3)
+    // The first layer is a step's riser, lower than d_w; a full-height outer wall
+    // above an outer rib is not (its rib top would otherwise look like a step face).
+    if (!ctx.IsFillet(f) && ctx.face(f).box.Size().z >= ctx.params.ridge_max_width_mm) {
+      return false;
+    }
   }
   std::set<int> gf(g_f.begin(), g_f.end());
   std::set<int> next;
@@ -193,6 +198,11 @@ bool UpdateTransition(OuterState& s) {
       }
       if (ctx.Theta(a) > ctx.params.inclined_angle_deg) continue;
       if (ctx.face(a).box.max.z < pl_zmin - ctx.params.ridge_max_width_mm) continue;
+      // A step's lower face sits on the wall: below it the material runs down the
+      // wall. An outer rib's top has only the rib's thickness under it.
+      double below = 0;
+      const int under = ctx.rays.ClosestFace(a, RayDir::kNegZ, &below);
+      if (under >= 0 && below < 0.5 * ctx.params.ridge_max_width_mm) continue;
       bool adjacent_to_all = true;  // (4)
       for (int g : g_f) {
         if (ctx.IsFillet(g)) continue;
