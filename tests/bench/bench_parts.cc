@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <sstream>
 
 #include <BRepAlgoAPI_Cut.hxx>
@@ -26,90 +27,108 @@
 namespace shellseg::bench {
 namespace {
 
-// Tray dimensions, mm. The cell pitch leaves 4 mm or more between features so no two
-// tools touch (the general fuse then only cuts each tool against the bottom).
+// Tray dimensions, mm.
 constexpr double kWall = 2.0;
-constexpr double kHeight = 30.0;
-constexpr double kPitch = 12.0;
-constexpr double kBossRadius = 3.5, kBossHeight = 8.0, kBossHoleRadius = 1.5;
-constexpr double kHoleRadius = 2.0;
-constexpr double kRibLength = 8.0, kRibWidth = 1.6, kRibHeight = 6.0;
-// Faces of the plain tray (5 outer, 5 inner, the rim) and per feature cycle.
+constexpr double kHeight = 24.0;
+constexpr double kPitch = 14.0;
+constexpr double kRibThickness = 1.2;
+constexpr double kBossRadius = 3.0, kBossHeight = 8.0;
+constexpr double kBossHoleRadius = 1.5, kBossHoleDepth = 6.0;
+constexpr double kHoleRadius = 1.2;
+// Faces per cell: its bottom, the boss (side, top, hole wall, hole bottom), the
+// cross-rib segment (top, two sides) and a through hole in every fourth cell; plus
+// per row the two sides of its long rib and 11 faces of the bare tray.
+constexpr double kFacesPerCell = 8.25;
 constexpr int kTrayFaces = 11;
-constexpr double kFacesPerCell = 3.0;  // (3 + 1 + 5) / 3
 
 TopoDS_Shape Cylinder(double x, double y, double z0, double z1, double r) {
   return BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(x, y, z0), gp_Dir(0, 0, 1)), r, z1 - z0).Shape();
 }
 
+TopoDS_Shape Box(double x0, double y0, double z0, double x1, double y1, double z1) {
+  return BRepPrimAPI_MakeBox(gp_Pnt(x0, y0, z0), gp_Pnt(x1, y1, z1)).Shape();
+}
+
+// One general fuse (or cut) of `shape` with every tool at once, then the coplanar
+// pieces merged back (UnifySameDomain), so a 2000-face part builds in seconds.
+absl::StatusOr<TopoDS_Shape> Combine(const TopoDS_Shape& shape, const TopTools_ListOfShape& tools,
+                                     bool fuse) {
+  if (tools.IsEmpty()) return shape;
+  TopTools_ListOfShape arguments;
+  arguments.Append(shape);
+  std::unique_ptr<BRepAlgoAPI_BooleanOperation> op;
+  if (fuse) {
+    op = std::make_unique<BRepAlgoAPI_Fuse>();
+  } else {
+    op = std::make_unique<BRepAlgoAPI_Cut>();
+  }
+  op->SetArguments(arguments);
+  op->SetTools(tools);
+  op->Build();
+  if (!op->IsDone()) return absl::InternalError(fuse ? "grid tray: fuse failed" : "grid tray: cut failed");
+  op->SimplifyResult();
+  return op->Shape();
+}
+
 }  // namespace
 
+// Why compartments: a flat bottom carrying every feature would be one face with
+// hundreds of inner loops, which no real housing has and which makes OCCT's own
+// mesher (BRepMesh's Delaunay circle filter) and STEP healing superlinear. Tall long
+// ribs split the cavity into rows and low cross ribs split rows into cells, so each
+// face has a bounded number of loops, as in real ribbed housings.
 absl::StatusOr<std::string> MakeGridTrayStep(int target_faces) {
   if (target_faces < 20) {
     return absl::InvalidArgumentError(absl::StrCat("grid tray needs >= 20 faces, got ",
                                                    target_faces));
   }
-  const int cells = static_cast<int>(std::lround((target_faces - kTrayFaces) / kFacesPerCell));
-  // A 3:2 plan, like most housings.
-  const int cols = std::max(1, static_cast<int>(std::ceil(std::sqrt(cells * 1.5))));
-  const int rows = (cells + cols - 1) / cols;
+  const int cells = std::max(
+      1, static_cast<int>(std::lround((target_faces - kTrayFaces) / (kFacesPerCell + 0.5))));
+  const int rows = std::max(1, static_cast<int>(std::lround(std::sqrt(cells / 1.5))));
+  const int cols = std::max(1, (cells + rows - 1) / rows);
   const double lx = cols * kPitch, ly = rows * kPitch;
+  const double half_rib = kRibThickness / 2, sunk = kWall / 2;
   try {
-    const TopoDS_Shape outer =
-        BRepPrimAPI_MakeBox(gp_Pnt(-kWall, -kWall, 0), lx + 2 * kWall, ly + 2 * kWall, kHeight)
-            .Shape();
-    const TopoDS_Shape cavity =
-        BRepPrimAPI_MakeBox(gp_Pnt(0, 0, kWall), lx, ly, kHeight).Shape();
-    BRepAlgoAPI_Cut tray(outer, cavity);
-    if (!tray.IsDone()) return absl::InternalError("grid tray: cavity cut failed");
-
-    // Features sink half the wall into the bottom so the fuse merges them with it.
+    TopoDS_Shape shape;
+    {
+      BRepAlgoAPI_Cut tray(Box(-kWall, -kWall, 0, lx + kWall, ly + kWall, kHeight),
+                           Box(0, 0, kWall, lx, ly, kHeight + 1));
+      if (!tray.IsDone()) return absl::InternalError("grid tray: cavity cut failed");
+      shape = tray.Shape();
+    }
     TopTools_ListOfShape added, removed;
-    for (int c = 0; c < cells; ++c) {
-      const double x = (c % cols + 0.5) * kPitch, y = (c / cols + 0.5) * kPitch;
-      const double sunk = kWall / 2;
-      switch (c % 3) {
-        case 0:  // hollow boss, its hole through the bottom
-          added.Append(Cylinder(x, y, sunk, kWall + kBossHeight, kBossRadius));
-          removed.Append(Cylinder(x, y, -1, kWall + kBossHeight + 1, kBossHoleRadius));
-          break;
-        case 1:  // through hole
-          removed.Append(Cylinder(x, y, -1, kWall + 1, kHoleRadius));
-          break;
-        default: {  // rib, alternating along X and Y
-          const bool along_x = (c / 3) % 2 == 0;
-          const double dx = along_x ? kRibLength : kRibWidth;
-          const double dy = along_x ? kRibWidth : kRibLength;
-          added.Append(BRepPrimAPI_MakeBox(gp_Pnt(x - dx / 2, y - dy / 2, sunk), dx, dy,
-                                           kWall + kRibHeight - sunk)
-                           .Shape());
+    // Long ribs, full height (their tops join the rim), into the walls at both ends.
+    for (int r = 1; r < rows; ++r) {
+      const double y = r * kPitch;
+      added.Append(Box(-sunk, y - half_rib, sunk, lx + sunk, y + half_rib, kHeight));
+    }
+    int cell = 0;
+    for (int r = 0; r < rows; ++r) {
+      for (int c = 0; c < cols; ++c, ++cell) {
+        const double x = (c + 0.5) * kPitch, y = (r + 0.5) * kPitch;
+        // Half-height cross rib on the cell's +X side, between the long ribs.
+        if (c + 1 < cols) {
+          const double xr = (c + 1) * kPitch;
+          added.Append(Box(xr - half_rib, r * kPitch - half_rib + (r == 0 ? -sunk : 0), sunk,
+                           xr + half_rib, (r + 1) * kPitch + half_rib + (r + 1 == rows ? sunk : 0),
+                           kHeight / 2));
+        }
+        // Boss with a blind hole.
+        const double boss_top = kWall + kBossHeight;
+        added.Append(Cylinder(x, y, sunk, boss_top, kBossRadius));
+        removed.Append(Cylinder(x, y, boss_top - kBossHoleDepth, boss_top + 1, kBossHoleRadius));
+        // A through hole in the cell's corner in every fourth cell.
+        if (cell % 4 == 3) {
+          removed.Append(Cylinder(x - kPitch / 4 - 0.5, y - kPitch / 4 - 0.5, -1, kWall + 1,
+                                  kHoleRadius));
         }
       }
     }
-    TopoDS_Shape shape = tray.Shape();
-    if (!added.IsEmpty()) {
-      BRepAlgoAPI_Fuse fuse;
-      TopTools_ListOfShape arguments;
-      arguments.Append(shape);
-      fuse.SetArguments(arguments);
-      fuse.SetTools(added);
-      fuse.Build();
-      if (!fuse.IsDone()) return absl::InternalError("grid tray: feature fuse failed");
-      fuse.SimplifyResult();  // merge the coplanar bottom pieces back into one face
-      shape = fuse.Shape();
-    }
-    if (!removed.IsEmpty()) {
-      BRepAlgoAPI_Cut cut;
-      TopTools_ListOfShape arguments;
-      arguments.Append(shape);
-      cut.SetArguments(arguments);
-      cut.SetTools(removed);
-      cut.Build();
-      if (!cut.IsDone()) return absl::InternalError("grid tray: hole cut failed");
-      cut.SimplifyResult();
-      shape = cut.Shape();
-    }
-    return WriteStep(shape);
+    absl::StatusOr<TopoDS_Shape> fused = Combine(shape, added, /*fuse=*/true);
+    if (!fused.ok()) return fused.status();
+    absl::StatusOr<TopoDS_Shape> cut = Combine(*fused, removed, /*fuse=*/false);
+    if (!cut.ok()) return cut.status();
+    return WriteStep(*cut);
   } catch (const Standard_Failure& e) {
     return absl::InternalError(absl::StrCat("grid tray: OCCT failure: ", e.GetMessageString()));
   }

@@ -20,11 +20,11 @@ struct BenchFile {
   std::string step;  // the file's bytes
 };
 
-// An open tray (outer box minus cavity, wall 2 mm, opening +Z) whose bottom carries a
-// grid of cells cycling through three features: a hollow boss with a through hole
-// (3 faces), a plain through hole (1 face) and a rib (5 faces). About
-// 11 + 3 x cells faces; the cell count is chosen for `target_faces` (>= 20).
-// Built with one general-fuse and one cut so the build stays fast at 2000 faces.
+// An open tray (outer box minus cavity, wall 2 mm, opening +Z) whose cavity is split
+// into rows by full-height long ribs and into cells by half-height cross ribs; each
+// cell carries a boss with a blind hole and every fourth cell a through hole. About
+// 11 + 8.75 x cells faces, no face with more than a few dozen loops; the cell count is
+// chosen for `target_faces` (>= 20). One general fuse and one cut build it.
 absl::StatusOr<std::string> MakeGridTrayStep(int target_faces);
 
 // The grid trays for each target, in order. Internal error if modelling fails.

@@ -20,6 +20,8 @@
 //   --write_parts=DIR         also write the grid and gen parts as DIR/<set>-<name>.step
 //                             (for the service and memory runs of run_benchmarks.sh)
 // tests/bench/run_benchmarks.sh runs it pinned to one core and writes docs/BENCHMARKS.md.
+#include <time.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -57,6 +59,15 @@ double MsSince(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 
+// CPU time of the whole process (every thread, Embree's TBB workers too), ms. On a
+// shared machine wall time includes waiting for a core; run pinned to one core, the
+// process CPU time is the time the job actually ran.
+double ProcessCpuMs() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return ts.tv_sec * 1e3 + ts.tv_nsec / 1e6;
+}
+
 struct Options {
   std::vector<std::string> sets = {"grid", "gen", "real"};
   std::vector<int> grid_faces = {50, 100, 200, 500, 1000, 2000};
@@ -79,13 +90,17 @@ struct LoadedFile {
 void BM_Stages(benchmark::State& state, Part* part) {
   const Params params;
   std::map<std::string, double> stage_ms;
-  double tessellation_ms = 0, total_ms = 0;
+  double tessellation_ms = 0, total_ms = 0, cpu_ms = 0, wall_ms = 0;
   int64_t runs = 0;
   for (auto _ : state) {
     state.PauseTiming();
     BRepTools::Clean(part->shape);
     state.ResumeTiming();
+    const double cpu0 = ProcessCpuMs();
+    const auto t0 = Clock::now();
     absl::StatusOr<Recognition> result = Recognize(*part, params);
+    cpu_ms += ProcessCpuMs() - cpu0;
+    wall_ms += MsSince(t0);
     if (!result.ok()) {
       state.SkipWithError(std::string(result.status().message()).c_str());
       return;
@@ -103,6 +118,10 @@ void BM_Stages(benchmark::State& state, Part* part) {
   state.counters["total_ms"] = total_ms / runs;
   // The "recognition after load": everything but STEP read and tessellation.
   state.counters["after_load_ms"] = (total_ms - tessellation_ms) / runs;
+  // Share of the wall time the process was on a core (1 on an idle machine); stage
+  // times x cpu_share estimate what they would be without other load.
+  state.counters["cpu_ms"] = cpu_ms / runs;
+  state.counters["cpu_share"] = wall_ms > 0 ? std::min(1.0, cpu_ms / wall_ms) : 1.0;
 }
 
 // Rays the recognizer actually asks: from every face sample along its normal, +Z, -Z
@@ -178,11 +197,13 @@ void BM_Rays(benchmark::State& state, Part* part, int max_rays) {
 void BM_EndToEnd(benchmark::State& state, const LoadedFile* file) {
   const Params params;
   double ours_ms = 0, read_ms = 0, occt_ms = 0, occt_read_ms = 0, occt_mesh_ms = 0;
+  double ours_cpu_ms = 0, occt_cpu_ms = 0;
   int64_t runs = 0;
   for (auto _ : state) {
     // Alternate which side goes first so neither always runs on a warm cache.
     for (int half = 0; half < 2; ++half) {
       if ((half == 0) == (runs % 2 == 0)) {
+        const double cpu0 = ProcessCpuMs();
         const auto t0 = Clock::now();
         absl::StatusOr<LoadedStep> loaded = LoadStep(file->file.step);
         if (!loaded.ok()) {
@@ -198,9 +219,12 @@ void BM_EndToEnd(benchmark::State& state, const LoadedFile* file) {
           benchmark::DoNotOptimize(result->faces.data());
         }
         ours_ms += MsSince(t0);
+        ours_cpu_ms += ProcessCpuMs() - cpu0;
         read_ms += loaded->read_ms + loaded->transfer_ms;
       } else {
+        const double cpu0 = ProcessCpuMs();
         absl::StatusOr<OcctReadAndMeshTimes> occt = OcctReadAndMesh(file->file.step, params);
+        occt_cpu_ms += ProcessCpuMs() - cpu0;
         if (!occt.ok()) {
           state.SkipWithError(std::string(occt.status().message()).c_str());
           return;
@@ -222,6 +246,9 @@ void BM_EndToEnd(benchmark::State& state, const LoadedFile* file) {
   state.counters["occt_read_ms"] = occt_read_ms / runs;
   state.counters["occt_mesh_ms"] = occt_mesh_ms / runs;
   state.counters["ratio"] = ours_ms / occt_ms;
+  state.counters["ours_cpu_ms"] = ours_cpu_ms / runs;
+  state.counters["occt_cpu_ms"] = occt_cpu_ms / runs;
+  state.counters["ratio_cpu"] = ours_cpu_ms / occt_cpu_ms;
 }
 
 // ---------------------------------------------------------------------------------
