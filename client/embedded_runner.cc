@@ -1,5 +1,7 @@
 // Embedded mode: the recognizer runs in this process, and its result is turned into
 // the same proto messages the server sends (proto/convert.h).
+#include <exception>
+
 #include <Standard_Failure.hxx>
 
 #include "absl/strings/str_cat.h"
@@ -35,6 +37,8 @@ absl::StatusOr<PartResult> RecognizeEmbedded(const std::string& path,
     // LoadStep catches OCCT's exceptions itself; this is the last line of defence.
     return absl::InternalError(
         absl::StrCat("OCCT failed reading ", path, ": ", failure.GetMessageString()));
+  } catch (const std::exception& failure) {
+    return absl::InternalError(absl::StrCat("reading ", path, " failed: ", failure.what()));
   }
   if (!file.ok()) return file.status();
   bytes->clear();
@@ -62,6 +66,9 @@ absl::StatusOr<PartResult> RecognizeEmbedded(const std::string& path,
     } catch (const Standard_Failure& failure) {
       return absl::InternalError(absl::StrCat("OCCT failed recognizing solid ", solid_index, ": ",
                                               failure.GetMessageString()));
+    } catch (const std::exception& failure) {
+      return absl::InternalError(
+          absl::StrCat("recognizing solid ", solid_index, " failed: ", failure.what()));
     }
     if (!recognition.ok()) {
       // The recognizer reports a stop requested through `cancelled` as Cancelled;

@@ -13,20 +13,12 @@ ProgressBar::ProgressBar(bool wanted) : enabled_(wanted && isatty(STDERR_FILENO)
 
 ProgressBar::~ProgressBar() { Clear(); }
 
-void ProgressBar::Update(int solid_index, int solid_count, absl::string_view stage,
-                         double fraction) {
+void ProgressBar::Update(int solid_index, absl::string_view stage, double fraction) {
   if (!enabled_) return;
   constexpr int kWidth = 30;
   const double f = std::clamp(fraction, 0.0, 1.0);
   const int filled = static_cast<int>(f * kWidth + 0.5);
-  std::string where;
-  if (solid_index < 0) {
-    where = "file";
-  } else if (solid_count > 0) {
-    where = absl::StrFormat("solid %d/%d", solid_index + 1, solid_count);
-  } else {
-    where = absl::StrFormat("solid %d", solid_index);
-  }
+  const std::string where = solid_index < 0 ? "file" : absl::StrFormat("solid %d", solid_index);
   // \r and "erase to end of line" redraw in place.
   absl::FPrintF(stderr, "\r\033[K[%s%s] %3d%%  %s  %s", std::string(filled, '#'),
                 std::string(kWidth - filled, '.'), static_cast<int>(f * 100 + 0.5), where, stage);

@@ -18,8 +18,9 @@ class ProgressBar {
   ProgressBar& operator=(const ProgressBar&) = delete;
 
   bool enabled() const { return enabled_; }
-  // `solid_index` -1: reading the file; `solid_count` 0 if not known yet.
-  void Update(int solid_index, int solid_count, absl::string_view stage, double fraction);
+  // `solid_index` -1: reading the file. Solids are shown by index, as --solids
+  // names them.
+  void Update(int solid_index, absl::string_view stage, double fraction);
   // Clears the line so that what follows starts at column 0.
   void Clear();
 

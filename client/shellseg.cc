@@ -46,11 +46,10 @@ int RunRecognize(const CommandLine& command_line) {
                                   : absl::Now() + deadline_flag;
 
   ProgressBar bar(absl::GetFlag(FLAGS_progress));
-  int solid_count = options->solids_size();
   ProgressFn progress;
   if (bar.enabled()) {
-    progress = [&bar, &solid_count](int solid, absl::string_view stage, double fraction) {
-      bar.Update(solid, solid_count, stage, fraction);
+    progress = [&bar](int solid, absl::string_view stage, double fraction) {
+      bar.Update(solid, stage, fraction);
     };
   }
 
