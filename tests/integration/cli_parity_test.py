@@ -3,6 +3,9 @@ service with the C++ CLI (`shellseg --server`) and through the service with the
 independent Python client: per-face results and the summary, field by field."""
 
 import json
+import os
+import subprocess
+import sys
 import unittest
 
 import grpc
@@ -88,6 +91,19 @@ class ParityTest(unittest.TestCase):
                     harness.assert_same_result(self, expected, got, f"{args}")
                 python = recognize_python(self.server.address, part, solids=wanted)
                 harness.assert_same_result(self, expected, python, "Python --solids")
+
+    def test_python_client_command_line(self):
+        # The script as a user runs it, with parameters and a solid selection.
+        part = self.parts[-1]
+        script = os.path.join(os.path.dirname(shellseg_client.__file__), "shellseg_client.py")
+        result = subprocess.run(
+            [sys.executable, script, "--server", self.server.address, part, "--chunk-size=1000",
+             "--solids=0", "--param=opening_direction=0,0,-1", "--param=edge_samples=4"],
+            capture_output=True, text=True, timeout=harness.CALL_TIMEOUT_S)
+        self.assertEqual(result.returncode, 0, result.stderr)
+        embedded = recognize_cli(self, part, "--solids=0", "--opening_direction=0,0,-1",
+                                 "--edge_samples=4")
+        harness.assert_same_result(self, embedded, json.loads(result.stdout), "Python script")
 
     def test_table_is_the_same_embedded_and_remote(self):
         part = self.parts[0]
