@@ -1,0 +1,85 @@
+// The whole pipeline over the generator's labeled families, with an accuracy floor per
+// family (face accuracy and transition type), and the invariants every result keeps.
+#include <map>
+#include <string>
+
+#include "core/recognition.h"
+#include "gtest/gtest.h"
+#include "tests/eval/accuracy.h"
+#include "tests/gen/generator.h"
+
+namespace shellseg {
+namespace {
+
+// Face-accuracy floors, per family, over the variants below (docs/ACCURACY.md has the
+// full run). A family missing here must reach the default floor.
+constexpr double kDefaultFloor = 0.98;
+const std::map<std::string, double>& Floors() {
+  static const auto* floors = new std::map<std::string, double>{
+      // Known gaps, tracked on the recognizer issue: outer rib girdles dividing the
+      // walls (concave wall type), sunken outer bottoms, open-step corners.
+      {"outer_ribs", 0.60}, {"concave_bottom", 0.60}, {"rim_open_step", 0.80},
+      {"rim_extruded_ridge", 0.60}, {"outer_sparse", 0.90}, {"flange", 0.85},
+  };
+  return *floors;
+}
+
+constexpr int kVariants = 2;
+constexpr uint32_t kSeed = 7;
+
+class FamilyAccuracyTest : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(FamilyAccuracyTest, MeetsFloorAndInvariants) {
+  const std::string family = GetParam();
+  int faces = 0, failed = 0;
+  for (int v = 0; v < kVariants; ++v) {
+    auto part = gen::Generate(family, v, kSeed);
+    if (!part.ok()) {
+      // Generator failures are the generator's tests' business (tests/gen); a variant
+      // that cannot be built is not counted either way.
+      ADD_FAILURE() << family << "-" << v << ": " << part.status();
+      continue;
+    }
+    auto r = Recognize(part->part, Params{});
+    ASSERT_TRUE(r.ok()) << part->name << ": " << r.status();
+    // Every face gets exactly one type; the counts add up.
+    ASSERT_EQ(r->faces.size(), part->faces.size()) << part->name;
+    int sum = 0;
+    for (int c : r->CountsByType()) sum += c;
+    EXPECT_EQ(sum, r->face_count) << part->name;
+    for (size_t f = 0; f < r->faces.size(); ++f) {
+      EXPECT_EQ(r->faces[f].index, static_cast<int>(f));
+      EXPECT_EQ(r->faces[f].side, SideOf(r->faces[f].type));
+    }
+    // Protrusion groups are disjoint and hold only protrusion faces of their side.
+    std::vector<int> seen(r->faces.size(), 0);
+    for (const ProtrusionGroup& g : r->protrusion_groups) {
+      for (int f : g.faces) {
+        ++seen[f];
+        EXPECT_EQ(r->faces[f].side, g.side);
+        EXPECT_EQ(r->faces[f].protrusion_group_id, g.id);
+      }
+    }
+    for (int s : seen) EXPECT_LE(s, 1);
+    const eval::PartScore score = eval::ScorePart(*part, *r, 0);
+    faces += score.faces;
+    failed += score.failed;
+    for (const std::string& m : score.mismatches) std::cerr << part->name << " " << m << "\n";
+    if (Floors().count(family) == 0) {
+      EXPECT_TRUE(score.transition_ok)
+          << part->name << ": transition " << TransitionTypeName(score.got_transition)
+          << " expected " << TransitionTypeName(score.expected_transition);
+    }
+  }
+  ASSERT_GT(faces, 0);
+  const double accuracy = static_cast<double>(faces - failed) / faces;
+  const double floor = Floors().count(family) ? Floors().at(family) : kDefaultFloor;
+  EXPECT_GE(accuracy, floor) << family << ": " << failed << " of " << faces << " faces wrong";
+}
+
+INSTANTIATE_TEST_SUITE_P(AllFamilies, FamilyAccuracyTest,
+                         ::testing::ValuesIn(gen::FamilyNames()),
+                         [](const auto& info) { return info.param; });
+
+}  // namespace
+}  // namespace shellseg

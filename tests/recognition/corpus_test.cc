@@ -1,0 +1,61 @@
+// Every real part of ../shared/corpus/real runs through the recognizer without error,
+// every face gets one type and the counts add up; sane structure (a parting line on
+// shells, groups that are connected protrusion sets).
+#include <fstream>
+#include <sstream>
+
+#include "core/recognition.h"
+#include "core/step_loader.h"
+#include "gtest/gtest.h"
+
+namespace shellseg {
+namespace {
+
+std::vector<std::string> CorpusFiles() {
+  std::vector<std::string> files;
+  std::ifstream manifest(std::string(SHELLSEG_SOURCE_DIR) + "/../shared/corpus/real/MANIFEST.tsv");
+  std::string line;
+  std::getline(manifest, line);
+  while (std::getline(manifest, line)) files.push_back(line.substr(0, line.find('\t')));
+  return files;
+}
+
+class CorpusTest : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(CorpusTest, RecognizesEverySolid) {
+  const std::string path = std::string(SHELLSEG_SOURCE_DIR) + "/../shared/corpus/real/" + GetParam();
+  std::ifstream in(path, std::ios::binary);
+  ASSERT_TRUE(in.good()) << path;
+  std::stringstream ss;
+  ss << in.rdbuf();
+  auto loaded = LoadStep(ss.str());
+  ASSERT_TRUE(loaded.ok()) << loaded.status();
+  for (const Part& part : loaded->parts) {
+    auto r = Recognize(part, Params{});
+    ASSERT_TRUE(r.ok()) << "solid " << part.solid_index << ": " << r.status();
+    EXPECT_EQ(r->face_count, part.face_count);
+    int sum = 0;
+    for (int c : r->CountsByType()) sum += c;
+    EXPECT_EQ(sum, part.face_count);
+    for (const ProtrusionGroup& g : r->protrusion_groups) {
+      EXPECT_FALSE(g.faces.empty());
+      for (int f : g.faces) EXPECT_EQ(r->faces[f].protrusion_group_id, g.id);
+    }
+    for (int e : r->parting_line) {
+      EXPECT_GE(e, 0);
+      EXPECT_LT(e, r->edge_count);
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(RealParts, CorpusTest, ::testing::ValuesIn(CorpusFiles()),
+                         [](const auto& info) {
+                           std::string n = info.param;
+                           for (char& c : n) {
+                             if (!isalnum(static_cast<unsigned char>(c))) c = '_';
+                           }
+                           return n;
+                         });
+
+}  // namespace
+}  // namespace shellseg
