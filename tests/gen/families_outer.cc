@@ -196,16 +196,16 @@ absl::StatusOr<LabeledShape> Cavity(const ShellDims& d, double bottom_z, double 
 }
 
 std::string SideOrigin(std::string_view what, BlockFace f) {
-  const char* name = "";
+  // Only the four sides carry kSideTag: IsBlockSide must never match a top or bottom.
   switch (f) {
-    case BlockFace::kSideXNeg: name = "-X"; break;
-    case BlockFace::kSideXPos: name = "+X"; break;
-    case BlockFace::kSideYNeg: name = "-Y"; break;
-    case BlockFace::kSideYPos: name = "+Y"; break;
-    case BlockFace::kBottom: name = "bottom"; break;
-    case BlockFace::kTop: name = "top"; break;
+    case BlockFace::kSideXNeg: return absl::StrCat(std::string(what), " ", kSideTag, "-X)");
+    case BlockFace::kSideXPos: return absl::StrCat(std::string(what), " ", kSideTag, "+X)");
+    case BlockFace::kSideYNeg: return absl::StrCat(std::string(what), " ", kSideTag, "-Y)");
+    case BlockFace::kSideYPos: return absl::StrCat(std::string(what), " ", kSideTag, "+Y)");
+    case BlockFace::kBottom: return absl::StrCat(std::string(what), " (bottom)");
+    case BlockFace::kTop: return absl::StrCat(std::string(what), " (top)");
   }
-  return absl::StrCat(std::string(what), " ", kSideTag, name, ")");
+  return std::string(what);
 }
 
 absl::StatusOr<LabeledShape> SlabTool(const ShellDims& d, double z0, double z1,

@@ -147,17 +147,23 @@ absl::StatusOr<LabeledPart> BuildRimStep(int variant, uint32_t seed) {
 // ---- rim_open_step ------------------------------------------------------------------
 // Fig. 2c / 8a: "like a step, but with a sudden jump to become a simple transition in
 // some regions". The rim is lowered to a simple transition all round except along one to
-// three sides, where a tongue on the inner part of the wall stays at full height. The
+// three sides, where a tongue on the inner part of the wall stands at full height. The
 // tongue ends inside the corner fillets, so at every corner the step jumps to the simple
 // transition. Transition faces (4.2.1): the lower rim (G_dtr), the tongue tops (G_ut)
 // and the tongue faces facing away from the cavity: its riser and its ends (G_out). The
-// tongue's inner face is the inner wall carried up (G_in), an inner wall face.
+// tongue's inner face (G_in) is inner wall. Two constructions, as CAD systems make them:
+//  - cut: the rim is cut down around the tongues, so the inner wall face itself rises to
+//    the tongue top;
+//  - lip feature: the rim is cut down everywhere and the tongues are added as separate
+//    solids, so each tongue has its own inner face, coplanar with the inner wall below it
+//    (then no G_in face touches G_dtr, the situation 4.2.1 (b) tests for).
 absl::StatusOr<LabeledPart> BuildRimOpenStep(int variant, uint32_t seed) {
   Rng rng("rim_open_step", variant, seed);
   const ShellDims d = RimShellDims(rng);
   const double t = d.thickness;
   const double ledge = rng.Uniform(0.35, 0.6) * t;  // outer ledge beside the tongue
   const double rise = rng.Uniform(1, 3);
+  const bool lip_feature = rng.Chance(0.5);
   absl::StatusOr<LabeledShape> part = RimShell(d);
   if (!part.ok()) return part.status();
 
@@ -169,20 +175,42 @@ absl::StatusOr<LabeledPart> BuildRimOpenStep(int variant, uint32_t seed) {
   const double end_x = d.plan.half_x - d.plan.corner_radius + 0.5 * inner_corner;
   const double end_y = d.plan.half_y - d.plan.corner_radius + 0.5 * inner_corner;
   const double big = 2 * (d.plan.half_x + d.height + 20);
-  const double z0 = d.height - rise - 1, z1 = d.height + 2;
-  absl::StatusOr<LabeledShape> keep;  // the tongues (inner part of the wall, full height)
-  absl::StatusOr<LabeledShape> inset = shell_blocks::Block(
-      d.plan, ledge, z0, z1, 0, RimToolRoles("tongue riser", "-"));
-  if (!inset.ok()) return inset.status();
+  const double top = d.height, bottom = d.height - rise;
+  // The tongue ring before it is cut to the sides: between the ledge inset and (for a lip
+  // feature) the inner wall; for the cut construction the inner limit is the cavity.
+  absl::StatusOr<LabeledShape> ring;
+  if (lip_feature) {
+    absl::StatusOr<LabeledShape> outer = shell_blocks::Block(
+        d.plan, ledge, bottom, top, 0, [](BlockFace f) {
+          switch (f) {
+            case BlockFace::kTop: return Role(kTransition, "tongue top");
+            case BlockFace::kBottom: return Role(kTransition, "tongue base (on the lower rim)");
+            default: return Role(kTransition, shell_blocks::SideOrigin("tongue riser", f));
+          }
+        });
+    if (!outer.ok()) return outer.status();
+    absl::StatusOr<LabeledShape> inner = shell_blocks::Block(
+        d.plan, t, bottom - 1, top + 1, 0, [](BlockFace f) {
+          return Role(FaceType::kInnerWall, shell_blocks::SideOrigin("tongue inner face", f));
+        });
+    if (!inner.ok()) return inner.status();
+    ring = Cut(*outer, *inner);
+  } else {
+    ring = shell_blocks::Block(d.plan, ledge, bottom - 1, top + 2, 0,
+                               RimToolRoles("tongue riser", "-"));
+  }
+  if (!ring.ok()) return ring.status();
+  absl::StatusOr<LabeledShape> tongues;
   for (int side = 0; side < 4; ++side) {
     if (!(mask & (1 << side))) continue;
     // Span box of the side: the half space beyond the centre, limited along the side.
+    const double z0 = bottom - 2, z1 = top + 3;
     gp_Pnt lo, hi;
     switch (side) {
-      case 0: lo = gp_Pnt(0, -end_y, z0 - 1); hi = gp_Pnt(big, end_y, z1 + 1); break;
-      case 1: lo = gp_Pnt(-big, -end_y, z0 - 1); hi = gp_Pnt(0, end_y, z1 + 1); break;
-      case 2: lo = gp_Pnt(-end_x, 0, z0 - 1); hi = gp_Pnt(end_x, big, z1 + 1); break;
-      default: lo = gp_Pnt(-end_x, -big, z0 - 1); hi = gp_Pnt(end_x, 0, z1 + 1); break;
+      case 0: lo = gp_Pnt(0, -end_y, z0); hi = gp_Pnt(big, end_y, z1); break;
+      case 1: lo = gp_Pnt(-big, -end_y, z0); hi = gp_Pnt(0, end_y, z1); break;
+      case 2: lo = gp_Pnt(-end_x, 0, z0); hi = gp_Pnt(end_x, big, z1); break;
+      default: lo = gp_Pnt(-end_x, -big, z0); hi = gp_Pnt(end_x, 0, z1); break;
     }
     absl::StatusOr<LabeledShape> span;
     try {
@@ -192,23 +220,27 @@ absl::StatusOr<LabeledPart> BuildRimOpenStep(int variant, uint32_t seed) {
       return absl::InternalError(absl::StrCat("tongue span: ", e.GetMessageString()));
     }
     if (!span.ok()) return span.status();
-    // Common(inset, span) = inset - (inset - span).
-    absl::StatusOr<LabeledShape> outside = Cut(*inset, *span);
-    if (!outside.ok()) return outside.status();
-    absl::StatusOr<LabeledShape> tongue = Cut(*inset, *outside);
+    absl::StatusOr<LabeledShape> tongue = Common(*ring, *span);
     if (!tongue.ok()) return tongue.status();
-    keep = keep.ok() ? Fuse(*keep, *tongue) : tongue;
-    if (!keep.ok()) return keep.status();
+    tongues = tongues.ok() ? Fuse(*tongues, *tongue) : tongue;
+    if (!tongues.ok()) return tongues.status();
   }
-  absl::StatusOr<LabeledShape> slab = RimSlab(d, d.height - rise, "lower rim (simple transition)");
+  absl::StatusOr<LabeledShape> slab = RimSlab(d, bottom, "lower rim (simple transition)");
   if (!slab.ok()) return slab.status();
-  absl::StatusOr<LabeledShape> tool = Cut(*slab, *keep);
-  if (!tool.ok()) return tool.status();
-  part = Cut(*part, *tool);
+  if (lip_feature) {
+    part = Cut(*part, *slab);
+    if (!part.ok()) return part.status();
+    part = Fuse(*part, *tongues);
+  } else {
+    absl::StatusOr<LabeledShape> tool = Cut(*slab, *tongues);
+    if (!tool.ok()) return tool.status();
+    part = Cut(*part, *tool);
+  }
   if (!part.ok()) return part.status();
-  // The remaining parts of the original rim face are the tongue tops.
+  // In the cut construction the tongue tops are what is left of the original rim face.
   const double narrow = std::min(ledge, t - ledge);
-  part = FilletBetween(*part, "rim top", "tongue riser", MaybeRadius(rng, 0.5, std::min(narrow, rise)));
+  part = FilletBetween(*part, lip_feature ? "tongue top" : "rim top", "tongue riser",
+                       MaybeRadius(rng, 0.5, std::min(narrow, rise)));
   if (!part.ok()) return part.status();
   part = FilletBetween(*part, "lower rim", "outer wall", MaybeRadius(rng, 0.4, narrow));
   if (!part.ok()) return part.status();

@@ -48,7 +48,7 @@ double HalfExtentAt(double half_at_zero, const Plan& plan, double inset, double 
 // (SideOrigin does).
 absl::StatusOr<LabeledShape> Block(const Plan& plan, double inset, double z0, double z1,
                                    double bottom_radius, const BlockRoleFn& role_of);
-// "<what> (side <+X|-X|+Y|-Y|bottom|top>)".
+// "<what> (side +X)" etc. for the four sides, "<what> (top)" / "<what> (bottom)" else.
 std::string SideOrigin(std::string_view what, BlockFace f);
 bool IsBlockSide(const FaceRole& r);
 
