@@ -162,7 +162,7 @@ def main():
     # ---- analysis ------------------------------------------------------------------
     exponents = {}
     for s in STAGES + ["after_load", "total"]:
-        key = s if s in ("after_load", "total") else s + "_ms"
+        key = s + "_ms"
         exponents[s] = fit_exponent([(faces, r.get(key, 0)) for faces, _, r in grid])
 
     def nearest(d, faces, prefer=("real", "gen", "grid")):
@@ -305,7 +305,7 @@ def main():
     add("| stage | k (ms ~ faces^k) | R^2 | ms at smallest | ms at largest |")
     add("|---|---|---|---|---|")
     for s in STAGES + ["after_load", "total"]:
-        key = s if s in ("after_load", "total") else s + "_ms"
+        key = s + "_ms"
         k, r2 = exponents[s]
         lo = grid[0][2].get(key, 0) if grid else 0
         hi = grid[-1][2].get(key, 0) if grid else 0

@@ -7,7 +7,8 @@
 # Environment: BENCH_REPS (Google Benchmark repetitions, default 3; medians are
 # reported), BENCH_CORE (the core shellseg-bench is pinned to, default 1),
 # BENCH_ROUNDS (service rounds per worker count, default 3), BENCH_SKIP_BUILD=1,
-# BENCH_OUT (raw output directory, default BUILD_DIR/bench-out).
+# BENCH_OUT (raw output directory, default BUILD_DIR/bench-out), BENCH_SUITE_ARGS
+# (extra shellseg-bench flags, e.g. "--sets=grid" for a quick check).
 #
 # Steps: build the bench targets and the server; shellseg-bench pinned to one core
 # (stages, Embree vs OCCT rays, end to end vs OCCT read+mesh); one job's peak memory in
@@ -69,7 +70,8 @@ echo "== shellseg-bench (pinned to core ${core}, ${reps} repetitions)" >&2
 taskset -c "${core}" "${bench}" --corpus_dir="${corpus}" --write_parts="${out}/parts" \
   --benchmark_repetitions="${reps}" --benchmark_min_time=0.2 \
   --benchmark_report_aggregates_only=true \
-  --benchmark_out="${out}/bench.json" --benchmark_out_format=json >"${out}/bench.txt"
+  --benchmark_out="${out}/bench.json" --benchmark_out_format=json ${BENCH_SUITE_ARGS:-} \
+  >"${out}/bench.txt"
 echo "load_after_suite $(cut -d' ' -f1-3 /proc/loadavg)" >"${out}/load.txt"
 
 # --- peak memory of one job in a fresh process --------------------------------------------
