@@ -105,23 +105,10 @@ absl::StatusOr<LabeledShape> MakeBoxShell(const BoxShellParams& p) {
       ThickSolid(*blank, cap, -p.thickness, InnerTwinRole, SimpleRimRole);
   if (!shell.ok()) return shell.status();
   if (!p.fillet_before_shell) {
-    // Outer and inner fillets in one pass each; their roles come from BlendRoles
-    // (inner wall/bottom -> INNER_BOTTOM by 4.3's priority).
-    std::vector<FilletEdge> outer, inner;
-    if (p.vertical_fillet > 0) {
-      for (const TopoDS_Edge& e :
-           EdgesBetween(*shell, FaceType::kOuterWall, FaceType::kOuterWall)) {
-        outer.push_back({e, p.vertical_fillet});
-      }
-    }
-    if (p.bottom_fillet > 0) {
-      for (const TopoDS_Edge& e :
-           EdgesBetween(*shell, FaceType::kOuterWall, FaceType::kOuterBottom)) {
-        outer.push_back({e, p.bottom_fillet});
-      }
-    }
-    shell = FilletEdges(*shell, outer);
-    if (!shell.ok()) return shell.status();
+    // Inner fillets first: an outer fillet of radius r_i + t is only clear of the inner
+    // skin once the inner corner is rounded. Roles come from BlendRoles (inner
+    // wall/bottom -> INNER_BOTTOM by 4.3's priority).
+    std::vector<FilletEdge> inner, outer;
     if (p.inner_vertical_fillet > 0) {
       for (const TopoDS_Edge& e :
            EdgesBetween(*shell, FaceType::kInnerWall, FaceType::kInnerWall)) {
@@ -135,6 +122,20 @@ absl::StatusOr<LabeledShape> MakeBoxShell(const BoxShellParams& p) {
       }
     }
     shell = FilletEdges(*shell, inner);
+    if (!shell.ok()) return shell.status();
+    if (p.vertical_fillet > 0) {
+      for (const TopoDS_Edge& e :
+           EdgesBetween(*shell, FaceType::kOuterWall, FaceType::kOuterWall)) {
+        outer.push_back({e, p.vertical_fillet});
+      }
+    }
+    if (p.bottom_fillet > 0) {
+      for (const TopoDS_Edge& e :
+           EdgesBetween(*shell, FaceType::kOuterWall, FaceType::kOuterBottom)) {
+        outer.push_back({e, p.bottom_fillet});
+      }
+    }
+    shell = FilletEdges(*shell, outer);
     if (!shell.ok()) return shell.status();
   }
   // Rim fillets: every edge between the rim and the outer (resp. inner) side, including

@@ -2,6 +2,7 @@
 // (wrong counts, a face type on the wrong geometry, a hole face not THROUGH_HOLE).
 // They use geometry only to verify labels made from the construction history.
 #include <cmath>
+#include <set>
 
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
@@ -42,7 +43,10 @@ void ExpectBoxShellGeometry(const LabeledPart& part, const BoxShellParams& p,
   int rims = 0, outer_bottoms = 0, inner_bottoms = 0, outer_walls = 0, inner_walls = 0;
   for (int i = 0; i < faces.Extent(); ++i) {
     const FaceLabel& l = part.faces[i];
-    if (l.fillet || (inner_features && IsExactly(l, T::kInnerProtrusion))) continue;
+    if (l.fillet || (inner_features && IsExactly(l, T::kInnerProtrusion)) ||
+        IsExactly(l, T::kThroughHole)) {
+      continue;
+    }
     const testing::FaceGeometry g = GeometryOf(TopoDS::Face(faces(i + 1)));
     if (IsExactly(l, T::kTransition)) {
       ++rims;
@@ -223,12 +227,55 @@ TEST(RibsBossesTest, FeaturesAreInnerProtrusionGroupsBuriedInTheShell) {
     int holes = 0;
     for (const BossSpec& b : plan.layout.bosses) holes += b.hole_radius > 0;
     EXPECT_EQ(hole_faces, 2 * holes) << "a blind hole is its side and its floor";
-    EXPECT_EQ(foot_fillets > 0, plan.foot_fillet > 0);
-    with_foot_fillets += plan.foot_fillet > 0;
+    // Foot fillets only where planned (OCCT may fail to blend some; see AddInnerFeatures).
+    if (plan.foot_fillet == 0) EXPECT_EQ(foot_fillets, 0);
+    with_foot_fillets += foot_fillets > 0;
     with_holes += holes > 0;
   }
   EXPECT_GT(with_foot_fillets, 0);
   EXPECT_GT(with_holes, 0);
+}
+
+TEST(ThroughHolesTest, OpeningFacesAreThroughHoleAndGoThrough) {
+  int across = 0, slots_or_windows = 0;
+  for (int v = 0; v < 4; ++v) {
+    const ThroughHolesPlan plan = PlanThroughHoles(v, kSeed);
+    const LabeledPart* part = testing::CachedPart("through_holes", v, kSeed);
+    ASSERT_NE(part, nullptr);
+    SCOPED_TRACE(part->name);
+    ExpectBoxShellGeometry(*part, plan.box);
+    EXPECT_EQ(testing::CountAccepting(*part, T::kTransition), ExpectedTransitionFaces(plan.box));
+    EXPECT_TRUE(part->protrusion_groups.empty());
+    int expected = 0;
+    for (const HoleSpec& h : plan.holes) {
+      expected += h.ExpectedFaces();
+      across += h.AcrossFaces();
+      slots_or_windows += h.ExpectedFaces() > 1;
+    }
+    EXPECT_EQ(CountExactly(*part, T::kThroughHole), expected);
+    EXPECT_EQ(testing::CountAccepting(*part, T::kThroughHole), expected) << "never in a set";
+    for (size_t i = 0; i < part->faces.size(); ++i) {
+      const FaceLabel& l = part->faces[i];
+      if (!IsExactly(l, T::kThroughHole)) continue;
+      SCOPED_TRACE("face " + std::to_string(i) + " " + l.origin);
+      // Through: the opening's side joins the inner skin to the outer skin.
+      std::set<int> inner, outer;
+      for (int n : Neighbours(*part, static_cast<int>(i))) {
+        const Side side = SideOf(part->faces[n].accepted[0]);
+        if (side == Side::kInner) inner.insert(n);
+        if (side == Side::kOuter) outer.insert(n);
+      }
+      EXPECT_FALSE(inner.empty());
+      EXPECT_FALSE(outer.empty());
+      if (l.origin.find("across") != std::string::npos) {
+        // Across several faces: a wall, its fillet and the next wall or bottom, each side.
+        EXPECT_GE(inner.size(), 2u);
+        EXPECT_GE(outer.size(), 2u);
+      }
+    }
+  }
+  EXPECT_GT(across, 0) << "no tested variant has a hole across several faces";
+  EXPECT_GT(slots_or_windows, 0);
 }
 
 }  // namespace

@@ -26,6 +26,7 @@ const std::vector<Family>& Families() {
   static const std::vector<Family>* const kFamilies = new std::vector<Family>{
       {"open_box", &BuildOpenBox},
       {"ribs_bosses", &BuildRibsBosses},
+      {"through_holes", &BuildThroughHoles},
 #ifdef SHELLSEG_GEN_HAS_OUTER
       {"outer_sparse", &BuildOuterSparse},
       {"outer_ribs", &BuildOuterRibs},

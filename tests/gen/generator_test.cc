@@ -25,8 +25,8 @@ class EveryFamilyTest : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(EveryFamilyTest, VariantsAreWellFormedAndRoundTrip) {
   for (int v = 0; v < kVariants; ++v) {
-    absl::StatusOr<LabeledPart> part = Generate(GetParam(), v, kSeed);
-    ASSERT_TRUE(part.ok()) << part.status();
+    const LabeledPart* part = testing::CachedPart(GetParam(), v, kSeed);
+    ASSERT_NE(part, nullptr);
     EXPECT_EQ(part->name, GetParam() + "-" + std::to_string(v));
     EXPECT_EQ(part->family, GetParam());
     EXPECT_EQ(part->seed, kSeed);
@@ -36,9 +36,9 @@ TEST_P(EveryFamilyTest, VariantsAreWellFormedAndRoundTrip) {
 }
 
 TEST_P(EveryFamilyTest, DeterministicForASeed) {
-  absl::StatusOr<LabeledPart> a = Generate(GetParam(), 0, 5);
-  absl::StatusOr<LabeledPart> b = Generate(GetParam(), 0, 5);
-  ASSERT_TRUE(a.ok()) << a.status();
+  const LabeledPart* a = testing::CachedPart(GetParam(), 0, kSeed);
+  absl::StatusOr<LabeledPart> b = Generate(GetParam(), 0, kSeed);
+  ASSERT_NE(a, nullptr);
   ASSERT_TRUE(b.ok()) << b.status();
   EXPECT_EQ(LabelsToJson(*a), LabelsToJson(*b));
   // EXPECT_TRUE: a failure message of two STEP files would be unreadable.

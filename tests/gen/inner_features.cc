@@ -9,6 +9,7 @@
 #include <BRepPrimAPI_MakeCylinder.hxx>
 #include <Standard_Failure.hxx>
 #include <TopExp.hxx>
+#include <TopTools_IndexedDataMapOfShapeListOfShape.hxx>
 #include <TopTools_IndexedMapOfShape.hxx>
 #include <TopoDS.hxx>
 #include <gp_Ax2.hxx>
@@ -109,20 +110,40 @@ absl::StatusOr<LabeledShape> MakeBoss(const BoxShellParams& p, const TopoDS_Shap
 
 absl::StatusOr<LabeledShape> AddInnerFeatures(const LabeledShape& shell,
                                               const std::vector<LabeledShape>& features,
-                                              double foot_fillet) {
+                                              double foot_fillet, int* filleted_feet) {
+  if (filleted_feet != nullptr) *filleted_feet = 0;
   absl::StatusOr<LabeledShape> s = shell;
   for (const LabeledShape& f : features) {
     s = Fuse(*s, f);
     if (!s.ok()) return s.status();
   }
   if (foot_fillet <= 0) return s;
-  std::vector<FilletEdge> feet;
-  for (FaceType other : {FaceType::kInnerBottom, FaceType::kInnerWall}) {
-    for (const TopoDS_Edge& e : EdgesBetween(*s, FaceType::kInnerProtrusion, other)) {
-      feet.push_back({e, foot_fillet});
+  auto feet = [&](bool bosses_only) {
+    std::vector<FilletEdge> out;
+    TopTools_IndexedDataMapOfShapeListOfShape edge_faces;
+    TopExp::MapShapesAndAncestors(s->shape, TopAbs_EDGE, TopAbs_FACE, edge_faces);
+    for (FaceType other : {FaceType::kInnerBottom, FaceType::kInnerWall}) {
+      for (const TopoDS_Edge& e : EdgesBetween(*s, FaceType::kInnerProtrusion, other)) {
+        bool on_boss = false;
+        for (const TopoDS_Shape& f : edge_faces.FindFromKey(e)) {
+          const FaceRole* r = s->RoleOf(f);
+          on_boss = on_boss || (r != nullptr && r->origin.rfind("boss", 0) == 0);
+        }
+        if (!bosses_only || on_boss) out.push_back({e, foot_fillet});
+      }
+    }
+    return out;
+  };
+  for (bool bosses_only : {false, true}) {
+    const std::vector<FilletEdge> edges = feet(bosses_only);
+    if (edges.empty()) continue;
+    absl::StatusOr<LabeledShape> filleted = FilletEdges(*s, edges);
+    if (filleted.ok()) {
+      if (filleted_feet != nullptr) *filleted_feet = static_cast<int>(edges.size());
+      return filleted;
     }
   }
-  return FilletEdges(*s, feet);
+  return s;
 }
 
 InnerLayout RandomInnerLayout(const BoxShellParams& p, int ribs_x, int ribs_y, int bosses,

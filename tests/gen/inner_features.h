@@ -45,9 +45,12 @@ absl::StatusOr<LabeledShape> MakeBoss(const BoxShellParams& p, const TopoDS_Shap
 
 // Fuses every feature into `shell`, then (radius > 0) fillets the feet of the features:
 // every edge between an INNER_PROTRUSION face and an INNER_BOTTOM or INNER_WALL face.
+// OCCT cannot always blend rib feet where ribs cross other fillets; then only the boss
+// feet are filleted, and if that fails too, none (deterministic for the same input).
+// `filleted_feet` (optional) receives how many foot edges were filleted.
 absl::StatusOr<LabeledShape> AddInnerFeatures(const LabeledShape& shell,
                                               const std::vector<LabeledShape>& features,
-                                              double foot_fillet);
+                                              double foot_fillet, int* filleted_feet = nullptr);
 
 // Random rib grid and bosses for a box shell: `ribs_x` ribs along X, `ribs_y` along Y
 // (spread over the cavity), `bosses` bosses placed clear of the ribs and walls. Bosses

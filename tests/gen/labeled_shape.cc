@@ -318,6 +318,12 @@ absl::StatusOr<LabeledShape> FilletEdges(const LabeledShape& s,
                                               " faulty contour(s))"));
     }
     const TopoDS_Shape result = fillet.Shape();
+    // MakeFillet can report success on a self-intersecting result (e.g. a fillet chain
+    // running into a sharp corner); callers may retry with other edges.
+    if (!BRepCheck_Analyzer(result).IsValid()) {
+      return absl::InternalError(absl::StrCat("FilletEdges: fillet of ", edges.size(),
+                                              " edge(s) gave an invalid solid"));
+    }
     const TopTools_IndexedMapOfShape result_faces = FaceMap(result);
     FaceRoleMap roles;
     if (absl::Status st = CarryRoles(s, fillet, result_faces, "FilletEdges", &roles);

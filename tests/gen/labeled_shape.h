@@ -126,6 +126,7 @@ struct FilletEdge {
 // Constant-radius fillets. The role of each fillet face comes from the two faces its
 // edge separates in the input (BlendRoles); vertex-blend faces combine the roles of all
 // faces around the vertex. `blend` may override BlendRoles for a family's special case.
+// Fails if OCCT cannot build the fillets or the result is not a valid solid.
 using BlendFn = std::function<absl::StatusOr<FaceRole>(const FaceRole&, const FaceRole&)>;
 absl::StatusOr<LabeledShape> FilletEdges(const LabeledShape& s,
                                          const std::vector<FilletEdge>& edges,

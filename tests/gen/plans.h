@@ -5,6 +5,10 @@
 #define SHELLSEG_TESTS_GEN_PLANS_H_
 
 #include <cstdint>
+#include <vector>
+
+#include <gp_Dir.hxx>
+#include <gp_Pnt.hxx>
 
 #include "tests/gen/box_shell.h"
 #include "tests/gen/inner_features.h"
@@ -19,6 +23,36 @@ struct RibsBossesPlan {
   double foot_fillet = 0;  // fillet radius at the feet of ribs and bosses (0 = none)
 };
 RibsBossesPlan PlanRibsBosses(int variant, uint32_t seed);
+
+// An opening through the shell (paper 3: holes, incl. "holes that lie across multiple
+// faces"). Every face the tool leaves in the part is THROUGH_HOLE.
+struct HoleSpec {
+  enum class Kind {
+    kBottomRound,   // round hole in the flat inner/outer bottom
+    kBottomSlot,    // stadium slot in the bottom
+    kWallRound,     // round hole in a flat side wall
+    kWallWindow,    // rectangular window in a side wall
+    kEdgeRound,     // round hole through the wall/bottom edge and its fillets
+    kCornerRound,   // round hole through a vertical corner and its fillets
+  };
+  Kind kind = Kind::kBottomRound;
+  gp_Pnt center;     // a point on the axis inside the wall
+  gp_Dir axis;       // through the wall, pointing outwards
+  double radius = 2;           // round: radius; slot: end radius
+  double length = 0;           // slot: centre distance of the ends; window: width
+  double height = 0;           // window: height (along Z)
+  double reach = 10;           // the tool spans center -/+ reach along the axis
+  double clearance = 5;        // radius of the region the hole occupies (placement)
+  // THROUGH_HOLE faces the tool leaves: 1 for a round hole, 4 for a slot or a window.
+  int ExpectedFaces() const { return kind == Kind::kBottomSlot || kind == Kind::kWallWindow ? 4 : 1; }
+  // Whether the opening crosses several shell faces (edge and corner holes).
+  bool AcrossFaces() const { return kind == Kind::kEdgeRound || kind == Kind::kCornerRound; }
+};
+struct ThroughHolesPlan {
+  BoxShellParams box;
+  std::vector<HoleSpec> holes;
+};
+ThroughHolesPlan PlanThroughHoles(int variant, uint32_t seed);
 
 }  // namespace shellseg::gen
 
