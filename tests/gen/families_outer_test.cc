@@ -441,6 +441,44 @@ TEST_P(GenBDeterminismTest, SameSeedSameBytesOtherVariantOtherPart) {
 
 INSTANTIATE_TEST_SUITE_P(AllFamilies, GenBDeterminismTest, ::testing::ValuesIn(GenBFamilies()));
 
+// rim_open_step is built two ways (families_rim.cc); both must occur, and the lip-feature
+// way must give the situation 4.2.1 (b) describes: the inner faces next to the tongue tops
+// (G_in) touch no face of the lower rim (G_dtr), while the tongue's outward faces (G_out)
+// all do.
+TEST(GenBRimOpenStep, BothConstructionsAndTheLipFeatureMatches421b) {
+  bool cut_seen = false, lip_seen = false;
+  for (int v = 0; v < 8 && !(cut_seen && lip_seen); ++v) {
+    const LabeledPart& p = PartOf("rim_open_step", v);
+    ASSERT_FALSE(p.name.empty());
+    SCOPED_TRACE(p.name);
+    bool lip = false;
+    for (const FaceLabel& l : p.faces) lip = lip || absl::StartsWith(l.origin, "tongue inner face");
+    (lip ? lip_seen : cut_seen) = true;
+    if (!lip) continue;
+    const std::vector<std::set<int>> neighbours = Neighbours(p);
+    auto is = [&](int f, const char* origin_prefix) {
+      return !p.faces[f].fillet && absl::StartsWith(p.faces[f].origin, origin_prefix);
+    };
+    int tops = 0;
+    for (size_t top = 0; top < p.faces.size(); ++top) {
+      if (!is(top, "tongue top")) continue;
+      ++tops;
+      for (int n : neighbours[top]) {
+        bool touches_lower_rim = false;
+        for (int m : neighbours[n]) touches_lower_rim = touches_lower_rim || is(m, "lower rim");
+        if (IsExactly(p.faces[n], T::kInnerWall)) {
+          EXPECT_FALSE(touches_lower_rim) << "G_in face " << n << " touches G_dtr";
+        } else if (is(n, "tongue riser") || is(n, "tongue end")) {
+          EXPECT_TRUE(touches_lower_rim) << "G_out face " << n << " does not touch G_dtr";
+        }
+      }
+    }
+    EXPECT_GE(tops, 1);
+  }
+  EXPECT_TRUE(cut_seen);
+  EXPECT_TRUE(lip_seen);
+}
+
 TEST(GenBFamilies, AreInTheFamilyTable) {
   const std::vector<std::string> names = FamilyNames();
   for (const std::string& f : GenBFamilies()) {
