@@ -222,7 +222,12 @@ void RecognizeProtrusions(InnerState& s) {
     bool protrusion = false;
     for (int f : g) {
       const int fc = ctx.rays.ClosestFace(f, RayDir::kAntiNormal);
-      if (fc >= 0 && (s.Inner(fc) || ctx.holes.IsHoleFace(fc))) protrusion = true;
+      // A blind hole behind (a boss's bore) marks a protrusion; a through hole behind
+      // a bottom blend is only an opening in the shell.
+      if (fc >= 0 && (s.Inner(fc) || (ctx.holes.IsHoleFace(fc) &&
+                                      !ctx.holes.IsThroughHoleFace(fc)))) {
+        protrusion = true;
+      }
     }
     FaceType result = FaceType::kInnerProtrusion;
     if (!protrusion) {
@@ -231,18 +236,16 @@ void RecognizeProtrusions(InnerState& s) {
       if (g.size() < 2) {
         k = true;
       } else {
-        int escaping = -1;
+        // (f)-(g): with several faces that see out, any of them lying next to a bottom
+        // (also across a blend, as a corner blend does) sets k.
+        bool any_escaping = false;
         for (int f : g) {
-          if (!ctx.rays.Hits(f, RayDir::kNormal)) {
-            escaping = f;
-            break;
-          }
+          if (ctx.rays.Hits(f, RayDir::kNormal)) continue;
+          any_escaping = true;
+          for (int a : ctx.across_fillets[f]) k |= s.Is(a, FaceType::kInnerBottom);
+          for (int a : ctx.model.VertexNeighbours(f)) k |= s.Is(a, FaceType::kInnerBottom);
         }
-        if (escaping < 0) {
-          k = true;
-        } else {
-          for (int a : ctx.face(escaping).adjacent) k |= s.Is(a, FaceType::kInnerBottom);
-        }
+        if (!any_escaping) k = true;
       }
       if (k) {
         bool wall_neighbour = false;

@@ -317,11 +317,9 @@ void RecognizeFlanges(OuterState& s, const std::set<int>& max_gb) {
   const double d_z = std::min(0.5 * ctx.model.box().Size().z,
                               4.0 * EstimateShellThickness(ctx, s.sep.side));
   std::set<int> flange, candidate;
-  auto points_of = [&](int f) {
-    // One point for faces of at most 4 edges, two otherwise.
-    const size_t want = ctx.face(f).edges.size() <= 4 ? 1 : 2;
-    return std::min(want, ctx.face(f).samples.size());
-  };
+  // The paper casts one line from faces of at most 4 edges and two from others; every
+  // sample is cast here (a rim ring's first point may sit over the wall, not the lip).
+  auto points_of = [&](int f) { return ctx.face(f).samples.size(); };
   for (int t = 0; t < ctx.FaceCount(); ++t) {
     if (!s.IsTransition(t)) continue;
     const auto& hits = ctx.rays.SampleHits(t, RayDir::kNegZ);

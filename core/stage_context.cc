@@ -115,13 +115,14 @@ bool ConnectedWith(const StageContext& ctx, int a, int b, EdgeConvexity want) {
   for (int e : ctx.model.EdgesBetween(a, b)) {
     const EdgeInfo& ei = ctx.model.edge(e);
     if (ei.convexity == want) return true;
-    if (ei.convexity == EdgeConvexity::kSmooth) {
-      for (int f : {a, b}) {
-        if (ctx.IsFillet(f) &&
-            ctx.fillets.Of(f).convex == (want == EdgeConvexity::kConvex)) {
-          return true;
-        }
-      }
+    if (ei.convexity != EdgeConvexity::kSmooth) continue;
+    // A tangent edge onto a blend counts as the convexity of the blend: a recognized
+    // fillet says so itself; a blend above r_max (no fillet) by how its normals spread.
+    for (int f : {a, b}) {
+      if (ctx.face(f).surface == SurfaceKind::kPlane) continue;
+      const bool convex =
+          ctx.IsFillet(f) ? ctx.fillets.Of(f).convex : BulgesOutward(ctx.model, f);
+      if (convex == (want == EdgeConvexity::kConvex)) return true;
     }
   }
   return false;
