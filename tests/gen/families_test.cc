@@ -33,7 +33,8 @@ void ExpectOriginNamesSide(const std::string& origin, const gp_Dir& normal, int 
 }
 
 // Geometry of the plain (non-fillet) faces of a box shell built from `p`. With
-// `inner_features`, faces of ribs/bosses are skipped and the inner bottom may be split.
+// `inner_features`, faces of ribs/bosses/step layers are skipped and the inner bottom may
+// be split.
 void ExpectBoxShellGeometry(const LabeledPart& part, const BoxShellParams& p,
                             bool inner_features = false) {
   SCOPED_TRACE(part.name);
@@ -43,7 +44,9 @@ void ExpectBoxShellGeometry(const LabeledPart& part, const BoxShellParams& p,
   int rims = 0, outer_bottoms = 0, inner_bottoms = 0, outer_walls = 0, inner_walls = 0;
   for (int i = 0; i < faces.Extent(); ++i) {
     const FaceLabel& l = part.faces[i];
-    if (l.fillet || (inner_features && IsExactly(l, T::kInnerProtrusion)) ||
+    if (l.fillet ||
+        (inner_features &&
+         (IsExactly(l, T::kInnerProtrusion) || IsExactly(l, T::kInnerStepWall))) ||
         IsExactly(l, T::kThroughHole)) {
       continue;
     }
@@ -276,6 +279,59 @@ TEST(ThroughHolesTest, OpeningFacesAreThroughHoleAndGoThrough) {
   }
   EXPECT_GT(across, 0) << "no tested variant has a hole across several faces";
   EXPECT_GT(slots_or_windows, 0);
+}
+
+TEST(StepWallTest, LayersBelowTheLedgesAreStepWalls) {
+  int two_ledges = 0;
+  for (int v = 0; v < 4; ++v) {
+    const StepWallPlan plan = PlanStepWall(v, kSeed);
+    const LabeledPart* part = testing::CachedPart("step_wall", v, kSeed);
+    ASSERT_NE(part, nullptr);
+    SCOPED_TRACE(part->name);
+    const BoxShellParams& p = plan.box;
+    ExpectBoxShellGeometry(*part, p, /*inner_features=*/true);
+    EXPECT_EQ(testing::CountAccepting(*part, T::kTransition), ExpectedTransitionFaces(p));
+    EXPECT_EQ(testing::CountAccepting(*part, T::kInnerProtrusion), 0);
+    EXPECT_TRUE(part->protrusion_groups.empty());
+    two_ledges += plan.ledges.size() == 2;
+    const double tol = 1e-6 * (p.length + p.width + p.height);
+    const double sin_draft = std::sin(p.draft_deg * M_PI / 180);
+    const TopTools_IndexedMapOfShape faces = FaceMapOf(*part);
+    std::vector<int> ledges(plan.ledges.size(), 0), layers(plan.ledges.size(), 0);
+    for (int i = 0; i < faces.Extent(); ++i) {
+      const FaceLabel& l = part->faces[i];
+      if (l.fillet) continue;
+      SCOPED_TRACE("face " + std::to_string(i) + " " + l.origin);
+      const testing::FaceGeometry g = GeometryOf(TopoDS::Face(faces(i + 1)));
+      if (IsExactly(l, T::kInnerWall)) {
+        // The upper layer: entirely above the first ledge.
+        EXPECT_GT(g.centroid.Z(), plan.ledges[0].z);
+      }
+      if (!IsExactly(l, T::kInnerStepWall)) continue;
+      bool known = false;
+      for (size_t k = 0; k < plan.ledges.size(); ++k) {
+        const double below = k + 1 < plan.ledges.size() ? plan.ledges[k + 1].z : p.thickness;
+        if (l.origin == "ledge " + std::to_string(k + 1)) {
+          known = true;
+          ++ledges[k];
+          EXPECT_NEAR(g.normal.Z(), 1, 1e-9) << "a ledge faces up";
+          EXPECT_NEAR(g.centroid.Z(), plan.ledges[k].z, tol);
+        } else if (l.origin == "step-wall layer " + std::to_string(k + 2)) {
+          known = true;
+          ++layers[k];
+          EXPECT_NEAR(g.normal.Z(), sin_draft, 1e-6) << "drafted like the walls";
+          EXPECT_LT(g.centroid.Z(), plan.ledges[k].z);
+          EXPECT_GT(g.centroid.Z(), below);
+        }
+      }
+      EXPECT_TRUE(known);
+    }
+    for (size_t k = 0; k < plan.ledges.size(); ++k) {
+      EXPECT_EQ(ledges[k], 1) << "one ring-shaped ledge face per step";
+      EXPECT_EQ(layers[k], 4) << "four drafted sides per lower layer";
+    }
+  }
+  EXPECT_GT(two_ledges, 0) << "no tested variant has three wall layers";
 }
 
 }  // namespace

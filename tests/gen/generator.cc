@@ -27,6 +27,7 @@ const std::vector<Family>& Families() {
       {"open_box", &BuildOpenBox},
       {"ribs_bosses", &BuildRibsBosses},
       {"through_holes", &BuildThroughHoles},
+      {"step_wall", &BuildStepWall},
 #ifdef SHELLSEG_GEN_HAS_OUTER
       {"outer_sparse", &BuildOuterSparse},
       {"outer_ribs", &BuildOuterRibs},

@@ -192,11 +192,7 @@ absl::Status LabeledShape::Validate(std::string_view context_view) const {
   return absl::OkStatus();
 }
 
-std::vector<TopoDS_Edge> EdgesBetween(const LabeledShape& s, FaceType a, FaceType b) {
-  auto accepts = [](const FaceRole* r, FaceType t) {
-    return r != nullptr && std::find(r->accepted.begin(), r->accepted.end(), t) !=
-                               r->accepted.end();
-  };
+std::vector<TopoDS_Edge> EdgesWhere(const LabeledShape& s, const EdgePredicate& pred) {
   TopTools_IndexedDataMapOfShapeListOfShape edge_faces;
   TopExp::MapShapesAndAncestors(s.shape, TopAbs_EDGE, TopAbs_FACE, edge_faces);
   std::vector<TopoDS_Edge> out;
@@ -205,11 +201,19 @@ std::vector<TopoDS_Edge> EdgesBetween(const LabeledShape& s, FaceType a, FaceTyp
     if (faces.Extent() != 2 || faces.First().IsSame(faces.Last())) continue;  // seams
     const FaceRole* r1 = s.RoleOf(faces.First());
     const FaceRole* r2 = s.RoleOf(faces.Last());
-    if ((accepts(r1, a) && accepts(r2, b)) || (accepts(r1, b) && accepts(r2, a))) {
-      out.push_back(TopoDS::Edge(edge_faces.FindKey(i)));
-    }
+    if (r1 == nullptr || r2 == nullptr) continue;
+    if (pred(*r1, *r2) || pred(*r2, *r1)) out.push_back(TopoDS::Edge(edge_faces.FindKey(i)));
   }
   return out;
+}
+
+std::vector<TopoDS_Edge> EdgesBetween(const LabeledShape& s, FaceType a, FaceType b) {
+  auto accepts = [](const FaceRole& r, FaceType t) {
+    return std::find(r.accepted.begin(), r.accepted.end(), t) != r.accepted.end();
+  };
+  return EdgesWhere(s, [&](const FaceRole& r1, const FaceRole& r2) {
+    return accepts(r1, a) && accepts(r2, b);
+  });
 }
 
 absl::StatusOr<LabeledShape> LabelShape(const TopoDS_Shape& shape, const RoleOfFace& role_of) {

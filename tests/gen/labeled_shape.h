@@ -84,6 +84,10 @@ struct LabeledShape {
 // `b` (in either order), in TopExp::MapShapes order. Families pick the edges to fillet
 // with it: the edge's meaning comes from the roles, i.e. from the construction.
 std::vector<TopoDS_Edge> EdgesBetween(const LabeledShape& s, FaceType a, FaceType b);
+// Edges of `s` whose two (distinct) faces' roles satisfy `pred` (called as (r1, r2) and,
+// if false, (r2, r1)). For selections finer than types, e.g. by a feature's origin.
+using EdgePredicate = std::function<bool(const FaceRole&, const FaceRole&)>;
+std::vector<TopoDS_Edge> EdgesWhere(const LabeledShape& s, const EdgePredicate& pred);
 
 // Labels every face of a freshly built shape (a primitive, prism, revol...) by asking
 // `role_of`, which knows each face's role from the construction (e.g. BRepPrimAPI_MakeBox

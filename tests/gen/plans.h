@@ -54,6 +54,22 @@ struct ThroughHolesPlan {
 };
 ThroughHolesPlan PlanThroughHoles(int variant, uint32_t seed);
 
+// A multi-layer inner wall (paper Fig. 1b): the upper layer is INNER_WALL; below each
+// ledge the inner side is an INNER_STEP_WALL layer. Each ledge is a ring of material
+// added inside the shell's lower part, so the outer skin stays a plain drafted box.
+struct StepLedge {
+  double z = 10;          // height of the ledge (its upward face)
+  double inset = 2;       // distance from the inner wall to the layer below, at the ledge
+  double corner_radius = 1;  // vertical corner radius of the layer below
+};
+struct StepWallPlan {
+  BoxShellParams box;
+  std::vector<StepLedge> ledges;  // top to bottom: z and inset grow downwards / inwards
+  double concave_fillet = 0;  // ledge / wall above, lowest layer / bottom (0 = sharp)
+  double convex_fillet = 0;   // ledge / its own layer below (0 = sharp)
+};
+StepWallPlan PlanStepWall(int variant, uint32_t seed);
+
 }  // namespace shellseg::gen
 
 #endif  // SHELLSEG_TESTS_GEN_PLANS_H_
