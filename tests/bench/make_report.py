@@ -125,13 +125,15 @@ def main():
                         f"{r['cpu_share']:.3f}", f"{r['cpu_ms']:.3f}"])
     with open(os.path.join(data_dir, "rays.csv"), "w", newline="") as f:
         w = csv.writer(f)
-        w.writerow(["part", "faces", "rays", "embree_us_per_ray", "occt_us_per_ray", "speedup",
-                    "same_face_share", "bvh_build_ms", "occt_load_ms"])
+        w.writerow(["part", "faces", "triangles", "rays", "embree_us_per_ray", "occt_us_per_ray",
+                    "speedup", "same_face_share", "bvh_build_ms", "occt_load_ms",
+                    "occt_failed_rays"])
         for name, r in by_faces(rays):
-            w.writerow([name, int(r["faces"]), int(r["rays"]), f"{r['embree_us_per_ray']:.4f}",
-                        f"{r['occt_us_per_ray']:.2f}", f"{r['speedup']:.1f}",
-                        f"{r['same_face_share']:.3f}", f"{r['bvh_build_ms']:.2f}",
-                        f"{r['occt_load_ms']:.2f}"])
+            w.writerow([name, int(r["faces"]), int(r.get("triangles", 0)), int(r["rays"]),
+                        f"{r['embree_us_per_ray']:.4f}", f"{r['occt_us_per_ray']:.2f}",
+                        f"{r['speedup']:.1f}", f"{r['same_face_share']:.3f}",
+                        f"{r['bvh_build_ms']:.2f}", f"{r['occt_load_ms']:.2f}",
+                        int(r.get("occt_failed_rays", 0))])
     with open(os.path.join(data_dir, "e2e.csv"), "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(["file", "faces", "solids", "bytes", "ours_ms", "step_read_ms", "occt_ms",
@@ -324,10 +326,12 @@ def main():
         "share of rays whose first face agrees (differences are rays grazing an edge or a "
         "tessellation chord). Scene/intersector set-up is not in the per-ray figures.")
     add("")
-    add("| part | faces | rays | Embree us/ray | OCCT us/ray | speedup | same face | BVH build ms | OCCT Load ms |")
-    add("|---|---|---|---|---|---|---|---|---|")
+    add("| part | faces | triangles | rays | Embree us/ray | OCCT us/ray | speedup | same face | BVH build ms | OCCT Load ms |")
+    add("|---|---|---|---|---|---|---|---|---|---|")
     for name, r in by_faces(rays):
-        add(f"| {name} | {int(r['faces'])} | {int(r['rays'])} | {r['embree_us_per_ray']:.3f} | "
+        failed = int(r.get("occt_failed_rays", 0))
+        add(f"| {name} | {int(r['faces'])} | {int(r.get('triangles', 0))} | {int(r['rays'])}"
+            f"{f' ({failed} OCCT threw)' if failed else ''} | {r['embree_us_per_ray']:.3f} | "
             f"{fmt(r['occt_us_per_ray'])} | {r['speedup']:,.0f}x | {r['same_face_share']:.2f} | "
             f"{fmt(r['bvh_build_ms'], 2)} | {fmt(r['occt_load_ms'], 2)} |")
     add("")

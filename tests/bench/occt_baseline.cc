@@ -43,17 +43,32 @@ OcctFirstHit::OcctFirstHit(const Model& model, const RayCaster& caster)
   TopExp::MapShapes(model.shape(), TopAbs_FACE, faces_);
 }
 
+absl::StatusOr<std::unique_ptr<OcctFirstHit>> OcctFirstHit::Create(const Model& model,
+                                                                    const RayCaster& caster) {
+  try {
+    return std::unique_ptr<OcctFirstHit>(new OcctFirstHit(model, caster));
+  } catch (const Standard_Failure& e) {
+    return absl::InternalError(
+        absl::StrCat("IntCurvesFace_ShapeIntersector::Load failed: ", e.GetMessageString()));
+  }
+}
+
 RayHit OcctFirstHit::operator()(const Ray& ray) {
-  const gp_Lin line(gp_Pnt(ray.origin.x, ray.origin.y, ray.origin.z),
-                    gp_Dir(ray.direction.x, ray.direction.y, ray.direction.z));
-  intersector_.Perform(line, ray.from_face >= 0 ? start_offset_ : 0.0, far_);
   RayHit best;
-  if (!intersector_.IsDone()) return best;
-  for (int i = 1; i <= intersector_.NbPnt(); ++i) {
-    const double w = intersector_.WParameter(i);
-    const int face = faces_.FindIndex(intersector_.Face(i)) - 1;  // 0-based contract
-    if (face == ray.from_face && w < self_skip_) continue;
-    if (w < best.distance) best = RayHit{face, w};
+  try {
+    const gp_Lin line(gp_Pnt(ray.origin.x, ray.origin.y, ray.origin.z),
+                      gp_Dir(ray.direction.x, ray.direction.y, ray.direction.z));
+    intersector_.Perform(line, ray.from_face >= 0 ? start_offset_ : 0.0, far_);
+    if (!intersector_.IsDone()) return best;
+    for (int i = 1; i <= intersector_.NbPnt(); ++i) {
+      const double w = intersector_.WParameter(i);
+      const int face = faces_.FindIndex(intersector_.Face(i)) - 1;  // 0-based contract
+      if (face == ray.from_face && w < self_skip_) continue;
+      if (w < best.distance) best = RayHit{face, w};
+    }
+  } catch (const Standard_Failure&) {
+    ++failed_rays_;
+    return RayHit{};
   }
   return best;
 }

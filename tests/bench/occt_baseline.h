@@ -8,6 +8,7 @@
 #ifndef SHELLSEG_TESTS_BENCH_OCCT_BASELINE_H_
 #define SHELLSEG_TESTS_BENCH_OCCT_BASELINE_H_
 
+#include <memory>
 #include <string_view>
 
 #include <IntCurvesFace_ShapeIntersector.hxx>
@@ -23,14 +24,21 @@ namespace shellseg::bench {
 class OcctFirstHit {
  public:
   // Same rules as `caster`: a ray leaving from_face starts start_offset() off it and
-  // ignores that face closer than self_skip().
-  OcctFirstHit(const Model& model, const RayCaster& caster);
+  // ignores that face closer than self_skip(). Internal error if OCCT cannot load the
+  // shape (a face without a surface, for instance).
+  static absl::StatusOr<std::unique_ptr<OcctFirstHit>> Create(const Model& model,
+                                                              const RayCaster& caster);
+  // A ray on which OCCT throws (it does on some real B-spline faces) is answered as a
+  // miss and counted in failed_rays().
   RayHit operator()(const Ray& ray);
+  int failed_rays() const { return failed_rays_; }
 
  private:
+  OcctFirstHit(const Model& model, const RayCaster& caster);
   IntCurvesFace_ShapeIntersector intersector_;
   TopTools_IndexedMapOfShape faces_;
   double start_offset_, self_skip_, far_;
+  int failed_rays_ = 0;
 };
 
 struct OcctReadAndMeshTimes {

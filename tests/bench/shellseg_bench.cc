@@ -160,8 +160,13 @@ void BM_Rays(benchmark::State& state, Part* part, int max_rays) {
   }
   const std::vector<Ray> rays = SampleRays(**model, max_rays);
   t0 = Clock::now();
-  OcctFirstHit occt(**model, **caster);
+  absl::StatusOr<std::unique_ptr<OcctFirstHit>> occt_or = OcctFirstHit::Create(**model, **caster);
   const double occt_load_ms = MsSince(t0);
+  if (!occt_or.ok()) {
+    state.SkipWithError(std::string(occt_or.status().message()).c_str());
+    return;
+  }
+  OcctFirstHit& occt = **occt_or;
 
   // Embree is repeated so its share of the iteration is timed well above clock noise.
   constexpr int kEmbreeRepeats = 20;
@@ -186,12 +191,14 @@ void BM_Rays(benchmark::State& state, Part* part, int max_rays) {
   const double per_ray = 1.0 / (static_cast<double>(rays.size()) * iterations);
   state.counters["faces"] = part->face_count;
   state.counters["rays"] = static_cast<double>(rays.size());
+  state.counters["triangles"] = static_cast<double>((*model)->mesh().TriangleCount());
   state.counters["embree_us_per_ray"] = embree_s * 1e6 * per_ray;
   state.counters["occt_us_per_ray"] = occt_s * 1e6 * per_ray;
   state.counters["speedup"] = occt_s / embree_s;
   state.counters["same_face_share"] = static_cast<double>(agree) / rays.size();
   state.counters["bvh_build_ms"] = bvh_ms;
   state.counters["occt_load_ms"] = occt_load_ms;
+  state.counters["occt_failed_rays"] = static_cast<double>(occt.failed_rays()) / iterations;
 }
 
 void BM_EndToEnd(benchmark::State& state, const LoadedFile* file) {
