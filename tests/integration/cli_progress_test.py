@@ -6,6 +6,7 @@ import os
 import pty
 import select
 import subprocess
+import tempfile
 import time
 import unittest
 
@@ -13,27 +14,38 @@ import harness
 
 
 def run_with_terminal_stderr(args, timeout_s=harness.CALL_TIMEOUT_S):
-    """Runs shellseg with stderr on a pseudo-terminal; returns (code, stdout, stderr)."""
+    """Runs shellseg with stderr on a pseudo-terminal; returns (code, stdout, stderr).
+
+    stdout goes to a file, not a pipe: a result bigger than a pipe's buffer would
+    block the child while this loop reads only the terminal.
+    """
     master, slave = pty.openpty()
-    process = subprocess.Popen([harness.CLI] + args, stdout=subprocess.PIPE, stderr=slave)
-    os.close(slave)
-    terminal = b""
-    deadline = time.monotonic() + timeout_s
-    while time.monotonic() < deadline:
-        ready, _, _ = select.select([master], [], [], 0.2)
-        if ready:
-            try:
-                data = os.read(master, 65536)
-            except OSError:  # EIO: the child closed the terminal
+    with tempfile.TemporaryFile() as stdout:
+        process = subprocess.Popen([harness.CLI] + args, stdout=stdout, stderr=slave)
+        os.close(slave)
+        terminal = b""
+        deadline = time.monotonic() + timeout_s
+        while time.monotonic() < deadline:
+            ready, _, _ = select.select([master], [], [], 0.2)
+            if ready:
+                try:
+                    data = os.read(master, 65536)
+                except OSError:  # EIO: the child closed the terminal
+                    break
+                if not data:
+                    break
+                terminal += data
+            elif process.poll() is not None:
                 break
-            if not data:
-                break
-            terminal += data
-        elif process.poll() is not None:
-            break
-    stdout, _ = process.communicate(timeout=max(1, deadline - time.monotonic()))
-    os.close(master)
-    return process.returncode, stdout.decode(), terminal.decode(errors="replace")
+        try:
+            process.wait(timeout=max(1, deadline - time.monotonic()))
+        finally:
+            if process.poll() is None:
+                process.kill()
+                process.wait()
+        os.close(master)
+        stdout.seek(0)
+        return process.returncode, stdout.read().decode(), terminal.decode(errors="replace")
 
 
 class ProgressTest(unittest.TestCase):
