@@ -5,7 +5,6 @@
 #include <signal.h>
 #include <unistd.h>
 
-#include <climits>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
@@ -60,13 +59,6 @@ absl::StatusOr<std::shared_ptr<grpc::ServerCredentials>> MakeCredentials(
   return grpc::SslServerCredentials(options);
 }
 
-std::string SelfExecutable() {
-  char path[PATH_MAX];
-  const ssize_t n = readlink("/proc/self/exe", path, sizeof(path) - 1);
-  if (n <= 0) return {};
-  return std::string(path, static_cast<size_t>(n));
-}
-
 int Fail(std::string_view what, const absl::Status& status) {
   LogEvent(spdlog::level::critical, what, {{"error", std::string(status.message())}});
   return 1;
@@ -110,10 +102,7 @@ int RunServer(int argc, char** argv) {
   pool_config.queue_length = config->queue_length;
   pool_config.job_time_limit = config->job_time_limit;
   pool_config.worker_max_jobs = config->worker_max_jobs;
-  pool_config.worker_binary = SelfExecutable();
-  if (pool_config.worker_binary.empty()) {
-    return Fail("startup_failed", absl::InternalError("cannot resolve /proc/self/exe"));
-  }
+  pool_config.worker_argv0 = argv[0];
   WorkerPool pool(pool_config, &metrics);
   pool.Start();
 

@@ -135,7 +135,7 @@ RunResult RunProcessMode(const std::string& step, int concurrency, int jobs,
   PoolConfig config;
   config.workers = concurrency;
   config.queue_length = jobs;
-  config.worker_binary = self;
+  config.worker_argv0 = self;
   WorkerPool pool(config, nullptr);
   pool.Start();
   // Let the workers start and warm up (OCCT's STEP schema, the Embree device are

@@ -21,10 +21,20 @@ bool IsFileStage(std::string_view stage) {
   return stage == "read_step" || stage == "transfer_step";
 }
 
+// The core reports exceptions from OCCT or the recognizer as Internal/Unknown.
+// They come from this input's geometry, so the client gets INVALID_ARGUMENT
+// naming what failed (INTERNAL is kept for a worker that died); the worker asks
+// to be replaced since the exception may have left process-wide state suspect.
+bool IsInternalFailure(const absl::Status& status) {
+  return absl::IsInternal(status) || absl::IsUnknown(status);
+}
+
 void Finish(const absl::Status& status, int solids, int faces,
-            const std::map<std::string, double>& stage_ms, EmitEvent emit, void* context) {
+            const std::map<std::string, double>& stage_ms, EmitEvent emit, void* context,
+            bool replace_worker = false) {
   worker::v1::WorkerEvent event;
   worker::v1::JobDone* done = event.mutable_done();
+  done->set_replace_worker(replace_worker);
   done->set_code(static_cast<int>(status.code()));
   done->set_message(std::string(status.message()));
   done->set_solids(solids);
@@ -61,7 +71,14 @@ void RunJob(const v1::RecognizeOptions& options, std::string_view step, EmitEven
 
   if (!EmitProgress(-1, "read_step", 0.0, emit, context)) return;
   absl::StatusOr<LoadedStep> loaded = LoadStep(step);
-  if (!loaded.ok()) return Finish(loaded.status(), 0, 0, stage_ms, emit, context);
+  if (!loaded.ok()) {
+    if (IsInternalFailure(loaded.status())) {
+      return Finish(absl::InvalidArgumentError(absl::StrCat("the STEP file could not be read: ",
+                                                            loaded.status().message())),
+                    0, 0, stage_ms, emit, context, /*replace_worker=*/true);
+    }
+    return Finish(loaded.status(), 0, 0, stage_ms, emit, context);
+  }
   stage_ms["read_step"] = loaded->read_ms;
   stage_ms["transfer_step"] = loaded->transfer_ms;
 
@@ -82,9 +99,11 @@ void RunJob(const v1::RecognizeOptions& options, std::string_view step, EmitEven
     if (server_gone) return;
     if (!recognition.ok()) {
       const absl::Status& s = recognition.status();
-      return Finish(absl::Status(s.code(), absl::StrCat("solid ", solid_index, " (", part.name,
-                                                        "): ", s.message())),
-                    solids_done, faces_done, stage_ms, emit, context);
+      const bool internal = IsInternalFailure(s);
+      const absl::StatusCode code = internal ? absl::StatusCode::kInvalidArgument : s.code();
+      return Finish(absl::Status(code, absl::StrCat("solid ", solid_index, " (", part.name,
+                                                    ") could not be recognized: ", s.message())),
+                    solids_done, faces_done, stage_ms, emit, context, internal);
     }
     for (v1::FaceResults& batch : FaceResultsToProto(solid_index, *recognition)) {
       worker::v1::WorkerEvent event;

@@ -200,9 +200,10 @@ absl::Status WorkerPool::Slot::Spawn() {
   posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF |
                                       POSIX_SPAWN_SETPGROUP);
   const std::string parent = std::to_string(getpid());
-  std::string binary = pool_->config_.worker_binary;
+  const std::string& binary = pool_->config_.worker_binary;
+  std::string argv0 = pool_->config_.worker_argv0;
   std::string mode(kWorkerModeArg);
-  char* argv[] = {binary.data(), mode.data(), const_cast<char*>(parent.c_str()), nullptr};
+  char* argv[] = {argv0.data(), mode.data(), const_cast<char*>(parent.c_str()), nullptr};
   pid_t pid = -1;
   const int rc = posix_spawn(&pid, binary.c_str(), &actions, &attr, argv, environ);
   posix_spawn_file_actions_destroy(&actions);
@@ -359,6 +360,7 @@ void WorkerPool::Slot::RunJob(const std::shared_ptr<Job>& job) {
   stats.worker_pid = pid_;
   Outcome outcome = Outcome::kDone;
   absl::Status status;
+  bool replace_worker = false;
 
   // A worker that died while idle is replaced before it is trusted with the
   // job: the job must only fail for what it did itself.
@@ -403,6 +405,7 @@ void WorkerPool::Slot::RunJob(const std::shared_ptr<Job>& job) {
         } else if (event.has_done()) {
           const worker::v1::JobDone& done = event.done();
           status = absl::Status(static_cast<absl::StatusCode>(done.code()), done.message());
+          replace_worker = done.replace_worker();
           stats.solids = done.solids();
           stats.faces = done.faces();
           for (const worker::v1::StageMs& s : done.stage_ms()) {
@@ -485,13 +488,14 @@ void WorkerPool::Slot::RunJob(const std::shared_ptr<Job>& job) {
   // The client hears the answer first; replacing the worker is the slot's own
   // business and does not delay it.
   pool_->Complete(job, status, stats);
-  // An unexpected failure (an OCCT exception inside recognition, say) may have
-  // left process-wide state inconsistent: replace the worker (~0.3 s) rather than
-  // risk a wrong answer for the next client. Rejected input (INVALID_ARGUMENT)
-  // does not: the reader's state lives in per-call objects, and Interface_Static
-  // is only written at start-up. Crashed, hung and cancelled workers are already
-  // gone.
-  const bool suspect = !status.ok() && !absl::IsInvalidArgument(status);
+  // An exception inside OCCT or the recognizer (the worker says so) or any
+  // unexpected failure may have left process-wide state inconsistent: replace
+  // the worker (~0.3 s) rather than risk a wrong answer for the next client.
+  // Input rejected by checks (not STEP, bad parameter...) does not: the reader's
+  // state lives in per-call objects and Interface_Static is only written at
+  // start-up. Crashed, hung and cancelled workers are already gone.
+  const bool suspect =
+      replace_worker || (!status.ok() && !absl::IsInvalidArgument(status));
   if (pid_ >= 0 && (suspect || jobs_served_ >= pool_->config_.worker_max_jobs)) {
     RetireWorker();
   }

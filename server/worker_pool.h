@@ -42,8 +42,11 @@ struct PoolConfig {
   // may accumulate over time. Jobs failing other than INVALID_ARGUMENT replace
   // their worker at once.
   int worker_max_jobs = 100;
-  // The executable started as `<worker_binary> --worker <server pid>`.
-  std::string worker_binary;
+  // The executable started as `<worker_argv0> --worker <server pid>`. The
+  // default re-executes the running binary through /proc/self/exe, which stays
+  // valid when the file on disk is replaced (an upgrade in place) or deleted.
+  std::string worker_binary = "/proc/self/exe";
+  std::string worker_argv0 = "shellseg-server";
   // Longest a new worker may take to report ready.
   absl::Duration worker_start_timeout = absl::Seconds(30);
 };
