@@ -100,6 +100,16 @@ void RecognizeBottoms(InnerState& s) {
         break;
       }
     }
+    // An inner loop that drops away convexly marks a ledge between wall layers (its
+    // inner boundary is the top of a step wall, Fig. 1b), not a bottom; the paper
+    // checks only the outer loop, which a ledge's annulus passes too.
+    for (const auto& loop : ctx.face(f).inner_loops) {
+      for (int e : loop) {
+        const EdgeInfo& ei = m.edge(e);
+        if (ei.is_seam || ei.face1 < 0 || AdjacentToHole(ctx, e)) continue;
+        if (ConnectedConvexly(ctx, f, ei.Other(f))) all_concave = false;
+      }
+    }
     if (all_concave) g_rb.insert(f);
   }
   // (2) fillets touching the bottoms' outer-loop vertices, and small non-fillet faces
@@ -155,10 +165,12 @@ void RecognizeBottoms(InnerState& s) {
 void RecognizeStepWalls(InnerState& s) {
   const StageContext& ctx = s.ctx;
   const int n = ctx.FaceCount();
+  // (1) reference faces: next to a wall (across its fillet); fillets themselves are
+  // settled by the priority rule.
   std::set<int> refs;
   for (int f = 0; f < n; ++f) {
-    if (!s.Undetermined(f)) continue;
-    for (int a : ctx.face(f).adjacent) {
+    if (!s.Undetermined(f) || ctx.IsFillet(f)) continue;
+    for (int a : ctx.across_fillets[f]) {
       if (s.Is(a, FaceType::kInnerWall)) refs.insert(f);
     }
   }
@@ -186,26 +198,64 @@ void RecognizeStepWalls(InnerState& s) {
       }
     }
   }
-  for (const auto& g : groups) {
-    // Only groups hanging off the reference faces are step-wall candidates.
-    bool touches_ref = false;
-    for (int f : g) {
-      for (int a : ctx.face(f).adjacent) touches_ref |= refs.count(a) > 0;
+  // A layer is a wall of the shell: a near-vertical face with the outer skin right
+  // behind it (about one wall thickness away).
+  const double thickness = EstimateShellThickness(ctx, s.sep.side);
+  auto is_layer_wall = [&](int f) {
+    if (ctx.IsFillet(f) || std::abs(ctx.Theta(f) - 90.0) > ctx.params.inclined_angle_deg) {
+      return false;
     }
-    if (!touches_ref) continue;
-    // (2) the shell behind every face is the outer skin: any inner face right behind
-    // means a protrusion (a rib's other side).
-    bool behind_inner = false;
-    for (int f : g) {
-      const int fc = ctx.rays.ClosestFace(f, RayDir::kAntiNormal);
-      if (fc >= 0 && s.Inner(fc)) behind_inner = true;
+    double d = 0;
+    const int fc = ctx.rays.ClosestFace(f, RayDir::kAntiNormal, &d);
+    return s.Outer(fc) && d < 3.0 * thickness;
+  };
+  // Groups qualify outward from the reference faces: the first layer below the wall
+  // touches a reference face, the next one touches the first (across fillets), and so
+  // on; a rib or boss top hanging off a rib side never joins the chain.
+  std::vector<bool> qualified(groups.size(), false), tried(groups.size(), false);
+  std::vector<int> step_wall_face(n, 0);
+  bool grown = true;
+  while (grown) {
+    grown = false;
+    for (size_t gi = 0; gi < groups.size(); ++gi) {
+      if (tried[gi]) continue;
+      const auto& g = groups[gi];
+      bool linked = false;
+      for (int f : g) {
+        for (int a : ctx.across_fillets[f]) linked |= refs.count(a) > 0 || step_wall_face[a] != 0;
+      }
+      if (!linked) continue;
+      tried[gi] = true;
+      grown = true;
+      // (2) the shell behind every face is the outer skin: any inner face right behind
+      // means a protrusion (a rib's other side).
+      bool behind_inner = false, has_layer = false;
+      for (int f : g) {
+        const int fc = ctx.rays.ClosestFace(f, RayDir::kAntiNormal);
+        if (fc >= 0 && s.Inner(fc)) behind_inner = true;
+        has_layer = has_layer || is_layer_wall(f);
+      }
+      if (behind_inner || !has_layer) continue;
+      // (3) heights: a step wall lies below the reference faces.
+      double h_g = -std::numeric_limits<double>::infinity();
+      for (int f : g) h_g = std::max(h_g, ctx.face(f).centroid.z);
+      if (h_g >= h_r) continue;
+      qualified[gi] = true;
+      for (int f : g) {
+        s.type[f] = FaceType::kInnerStepWall;
+        step_wall_face[f] = 1;
+      }
     }
-    if (behind_inner) continue;
-    // (3) heights: a step wall lies below the reference faces.
-    double h_g = -std::numeric_limits<double>::infinity();
-    for (int f : g) h_g = std::max(h_g, ctx.face(f).centroid.z);
-    if (h_g < h_r) {
-      for (int f : g) s.type[f] = FaceType::kInnerStepWall;
+  }
+  // A reference face between the wall and a step wall below it is the ledge of the
+  // multi-layer wall: it belongs to the lower layer (Fig. 1b).
+  for (int r : refs) {
+    if (!s.Undetermined(r)) continue;
+    for (int a : ctx.across_fillets[r]) {
+      if (s.Is(a, FaceType::kInnerStepWall) && ctx.face(a).centroid.z < ctx.face(r).centroid.z) {
+        s.type[r] = FaceType::kInnerStepWall;
+        break;
+      }
     }
   }
 }
@@ -281,7 +331,9 @@ void ApplyFilletPriority(InnerState& s) {
   };
   for (int f = 0; f < ctx.FaceCount(); ++f) {
     if (!s.Inner(f) || !ctx.IsFillet(f) || s.Is(f, FaceType::kTransition)) continue;
-    int best = s.type[f] ? rank(*s.type[f]) : 0;
+    // The fillet's own provisional type (4.3.4 groups lone fillets too) yields to the
+    // types of the faces it blends.
+    int best = 0;
     FaceType best_type = s.type[f].value_or(FaceType::kInnerProtrusion);
     for (int j : ctx.fillets.fillets[ctx.fillets.fillet_of_face[f]].joins) {
       if (!s.Inner(j) || !s.type[j]) continue;
