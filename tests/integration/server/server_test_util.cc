@@ -31,6 +31,8 @@
 #include "core/step_loader.h"
 #include "grpc/reflection/v1alpha/reflection.grpc.pb.h"
 
+extern char** environ;
+
 namespace shellseg::testing {
 namespace {
 
@@ -97,13 +99,20 @@ std::string FaceOnlyStep() {
   return *step;
 }
 
-TestServer::TestServer(std::vector<std::string> extra_args) {
+TestServer::TestServer(std::vector<std::string> extra_args, std::vector<std::string> extra_env,
+                       std::string tls_root_pem)
+    : tls_root_pem_(std::move(tls_root_pem)) {
   std::vector<std::string> args = {ServerBinary(), "--listen=127.0.0.1:0",
                                    "--metrics_listen=127.0.0.1:0"};
   args.insert(args.end(), extra_args.begin(), extra_args.end());
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
+  // The environment is built before fork: the child may only exec.
+  std::vector<char*> envp;
+  for (char** e = environ; *e != nullptr; ++e) envp.push_back(*e);
+  for (std::string& e : extra_env) envp.push_back(e.data());
+  envp.push_back(nullptr);
 
   int pipe_fds[2];
   if (pipe2(pipe_fds, O_CLOEXEC) != 0) return;
@@ -114,7 +123,7 @@ TestServer::TestServer(std::vector<std::string> extra_args) {
     dup2(pipe_fds[1], STDERR_FILENO);
     const int devnull = open("/dev/null", O_WRONLY);
     dup2(devnull, STDOUT_FILENO);
-    execv(argv[0], argv.data());
+    execve(argv[0], argv.data(), envp.data());
     _exit(127);
   }
   close(pipe_fds[1]);
@@ -173,6 +182,11 @@ void TestServer::ReadLog(int fd) {
 std::shared_ptr<grpc::Channel> TestServer::NewChannel() const {
   grpc::ChannelArguments arguments;
   arguments.SetMaxReceiveMessageSize(256 << 20);
+  if (!tls_root_pem_.empty()) {
+    grpc::SslCredentialsOptions tls;
+    tls.pem_root_certs = tls_root_pem_;
+    return grpc::CreateCustomChannel(address(), grpc::SslCredentials(tls), arguments);
+  }
   return grpc::CreateCustomChannel(address(), grpc::InsecureChannelCredentials(), arguments);
 }
 

@@ -44,8 +44,11 @@ std::string FaceOnlyStep();
 class TestServer {
  public:
   // Starts `shellseg-server --listen=127.0.0.1:0 --metrics_listen=127.0.0.1:0
-  // <extra_args>` and waits for its "serving" log line. Check ok() after.
-  explicit TestServer(std::vector<std::string> extra_args = {});
+  // <extra_args>` with `extra_env` ("NAME=value") added to the environment, and
+  // waits for its "serving" log line. Check ok() after. With `tls_root_pem` the
+  // channels are TLS, trusting that certificate.
+  explicit TestServer(std::vector<std::string> extra_args = {},
+                      std::vector<std::string> extra_env = {}, std::string tls_root_pem = {});
   ~TestServer();
   TestServer(const TestServer&) = delete;
   TestServer& operator=(const TestServer&) = delete;
@@ -90,6 +93,7 @@ class TestServer {
   void ReadLog(int fd);
 
   pid_t pid_ = -1;
+  std::string tls_root_pem_;
   std::optional<int> exit_status_;
   int grpc_port_ = 0;
   int metrics_port_ = 0;
