@@ -124,7 +124,21 @@ int RunServer(int argc, char** argv) {
     return Fail("startup_failed",
                 absl::UnavailableError(absl::StrCat("cannot listen on ", config->listen)));
   }
+  // NOT_SERVING until the workers are up, so no probe sends work to a server
+  // whose workers cannot start (a broken image fails its readiness probe and,
+  // after the timeout, exits).
   grpc::HealthCheckServiceInterface* health = server->GetHealthCheckService();
+  health->SetServingStatus(false);
+  const absl::Time workers_deadline = absl::Now() + pool_config.worker_start_timeout;
+  while (static_cast<int>(pool.WorkerPids().size()) < config->workers &&
+         absl::Now() < workers_deadline) {
+    absl::SleepFor(absl::Milliseconds(10));
+  }
+  if (pool.WorkerPids().empty()) {
+    server->Shutdown(std::chrono::system_clock::now());
+    pool.Stop();
+    return Fail("startup_failed", absl::UnavailableError("no worker process could be started"));
+  }
   health->SetServingStatus(true);
   health->SetServingStatus(kServiceName, true);
   LogEvent(spdlog::level::info, "serving",
