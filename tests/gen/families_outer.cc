@@ -302,10 +302,14 @@ struct WallFrame {
 
 WallFrame FrameOf(Surface s, const ShellDims& d) {
   switch (s) {
-    case Surface::kWallXPos: return {gp_Dir(1, 0, 0), gp_Dir(0, 1, 0), d.plan.half_x, d.plan.half_y};
-    case Surface::kWallXNeg: return {gp_Dir(-1, 0, 0), gp_Dir(0, -1, 0), d.plan.half_x, d.plan.half_y};
-    case Surface::kWallYPos: return {gp_Dir(0, 1, 0), gp_Dir(-1, 0, 0), d.plan.half_y, d.plan.half_x};
-    default: return {gp_Dir(0, -1, 0), gp_Dir(1, 0, 0), d.plan.half_y, d.plan.half_x};
+    case Surface::kWallXPos:
+      return {gp_Dir(1, 0, 0), gp_Dir(0, 1, 0), d.plan.half_x, d.plan.half_y};
+    case Surface::kWallXNeg:
+      return {gp_Dir(-1, 0, 0), gp_Dir(0, -1, 0), d.plan.half_x, d.plan.half_y};
+    case Surface::kWallYPos:
+      return {gp_Dir(0, 1, 0), gp_Dir(-1, 0, 0), d.plan.half_y, d.plan.half_x};
+    default:
+      return {gp_Dir(0, -1, 0), gp_Dir(1, 0, 0), d.plan.half_y, d.plan.half_x};
   }
 }
 
@@ -537,7 +541,10 @@ absl::StatusOr<LabeledPart> BuildOuterSparse(int variant, uint32_t seed) {
   if (!part.ok()) return part.status();
   for (const BlindHole& h : holes) {
     absl::StatusOr<LabeledShape> tool = ToolSolid(
-        [&] { return BRepPrimAPI_MakeCylinder(gp_Ax2(h.bottom, gp_Dir(0, 0, 1)), h.radius, h.depth).Shape(); },
+        [&] {
+          return BRepPrimAPI_MakeCylinder(gp_Ax2(h.bottom, gp_Dir(0, 0, 1)), h.radius, h.depth)
+              .Shape();
+        },
         Role(kOuterProtrusion, h.origin));
     if (!tool.ok()) return tool.status();
     part = Cut(*part, *tool);
@@ -575,7 +582,8 @@ absl::StatusOr<LabeledPart> BuildOuterRibs(int variant, uint32_t seed) {
   };
   std::vector<Band> girdles;
   const double girdle_w = rng.Uniform(1.5, 3);
-  const double low_z0 = rng.Uniform(d.bottom_radius + 2, std::max(d.bottom_radius + 2.5, 0.4 * d.height));
+  const double low_z0 =
+      rng.Uniform(d.bottom_radius + 2, std::max(d.bottom_radius + 2.5, 0.4 * d.height));
   girdles.push_back({low_z0, low_z0 + girdle_w});
   if (rng.Chance(0.6)) {
     const double top_gap = rng.Uniform(2, 4);
@@ -816,7 +824,8 @@ absl::StatusOr<LabeledPart> BuildConcaveBottom(int variant, uint32_t seed) {
     const double room_x = recess_x - recess_plan.corner_radius - r - 3;
     const double room_y = recess_y - recess_plan.corner_radius - r - 3;
     if (room_x <= 0 || room_y <= 0) break;
-    const Footprint fp{Surface::kBottom, rng.Uniform(-room_x, room_x), rng.Uniform(-room_y, room_y), r};
+    const Footprint fp{Surface::kBottom, rng.Uniform(-room_x, room_x),
+                       rng.Uniform(-room_y, room_y), r};
     if (Overlaps(placed, fp, 3)) continue;
     if (rib_x.has_value() && std::abs(fp.u - *rib_x) < r + rib_w / 2 + 3) continue;
     const double h = rng.Uniform(0.4, 0.85) * depth;

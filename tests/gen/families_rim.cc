@@ -62,7 +62,8 @@ shell_blocks::BlockRoleFn RimToolRoles(const std::string& side_name,
 }
 
 // A slab tool whose bottom face becomes a rim face called `bottom_name`.
-absl::StatusOr<LabeledShape> RimSlab(const ShellDims& d, double z0, const std::string& bottom_name) {
+absl::StatusOr<LabeledShape> RimSlab(const ShellDims& d, double z0,
+                                     const std::string& bottom_name) {
   return shell_blocks::SlabTool(d, z0, d.height + 1, Role(kTransition, bottom_name),
                                 Role(kTransition, "rim slab side (outside the part)"));
 }
@@ -129,9 +130,11 @@ absl::StatusOr<LabeledPart> BuildRimStep(int variant, uint32_t seed) {
   part = Cut(*part, *tool);
   if (!part.ok()) return part.status();
   const double narrow = std::min(lowered, t - lowered);
-  part = FilletBetween(*part, "step lower face", "step riser", MaybeRadius(rng, 0.5, std::min(narrow, rise)));
+  part = FilletBetween(*part, "step lower face", "step riser",
+                       MaybeRadius(rng, 0.5, std::min(narrow, rise)));
   if (!part.ok()) return part.status();
-  part = FilletBetween(*part, "rim top", "step riser", MaybeRadius(rng, 0.5, std::min(narrow, rise)));
+  part = FilletBetween(*part, "rim top", "step riser",
+                       MaybeRadius(rng, 0.5, std::min(narrow, rise)));
   if (!part.ok()) return part.status();
   part = FilletBetween(*part, outer_low ? "step lower face" : "rim top", "outer wall",
                        MaybeRadius(rng, 0.4, narrow));
@@ -265,7 +268,8 @@ absl::StatusOr<LabeledPart> BuildRimExtrudedRidge(int variant, uint32_t seed) {
   absl::StatusOr<LabeledShape> part = RimShell(d);
   if (!part.ok()) return part.status();
   absl::StatusOr<LabeledShape> ridge_outer = shell_blocks::Block(
-      d.plan, outside, d.height - height - 1, d.height + 2, 0, RimToolRoles("ridge outer face", "-"));
+      d.plan, outside, d.height - height - 1, d.height + 2, 0,
+      RimToolRoles("ridge outer face", "-"));
   if (!ridge_outer.ok()) return ridge_outer.status();
   absl::StatusOr<LabeledShape> ridge_inner = shell_blocks::Block(
       d.plan, outside + ridge, d.height - height - 2, d.height + 3, 0,
@@ -326,7 +330,8 @@ absl::StatusOr<LabeledPart> BuildRimDepressedRidge(int variant, uint32_t seed) {
   const double land = std::min(outside, inside);
   part = FilletBetween(*part, "rim top", "groove", MaybeRadius(rng, 0.5, std::min(land, groove)));
   if (!part.ok()) return part.status();
-  part = FilletBetween(*part, "groove bottom", "groove", MaybeRadius(rng, 0.5, std::min(groove, depth), 0.15, 0.3));
+  part = FilletBetween(*part, "groove bottom", "groove",
+                       MaybeRadius(rng, 0.5, std::min(groove, depth), 0.15, 0.3));
   if (!part.ok()) return part.status();
   part = FilletBetween(*part, "rim top", "outer wall", MaybeRadius(rng, 0.4, land));
   if (!part.ok()) return part.status();
