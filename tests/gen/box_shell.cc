@@ -99,10 +99,7 @@ absl::StatusOr<LabeledShape> MakeBoxBlank(const BoxShellParams& p) {
 absl::StatusOr<LabeledShape> MakeBoxShell(const BoxShellParams& p) {
   absl::StatusOr<LabeledShape> blank = MakeBoxBlank(p);
   if (!blank.ok()) return blank.status();
-  const std::vector<TopoDS_Face> cap = blank->FacesWith(FaceType::kTransition);
-  if (cap.size() != 1) return absl::InternalError("box shell: blank has no single cap");
-  absl::StatusOr<LabeledShape> shell =
-      ThickSolid(*blank, cap, -p.thickness, InnerTwinRole, SimpleRimRole);
+  absl::StatusOr<LabeledShape> shell = ShellThroughCap(*blank, p.thickness);
   if (!shell.ok()) return shell.status();
   if (!p.fillet_before_shell) {
     // Inner fillets first: an outer fillet of radius r_i + t is only clear of the inner
@@ -138,20 +135,31 @@ absl::StatusOr<LabeledShape> MakeBoxShell(const BoxShellParams& p) {
     shell = FilletEdges(*shell, outer);
     if (!shell.ok()) return shell.status();
   }
-  // Rim fillets: every edge between the rim and the outer (resp. inner) side, including
-  // the arcs where the rim meets corner fillets; 4.2.4 makes them TRANSITION.
+  return FilletRim(*shell, p.rim_outer_fillet, p.rim_inner_fillet);
+}
+
+absl::StatusOr<LabeledShape> ShellThroughCap(const LabeledShape& blank, double thickness) {
+  const std::vector<TopoDS_Face> cap = blank.FacesWith(FaceType::kTransition);
+  if (cap.size() != 1) return absl::InternalError("shell: blank has no single opening cap");
+  return ThickSolid(blank, cap, -thickness, InnerTwinRole, SimpleRimRole);
+}
+
+absl::StatusOr<LabeledShape> FilletRim(const LabeledShape& shell, double outer_radius,
+                                       double inner_radius) {
+  // Every edge between the rim and the outer (resp. inner) side, including the arcs
+  // where the rim meets corner fillets.
   std::vector<FilletEdge> rim;
-  if (p.rim_outer_fillet > 0) {
-    for (const TopoDS_Edge& e : EdgesBetween(*shell, FaceType::kTransition, FaceType::kOuterWall)) {
-      rim.push_back({e, p.rim_outer_fillet});
+  if (outer_radius > 0) {
+    for (const TopoDS_Edge& e : EdgesBetween(shell, FaceType::kTransition, FaceType::kOuterWall)) {
+      rim.push_back({e, outer_radius});
     }
   }
-  if (p.rim_inner_fillet > 0) {
-    for (const TopoDS_Edge& e : EdgesBetween(*shell, FaceType::kTransition, FaceType::kInnerWall)) {
-      rim.push_back({e, p.rim_inner_fillet});
+  if (inner_radius > 0) {
+    for (const TopoDS_Edge& e : EdgesBetween(shell, FaceType::kTransition, FaceType::kInnerWall)) {
+      rim.push_back({e, inner_radius});
     }
   }
-  return FilletEdges(*shell, rim);
+  return FilletEdges(shell, rim);
 }
 
 }  // namespace shellseg::gen

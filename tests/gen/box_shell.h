@@ -43,6 +43,14 @@ absl::StatusOr<LabeledShape> MakeBoxBlank(const BoxShellParams& p);
 // The shell (blank hollowed through its top cap) with all fillets of `p`.
 absl::StatusOr<LabeledShape> MakeBoxShell(const BoxShellParams& p);
 
+// Hollows any blank whose opening cap accepts TRANSITION (InnerTwinRole, SimpleRimRole).
+absl::StatusOr<LabeledShape> ShellThroughCap(const LabeledShape& blank, double thickness);
+
+// Fillets the rim's outer edge loop (rim / OUTER_WALL edges) and inner edge loop (rim /
+// INNER_WALL edges); 0 skips a loop. Paper 4.2.4: these fillets are TRANSITION.
+absl::StatusOr<LabeledShape> FilletRim(const LabeledShape& shell, double outer_radius,
+                                       double inner_radius);
+
 // z of the inner bottom face of the shell built from `p`.
 inline double InnerBottomZ(const BoxShellParams& p) { return p.thickness; }
 

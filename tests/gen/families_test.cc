@@ -334,5 +334,68 @@ TEST(StepWallTest, LayersBelowTheLedgesAreStepWalls) {
   EXPECT_GT(two_ledges, 0) << "no tested variant has three wall layers";
 }
 
+// Features on the inside touch inner faces only, never the outer skin or the rim.
+void ExpectProtrusionsBuried(const LabeledPart& part) {
+  for (size_t i = 0; i < part.faces.size(); ++i) {
+    if (!IsExactly(part.faces[i], T::kInnerProtrusion)) continue;
+    for (int n : Neighbours(part, static_cast<int>(i))) {
+      EXPECT_EQ(SideOf(part.faces[n].accepted[0]), Side::kInner) << "face " << i;
+      EXPECT_FALSE(IsExactly(part.faces[n], T::kTransition)) << "face " << i;
+    }
+  }
+}
+
+TEST(CurvedTest, CupAndObroundSkinsAndFeatures) {
+  bool cup = false, obround = false;
+  for (int v = 0; v < 2; ++v) {
+    const CurvedPlan c = PlanCurved(v, kSeed);
+    const LabeledPart* part = testing::CachedPart("curved", v, kSeed);
+    ASSERT_NE(part, nullptr);
+    SCOPED_TRACE(part->name);
+    const bool is_cup = c.kind == CurvedPlan::Kind::kCup;
+    (is_cup ? cup : obround) = true;
+    // Rim loops: one circle (cup) or two lines and two arcs (obround) per side.
+    const int loop = is_cup ? 1 : 4;
+    EXPECT_EQ(testing::CountAccepting(*part, T::kTransition),
+              1 + (c.rim_outer_fillet > 0 ? loop : 0) + (c.rim_inner_fillet > 0 ? loop : 0));
+    const double tol = 1e-6 * (c.radius + c.straight + c.height);
+    const double sin_draft = std::sin(c.draft_deg * M_PI / 180);
+    const TopTools_IndexedMapOfShape faces = FaceMapOf(*part);
+    int outer_walls = 0, inner_walls = 0, outer_bottoms = 0, inner_bottoms = 0;
+    for (int i = 0; i < faces.Extent(); ++i) {
+      const FaceLabel& l = part->faces[i];
+      if (l.fillet) continue;
+      SCOPED_TRACE("face " + std::to_string(i) + " " + l.origin);
+      const testing::FaceGeometry g = GeometryOf(TopoDS::Face(faces(i + 1)));
+      if (IsExactly(l, T::kOuterWall)) {
+        ++outer_walls;
+        EXPECT_NEAR(g.normal.Z(), -sin_draft, 1e-6);
+        if (!is_cup) {
+          EXPECT_EQ(l.origin.find("straight") != std::string::npos, g.type == GeomAbs_Plane);
+        }
+      } else if (IsExactly(l, T::kInnerWall)) {
+        ++inner_walls;
+        EXPECT_NEAR(g.normal.Z(), sin_draft, 1e-6);
+      } else if (IsExactly(l, T::kOuterBottom)) {
+        ++outer_bottoms;
+        EXPECT_NEAR(g.normal.Z(), -1, 1e-9);
+        EXPECT_NEAR(g.centroid.Z(), 0, tol);
+      } else if (IsExactly(l, T::kInnerBottom)) {
+        ++inner_bottoms;
+        EXPECT_NEAR(g.normal.Z(), 1, 1e-9);
+        EXPECT_NEAR(g.centroid.Z(), c.thickness, tol);
+      }
+    }
+    EXPECT_EQ(outer_walls, is_cup ? 1 : 4);
+    EXPECT_EQ(inner_walls, is_cup ? 1 : 4);
+    EXPECT_EQ(outer_bottoms, 1);
+    EXPECT_GE(inner_bottoms, 1);
+    // Cup: radial ribs and the central boss are one group; obround: one per cross rib.
+    EXPECT_EQ(part->protrusion_groups.size(), is_cup ? 1u : c.ribs.size());
+    ExpectProtrusionsBuried(*part);
+  }
+  EXPECT_TRUE(cup && obround);
+}
+
 }  // namespace
 }  // namespace shellseg::gen

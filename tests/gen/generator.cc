@@ -28,6 +28,7 @@ const std::vector<Family>& Families() {
       {"ribs_bosses", &BuildRibsBosses},
       {"through_holes", &BuildThroughHoles},
       {"step_wall", &BuildStepWall},
+      {"curved", &BuildCurved},
 #ifdef SHELLSEG_GEN_HAS_OUTER
       {"outer_sparse", &BuildOuterSparse},
       {"outer_ribs", &BuildOuterRibs},

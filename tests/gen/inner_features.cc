@@ -29,25 +29,29 @@ absl::StatusOr<TopoDS_Shape> MakeMidSolid(const BoxShellParams& p) {
   if (blank.bottom_fillet < min_radius) blank.bottom_fillet = 0;
   absl::StatusOr<LabeledShape> solid = MakeBoxBlank(blank);
   if (!solid.ok()) return solid.status();
+  return OffsetSolid(solid->shape, -0.5 * p.thickness);
+}
+
+absl::StatusOr<TopoDS_Shape> OffsetSolid(const TopoDS_Shape& solid, double offset) {
   try {
-    BRepOffsetAPI_MakeOffsetShape offset;
-    offset.PerformByJoin(solid->shape, -0.5 * p.thickness, 1e-4 * p.thickness, BRepOffset_Skin,
-                         false, false, GeomAbs_Intersection);
-    if (!offset.IsDone()) return absl::InternalError("mid solid: offset failed");
+    BRepOffsetAPI_MakeOffsetShape make;
+    make.PerformByJoin(solid, offset, 1e-4 * std::abs(offset), BRepOffset_Skin, false, false,
+                       GeomAbs_Intersection);
+    if (!make.IsDone()) return absl::InternalError("offset solid: offset failed");
     // The offset of a solid's skin comes back as a closed shell; booleans need a solid.
     TopTools_IndexedMapOfShape solids, shells;
-    TopExp::MapShapes(offset.Shape(), TopAbs_SOLID, solids);
+    TopExp::MapShapes(make.Shape(), TopAbs_SOLID, solids);
     if (solids.Extent() == 1) return solids(1);
-    TopExp::MapShapes(offset.Shape(), TopAbs_SHELL, shells);
+    TopExp::MapShapes(make.Shape(), TopAbs_SHELL, shells);
     if (shells.Extent() != 1) {
-      return absl::InternalError(absl::StrCat("mid solid: offset gave ", shells.Extent(),
+      return absl::InternalError(absl::StrCat("offset solid: offset gave ", shells.Extent(),
                                               " shells"));
     }
     BRepBuilderAPI_MakeSolid make_solid(TopoDS::Shell(shells(1)));
-    if (!make_solid.IsDone()) return absl::InternalError("mid solid: no solid from shell");
+    if (!make_solid.IsDone()) return absl::InternalError("offset solid: no solid from shell");
     return make_solid.Solid();
   } catch (const Standard_Failure& e) {
-    return absl::InternalError(absl::StrCat("mid solid: ", e.GetMessageString()));
+    return absl::InternalError(absl::StrCat("offset solid: ", e.GetMessageString()));
   }
 }
 

@@ -19,6 +19,9 @@
 
 namespace shellseg::gen {
 
+// A solid offset by `offset` (negative = inwards), as a solid.
+absl::StatusOr<TopoDS_Shape> OffsetSolid(const TopoDS_Shape& solid, double offset);
+
 // The blank of `p` (with its outer fillets) offset inwards by half the thickness.
 absl::StatusOr<TopoDS_Shape> MakeMidSolid(const BoxShellParams& p);
 

@@ -729,6 +729,19 @@ absl::StatusOr<LabeledPart> FinishPart(std::string_view family, int variant, uin
       // centroid within a few percent of the face -- for offset and B-spline faces, whose
       // area and centroid OCCT integrates numerically and which drift by up to ~2% on
       // read-back. A loose match must be unique among the unmatched faces.
+      // Last resort (`by_vertices`): same surface type and exactly the same vertices,
+      // unique among the unmatched faces; OCCT's surface integration is occasionally off
+      // on one side of the round trip (seen on fillets of transformed features).
+      auto find_by_vertices = [&]() {
+        std::vector<int> found;
+        for (size_t j = 0; j < mine.size(); ++j) {
+          if (!used[j] && my_keys[j].type == k.type && !k.vertices.empty() &&
+              SameVertices(my_keys[j], k, pos_tol)) {
+            found.push_back(static_cast<int>(j));
+          }
+        }
+        return found;
+      };
       auto find_candidates = [&](bool strict) {
         std::vector<int> found;
         for (size_t j = 0; j < mine.size(); ++j) {
@@ -754,6 +767,7 @@ absl::StatusOr<LabeledPart> FinishPart(std::string_view family, int variant, uin
       std::vector<int> candidates = find_candidates(/*strict=*/true);
       if (candidates.empty()) {
         candidates = find_candidates(/*strict=*/false);
+        if (candidates.empty()) candidates = find_by_vertices();
         if (candidates.size() > 1) {
           return fail(absl::InternalError(absl::StrCat(
               "read-back face ", i - 1, " matches ", candidates.size(),

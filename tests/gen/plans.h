@@ -5,6 +5,7 @@
 #define SHELLSEG_TESTS_GEN_PLANS_H_
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include <gp_Dir.hxx>
@@ -69,6 +70,30 @@ struct StepWallPlan {
   double convex_fillet = 0;   // ledge / its own layer below (0 = sharp)
 };
 StepWallPlan PlanStepWall(int variant, uint32_t seed);
+
+// Curved shells (gen_common "curved"): a revolved cup (conical drafted wall, toroidal
+// bottom fillet) with radial ribs meeting at a central boss, or an obround tub (a stadium
+// outline swept up with drafted planar and cylindrical sides) with cross ribs.
+struct CurvedPlan {
+  enum class Kind { kCup, kObround };
+  Kind kind = Kind::kCup;
+  double radius = 40;        // cup: bottom radius; obround: radius of the round ends
+  double straight = 0;       // obround: length of the straight sides
+  double height = 40;
+  double draft_deg = 2;
+  double thickness = 2;
+  double bottom_fillet = 4;  // outer radius of the bottom edge loop
+  double rim_outer_fillet = 0, rim_inner_fillet = 0;
+  std::vector<RibSpec> ribs;     // cup: diametral ribs through the centre (rotated, see
+                                 // rib_angles_deg); obround: cross ribs along Y
+  std::vector<double> rib_angles_deg;  // cup only, one per rib
+  std::optional<BossSpec> boss;        // cup only: the central boss
+  double foot_fillet = 0;
+  // Box parameters with the same overall size and thickness (feature helpers use them
+  // for extents and checks).
+  BoxShellParams Extents() const;
+};
+CurvedPlan PlanCurved(int variant, uint32_t seed);
 
 }  // namespace shellseg::gen
 
