@@ -15,7 +15,7 @@
 #include <BRepTools.hxx>
 #include <BRep_Tool.hxx>
 #include <Bnd_Box.hxx>
-#include <GCPnts_AbscissaPoint.hxx>
+#include <ElSLib.hxx>
 #include <GProp_GProps.hxx>
 #include <Geom2d_Curve.hxx>
 #include <Poly_Triangulation.hxx>
@@ -148,8 +148,10 @@ class ModelBuilder {
 
     BuildVertices();
     BuildFaceTopology();
-    BuildEdges();
     model_->topology_ms = MsSince(t0);
+    t0 = std::chrono::steady_clock::now();
+    BuildEdges();
+    model_->edges_ms = MsSince(t0);
 
     t0 = std::chrono::steady_clock::now();
     BRepMesh_IncrementalMesh mesher(model_->shape_, params_.linear_deflection_rel * diag_,
@@ -161,7 +163,7 @@ class ModelBuilder {
 
     t0 = std::chrono::steady_clock::now();
     BuildFaceGeometryAndMesh();
-    model_->topology_ms += MsSince(t0);
+    model_->face_geometry_ms = MsSince(t0);
     return std::move(model_);
   }
 
@@ -178,6 +180,8 @@ class ModelBuilder {
   void BuildFaceTopology() {
     const int nf = face_map_.Extent();
     model_->faces_.resize(nf);
+    edge_orientation_.resize(nf);
+    adaptors_.resize(nf);
     for (int fi = 0; fi < nf; ++fi) {
       const TopoDS_Face& face = model_->occ_faces_[fi];
       FaceInfo& info = model_->faces_[fi];
@@ -185,9 +189,14 @@ class ModelBuilder {
       for (TopoDS_Iterator wit(face); wit.More(); wit.Next()) {
         if (wit.Value().ShapeType() != TopAbs_WIRE) continue;
         std::vector<int> loop;
-        for (TopExp_Explorer ex(wit.Value(), TopAbs_EDGE); ex.More(); ex.Next()) {
-          const int e = edge_map_.FindIndex(ex.Current()) - 1;
-          if (e >= 0 && std::find(loop.begin(), loop.end(), e) == loop.end()) loop.push_back(e);
+        // Iterating the wire with the composed orientation gives each edge's use in
+        // the face (TopoDS_Iterator composes by default).
+        for (TopoDS_Iterator eit(wit.Value()); eit.More(); eit.Next()) {
+          if (eit.Value().ShapeType() != TopAbs_EDGE) continue;
+          const int e = edge_map_.FindIndex(eit.Value()) - 1;
+          if (e < 0) continue;
+          edge_orientation_[fi].push_back({e, eit.Value().Orientation()});
+          if (std::find(loop.begin(), loop.end(), e) == loop.end()) loop.push_back(e);
         }
         if (wit.Value().IsSame(outer)) {
           info.outer_loop = loop;
@@ -212,12 +221,19 @@ class ModelBuilder {
   }
 
   // Orientation of edge `e` as it is used by face `f` (composed with the face's
-  // own orientation, which is what TopExp_Explorer returns).
-  TopAbs_Orientation EdgeOrientationIn(int f, const TopoDS_Edge& e) const {
-    for (TopExp_Explorer ex(model_->occ_faces_[f], TopAbs_EDGE); ex.More(); ex.Next()) {
-      if (ex.Current().IsSame(e)) return ex.Current().Orientation();
+  // own orientation, which is what TopExp_Explorer returns); recorded once per face.
+  TopAbs_Orientation EdgeOrientationIn(int f, int e) const {
+    for (const auto& [edge, orientation] : edge_orientation_[f]) {
+      if (edge == e) return orientation;
     }
     return TopAbs_FORWARD;
+  }
+
+  // One surface adaptor per face, shared by all its edges (building one is costly for
+  // B-spline surfaces).
+  const BRepAdaptor_Surface& SurfaceOf(int f) {
+    if (!adaptors_[f]) adaptors_[f] = std::make_unique<BRepAdaptor_Surface>(model_->occ_faces_[f], false);
+    return *adaptors_[f];
   }
 
   void BuildEdges() {
@@ -245,7 +261,7 @@ class ModelBuilder {
       if (info.is_degenerate) continue;
       try {
         BRepAdaptor_Curve curve(edge);
-        info.length = GCPnts_AbscissaPoint::Length(curve);
+        info.length = CurveLength(curve);
         const double mid = 0.5 * (curve.FirstParameter() + curve.LastParameter());
         info.midpoint = ToVec(curve.Value(mid));
         if (info.face0 >= 0 && info.face1 >= 0 && !info.is_seam) MeasureDihedral(ei, curve);
@@ -279,10 +295,11 @@ class ModelBuilder {
     Handle(Geom2d_Curve) pc0 = BRep_Tool::CurveOnSurface(edge, f0, a0, b0);
     Handle(Geom2d_Curve) pc1 = BRep_Tool::CurveOnSurface(edge, f1, a1, b1);
     if (pc0.IsNull() || pc1.IsNull()) return;
-    BRepAdaptor_Surface s0(f0, false), s1(f1, false);
+    const BRepAdaptor_Surface& s0 = SurfaceOf(info.face0);
+    const BRepAdaptor_Surface& s1 = SurfaceOf(info.face1);
     const bool rev0 = f0.Orientation() == TopAbs_REVERSED;
     const bool rev1 = f1.Orientation() == TopAbs_REVERSED;
-    const bool edge_rev0 = EdgeOrientationIn(info.face0, edge) == TopAbs_REVERSED;
+    const bool edge_rev0 = EdgeOrientationIn(info.face0, ei) == TopAbs_REVERSED;
     const int n = std::max(1, params_.edge_samples);
     double max_angle = 0, convex_votes = 0, concave_votes = 0;
     const double first = curve.FirstParameter(), last = curve.LastParameter();
@@ -338,22 +355,35 @@ class ModelBuilder {
       const TopoDS_Face& face = model_->occ_faces_[fi];
       FaceInfo& info = model_->faces_[fi];
       try {
-        GProp_GProps props;
-        BRepGProp::SurfaceProperties(face, props);
-        info.area = props.Mass();
-        info.centroid = ToVec(props.CentreOfMass());
-        Bnd_Box fb;
-        BRepBndLib::Add(face, fb, false);
-        if (!fb.IsVoid()) {
-          double x0, y0, z0, x1, y1, z1;
-          fb.Get(x0, y0, z0, x1, y1, z1);
-          info.box.Add(Vec3{x0, y0, z0});
-          info.box.Add(Vec3{x1, y1, z1});
-        }
-        BRepAdaptor_Surface surf(face, true);
+        const BRepAdaptor_Surface& surf = SurfaceOf(fi);
         info.surface = KindOf(surf.GetType());
         FillAnalytic(surf, &info);
-        std::vector<Candidate> candidates = AppendTriangles(fi, surf, &mesh);
+        std::vector<Candidate> candidates = AppendTriangles(fi, &mesh, &info.box);
+        // Area and centroid from the tessellation: within the deflection of the exact
+        // values, and a hundred times cheaper than Gauss integration on B-splines.
+        double area = 0;
+        Vec3 weighted;
+        for (const Candidate& c : candidates) {
+          area += c.area;
+          weighted = weighted + c.point * c.area;
+        }
+        if (area > 0) {
+          info.area = area;
+          info.centroid = weighted * (1.0 / area);
+        } else {
+          GProp_GProps props;
+          BRepGProp::SurfaceProperties(face, props);
+          info.area = props.Mass();
+          info.centroid = ToVec(props.CentreOfMass());
+          Bnd_Box fb;
+          BRepBndLib::Add(face, fb, false);
+          if (!fb.IsVoid()) {
+            double x0, y0, z0, x1, y1, z1;
+            fb.Get(x0, y0, z0, x1, y1, z1);
+            info.box.Add(Vec3{x0, y0, z0});
+            info.box.Add(Vec3{x1, y1, z1});
+          }
+        }
         ChooseSamples(face, surf, candidates, &info);
       } catch (const Standard_Failure&) {
         ++bad_faces_;
@@ -408,9 +438,21 @@ class ModelBuilder {
     double u, v;   // parameters of a triangle's centroid
     Vec3 point;    // the triangle centroid (on the mesh)
     double area;
+    Vec3 a, b, c;  // the triangle's corners
   };
 
-  std::vector<Candidate> AppendTriangles(int fi, const BRepAdaptor_Surface& surf, Mesh* mesh) {
+  // Whether p (in the triangle's plane, up to tol) lies inside the triangle.
+  static bool InTriangle(const Candidate& t, const Vec3& p, double tol) {
+    const Vec3 n = (t.b - t.a).Cross(t.c - t.a);
+    const double nn = n.Dot(n);
+    if (nn <= 0) return false;
+    if (std::abs((p - t.a).Dot(n)) > tol * std::sqrt(nn)) return false;
+    const double w0 = (t.b - p).Cross(t.c - p).Dot(n) / nn;
+    const double w1 = (t.c - p).Cross(t.a - p).Dot(n) / nn;
+    return w0 >= 0 && w1 >= 0 && w0 + w1 <= 1;
+  }
+
+  std::vector<Candidate> AppendTriangles(int fi, Mesh* mesh, Box3* box) {
     std::vector<Candidate> out;
     const TopoDS_Face& face = model_->occ_faces_[fi];
     TopLoc_Location loc;
@@ -425,6 +467,7 @@ class ModelBuilder {
     for (int i = 1; i <= tri->NbNodes(); ++i) {
       gp_Pnt p = tri->Node(i).Transformed(trsf);
       nodes[i - 1] = p;
+      box->Add(ToVec(p));
       mesh->positions.push_back(static_cast<float>(p.X()));
       mesh->positions.push_back(static_cast<float>(p.Y()));
       mesh->positions.push_back(static_cast<float>(p.Z()));
@@ -449,9 +492,11 @@ class ModelBuilder {
       } else {
         cand.u = cand.v = std::nan("");
       }
+      cand.a = ToVec(pa);
+      cand.b = ToVec(pb);
+      cand.c = ToVec(pc);
       out.push_back(cand);
     }
-    (void)surf;
     return out;
   }
 
@@ -479,20 +524,23 @@ class ModelBuilder {
       }
     }
 
-    // The area centroid, if it lies on the face.
+    // The area centroid, if it lies on the face. On a plane that is decided exactly by
+    // the tessellation (planar faces are meshed without deviation); a curved face's
+    // centroid lies off its surface, so its nearest on-face point is taken below.
     bool have_primary = false;
-    {
-      const gp_Pnt2d uv = uv_of(info->centroid);
-      BRepClass_FaceClassifier classifier(face, uv, tol);
-      if (classifier.State() == TopAbs_IN) {
+    if (surf.GetType() == GeomAbs_Plane && !cands.empty()) {
+      for (const Candidate& c : cands) {
+        if (!InTriangle(c, info->centroid, tol)) continue;
+        double u = 0, v = 0;
+        ElSLib::Parameters(surf.Plane(), gp_Pnt(info->centroid.x, info->centroid.y,
+                                                info->centroid.z), u, v);
         gp_Pnt p;
         Vec3 n;
-        if (OutwardNormal(surf, reversed, uv.X(), uv.Y(), &p, &n) &&
-            (ToVec(p) - info->centroid).Norm() < 1e-3 * diag_) {
+        if (OutwardNormal(surf, reversed, u, v, &p, &n)) {
           info->primary = MakeSample(p, n, 1.0);
-          FillCurvature(surf, uv.X(), uv.Y(), info);
           have_primary = true;
         }
+        break;
       }
     }
     if (cands.empty()) {
@@ -573,8 +621,28 @@ class ModelBuilder {
     }
   }
 
+  // Lines and circles exactly; other curves by a 16-segment polyline (the edge's
+  // length only weighs rules, so 1e-3 relative accuracy is plenty and numerical
+  // integration over B-splines is not worth its cost).
+  static double CurveLength(const BRepAdaptor_Curve& c) {
+    const double a = c.FirstParameter(), b = c.LastParameter();
+    if (c.GetType() == GeomAbs_Line) return c.Value(a).Distance(c.Value(b));
+    if (c.GetType() == GeomAbs_Circle) return c.Circle().Radius() * std::abs(b - a);
+    constexpr int kSegments = 16;
+    double len = 0;
+    gp_Pnt prev = c.Value(a);
+    for (int i = 1; i <= kSegments; ++i) {
+      const gp_Pnt p = c.Value(a + (b - a) * i / kSegments);
+      len += prev.Distance(p);
+      prev = p;
+    }
+    return len;
+  }
+
   const Params& params_;
   std::unique_ptr<Model> model_;
+  std::vector<std::vector<std::pair<int, TopAbs_Orientation>>> edge_orientation_;
+  std::vector<std::unique_ptr<BRepAdaptor_Surface>> adaptors_;
   TopTools_IndexedMapOfShape face_map_, edge_map_, vertex_map_;
   double diag_ = 1;
   int bad_edges_ = 0, bad_faces_ = 0, unmeshed_faces_ = 0;

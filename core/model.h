@@ -116,8 +116,9 @@ class Model {
   const TopoDS_Face& occ_face(int i) const { return occ_faces_[i]; }
   const TopoDS_Edge& occ_edge(int i) const { return occ_edges_[i]; }
 
-  // Build phase timings, ms.
-  double topology_ms = 0, mesh_ms = 0;
+  // Build phase timings, ms: maps and loops, edge convexity/continuity, tessellation,
+  // per-face geometry (areas, samples, normals) with the mesh copied out.
+  double topology_ms = 0, edges_ms = 0, mesh_ms = 0, face_geometry_ms = 0;
 
  private:
   Model() = default;

@@ -82,7 +82,9 @@ absl::StatusOr<Recognition> RunStages(const Part& part, const Params& params,
   // Split the model build into its own two timings.
   out.timings.back().stage = "topology";
   out.timings.back().ms = model.topology_ms;
+  out.timings.push_back({"edges", model.edges_ms});
   out.timings.push_back({"tessellation", model.mesh_ms});
+  out.timings.push_back({"face_geometry", model.face_geometry_ms});
 
   if (!clock.Begin("fillets", 0.30)) return cancelled;
   const FilletSet fillets = RecognizeFillets(model, params);
