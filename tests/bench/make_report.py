@@ -32,20 +32,41 @@ LINEAR_EXPONENT_LIMIT = 1.2
 
 
 def load_benchmarks(path):
-    """{run_name: counters+times} from the medians (or the single run)."""
+    """{run_name: counters and times} over the repetitions of each benchmark.
+
+    Stages/* take each counter's minimum over the repetitions: a stage of a few
+    milliseconds is either run undisturbed or inflated by a whole scheduler time slice of
+    another process on the shared core, so the minimum is the estimate of its own cost.
+    Ratios (Rays/*, EndToEnd/*) are measured within one iteration and take the median.
+    """
     with open(path) as f:
         data = json.load(f)
-    runs = {}
-    medians = {}
+    repetitions = {}
+    medians = {}  # used only for a file written with --benchmark_report_aggregates_only
     for b in data["benchmarks"]:
+        if b.get("error_occurred"):
+            continue
         name = b.get("run_name", b["name"]).replace("/real_time", "")
         if b.get("run_type") == "aggregate":
             if b.get("aggregate_name") == "median":
-                medians[name] = b
-        elif "error_occurred" not in b:
-            runs.setdefault(name, b)
-    runs.update(medians)
-    errors = [b["name"] for b in data["benchmarks"] if b.get("error_occurred")]
+                medians[name] = [b]
+            continue
+        repetitions.setdefault(name, []).append(b)
+    for name, reps in medians.items():
+        repetitions.setdefault(name, reps)
+    runs = {}
+    for name, reps in repetitions.items():
+        pick = min if name.startswith("Stages/") else statistics.median
+        merged = {}
+        for key, value in reps[0].items():
+            if isinstance(value, (int, float)) and not isinstance(value, bool):
+                merged[key] = pick([r[key] for r in reps if key in r])
+            else:
+                merged[key] = value
+        merged["repetitions"] = len(reps)
+        runs[name] = merged
+    errors = sorted({b.get("run_name", b["name"]) for b in data["benchmarks"]
+                     if b.get("error_occurred")})
     return data.get("context", {}), runs, errors
 
 
@@ -287,7 +308,7 @@ def main():
     add("")
 
     # ---- per-stage -------------------------------------------------------------------
-    add("## Per-stage time (ms, wall-clock medians)")
+    add("## Per-stage time (ms, wall clock, minimum over the repetitions)")
     add("")
     add("`Stages/<part>`: `Recognize()` of one solid from a loaded `Part` (its triangulation "
         "removed before each run so tessellation is timed). `after load` = everything but "

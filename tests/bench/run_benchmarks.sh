@@ -69,7 +69,7 @@ corpus="${repo}/../shared/corpus/real"
 echo "== shellseg-bench (pinned to core ${core}, ${reps} repetitions)" >&2
 taskset -c "${core}" "${bench}" --corpus_dir="${corpus}" --write_parts="${out}/parts" \
   --benchmark_repetitions="${reps}" --benchmark_min_time=0.2 \
-  --benchmark_report_aggregates_only=true \
+  --benchmark_display_aggregates_only=true \
   --benchmark_out="${out}/bench.json" --benchmark_out_format=json ${BENCH_SUITE_ARGS:-} \
   >"${out}/bench.txt"
 echo "load_after_suite $(cut -d' ' -f1-3 /proc/loadavg)" >"${out}/load.txt"
