@@ -133,6 +133,12 @@ std::vector<int> DetectConcaveBottom(OuterState& s, std::set<int>* g_cb_out) {
   }
   g_cb_out->insert(g_cb.begin(), g_cb.end());
   if (g_cb.empty() || BoundaryLoopCount(ctx, g_cb) <= 1) return {};  // (3)
+  // The ring of a concave bottom is the part's foot: it lies in the lowest quarter of
+  // the part (a ring-shaped flange underside near the rim has two loops too).
+  Box3 ring_box;
+  for (int f : g_cb) ring_box.Add(ctx.face(f).box);
+  const Box3& part = ctx.model.box();
+  if (ring_box.min.z > part.min.z + 0.25 * part.Size().z) return {};
   // (5) Faces inside the ring that rise into the part: starting next to G_cb, faces
   // whose ray along -n_f meets the outer walls of G_ow (they are the sunken region's
   // walls, parallel to the outer walls) are concave-wall faces G_cw. Besides G_ncb,
@@ -157,13 +163,21 @@ std::vector<int> DetectConcaveBottom(OuterState& s, std::set<int>* g_cb_out) {
     const int f = seeds.back();
     seeds.pop_back();
     if (!seen.insert(f).second) continue;
-    // A sunken-region face lies above the ring and is concavely connected inwards.
-    if (ctx.face(f).centroid.z <= ring_z) continue;
+    // A sunken-region face lies above the ring and within it.
+    const Vec3& c = ctx.face(f).centroid;
+    if (c.z <= ring_z || c.x < ring_box.min.x || c.x > ring_box.max.x || c.y < ring_box.min.y ||
+        c.y > ring_box.max.y) {
+      continue;
+    }
     g_cw.insert(f);
     for (int a : ctx.face(f).adjacent) {
       if (s.Outer(a) && !cb.count(a) && !g_ow.count(a)) seeds.push_back(a);
     }
   }
+  // The sunken region has a bottom of its own: a facing-down face above the ring.
+  bool has_sunken_bottom = false;
+  for (int f : g_cw) has_sunken_bottom |= ctx.Theta(f) > ctx.params.facing_down_angle_deg;
+  if (!has_sunken_bottom) return {};
   return std::vector<int>(g_cw.begin(), g_cw.end());
 }
 
