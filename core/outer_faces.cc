@@ -16,6 +16,11 @@ struct OuterState {
   const TransitionResult& transition;
   std::vector<std::optional<FaceType>> type;
   std::vector<bool> on_parting_line;  // outer faces with a parting-line edge
+  // Concave bottom type: the skirt around the sunken bottom (foot ring, its walls, the
+  // outer walls). Its faces see each other through one wall thickness, as a rib's do,
+  // but they are the shell (4.4.4), so a pair of them never makes a protrusion.
+  std::set<int> skirt;
+  bool SkirtPair(int f, int g) const { return skirt.count(f) && skirt.count(g); }
 
   bool Outer(int f) const { return sep.side[f] == Side::kOuter; }
   bool Is(int f, FaceType t) const { return type[f].has_value() && *type[f] == t; }
@@ -111,7 +116,7 @@ std::vector<int> DetectConcaveBottom(OuterState& s, std::set<int>* g_cb_out) {
   while (!stack.empty()) {
     const int f = stack.back();
     stack.pop_back();
-    for (int a : ctx.face(f).adjacent) {
+    for (int a : ctx.across_fillets[f]) {
       if (s.Outer(a) && s.Is(a, FaceType::kOuterWall) && !g_ow.count(a)) {
         g_ow.insert(a);
         stack.push_back(a);
@@ -123,8 +128,9 @@ std::vector<int> DetectConcaveBottom(OuterState& s, std::set<int>* g_cb_out) {
   std::set<int> g_ncb;
   for (int f = 0; f < ctx.FaceCount(); ++f) {
     if (!s.Outer(f) || !s.Is(f, FaceType::kOuterBottom)) continue;
+    // Connected across the blends between the outer walls and the bottom.
     bool touches = false;
-    for (int a : ctx.face(f).adjacent) touches |= g_ow.count(a) > 0;
+    for (int a : ctx.across_fillets[f]) touches |= g_ow.count(a) > 0;
     if (touches && ctx.Theta(f) > ctx.params.facing_down_angle_deg) {
       g_cb.push_back(f);
     } else {
@@ -470,7 +476,7 @@ void ProtrusionsConcaveWall(OuterState& s) {
   for (int f = 0; f < ctx.FaceCount(); ++f) {
     if (!IsShellOuterType(s, f)) continue;
     const int fc = ctx.rays.ClosestFace(f, RayDir::kAntiNormal);
-    if (fc >= 0 && s.Outer(fc)) s.type[f] = FaceType::kOuterProtrusion;
+    if (fc >= 0 && s.Outer(fc) && !s.SkirtPair(f, fc)) s.type[f] = FaceType::kOuterProtrusion;
   }
   // (2) an outer wall on top of a protrusion: more convex than concave edges to it.
   std::vector<int> to_protrusion;
@@ -510,11 +516,11 @@ void ProtrusionsNonConcaveWall(OuterState& s, const std::set<int>& max_gb) {
     if (!IsShellOuterType(s, f) && !outer_hole) continue;
     const int fc = ctx.rays.ClosestFace(f, RayDir::kAntiNormal);
     if (outer_hole) {
-      if (fc >= 0 && s.Outer(fc)) g2.insert(f);  // (d)
+      if (fc >= 0 && s.Outer(fc) && !s.SkirtPair(f, fc)) g2.insert(f);  // (d)
       continue;
     }
     if (AdjacentToType(s, f, FaceType::kTransition) || s.on_parting_line[f]) continue;  // (a)
-    if (fc >= 0 && (s.Outer(fc) || fc == f)) g1.insert(f);  // (b), (c)
+    if (fc >= 0 && (s.Outer(fc) || fc == f) && !s.SkirtPair(f, fc)) g1.insert(f);  // (b), (c)
   }
   // (B) members whose ray meets another member are protrusion faces.
   // A boss with a blind hole: its outer side sees the hole (G2) behind it and the hole
@@ -581,6 +587,36 @@ OuterResult RecognizeOuterFaces(const StageContext& ctx, const SeparationResult&
     // region (G_cw and beyond) is split again into wall / bottom by facing (as in
     // steps 1, 4, 5), then flanges as for the non-concave type.
     r.bottom_type = ConcavityType::kConcave;
+    // The skirt: foot ring, the sunken region's walls next to it, the outer walls, and
+    // the fillets blending them.
+    for (int f : g_cb) s.skirt.insert(f);
+    for (int f = 0; f < n; ++f) {
+      if (s.Outer(f) && s.Is(f, FaceType::kOuterWall) && s.on_parting_line[f]) s.skirt.insert(f);
+    }
+    for (int f : g_cw) {
+      for (int a : ctx.across_fillets[f]) {
+        if (g_cb.count(a)) s.skirt.insert(f);
+      }
+    }
+    std::set<int> outer_walls;
+    for (int f = 0; f < n; ++f) {
+      if (s.Outer(f) && s.Is(f, FaceType::kOuterWall) && !ctx.IsFillet(f)) {
+        // Outer walls connected to the parting line's walls.
+        for (int a : ctx.across_fillets[f]) {
+          if (s.skirt.count(a) && !g_cw.empty() &&
+              std::find(g_cw.begin(), g_cw.end(), f) == g_cw.end()) {
+            outer_walls.insert(f);
+          }
+        }
+      }
+    }
+    s.skirt.insert(outer_walls.begin(), outer_walls.end());
+    for (int f = 0; f < n; ++f) {
+      if (!s.Outer(f) || !ctx.IsFillet(f)) continue;
+      bool all_in = true;
+      for (int j : ctx.fillets.Of(f).joins) all_in &= s.skirt.count(j) > 0;
+      if (all_in) s.skirt.insert(f);
+    }
     for (int f : g_cw) {
       s.type[f] = ctx.Theta(f) > ctx.params.facing_down_angle_deg ? FaceType::kOuterBottom
                                                                    : FaceType::kOuterWall;
