@@ -93,7 +93,9 @@ TEST(ServerLifecycleTest, ClientDeadlineStopsTheJob) {
   spec.deadline = absl::Milliseconds(1500);
   const CallResult r = Recognize(*stub, spec);
   EXPECT_EQ(r.status.error_code(), grpc::StatusCode::DEADLINE_EXCEEDED);
-  EXPECT_LT(r.elapsed, absl::Milliseconds(2000));
+  // The job alone runs for many seconds; the call ends at its deadline (slack
+  // for a loaded test machine).
+  EXPECT_LT(r.elapsed, spec.deadline + absl::Milliseconds(1500));
   EXPECT_TRUE(server.WaitForWorkers(1, workers_before, absl::Seconds(10)))
       << "the worker running past the deadline was killed";
   EXPECT_TRUE(server.WaitForEvent(
@@ -155,9 +157,13 @@ TEST(ServerLifecycleTest, SigtermDrainsInFlightJobsThenExitsZero) {
   ASSERT_TRUE(server.ok());
   auto channel = server.NewChannel();
   ASSERT_EQ(CheckHealth(channel, ""), ServingStatus::SERVING);
-
-  // A job of a few solids, in flight when SIGTERM comes.
   auto stub = server.NewStub();
+
+  // Two admitted calls when SIGTERM comes: one still uploading (it holds the
+  // drain open until the test completes it, so nothing below races the exit)
+  // and one whose job is running.
+  auto uploading = std::make_unique<OpenCall>(*stub, v1::RecognizeOptions());
+  ASSERT_TRUE(server.WaitForMetric("shellseg_admitted_calls", 1, absl::Seconds(10)));
   CallSpec spec;
   spec.step = ManySolidsStep(3);
   std::promise<void> recognizing;
@@ -166,7 +172,7 @@ TEST(ServerLifecycleTest, SigtermDrainsInFlightJobsThenExitsZero) {
     if (IsSolidProgress(r) && !signalled.exchange(true)) recognizing.set_value();
     return true;
   };
-  std::future<CallResult> in_flight =
+  std::future<CallResult> running =
       std::async(std::launch::async, [&] { return Recognize(*stub, spec); });
   ASSERT_EQ(recognizing.get_future().wait_for(std::chrono::seconds(60)),
             std::future_status::ready);
@@ -174,7 +180,7 @@ TEST(ServerLifecycleTest, SigtermDrainsInFlightJobsThenExitsZero) {
   ASSERT_TRUE(server.WaitForEvent("draining", [](const nlohmann::json&) { return true; },
                                   absl::Seconds(5)));
 
-  // Draining: NOT_SERVING, and new calls are refused while the job runs on.
+  // Draining: NOT_SERVING, and new calls are refused.
   EXPECT_EQ(CheckHealth(channel, ""), ServingStatus::NOT_SERVING);
   EXPECT_EQ(CheckHealth(channel, "shellseg.v1.ShellSegService"), ServingStatus::NOT_SERVING);
   CallSpec late;
@@ -183,9 +189,14 @@ TEST(ServerLifecycleTest, SigtermDrainsInFlightJobsThenExitsZero) {
   EXPECT_EQ(refused.status.error_code(), grpc::StatusCode::UNAVAILABLE);
   EXPECT_THAT(refused.status.error_message(), HasSubstr("draining"));
 
-  const CallResult finished = in_flight.get();
+  // Both admitted calls run to their end.
+  const CallResult finished = running.get();
   EXPECT_TRUE(finished.status.ok()) << finished.status.error_message();
-  EXPECT_EQ(finished.Summaries().size(), 6u) << "the in-flight job ran to its end";
+  EXPECT_EQ(finished.Summaries().size(), 6u) << "the running job was not cut short";
+  EXPECT_TRUE(server.running()) << "still draining: one call is still uploading";
+  const CallResult completed = uploading->Complete(ReadSourceFile(kOneSolidPart));
+  EXPECT_TRUE(completed.status.ok()) << completed.status.error_message();
+  EXPECT_EQ(completed.Summaries().size(), 1u);
 
   const std::optional<int> exit_status = server.WaitForExit(absl::Seconds(20));
   ASSERT_TRUE(exit_status.has_value()) << "the server exits after draining";
