@@ -397,5 +397,27 @@ TEST(CurvedTest, CupAndObroundSkinsAndFeatures) {
   EXPECT_TRUE(cup && obround);
 }
 
+TEST(LargeTest, BenchmarkSizedWithEveryFeatureLabeled) {
+  const LargePlan plan = PlanLarge(0, kSeed);
+  const LabeledPart* part = testing::CachedPart("large", 0, kSeed);
+  ASSERT_NE(part, nullptr);
+  EXPECT_GE(part->faces.size(), 500u);
+  EXPECT_LE(part->faces.size(), 1000u);
+  ExpectBoxShellGeometry(*part, plan.box, /*inner_features=*/true);
+  EXPECT_EQ(testing::CountAccepting(*part, T::kTransition), ExpectedTransitionFaces(plan.box));
+  EXPECT_EQ(CountExactly(*part, T::kThroughHole), static_cast<int>(plan.holes.size()));
+  EXPECT_EQ(static_cast<int>(part->protrusion_groups.size()), ExpectedInnerGroups(plan.layout));
+  ExpectProtrusionsBuried(*part);
+  for (size_t i = 0; i < part->faces.size(); ++i) {
+    if (!IsExactly(part->faces[i], T::kThroughHole)) continue;
+    bool inner = false, outer = false;
+    for (int n : Neighbours(*part, static_cast<int>(i))) {
+      inner = inner || SideOf(part->faces[n].accepted[0]) == Side::kInner;
+      outer = outer || SideOf(part->faces[n].accepted[0]) == Side::kOuter;
+    }
+    EXPECT_TRUE(inner && outer) << "hole face " << i << " does not go through";
+  }
+}
+
 }  // namespace
 }  // namespace shellseg::gen

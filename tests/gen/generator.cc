@@ -29,6 +29,7 @@ const std::vector<Family>& Families() {
       {"through_holes", &BuildThroughHoles},
       {"step_wall", &BuildStepWall},
       {"curved", &BuildCurved},
+      {"large", &BuildLarge},
 #ifdef SHELLSEG_GEN_HAS_OUTER
       {"outer_sparse", &BuildOuterSparse},
       {"outer_ribs", &BuildOuterRibs},

@@ -24,7 +24,9 @@ constexpr int kVariants = 2;
 class EveryFamilyTest : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(EveryFamilyTest, VariantsAreWellFormedAndRoundTrip) {
-  for (int v = 0; v < kVariants; ++v) {
+  // "large" parts take seconds each; one variant keeps the run short.
+  const int variants = GetParam() == "large" ? 1 : kVariants;
+  for (int v = 0; v < variants; ++v) {
     const LabeledPart* part = testing::CachedPart(GetParam(), v, kSeed);
     ASSERT_NE(part, nullptr);
     EXPECT_EQ(part->name, GetParam() + "-" + std::to_string(v));

@@ -114,11 +114,16 @@ absl::StatusOr<LabeledShape> MakeBoss(const BoxShellParams& p, const TopoDS_Shap
 
 absl::StatusOr<LabeledShape> AddInnerFeatures(const LabeledShape& shell,
                                               const std::vector<LabeledShape>& features,
-                                              double foot_fillet, int* filleted_feet) {
+                                              double foot_fillet, int* filleted_feet,
+                                              const std::vector<LabeledShape>& disjoint_features) {
   if (filleted_feet != nullptr) *filleted_feet = 0;
   absl::StatusOr<LabeledShape> s = shell;
   for (const LabeledShape& f : features) {
     s = Fuse(*s, f);
+    if (!s.ok()) return s.status();
+  }
+  if (!disjoint_features.empty()) {
+    s = Fuse(*s, MakeCompound(disjoint_features));
     if (!s.ok()) return s.status();
   }
   if (foot_fillet <= 0) return s;
@@ -189,7 +194,9 @@ InnerLayout RandomInnerLayout(const BoxShellParams& p, int ribs_x, int ribs_y, i
       bool clear = hx > boss.radius && hy > boss.radius;
       for (const RibSpec& r : layout.ribs) {
         const double d = std::abs((r.along_x ? boss.y : boss.x) - r.offset);
-        clear = clear && d > boss.radius + r.width / 2 + 2;
+        // 3 mm: more than the two foot fillets (<= 0.4 t each) need, so a boss never
+        // touches a rib and stays its own protrusion group.
+        clear = clear && d > boss.radius + r.width / 2 + 3;
       }
       for (const BossSpec& o : layout.bosses) {
         clear = clear && std::hypot(boss.x - o.x, boss.y - o.y) > boss.radius + o.radius + 3;

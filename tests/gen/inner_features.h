@@ -51,9 +51,11 @@ absl::StatusOr<LabeledShape> MakeBoss(const BoxShellParams& p, const TopoDS_Shap
 // OCCT cannot always blend rib feet where ribs cross other fillets; then only the boss
 // feet are filleted, and if that fails too, none (deterministic for the same input).
 // `filleted_feet` (optional) receives how many foot edges were filleted.
+// `disjoint_features` (bosses clear of everything else) are fused in one boolean.
 absl::StatusOr<LabeledShape> AddInnerFeatures(const LabeledShape& shell,
                                               const std::vector<LabeledShape>& features,
-                                              double foot_fillet, int* filleted_feet = nullptr);
+                                              double foot_fillet, int* filleted_feet = nullptr,
+                                              const std::vector<LabeledShape>& disjoint_features = {});
 
 // Random rib grid and bosses for a box shell: `ribs_x` ribs along X, `ribs_y` along Y
 // (spread over the cavity), `bosses` bosses placed clear of the ribs and walls. Bosses

@@ -18,7 +18,9 @@
 #include <BRepOffsetAPI_DraftAngle.hxx>
 #include <BRepOffsetAPI_MakeThickSolid.hxx>
 #include <BRepTools_History.hxx>
+#include <BRep_Builder.hxx>
 #include <BRep_Tool.hxx>
+#include <TopoDS_Compound.hxx>
 #include <Bnd_Box.hxx>
 #include <GProp_GProps.hxx>
 #include <ShapeAnalysis_FreeBounds.hxx>
@@ -281,6 +283,19 @@ absl::StatusOr<LabeledShape> Fuse(const LabeledShape& a, const LabeledShape& b) 
 
 absl::StatusOr<LabeledShape> Cut(const LabeledShape& a, const LabeledShape& tool) {
   return Boolean<BRepAlgoAPI_Cut>(a, tool, "Cut");
+}
+
+LabeledShape MakeCompound(const std::vector<LabeledShape>& members) {
+  LabeledShape out;
+  TopoDS_Compound compound;
+  BRep_Builder builder;
+  builder.MakeCompound(compound);
+  for (const LabeledShape& m : members) {
+    builder.Add(compound, m.shape);
+    for (const auto& [face, role] : m.roles) out.roles.emplace(face, role);
+  }
+  out.shape = compound;
+  return out;
 }
 
 absl::StatusOr<LabeledShape> Common(const LabeledShape& a, const LabeledShape& b) {

@@ -116,6 +116,11 @@ absl::StatusOr<LabeledShape> Fuse(const LabeledShape& a, const LabeledShape& b);
 // Boolean difference. Faces of `tool` that end up in the result (hole sides, pocket
 // walls) carry the tool's roles.
 absl::StatusOr<LabeledShape> Cut(const LabeledShape& a, const LabeledShape& tool);
+// Several labeled solids as one compound (roles kept), so that one boolean applies them
+// all at once. The members must be pairwise disjoint: a boolean argument may not
+// intersect itself.
+LabeledShape MakeCompound(const std::vector<LabeledShape>& members);
+
 // Boolean intersection (e.g. clipping a rib to the region between a shell's skins).
 absl::StatusOr<LabeledShape> Common(const LabeledShape& a, const LabeledShape& b);
 // Merges coplanar / same-domain faces (ShapeUpgrade_UnifySameDomain) with history.

@@ -95,6 +95,16 @@ struct CurvedPlan {
 };
 CurvedPlan PlanCurved(int variant, uint32_t seed);
 
+// A large part for benchmarks (500-1000 faces): a big box shell with a dense rib grid,
+// bosses with blind holes in the cells and round through holes in the bottom cells.
+struct LargePlan {
+  BoxShellParams box;
+  InnerLayout layout;
+  std::vector<HoleSpec> holes;  // kBottomRound only, clear of ribs and bosses
+  double foot_fillet = 0;
+};
+LargePlan PlanLarge(int variant, uint32_t seed);
+
 }  // namespace shellseg::gen
 
 #endif  // SHELLSEG_TESTS_GEN_PLANS_H_
