@@ -20,29 +20,16 @@ absl::Status Named(const absl::Status& s, int variant) {
   return absl::Status(s.code(), absl::StrCat("large-", variant, ": ", std::string(s.message())));
 }
 
-}  // namespace
-
-LargePlan PlanLarge(int variant, uint32_t seed) {
-  Rng rng("large", variant, seed);
-  LargePlan plan;
-  BoxShellParams& p = plan.box;
-  p = RandomBoxShellParams(rng);
-  p.length = rng.Uniform(220, 320);
-  p.width = rng.Uniform(150, 220);
-  p.height = rng.Uniform(35, 60);
-  const int ribs_x = rng.UniformInt(5, 6);
-  const int ribs_y = rng.UniformInt(7, 9);
-  const int bosses = rng.UniformInt(24, 34);
-  plan.layout = RandomInnerLayout(p, ribs_x, ribs_y, bosses, rng);
-  plan.foot_fillet = rng.Chance(0.5) ? rng.Uniform(0.2, 0.4) * p.thickness : 0;
-  // Through holes in the bottom, clear of ribs, bosses and each other.
+// Appends up to `count` round through holes in the bottom, clear of the ribs, the bosses,
+// `plan.holes` and `*holes`.
+void AddBottomHoles(const LargePlan& plan, int count, Rng& rng, std::vector<HoleSpec>* holes) {
+  const BoxShellParams& p = plan.box;
   const double t = p.thickness;
   const double inner_bottom_fillet =
       p.fillet_before_shell ? std::max(0.0, p.bottom_fillet - t) : p.inner_bottom_fillet;
   const double hx = p.length / 2 - t - inner_bottom_fillet - 3;
   const double hy = p.width / 2 - t - inner_bottom_fillet - 3;
-  const int holes = rng.UniformInt(50, 80);
-  for (int i = 0; i < holes; ++i) {
+  for (int i = 0; i < count; ++i) {
     for (int attempt = 0; attempt < 30; ++attempt) {
       HoleSpec h;
       h.kind = HoleSpec::Kind::kBottomRound;
@@ -61,14 +48,52 @@ LargePlan PlanLarge(int variant, uint32_t seed) {
       for (const BossSpec& b : plan.layout.bosses) {
         clear = clear && std::hypot(h.center.X() - b.x, h.center.Y() - b.y) > keep + b.radius;
       }
-      for (const HoleSpec& o : plan.holes) {
-        clear = clear && h.center.Distance(o.center) > h.radius + o.radius + 3;
+      for (const std::vector<HoleSpec>* list : {&plan.holes, static_cast<const std::vector<HoleSpec>*>(holes)}) {
+        for (const HoleSpec& o : *list) {
+          clear = clear && h.center.Distance(o.center) > h.radius + o.radius + 3;
+        }
       }
       if (!clear) continue;
-      plan.holes.push_back(h);
+      holes->push_back(h);
       break;
     }
   }
+}
+
+absl::StatusOr<LabeledShape> CutHoles(const LabeledShape& part, const std::vector<HoleSpec>& specs) {
+  if (specs.empty()) return part;
+  // Holes are clear of each other: one boolean for all (every boolean on a big part is
+  // slow).
+  std::vector<LabeledShape> tools;
+  for (const HoleSpec& h : specs) {
+    const gp_Pnt start = h.center.Translated(gp_Vec(h.axis) * -h.reach);
+    absl::StatusOr<LabeledShape> tool = LabelAll(
+        BRepPrimAPI_MakeCylinder(gp_Ax2(start, h.axis), h.radius, 2 * h.reach).Shape(),
+        Role(FaceType::kThroughHole, "round hole in the bottom"));
+    if (!tool.ok()) return tool.status();
+    tools.push_back(*std::move(tool));
+  }
+  return Cut(part, MakeCompound(tools));
+}
+
+constexpr int kMinFaces = 500;
+
+}  // namespace
+
+LargePlan PlanLarge(int variant, uint32_t seed) {
+  Rng rng("large", variant, seed);
+  LargePlan plan;
+  BoxShellParams& p = plan.box;
+  p = RandomBoxShellParams(rng);
+  p.length = rng.Uniform(220, 320);
+  p.width = rng.Uniform(150, 220);
+  p.height = rng.Uniform(35, 60);
+  const int ribs_x = rng.UniformInt(5, 6);
+  const int ribs_y = rng.UniformInt(7, 9);
+  const int bosses = rng.UniformInt(24, 34);
+  plan.layout = RandomInnerLayout(p, ribs_x, ribs_y, bosses, rng);
+  plan.foot_fillet = rng.Chance(0.5) ? rng.Uniform(0.2, 0.4) * p.thickness : 0;
+  AddBottomHoles(plan, rng.UniformInt(50, 80), rng, &plan.holes);
   return plan;
 }
 
@@ -85,9 +110,8 @@ absl::StatusOr<LabeledPart> BuildLarge(int variant, uint32_t seed) {
     if (!rib.ok()) return Named(rib.status(), variant);
     features.push_back(*std::move(rib));
   }
-  // Bosses stand clear of ribs and of each other, holes clear of everything: each set
-  // goes in with one boolean (a big part makes every boolean slow).
-  std::vector<LabeledShape> bosses, holes;
+  // Bosses stand clear of ribs and of each other: one boolean for all.
+  std::vector<LabeledShape> bosses;
   for (const BossSpec& b : plan.layout.bosses) {
     absl::StatusOr<LabeledShape> boss = MakeBoss(p, *mid, b);
     if (!boss.ok()) return Named(boss.status(), variant);
@@ -96,16 +120,18 @@ absl::StatusOr<LabeledPart> BuildLarge(int variant, uint32_t seed) {
   absl::StatusOr<LabeledShape> part =
       AddInnerFeatures(*shell, features, plan.foot_fillet, nullptr, bosses);
   if (!part.ok()) return Named(part.status(), variant);
-  for (const HoleSpec& h : plan.holes) {
-    const gp_Pnt start = h.center.Translated(gp_Vec(h.axis) * -h.reach);
-    absl::StatusOr<LabeledShape> tool = LabelAll(
-        BRepPrimAPI_MakeCylinder(gp_Ax2(start, h.axis), h.radius, 2 * h.reach).Shape(),
-        Role(FaceType::kThroughHole, "round hole in the bottom"));
-    if (!tool.ok()) return Named(tool.status(), variant);
-    holes.push_back(*std::move(tool));
-  }
-  if (!holes.empty()) part = Cut(*part, MakeCompound(holes));
+  part = CutHoles(*part, plan.holes);
   if (!part.ok()) return Named(part.status(), variant);
+  // Whether OCCT managed the foot fillets changes the count by a few hundred faces; a
+  // part that stays below kMinFaces gets a second, deterministic batch of holes.
+  const int faces = static_cast<int>(part->Faces().size());
+  if (faces < kMinFaces) {
+    Rng extra_rng("large/extra holes", variant, seed);
+    std::vector<HoleSpec> extra;
+    AddBottomHoles(plan, kMinFaces - faces + 10, extra_rng, &extra);
+    part = CutHoles(*part, extra);
+    if (!part.ok()) return Named(part.status(), variant);
+  }
   return FinishPart("large", variant, seed, *part, PartTypes{});
 }
 

@@ -405,7 +405,8 @@ TEST(LargeTest, BenchmarkSizedWithEveryFeatureLabeled) {
   EXPECT_LE(part->faces.size(), 1000u);
   ExpectBoxShellGeometry(*part, plan.box, /*inner_features=*/true);
   EXPECT_EQ(testing::CountAccepting(*part, T::kTransition), ExpectedTransitionFaces(plan.box));
-  EXPECT_EQ(CountExactly(*part, T::kThroughHole), static_cast<int>(plan.holes.size()));
+  EXPECT_GE(CountExactly(*part, T::kThroughHole), static_cast<int>(plan.holes.size()));
+  EXPECT_EQ(CountExactly(*part, T::kThroughHole), testing::CountAccepting(*part, T::kThroughHole));
   EXPECT_EQ(static_cast<int>(part->protrusion_groups.size()), ExpectedInnerGroups(plan.layout));
   ExpectProtrusionsBuried(*part);
   for (size_t i = 0; i < part->faces.size(); ++i) {

@@ -100,7 +100,9 @@ CurvedPlan PlanCurved(int variant, uint32_t seed);
 struct LargePlan {
   BoxShellParams box;
   InnerLayout layout;
-  std::vector<HoleSpec> holes;  // kBottomRound only, clear of ribs and bosses
+  // kBottomRound only, clear of ribs and bosses. A part below 500 faces gets more
+  // holes of the same kind at build time (see BuildLarge).
+  std::vector<HoleSpec> holes;
   double foot_fillet = 0;
 };
 LargePlan PlanLarge(int variant, uint32_t seed);
