@@ -12,8 +12,10 @@ import math
 import os
 import statistics
 
-STAGES = ["topology", "tessellation", "fillets", "holes", "bvh", "separation",
-          "transition", "inner", "outer", "groups"]
+# Recognize()'s timings in run order (core/recognize.cc); a stage missing from a run
+# (an older build) reads as 0.
+STAGES = ["topology", "edges", "tessellation", "face_geometry", "fillets", "holes", "bvh",
+          "separation", "transition", "inner", "outer", "groups"]
 
 # Paper Table 1 (Lai et al.): face count, seconds per part on an i7-9700.
 PAPER = [(50, 0.212), (95, 0.151), (107, 0.243), (134, 0.16), (140, 0.458), (185, 0.768),
