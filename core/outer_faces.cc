@@ -159,11 +159,9 @@ std::vector<int> DetectConcaveBottom(OuterState& s, std::set<int>* g_cb_out) {
       }
     }
   }
-  const double ring_z = [&] {
-    double z = -std::numeric_limits<double>::infinity();
-    for (int f : g_cb) z = std::max(z, ctx.face(f).box.max.z);
-    return z;
-  }();
+  // Above the ring's lowest point (its blends rise a little; the sunken region's own
+  // blends start right there).
+  const double ring_z = ring_box.min.z + 1e-3 * ctx.model.Diagonal();
   std::set<int> seen;
   while (!seeds.empty()) {
     const int f = seeds.back();
@@ -171,7 +169,7 @@ std::vector<int> DetectConcaveBottom(OuterState& s, std::set<int>* g_cb_out) {
     if (!seen.insert(f).second) continue;
     // A sunken-region face lies above the ring and within it.
     const Vec3& c = ctx.face(f).centroid;
-    if (c.z <= ring_z || c.x < ring_box.min.x || c.x > ring_box.max.x || c.y < ring_box.min.y ||
+    if (ctx.holes.IsHoleFace(f) || c.z <= ring_z || c.x < ring_box.min.x || c.x > ring_box.max.x || c.y < ring_box.min.y ||
         c.y > ring_box.max.y) {
       continue;
     }
@@ -181,9 +179,13 @@ std::vector<int> DetectConcaveBottom(OuterState& s, std::set<int>* g_cb_out) {
     }
   }
   // The sunken region has a bottom of its own: a facing-down face above the ring.
-  bool has_sunken_bottom = false;
-  for (int f : g_cw) has_sunken_bottom |= ctx.Theta(f) > ctx.params.facing_down_angle_deg;
-  if (!has_sunken_bottom) return {};
+  // It must be a real bottom, not a small pocket: at least 5% of the ring's area.
+  double sunken_area = 0, ring_area = 0;
+  for (int f : g_cw) {
+    if (ctx.Theta(f) > ctx.params.facing_down_angle_deg) sunken_area += ctx.face(f).area;
+  }
+  for (int f : g_cb) ring_area += ctx.face(f).area;
+  if (sunken_area < 0.05 * ring_area) return {};
   return std::vector<int>(g_cw.begin(), g_cw.end());
 }
 
