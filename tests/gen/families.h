@@ -11,13 +11,13 @@
 
 namespace shellseg::gen {
 
-// GEN-A (families_box.cc, families_features.cc, families_curved.cc, families_large.cc)
+// GEN-A (families_box.cc, families_features.cc, families_step.cc, families_curved.cc,
+// families_large.cc)
 absl::StatusOr<LabeledPart> BuildOpenBox(int variant, uint32_t seed);
 absl::StatusOr<LabeledPart> BuildRibsBosses(int variant, uint32_t seed);
 absl::StatusOr<LabeledPart> BuildThroughHoles(int variant, uint32_t seed);
 absl::StatusOr<LabeledPart> BuildStepWall(int variant, uint32_t seed);
 absl::StatusOr<LabeledPart> BuildCurved(int variant, uint32_t seed);
-absl::StatusOr<LabeledPart> BuildFreeform(int variant, uint32_t seed);
 absl::StatusOr<LabeledPart> BuildLarge(int variant, uint32_t seed);
 
 // GEN-B (families_outer.cc: compiled when it exists, SHELLSEG_GEN_HAS_OUTER)
