@@ -220,8 +220,9 @@ def main():
         f"{machine['core']} with `taskset`, {machine['rounds']} service rounds)")
     add("* The machine is shared with other engineers' builds: wall times include waiting for "
         "a core. Every ratio below is measured within one benchmark iteration (both sides see "
-        "the same load); the per-stage tables give wall-clock medians and, where a target is an "
-        "absolute time, also the time scaled by the process's CPU share of the run "
+        "the same load); the per-stage tables give wall-clock minima over the repetitions (the run least "
+        "disturbed by other processes) and, where a target is an absolute time, also the time "
+        "scaled by the process's CPU share of the run "
         "(`cpu_share` = process CPU time / wall time of the same Recognize calls, pinned to one "
         "core, so it is the time the job actually ran).")
     add("* Debian's libbenchmark is built in debug mode (it prints a warning); that affects "

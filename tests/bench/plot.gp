@@ -4,7 +4,7 @@
 if (!exists("datadir")) datadir = "docs/bench"
 set terminal pngcairo size 1200,800 font "sans,11"
 set output datadir."/time_vs_faces.png"
-set title "shellseg: time against face count (wall-clock medians, one core)"
+set title "shellseg: time against face count (wall clock, minimum of 3 repetitions, one core)"
 set xlabel "faces"
 set ylabel "ms"
 set logscale xy
