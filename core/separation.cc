@@ -86,10 +86,25 @@ std::vector<Candidate> ClassifyCandidates(const StageContext& ctx, std::vector<b
   // through a non-concave edge counts too, evaluated to a fixed point. Fillets do not
   // pass it on (the rim's outer fillet must stay on the inner side, 4.1.3 (3)).
   std::vector<double> wall_share(n, 0.0), marked_share(n, 0.0);
+  // Short near-vertical faces (rim risers, ridge sides drafted more than ε) split the
+  // regions at θ_t rather than ε, so a drafted ridge side is judged like the rim it
+  // belongs to, not like a face below the part.
+  const double part_height = ctx.model.box().Size().z;
+  auto region_limit = [&](int f) {
+    const bool short_face = ctx.face(f).box.Size().z <
+                            std::min(p.ridge_max_width_mm, 0.2 * part_height);
+    return 90.0 + (short_face ? std::max(p.draft_angle_deg, p.inclined_angle_deg)
+                              : p.draft_angle_deg);
+  };
   auto decide = [&](int f, bool region_one) {
     bool touches_outer = false;
     for (int g : ctx.across_fillets[f]) touches_outer |= cand[g] == Candidate::kOuter;
-    if (!touches_outer && !ctx.IsFillet(f)) {
+    // Short faces (rim risers, ridge sides) do not inherit it: the transition stage
+    // reads them (4.2).
+    const double part_height = ctx.model.box().Size().z;
+    const bool shell_sized = ctx.face(f).box.Size().z >=
+                             std::min(ctx.params.ridge_max_width_mm, 0.2 * part_height);
+    if (!touches_outer && !ctx.IsFillet(f) && shell_sized) {
       for (int g : ctx.face(f).adjacent) {
         if (cand[g] == Candidate::kWall &&
             !AnyEdgeBetween(ctx.model, f, g, EdgeConvexity::kConcave)) {
@@ -105,7 +120,7 @@ std::vector<Candidate> ClassifyCandidates(const StageContext& ctx, std::vector<b
     for (size_t s = 0; s < samples.size(); ++s) {
       const FaceSample& fs = samples[s];
       total += fs.weight;
-      const bool sample_region_one = fs.theta_deg <= 90.0 + p.draft_angle_deg;
+      const bool sample_region_one = fs.theta_deg <= region_limit(f);
       if (sample_region_one != region_one) continue;
       if (sample_region_one) {
         // Region I: C2 is the ray towards Max(n_b).
@@ -137,7 +152,7 @@ std::vector<Candidate> ClassifyCandidates(const StageContext& ctx, std::vector<b
       changed = false;
       for (int f = 0; f < n; ++f) {
         if (cand[f] == Candidate::kOuter || cand[f] == Candidate::kThroughHole) continue;
-        const bool face_region_one = ctx.Theta(f) <= 90.0 + p.draft_angle_deg;
+        const bool face_region_one = ctx.Theta(f) <= region_limit(f);
         if (face_region_one != region_one || settled[f]) continue;
         // Mixed-region faces: both passes add their samples' votes.
         wall_share[f] = marked_share[f] = 0;

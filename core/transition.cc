@@ -66,7 +66,10 @@ bool DetectOpenStep(const StageContext& ctx, const SeparationResult& sep,
   for (int f : g_dtr) {
     if (FacingUp(ctx, f)) d_min = std::min(d_min, ztop - ctx.face(f).primary.point.z);
   }
-  if (!std::isfinite(d_min)) return false;
+  if (!std::isfinite(d_min)) {
+    notes->push_back("open step: no up-facing face on the parting line");
+    return false;
+  }
   const double tol = 1e-4 * ctx.model.Diagonal();
   std::set<int> dtr(g_dtr.begin(), g_dtr.end());
   std::vector<int> g_ut;
@@ -79,18 +82,33 @@ bool DetectOpenStep(const StageContext& ctx, const SeparationResult& sep,
     return false;  // (a)
   }
   std::set<int> ut(g_ut.begin(), g_ut.end()), g_out, g_in;
+  // Which way a neighbour faces: towards the cavity (G_in) or away from it (G_out).
+  // The paper asks whether its normal line reaches the bounding box; a tongue's inner
+  // face standing above the lowered rim opposite sees out over it, so the test here is
+  // whether the normal points at the cavity's centre (the up-facing inner faces).
+  Vec3 centre;
+  double weight = 0;
+  for (int f = 0; f < ctx.FaceCount(); ++f) {
+    if (IsInner(sep, f) && FacingUp(ctx, f)) {
+      centre = centre + ctx.face(f).centroid * ctx.face(f).area;
+      weight += ctx.face(f).area;
+    }
+  }
+  if (weight > 0) centre = centre * (1.0 / weight);
   for (int f : g_ut) {
     for (int n : ctx.face(f).adjacent) {
       // Fillets are judged by the faces they blend, not on their own: the inner
       // corner fillets under a tongue that ends inside them touch G_dtr too.
-      if (ut.count(n) || ctx.IsThroughHole(n) || ctx.IsFillet(n)) continue;
-      // Towards Max(n_b) rather than along the drafted normal: a drafted inner wall's
-      // normal rises over the lowered rim opposite and would seem to see out.
-      const int hit = ctx.rays.ClosestFace(n, ClosestAxis(ctx.face(n).primary.normal));
-      if (hit < 0) {
-        g_out.insert(n);
-      } else if (IsInner(sep, hit)) {
+      if (ut.count(n) || ctx.IsThroughHole(n) || ctx.IsFillet(n) || FacingUp(ctx, n)) continue;
+      const FaceSample& p = ctx.face(n).primary;
+      Vec3 to_centre = centre - p.point;
+      to_centre.z = 0;
+      Vec3 horizontal = p.normal;
+      horizontal.z = 0;
+      if (horizontal.Dot(to_centre) > 0) {
         g_in.insert(n);
+      } else {
+        g_out.insert(n);
       }
     }
   }
@@ -117,6 +135,23 @@ bool DetectOpenStep(const StageContext& ctx, const SeparationResult& sep,
       notes->push_back(absl::StrCat("open step: G_in face ", f, " touches G_dtr"));
       return false;
     }
+  }
+  // "A sudden jump to become a simple transition in some regions" (3, Fig. 2c): some
+  // up-facing face of G_dtr meets the inner wall directly. A step running all round
+  // (every lower face meets a riser) is the step type, settled later.
+  bool simple_somewhere = false;
+  for (int f : g_dtr) {
+    if (!FacingUp(ctx, f)) continue;
+    for (int a : ctx.across_fillets[f]) {
+      if (!IsInner(sep, a) || ctx.IsFillet(a) || dtr.count(a) || ut.count(a) || g_out.count(a)) {
+        continue;
+      }
+      if (ctx.Theta(a) > 90.0 - ctx.params.inclined_angle_deg) simple_somewhere = true;
+    }
+  }
+  if (!simple_somewhere) {
+    notes->push_back("open step: the step runs all round (no simple region)");
+    return false;
   }
   faces->insert(g_dtr.begin(), g_dtr.end());
   faces->insert(g_out.begin(), g_out.end());
@@ -283,9 +318,13 @@ TransitionResult ClassifyTransition(const StageContext& ctx, const SeparationRes
   if (r.g_dtr.empty()) return r;
 
   std::set<int> faces;
-  const std::set<int> zone = RimZone(ctx, sep, r.g_dtr);
+  // G_dtr as the paper uses it: the faces on the parting line with their fillets, so
+  // that a rim whose outer fillet alone touches the parting line still shows its rim face.
+  const std::set<int> simple = SimpleTransitionFaces(ctx, sep, r.g_dtr, on_pl);
+  const std::vector<int> dtr(simple.begin(), simple.end());
+  const std::set<int> zone = RimZone(ctx, sep, dtr);
   const RimSides sides = PairSides(ctx, zone);
-  if (DetectOpenStep(ctx, sep, r.g_dtr, &faces, &r.notes)) {
+  if (DetectOpenStep(ctx, sep, dtr, &faces, &r.notes)) {
     r.type = TransitionType::kOpenStep;
   } else if (!sides.too_wide && DetectExtrudedRidge(ctx, zone, sides)) {
     r.type = TransitionType::kExtrudedRidge;
@@ -301,7 +340,7 @@ TransitionResult ClassifyTransition(const StageContext& ctx, const SeparationRes
     r.type = TransitionType::kSimple;
   }
   // Every type keeps the simple transition's faces (G_dtr and their fillets).
-  for (int f : SimpleTransitionFaces(ctx, sep, r.g_dtr, on_pl)) faces.insert(f);
+  for (int f : simple) faces.insert(f);
   if (r.type != TransitionType::kSimple) {
     // Fillets blending two transition faces belong to the transition too.
     for (int f = 0; f < n; ++f) {
