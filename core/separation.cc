@@ -91,8 +91,11 @@ std::vector<Candidate> ClassifyCandidates(const StageContext& ctx, std::vector<b
   // belongs to, not like a face below the part.
   const double part_height = ctx.model.box().Size().z;
   auto region_limit = [&](int f) {
-    const bool short_face = ctx.face(f).box.Size().z <
-                            std::min(p.ridge_max_width_mm, 0.2 * part_height);
+    bool short_face = ctx.face(f).box.Size().z <
+                      std::min(p.ridge_max_width_mm, 0.2 * part_height);
+    // ...unless a candidate outer face hangs right under it: then it is the side of a
+    // lip or outer rib (its underside is seen from below), not of a rim feature.
+    for (int g : ctx.across_fillets[f]) short_face = short_face && cand[g] != Candidate::kOuter;
     return 90.0 + (short_face ? std::max(p.draft_angle_deg, p.inclined_angle_deg)
                               : p.draft_angle_deg);
   };
