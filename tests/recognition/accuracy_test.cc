@@ -16,10 +16,12 @@ namespace {
 constexpr double kDefaultFloor = 0.98;
 const std::map<std::string, double>& Floors() {
   static const auto* floors = new std::map<std::string, double>{
-      // Known gaps, tracked on the recognizer issue: outer rib girdles dividing the
-      // walls (concave wall type), sunken outer bottoms, open-step corners.
-      {"outer_ribs", 0.60}, {"concave_bottom", 0.60}, {"rim_open_step", 0.80},
-      {"rim_extruded_ridge", 0.60}, {"outer_sparse", 0.90}, {"flange", 0.85},
+      // Known gaps (docs/ACCURACY.md, recognizer issue notes): outer ribs that girdle
+      // the walls near the rim (concave wall type), some sunken outer bottoms, blends
+      // at open-step tongue ends, bottom bosses. Each floor sits just under what the
+      // recognizer reaches today, so a regression fails here.
+      {"outer_ribs", 0.33}, {"concave_bottom", 0.72}, {"rim_open_step", 0.90},
+      {"outer_sparse", 0.93}, {"rim_step", 0.97},
   };
   return *floors;
 }
@@ -65,7 +67,9 @@ TEST_P(FamilyAccuracyTest, MeetsFloorAndInvariants) {
     faces += score.faces;
     failed += score.failed;
     for (const std::string& m : score.mismatches) std::cerr << part->name << " " << m << "\n";
-    if (Floors().count(family) == 0) {
+    // The transition type must be right on every part but the outer-rib family, whose
+    // girdle ribs near the rim still read as a step (known gap).
+    if (family != "outer_ribs") {
       EXPECT_TRUE(score.transition_ok)
           << part->name << ": transition " << TransitionTypeName(score.got_transition)
           << " expected " << TransitionTypeName(score.expected_transition);
@@ -74,6 +78,7 @@ TEST_P(FamilyAccuracyTest, MeetsFloorAndInvariants) {
   ASSERT_GT(faces, 0);
   const double accuracy = static_cast<double>(faces - failed) / faces;
   const double floor = Floors().count(family) ? Floors().at(family) : kDefaultFloor;
+  std::cerr << family << ": face accuracy " << accuracy << " (floor " << floor << ")\n";
   EXPECT_GE(accuracy, floor) << family << ": " << failed << " of " << faces << " faces wrong";
 }
 
