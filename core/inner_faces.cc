@@ -198,21 +198,18 @@ void RecognizeStepWalls(InnerState& s) {
       }
     }
   }
-  // A layer is a wall of the shell: a near-vertical face with the outer skin right
-  // behind it (about one wall thickness away).
-  const double thickness = EstimateShellThickness(ctx, s.sep.side);
+  // A layer is a wall of the shell: a near-vertical face with the outer skin behind
+  // it (deeper layers sit further in, so no distance bound).
   auto is_layer_wall = [&](int f) {
     if (ctx.IsFillet(f) || std::abs(ctx.Theta(f) - 90.0) > ctx.params.inclined_angle_deg) {
       return false;
     }
-    double d = 0;
-    const int fc = ctx.rays.ClosestFace(f, RayDir::kAntiNormal, &d);
-    return s.Outer(fc) && d < 3.0 * thickness;
+    return s.Outer(ctx.rays.ClosestFace(f, RayDir::kAntiNormal));
   };
   // Groups qualify outward from the reference faces: the first layer below the wall
   // touches a reference face, the next one touches the first (across fillets), and so
   // on; a rib or boss top hanging off a rib side never joins the chain.
-  std::vector<bool> qualified(groups.size(), false), tried(groups.size(), false);
+  std::vector<bool> tried(groups.size(), false);
   std::vector<int> step_wall_face(n, 0);
   bool grown = true;
   while (grown) {
@@ -240,7 +237,6 @@ void RecognizeStepWalls(InnerState& s) {
       double h_g = -std::numeric_limits<double>::infinity();
       for (int f : g) h_g = std::max(h_g, ctx.face(f).centroid.z);
       if (h_g >= h_r) continue;
-      qualified[gi] = true;
       for (int f : g) {
         s.type[f] = FaceType::kInnerStepWall;
         step_wall_face[f] = 1;
