@@ -216,7 +216,10 @@ class RecognizeReactor final
   }
 
   absl::Status CancelReason() const {
-    if (absl::Now() >= absl::FromChrono(context_->deadline())) {
+    // The client's deadline reaches the server as a cancellation that can arrive a
+    // little before the server's own reading of the deadline (propagation rounds it,
+    // clocks differ): a cancel within 200 ms of the deadline is the deadline.
+    if (absl::Now() + absl::Milliseconds(200) >= absl::FromChrono(context_->deadline())) {
       return absl::DeadlineExceededError("the client's deadline passed");
     }
     return absl::CancelledError("the client cancelled the call");
