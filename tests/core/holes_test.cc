@@ -29,6 +29,7 @@
 #include "core/fillets.h"
 #include "core/step_loader.h"
 #include "gtest/gtest.h"
+#include "tests/core/corpus.h"
 
 namespace shellseg {
 namespace {
@@ -345,23 +346,12 @@ TEST(HolesTest, FilletedAndChamferedMouthsBelongToTheHole) {
 // Every real part: no crash, each face in at most one hole, loops made of the hole's
 // boundary edges, perimeters within l_max; counts printed.
 TEST(HolesTest, CorpusInvariants) {
-  const std::filesystem::path dir =
-      std::filesystem::path(SHELLSEG_SOURCE_DIR) / ".." / "shared" / "corpus" / "real";
-  ASSERT_TRUE(std::filesystem::exists(dir)) << dir;
-  std::vector<std::filesystem::path> files;
-  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
-    const std::string ext = entry.path().extension().string();
-    if (ext == ".step" || ext == ".stp" || ext == ".STEP") files.push_back(entry.path());
-  }
-  std::sort(files.begin(), files.end());
-  ASSERT_FALSE(files.empty());
+  const std::vector<std::filesystem::path> files = corpus::CorpusFiles();
+  ASSERT_FALSE(files.empty()) << "no corpus at " << corpus::CorpusDir();
   const Params params;
   int total_holes = 0;
   for (const auto& file : files) {
-    std::ifstream in(file, std::ios::binary);
-    std::stringstream buffer;
-    buffer << in.rdbuf();
-    auto loaded = LoadStep(buffer.str());
+    auto loaded = LoadStep(corpus::ReadBytes(file));
     ASSERT_TRUE(loaded.ok()) << file << ": " << loaded.status();
     for (const Part& part : loaded->parts) {
       auto m = Model::Build(part.shape, params);
