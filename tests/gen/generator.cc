@@ -30,6 +30,7 @@ const std::vector<Family>& Families() {
       {"step_wall", &BuildStepWall},
       {"curved", &BuildCurved},
       {"large", &BuildLarge},
+      {"freeform", &BuildFreeform},
 #ifdef SHELLSEG_GEN_HAS_OUTER
       {"outer_sparse", &BuildOuterSparse},
       {"outer_ribs", &BuildOuterRibs},
