@@ -48,7 +48,7 @@ constexpr char kDiscardTag[] = "[construction face, outside the part]";
 constexpr double kBelow = 3;
 constexpr double kAbove = 3;
 // Interpolation points per wall segment edge.
-constexpr int kPointsPerSegment = 16;
+constexpr int kPointsPerSegment = 8;
 
 absl::Status Named(const absl::Status& s, int variant) {
   return absl::Status(s.code(), absl::StrCat(std::string(kFamily), "-", variant, ": ",
@@ -468,19 +468,36 @@ absl::StatusOr<LabeledShape> MakeFreeformShell(const FreeformPlan& p) {
     if (!outer.ok()) return outer.status();
     absl::StatusOr<LabeledShape> cavity = make_cavity();
     if (!cavity.ok()) return cavity.status();
-    // Bottom fillets: outer radius r on the outer skin, r - t on the cavity (the offset of
-    // the outer blend), both or neither so the wall keeps its thickness.
+    const bool has_features = !p.ribs.empty() || !p.bosses.empty();
+    // Ribs and bosses are clipped to the mid-surface solid, built like the skins (its
+    // roles only select its edges; its faces never reach the part).
+    absl::StatusOr<LabeledShape> mid = LabeledShape{};
+    if (has_features) {
+      mid = SkinSolid(p, outline, t / 2, p.height, FaceType::kInnerWall, "mid solid wall",
+                      Role(FaceType::kTransition, "mid solid top"), FaceType::kInnerBottom,
+                      "mid solid bottom");
+      if (!mid.ok()) return mid.status();
+    }
+    // Bottom fillets: outer radius r on the outer skin, r - t on the cavity and r - t/2 on
+    // the mid solid (offsets of the outer blend, so the wall keeps its thickness and the
+    // features' buried ends stay inside it): all of them or none.
     if (p.bottom_fillet > 0) {
       absl::StatusOr<LabeledShape> outer_f =
           FilletBetween(*outer, FaceType::kOuterWall, FaceType::kOuterBottom, p.bottom_fillet);
       absl::StatusOr<LabeledShape> cavity_f = *cavity;
-      if (p.bottom_fillet - t > 0.3 && outer_f.ok()) {
+      absl::StatusOr<LabeledShape> mid_f = *mid;
+      if (outer_f.ok() && p.bottom_fillet - t > 0.3) {
         cavity_f = FilletBetween(*cavity, FaceType::kInnerWall, FaceType::kInnerBottom,
                                  p.bottom_fillet - t);
       }
-      if (outer_f.ok() && cavity_f.ok()) {
+      if (outer_f.ok() && cavity_f.ok() && has_features) {
+        mid_f = FilletBetween(*mid, FaceType::kInnerWall, FaceType::kInnerBottom,
+                              p.bottom_fillet - t / 2);
+      }
+      if (outer_f.ok() && cavity_f.ok() && mid_f.ok()) {
         outer = *std::move(outer_f);
         cavity = *std::move(cavity_f);
+        mid = *std::move(mid_f);
       }
     }
     absl::StatusOr<LabeledShape> shell = Cut(*outer, *cavity);
@@ -492,13 +509,7 @@ absl::StatusOr<LabeledShape> MakeFreeformShell(const FreeformPlan& p) {
     }
 
     std::vector<LabeledShape> features;
-    if (!p.ribs.empty() || !p.bosses.empty()) {
-      // Ribs and bosses are clipped to the mid-surface solid, built like the skins.
-      absl::StatusOr<LabeledShape> mid =
-          SkinSolid(p, outline, t / 2, p.height, FaceType::kInnerProtrusion, "mid solid",
-                    Role(FaceType::kInnerProtrusion, "mid solid top"),
-                    FaceType::kInnerProtrusion, "mid solid bottom");
-      if (!mid.ok()) return mid.status();
+    if (has_features) {
       const BoxShellParams extents = p.Extents();
       for (const RibSpec& r : p.ribs) {
         absl::StatusOr<LabeledShape> rib = MakeRib(extents, mid->shape, r);
