@@ -8,6 +8,9 @@
 namespace shellseg {
 namespace {
 
+// |cos| between a sample's normal and ±Z below which a ±Z ray from it grazes its face.
+constexpr double kMinFacingCosine = 0.2;
+
 constexpr RayDir kSideDirs[] = {RayDir::kPosX, RayDir::kNegX, RayDir::kPosY, RayDir::kNegY};
 
 struct OuterState {
@@ -82,6 +85,26 @@ void InitialWallBottom(OuterState& s) {
     }
     s.type[f] = bottom ? FaceType::kOuterBottom : FaceType::kOuterWall;
   }
+  // A blend whose faces all got one type is that type (fillet priority, 4.3 and
+  // 4.4.5 (5)): a rounded vertical corner of two outer walls is wall, although its
+  // ±X/±Y lines run inside the walls and meet no inner face (C4 = 0).
+  std::vector<std::pair<int, FaceType>> settled;
+  for (int f = 0; f < ctx.FaceCount(); ++f) {
+    if (!s.Outer(f) || !ctx.IsFillet(f) || s.on_parting_line[f]) continue;
+    const std::vector<int>& joins = ctx.fillets.Of(f).joins;
+    if (joins.size() < 2) continue;
+    std::optional<FaceType> common;
+    bool agree = true;
+    for (int j : joins) {
+      if (!s.Outer(j) || !s.type[j] || ctx.IsFillet(j) || (common && *common != *s.type[j])) {
+        agree = false;
+        break;
+      }
+      common = s.type[j];
+    }
+    if (agree && common) settled.push_back({f, *common});
+  }
+  for (const auto& [f, t] : settled) s.type[f] = t;
 }
 
 // Boundary loops of a face set: connected chains of edges with one side in the set.
@@ -346,6 +369,10 @@ void RecognizeFlanges(OuterState& s, const std::set<int>& max_gb) {
     if (!s.IsTransition(t)) continue;
     const auto& hits = ctx.rays.SampleHits(t, RayDir::kNegZ);
     for (size_t i = 0; i < points_of(t) && i < hits.size(); ++i) {
+      // Only samples that face up look down onto a lip: a -Z ray from the steep side
+      // of the rim's outer blend runs down along the outer wall and meets whatever
+      // sticks out of it (a boss near the rim), which is no flange.
+      if (ctx.face(t).samples[i].normal.z < kMinFacingCosine) continue;
       const int fc = hits[i].face;
       if (fc < 0 || !s.Outer(fc) || s.Is(fc, FaceType::kTransition)) continue;
       if (hits[i].distance >= d_z) continue;
@@ -361,6 +388,7 @@ void RecognizeFlanges(OuterState& s, const std::set<int>& max_gb) {
     if (!s.Outer(b) || !s.Is(b, FaceType::kOuterBottom) || max_gb.count(b)) continue;
     const auto& hits = ctx.rays.SampleHits(b, RayDir::kPosZ);
     for (size_t i = 0; i < points_of(b) && i < hits.size(); ++i) {
+      if (ctx.face(b).samples[i].normal.z > -kMinFacingCosine) continue;  // as above
       const int fc = hits[i].face;
       if (fc < 0 || !s.IsTransition(fc) || hits[i].distance >= d_z) continue;
       const double th = ctx.Theta(b);
@@ -386,23 +414,43 @@ void RecognizeFlanges(OuterState& s, const std::set<int>& max_gb) {
 }
 
 // 4.4.3.4 (D) Step 6: final outer wall / bottom.
-void FinalWallBottom(OuterState& s) {
-  // (1) wall groups touching neither flange nor transition are bottom.
-  for (const auto& g : GroupsOf(s, FaceType::kOuterWall)) {
+void FinalWallBottom(OuterState& s, const std::set<int>& max_gb) {
+  // (1) wall groups touching neither flange nor transition are bottom. The groups are
+  // joined across bottoms outside the main bottom: an outer rib's underside (initially
+  // bottom, 4.4.1) cuts the wall below it from the parting line, yet that wall still
+  // reaches it through the rib (concave wall type, Fig. 3a).
+  const StageContext& ctx = s.ctx;
+  auto wallish = [&](int f) {
+    return s.Outer(f) && (s.Is(f, FaceType::kOuterWall) ||
+                          (s.Is(f, FaceType::kOuterBottom) && !max_gb.count(f)));
+  };
+  for (const auto& g : ConnectedGroups(ctx.model, wallish, [](int) { return true; })) {
     bool touches = false;
     for (int f : g) {
       touches |= AdjacentToType(s, f, FaceType::kFlange) ||
                  AdjacentToType(s, f, FaceType::kTransition) || s.on_parting_line[f];
     }
     if (!touches) {
-      for (int f : g) s.type[f] = FaceType::kOuterBottom;
+      for (int f : g) {
+        if (s.Is(f, FaceType::kOuterWall)) s.type[f] = FaceType::kOuterBottom;
+      }
     }
   }
-  // (2) only the bottom group with the most faces stays bottom.
+  // (2) only one bottom group stays bottom: the paper keeps the one with the most faces;
+  // here the one holding the main bottom of step 4, else the largest by area (an outer
+  // rib's underside ring, split at every corner, has more faces than a plain bottom).
   auto bottoms = GroupsOf(s, FaceType::kOuterBottom);
   size_t best = 0;
-  for (size_t i = 1; i < bottoms.size(); ++i) {
-    if (bottoms[i].size() > bottoms[best].size()) best = i;
+  double best_score = -1;
+  for (size_t i = 0; i < bottoms.size(); ++i) {
+    double area = 0, main = 0;
+    for (int f : bottoms[i]) {
+      area += ctx.face(f).area;
+      if (max_gb.count(f)) main += ctx.face(f).area;
+    }
+    // Groups with main-bottom area rank above all others, by that area.
+    const double score = main > 0 ? main + 1e12 : area;
+    if (score > best_score) best_score = score, best = i;
   }
   for (size_t i = 0; i < bottoms.size(); ++i) {
     if (i == best) continue;
@@ -447,27 +495,65 @@ bool IsShellOuterType(const OuterState& s, int f) {
                         s.Is(f, FaceType::kFlange));
 }
 
-// 4.4.5.1 (5): a fillet between protrusion and other outer faces goes with the side
-// it shares more faces (then more edge length) with.
+// 4.4.5.1 (5): "when a fillet exists between a protrusion and other types of faces, it
+// is regarded as a protrusion face". Where the fillet data say which faces it blends,
+// that is the test: a blend of a protrusion with anything is the protrusion's (a rib's
+// root fillet, also where it runs round the wall's corner). The paper's counts c_p / c_w,
+// then l_p / l_w, over the adjacent faces settle blends without that data. To a fixed
+// point: a vertex blend learns its side from the edge blends it joins.
 void ReassignOuterFillets(OuterState& s) {
   const StageContext& ctx = s.ctx;
-  for (int f = 0; f < ctx.FaceCount(); ++f) {
-    if (!s.Outer(f) || !ctx.IsFillet(f) || !IsShellOuterType(s, f)) continue;
-    int c_p = 0, c_w = 0;
-    double l_p = 0, l_w = 0;
-    for (int a : ctx.face(f).adjacent) {
-      double len = 0;
-      for (int e : ctx.model.EdgesBetween(f, a)) len += ctx.edge(e).length;
-      if (s.Is(a, FaceType::kOuterProtrusion)) {
-        ++c_p;
-        l_p += len;
-      } else if (s.Is(a, FaceType::kOuterWall)) {
-        ++c_w;
-        l_w += len;
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (int f = 0; f < ctx.FaceCount(); ++f) {
+      if (!s.Outer(f) || !ctx.IsFillet(f) || !IsShellOuterType(s, f)) continue;
+      bool to_protrusion = false;
+      const std::vector<int>& joins = ctx.fillets.Of(f).joins;
+      if (!joins.empty()) {
+        for (int j : joins) to_protrusion |= s.Is(j, FaceType::kOuterProtrusion);
+      } else {
+        int c_p = 0, c_w = 0;
+        double l_p = 0, l_w = 0;
+        for (int a : ctx.face(f).adjacent) {
+          double len = 0;
+          for (int e : ctx.model.EdgesBetween(f, a)) len += ctx.edge(e).length;
+          if (s.Is(a, FaceType::kOuterProtrusion)) {
+            ++c_p;
+            l_p += len;
+          } else if (s.Is(a, FaceType::kOuterWall)) {
+            ++c_w;
+            l_w += len;
+          }
+        }
+        to_protrusion = c_p > 0 && (c_p > c_w || (c_p == c_w && l_p >= l_w));
+      }
+      if (to_protrusion) {
+        s.type[f] = FaceType::kOuterProtrusion;
+        changed = true;
       }
     }
-    if (c_p == 0) continue;
-    if (c_p > c_w || (c_p == c_w && l_p >= l_w)) s.type[f] = FaceType::kOuterProtrusion;
+  }
+}
+
+// Pieces of one surface split by an edge that is no feature (coplanar faces meeting
+// flat, e.g. a rib's end flush with the rib it crosses) are one face to the designer:
+// a piece touching a protrusion piece that way is protrusion too.
+void SpreadProtrusionAcrossFlatEdges(OuterState& s) {
+  const StageContext& ctx = s.ctx;
+  const std::vector<std::vector<int>> same = SameSurfaceFaces(ctx.model);
+  std::vector<int> stack;
+  for (int f = 0; f < ctx.FaceCount(); ++f) {
+    if (s.Outer(f) && s.Is(f, FaceType::kOuterProtrusion) && !ctx.IsFillet(f)) stack.push_back(f);
+  }
+  while (!stack.empty()) {
+    const int p = stack.back();
+    stack.pop_back();
+    for (int g : same[p]) {
+      if (!s.Outer(g) || ctx.IsFillet(g) || !IsShellOuterType(s, g)) continue;
+      if (ctx.model.EdgesBetween(p, g).empty()) continue;
+      s.type[g] = FaceType::kOuterProtrusion;
+      stack.push_back(g);
+    }
   }
 }
 
@@ -481,9 +567,11 @@ void ProtrusionsConcaveWall(OuterState& s) {
     if (fc >= 0 && s.Outer(fc) && !s.SkirtPair(f, fc)) s.type[f] = FaceType::kOuterProtrusion;
   }
   // (2) an outer wall on top of a protrusion: more convex than concave edges to it.
+  // Fillets are settled by (5) from the faces they blend (a wall's rounded corner
+  // meets a rib's blends tangentially, which reads as both convex and concave).
   std::vector<int> to_protrusion;
   for (int f = 0; f < ctx.FaceCount(); ++f) {
-    if (!s.Outer(f) || !s.Is(f, FaceType::kOuterWall)) continue;
+    if (!s.Outer(f) || !s.Is(f, FaceType::kOuterWall) || ctx.IsFillet(f)) continue;
     int c_v = 0, c_c = 0;
     for (int a : ctx.face(f).adjacent) {
       if (!s.Is(a, FaceType::kOuterProtrusion)) continue;
@@ -493,6 +581,7 @@ void ProtrusionsConcaveWall(OuterState& s) {
     if (c_v + c_c > 0 && c_v >= c_c) to_protrusion.push_back(f);
   }
   for (int f : to_protrusion) s.type[f] = FaceType::kOuterProtrusion;
+  SpreadProtrusionAcrossFlatEdges(s);
   ReassignOuterFillets(s);
   // (11)-(13) a protrusion group none of whose faces sees a face of the same group
   // behind it is no protrusion: it is outer bottom.
@@ -583,7 +672,7 @@ OuterResult RecognizeOuterFaces(const StageContext& ctx, const SeparationResult&
     }
     ModifyBottomAndWall(s, &max_gb);
     RecognizeFlanges(s, max_gb);
-    FinalWallBottom(s);
+    FinalWallBottom(s, max_gb);
   } else {
     // 4.4.4 Concave bottom: the ring G_cb is the first bottom region; the sunken
     // region (G_cw and beyond) is split again into wall / bottom by facing (as in

@@ -99,9 +99,22 @@ std::vector<Candidate> ClassifyCandidates(const StageContext& ctx, std::vector<b
     return 90.0 + (short_face ? std::max(p.draft_angle_deg, p.inclined_angle_deg)
                               : p.draft_angle_deg);
   };
+  const std::vector<std::vector<int>> same_surface = SameSurfaceFaces(ctx.model);
   auto decide = [&](int f, bool region_one) {
     bool touches_outer = false;
     for (int g : ctx.across_fillets[f]) touches_outer |= cand[g] == Candidate::kOuter;
+    // A piece of a candidate wall's own surface, cut off from it by an outer rib
+    // (Fig. 3a) or a slot, is that wall: it touches the outer shell through it.
+    if (!ctx.IsFillet(f)) {
+      for (int g : same_surface[f]) touches_outer |= cand[g] == Candidate::kWall;
+    } else {
+      // A blend between candidate walls only (a rounded vertical corner of the outer
+      // skin) is wall itself (4.4.5 (5) priority: it joins nothing else).
+      const std::vector<int>& joins = ctx.fillets.Of(f).joins;
+      bool all_walls = joins.size() >= 2;
+      for (int g : joins) all_walls = all_walls && cand[g] == Candidate::kWall;
+      touches_outer |= all_walls;
+    }
     // Short faces (rim risers, ridge sides) do not inherit it: the transition stage
     // reads them (4.2).
     const double part_height = ctx.model.box().Size().z;
@@ -207,16 +220,39 @@ void ModifyCandidates(const StageContext& ctx, std::vector<Candidate>* cand) {
     }
   }
   // (3)-(4) A group of candidate walls touching no candidate outer face is inner.
+  // Groups holding pieces of one surface (a wall split by an outer rib) share the
+  // verdict: the piece cut off from the bottom is still the outer skin.
   auto wall_groups =
       ConnectedGroups(m, [&](int f) { return (*cand)[f] == Candidate::kWall; }, any_edge);
-  for (const auto& g : wall_groups) {
-    bool touches_outer = false;
-    for (int f : g) {
-      for (int a : ctx.across_fillets[f]) touches_outer |= (*cand)[a] == Candidate::kOuter;
-      touches_outer = touches_outer || IsOuterSkinByVisibility(ctx, f);
+  std::vector<int> wall_group_of(m.FaceCount(), -1);
+  for (size_t g = 0; g < wall_groups.size(); ++g) {
+    for (int f : wall_groups[g]) wall_group_of[f] = static_cast<int>(g);
+  }
+  std::vector<bool> touches_outer(wall_groups.size(), false);
+  for (size_t g = 0; g < wall_groups.size(); ++g) {
+    for (int f : wall_groups[g]) {
+      for (int a : ctx.across_fillets[f]) touches_outer[g] = touches_outer[g] || (*cand)[a] == Candidate::kOuter;
+      touches_outer[g] = touches_outer[g] || IsOuterSkinByVisibility(ctx, f);
     }
-    if (!touches_outer) {
-      for (int f : g) (*cand)[f] = Candidate::kInner;
+  }
+  const std::vector<std::vector<int>> same_surface = SameSurfaceFaces(m);
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (size_t g = 0; g < wall_groups.size(); ++g) {
+      if (touches_outer[g]) continue;
+      for (int f : wall_groups[g]) {
+        if (ctx.IsFillet(f)) continue;
+        for (int o : same_surface[f]) {
+          const int og = wall_group_of[o];
+          if (og >= 0 && touches_outer[og] && !ctx.IsFillet(o)) touches_outer[g] = true;
+        }
+      }
+      changed = changed || touches_outer[g];
+    }
+  }
+  for (size_t g = 0; g < wall_groups.size(); ++g) {
+    if (!touches_outer[g]) {
+      for (int f : wall_groups[g]) (*cand)[f] = Candidate::kInner;
     }
   }
 }

@@ -130,6 +130,71 @@ bool ConnectedWith(const StageContext& ctx, int a, int b, EdgeConvexity want) {
 
 }  // namespace
 
+std::vector<std::vector<int>> SameSurfaceFaces(const Model& model) {
+  const int n = model.FaceCount();
+  std::vector<std::vector<int>> out(n);
+  // Offsets within this distance count as one surface: far below any wall thickness,
+  // far above STEP's coordinate noise.
+  const double tol = std::max(1e-4 * model.Diagonal(), 1e-3);
+  const double cos_tol = std::cos(0.5 * M_PI / 180.0);
+  // Sort by a scalar that equal surfaces share (plane offset along its normal's
+  // dominant axis sign-fixed, cylinder radius) and compare only within the window.
+  struct Key {
+    double k;
+    int f;
+  };
+  std::vector<Key> planes, axial;
+  for (int f = 0; f < n; ++f) {
+    const FaceInfo& fi = model.face(f);
+    if (fi.surface == SurfaceKind::kPlane) {
+      planes.push_back({fi.primary.normal.Dot(fi.primary.point), f});
+    } else if (fi.has_axis && (fi.surface == SurfaceKind::kCylinder ||
+                               fi.surface == SurfaceKind::kCone)) {
+      axial.push_back({fi.radius, f});
+    }
+  }
+  auto by_key = [](const Key& a, const Key& b) { return a.k < b.k; };
+  std::sort(planes.begin(), planes.end(), by_key);
+  std::sort(axial.begin(), axial.end(), by_key);
+  auto same_plane = [&](int a, int b) {
+    const FaceSample& pa = model.face(a).primary;
+    const FaceSample& pb = model.face(b).primary;
+    return pa.normal.Dot(pb.normal) >= cos_tol &&
+           std::abs((pb.point - pa.point).Dot(pa.normal)) <= tol;
+  };
+  auto same_axial = [&](int a, int b) {
+    const FaceInfo& fa = model.face(a);
+    const FaceInfo& fb = model.face(b);
+    if (fa.surface != fb.surface) return false;
+    if (std::abs(fa.axis_dir.Dot(fb.axis_dir)) < cos_tol) return false;
+    const Vec3 d = fb.axis_origin - fa.axis_origin;
+    const Vec3 off = d - fa.axis_dir * d.Dot(fa.axis_dir);
+    if (off.Norm() > tol) return false;
+    if (fa.surface == SurfaceKind::kCone) {
+      // Same half-angle: the normals make the same angle with the axis.
+      if (std::abs(std::abs(fa.primary.normal.Dot(fa.axis_dir)) -
+                   std::abs(fb.primary.normal.Dot(fb.axis_dir))) > 1e-3) {
+        return false;
+      }
+    }
+    return BulgesOutward(model, a) == BulgesOutward(model, b);
+  };
+  auto pair_up = [&](const std::vector<Key>& keys, const auto& same) {
+    for (size_t i = 0; i < keys.size(); ++i) {
+      for (size_t j = i + 1; j < keys.size() && keys[j].k - keys[i].k <= tol; ++j) {
+        if (same(keys[i].f, keys[j].f)) {
+          out[keys[i].f].push_back(keys[j].f);
+          out[keys[j].f].push_back(keys[i].f);
+        }
+      }
+    }
+  };
+  pair_up(planes, same_plane);
+  pair_up(axial, same_axial);
+  for (auto& v : out) std::sort(v.begin(), v.end());
+  return out;
+}
+
 bool ConnectedConvexly(const StageContext& ctx, int a, int b) {
   return ConnectedWith(ctx, a, b, EdgeConvexity::kConvex);
 }

@@ -65,6 +65,12 @@ bool BulgesOutward(const Model& model, int f);
 bool ConnectedConvexly(const StageContext& ctx, int a, int b);
 bool ConnectedConcavely(const StageContext& ctx, int a, int b);
 
+// Per face, the other faces that lie on the same underlying surface with the same
+// outward side: coplanar planes, coaxial cylinders/cones of one radius. A protrusion
+// or a cut that splits a wall leaves its pieces on one surface (paper 4.3: "a smooth
+// face is often partitioned into many pieces"). Other surface kinds: none. Sorted.
+std::vector<std::vector<int>> SameSurfaceFaces(const Model& model);
+
 }  // namespace shellseg
 
 #endif  // SHELLSEG_CORE_STAGE_CONTEXT_H_

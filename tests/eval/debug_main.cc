@@ -4,7 +4,9 @@
 
 #include "absl/flags/flag.h"
 #include "absl/flags/parse.h"
+#include "absl/strings/numbers.h"
 #include "absl/strings/str_format.h"
+#include "absl/flags/marshalling.h"
 #include "core/face_rays.h"
 #include "core/fillets.h"
 #include "core/holes.h"
@@ -19,6 +21,8 @@
 ABSL_FLAG(std::string, family, "open_box", "generator family");
 ABSL_FLAG(int, variant, 0, "variant");
 ABSL_FLAG(uint32_t, seed, 1, "seed");
+ABSL_FLAG(std::vector<std::string>, rays, {},
+          "face indices whose per-sample ray hits (all 8 directions) are printed");
 
 int main(int argc, char** argv) {
   using namespace shellseg;
@@ -49,6 +53,10 @@ int main(int argc, char** argv) {
                                std::string(TransitionTypeName(tr.type)),
                                sep.parting_line.size(), sep.parting_line_closed,
                                sep.loops.size());
+  std::cout << absl::StrFormat("outer bottom %s, outer wall %s, step transition %d\n",
+                               std::string(ConcavityTypeName(outer.bottom_type)),
+                               std::string(ConcavityTypeName(outer.wall_type)),
+                               outer.step_transition);
   for (const std::string& note : tr.notes) std::cout << "note: " << note << "\n";
   for (int f = 0; f < m.FaceCount(); ++f) {
     const FaceInfo& fi = m.face(f);
@@ -63,6 +71,39 @@ int main(int argc, char** argv) {
         cand[static_cast<int>(sep.candidate[f])], sep.marked[f] ? "*" : " ",
         side[static_cast<int>(sep.side[f])], fillets.IsFillet(f) ? "F" : "",
         type, label, part->faces[f].origin.substr(0, 60));
+  }
+  const char* dir_names[] = {"+X", "-X", "+Y", "-Y", "+Z", "-Z", "n", "-n"};
+  for (const std::string& fs : absl::GetFlag(FLAGS_rays)) {
+    int f = -1;
+    if (!absl::SimpleAtoi(fs, &f) || f < 0 || f >= m.FaceCount()) continue;
+    const FaceInfo& fi = m.face(f);
+    std::cout << absl::StrFormat("rays of face %d: area %.3f box (%.2f %.2f %.2f)-(%.2f %.2f %.2f), adjacent", f,
+                                 fi.area, fi.box.min.x, fi.box.min.y, fi.box.min.z,
+                                 fi.box.max.x, fi.box.max.y, fi.box.max.z);
+    for (int a : fi.adjacent) std::cout << " " << a;
+    if (fillets.IsFillet(f)) {
+      std::cout << absl::StrFormat("; fillet (%s, %s, r %.2f) joins",
+                                   fillets.Of(f).vertex_blend ? "VBF" : "EBF",
+                                   fillets.Of(f).convex ? "convex" : "concave",
+                                   fillets.Of(f).radius_mm);
+      for (int j : fillets.Of(f).joins) std::cout << " " << j;
+    }
+    std::cout << "\n";
+    for (size_t si = 0; si < fi.samples.size(); ++si) {
+      const FaceSample& smp = fi.samples[si];
+      std::cout << absl::StrFormat("  s%zu p=(%.2f %.2f %.2f) n=(%.2f %.2f %.2f) w=%.2f:", si,
+                                   smp.point.x, smp.point.y, smp.point.z, smp.normal.x,
+                                   smp.normal.y, smp.normal.z, smp.weight);
+      for (int d = 0; d < kRayDirCount; ++d) {
+        const RayHit& h = rays.SampleHits(f, static_cast<RayDir>(d))[si];
+        if (h.hit()) {
+          std::cout << absl::StrFormat(" %s:%d@%.2f", dir_names[d], h.face, h.distance);
+        } else {
+          std::cout << " " << dir_names[d] << ":-";
+        }
+      }
+      std::cout << "\n";
+    }
   }
   return 0;
 }
