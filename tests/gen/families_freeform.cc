@@ -22,10 +22,8 @@
 #include <Geom_BSplineSurface.hxx>
 #include <Standard_Failure.hxx>
 #include <TColStd_HArray1OfReal.hxx>
-#include <TColgp_Array1OfVec.hxx>
 #include <TColgp_Array2OfPnt.hxx>
 #include <TColgp_HArray1OfPnt.hxx>
-#include <TColStd_HArray1OfBoolean.hxx>
 #include <TopoDS.hxx>
 #include <TopoDS_Vertex.hxx>
 #include <TopoDS_Wire.hxx>
@@ -453,20 +451,16 @@ absl::StatusOr<LabeledShape> MakeFreeformShell(const FreeformPlan& p) {
   const Outline outline(p);
   const double t = p.thickness;
   try {
-    auto make_outer = [&]() {
-      return SkinSolid(p, outline, 0, p.height, FaceType::kOuterWall, "outer freeform wall",
-                       Role(FaceType::kTransition, "rim of the opening (simple transition)"),
-                       FaceType::kOuterBottom, "domed outer bottom");
-    };
-    auto make_cavity = [&]() {
-      return SkinSolid(p, outline, t, p.height + kAbove, FaceType::kInnerWall,
-                       "inner freeform wall",
-                       Role(FaceType::kTransition, absl::StrCat("cavity top ", kDiscardTag)),
-                       FaceType::kInnerBottom, "domed inner bottom");
-    };
-    absl::StatusOr<LabeledShape> outer = make_outer();
+    // The outer skin's top cap becomes the rim once the cavity is cut through it.
+    absl::StatusOr<LabeledShape> outer =
+        SkinSolid(p, outline, 0, p.height, FaceType::kOuterWall, "outer freeform wall",
+                  Role(FaceType::kTransition, "rim of the opening (simple transition)"),
+                  FaceType::kOuterBottom, "domed outer bottom");
     if (!outer.ok()) return outer.status();
-    absl::StatusOr<LabeledShape> cavity = make_cavity();
+    absl::StatusOr<LabeledShape> cavity =
+        SkinSolid(p, outline, t, p.height + kAbove, FaceType::kInnerWall, "inner freeform wall",
+                  Role(FaceType::kTransition, absl::StrCat("cavity top ", kDiscardTag)),
+                  FaceType::kInnerBottom, "domed inner bottom");
     if (!cavity.ok()) return cavity.status();
     const bool has_features = !p.ribs.empty() || !p.bosses.empty();
     // Ribs and bosses are clipped to the mid-surface solid, built like the skins (its

@@ -23,9 +23,11 @@ using testing::IsExactly;
 using T = FaceType;
 
 constexpr uint32_t kSeed = 1;
-// Two variants keep the test within the gen suite's time budget (a freeform part takes
-// ~10 s of modelling); together they have ribs, bosses, a hole and every fillet kind.
-constexpr int kVariants = 2;
+// generator_test.cc runs its invariants on variants 0 and 1 of every family; these two
+// add coverage (a freeform part takes ~10 s of modelling, so only two). Together they
+// have crossing ribs, bosses, a hole through the dome, bottom and rim blends on B-spline
+// edges, and sections with and without waves.
+constexpr int kVariants[] = {2, 3};
 
 int CountPlain(const LabeledPart& p, T type) {
   int n = 0;
@@ -97,7 +99,7 @@ TEST(FreeformPlanTest, VariantsStayInTheFamilyRanges) {
 }
 
 TEST(FreeformTest, WellFormedAndLabelsSurviveTheRoundTrip) {
-  for (int v = 0; v < kVariants; ++v) {
+  for (int v : kVariants) {
     const LabeledPart* part = testing::CachedPart("freeform", v, kSeed);
     ASSERT_NE(part, nullptr);
     testing::ExpectWellFormed(*part);
@@ -110,7 +112,7 @@ TEST(FreeformTest, WellFormedAndLabelsSurviveTheRoundTrip) {
 }
 
 TEST(FreeformTest, SkinsAreBSplineFacesWhereTheirLabelsSay) {
-  for (int v = 0; v < kVariants; ++v) {
+  for (int v : kVariants) {
     const FreeformPlan plan = PlanFreeform(v, kSeed);
     const LabeledPart* part = testing::CachedPart("freeform", v, kSeed);
     ASSERT_NE(part, nullptr);
@@ -171,7 +173,9 @@ TEST(FreeformTest, SkinsAreBSplineFacesWhereTheirLabelsSay) {
     const int n = plan.wall_segments;
     const int bottom_blends = CountFillets(*part, {T::kOuterWall, T::kOuterBottom});
     EXPECT_TRUE(bottom_blends == 0 || bottom_blends == n) << bottom_blends;
-    if (plan.bottom_fillet == 0) EXPECT_EQ(bottom_blends, 0);
+    if (plan.bottom_fillet == 0) {
+      EXPECT_EQ(bottom_blends, 0);
+    }
     const int rim_blends = CountFillets(*part, {T::kTransition});
     const int planned_rim =
         n * ((plan.rim_outer_fillet > 0 ? 1 : 0) + (plan.rim_inner_fillet > 0 ? 1 : 0));
@@ -181,9 +185,9 @@ TEST(FreeformTest, SkinsAreBSplineFacesWhereTheirLabelsSay) {
 }
 
 TEST(FreeformTest, DeterministicForASeed) {
-  const LabeledPart* first = testing::CachedPart("freeform", 0, kSeed);
+  const LabeledPart* first = testing::CachedPart("freeform", kVariants[1], kSeed);
   ASSERT_NE(first, nullptr);
-  absl::StatusOr<LabeledPart> again = Generate("freeform", 0, kSeed);
+  absl::StatusOr<LabeledPart> again = Generate("freeform", kVariants[1], kSeed);
   ASSERT_TRUE(again.ok()) << again.status();
   EXPECT_EQ(LabelsToJson(*again), LabelsToJson(*first));
   EXPECT_EQ(testing::StepData(again->step), testing::StepData(first->step));
