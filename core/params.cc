@@ -35,6 +35,11 @@ absl::Status Params::Validate() const {
       {"smooth_angle_deg", smooth_angle_deg, 0.01, 20.0},
       {"edge_samples", static_cast<double>(edge_samples), 1, 64},
       {"grazing_ray_lift_rel", grazing_ray_lift_rel, 0.0, 0.05},
+      {"opening_grid_lines", static_cast<double>(opening_grid_lines), 16, 65536},
+      {"opening_merge_angle_deg", opening_merge_angle_deg, 0.0, 30.0},
+      {"opening_min_score", opening_min_score, 0.0, 1.0},
+      {"opening_tie_margin", opening_tie_margin, 0.0, 1.0},
+      {"opening_min_confidence", opening_min_confidence, 0.0, 1.0},
   };
   for (const Check& c : checks) {
     if (absl::Status s = CheckRange(c.name, c.value, c.lo, c.hi); !s.ok()) return s;

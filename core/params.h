@@ -27,7 +27,26 @@ struct Params {
   double ridge_max_width_mm = 10.0;
   // Mold opening direction (unit vector, part coordinates). The part is rotated so
   // that this maps to +Z before recognition (paper 4.1 assumes +Z). Default +Z.
+  // With auto_opening_direction it is only the default, kept for parts that show no
+  // cavity (a flat plate) and preferred on ties.
   Vec3 opening_direction{0, 0, 1};
+  // Choose the opening direction from the part's shape (core/opening_direction.h):
+  // the axis its cavity opens towards. false: opening_direction is used as given.
+  bool auto_opening_direction = true;
+  // Lines per candidate axis in the air-depth grid over the part's footprint (two rays
+  // per line, four more where a line sees air). Default 576 (24 x 24).
+  int opening_grid_lines = 576;
+  // Candidate opening axes closer than this, degrees, are one candidate (axes first,
+  // so a part modelled on the axes keeps exact axes). Default 3 (the draft angle).
+  double opening_merge_angle_deg = 3.0;
+  // Smallest cavity score (enclosed air depth seen from +d minus from -d, over the
+  // extent along d; 0 = none, 1 = a full-depth cavity over the whole footprint) that
+  // counts as a cavity; below it the default is kept with a warning. Default 0.05.
+  double opening_min_score = 0.05;
+  // The default direction wins when its score is within this of the best. Default 0.02.
+  double opening_tie_margin = 0.02;
+  // An automatic choice below this confidence (0..1) carries a warning. Default 0.3.
+  double opening_min_confidence = 0.3;
 
   // Tessellation for the ray caster: linear deflection as a fraction of the part's
   // bounding-box diagonal, and angular deflection in degrees.

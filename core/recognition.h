@@ -64,6 +64,14 @@ struct Recognition {
   std::vector<ProtrusionGroup> protrusion_groups;
   std::vector<HoleResult> holes;
   std::vector<FilletResult> fillets;
+  // Mold opening direction the part was read along (unit, the part's own coordinates):
+  // Params::opening_direction, or the automatic choice (core/opening_direction.h).
+  // opening_direction_auto: chosen from the part's shape (false: the caller's value or,
+  // when the part showed no clear cavity, the default kept with a warning).
+  // Confidence of an automatic choice in [0, 1] (0 when not automatic).
+  Vec3 opening_direction{0, 0, 1};
+  bool opening_direction_auto = false;
+  double opening_direction_confidence = 0;
   std::vector<std::string> warnings;
   std::vector<StageTiming> timings;
   int face_count = 0;

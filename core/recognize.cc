@@ -3,9 +3,6 @@
 #include <cmath>
 
 #include <Standard_Failure.hxx>
-#include <TopLoc_Location.hxx>
-#include <gp_Ax1.hxx>
-#include <gp_Trsf.hxx>
 
 #include "absl/strings/str_cat.h"
 #include "core/face_rays.h"
@@ -13,6 +10,7 @@
 #include "core/holes.h"
 #include "core/inner_faces.h"
 #include "core/model.h"
+#include "core/opening_direction.h"
 #include "core/outer_faces.h"
 #include "core/protrusion_groups.h"
 #include "core/ray_caster.h"
@@ -52,22 +50,6 @@ class StageClock {
   Clock::time_point t0_;
 };
 
-// Rotation taking the mold opening direction to +Z (paper 4.1 assumes +Z).
-TopoDS_Shape AlignToOpening(const TopoDS_Shape& shape, const Vec3& opening) {
-  const Vec3 d = opening.Normalized();
-  if (AngleDeg(d, {0, 0, 1}) < 1e-9) return shape;
-  gp_Trsf trsf;
-  if (AngleDeg(d, {0, 0, -1}) < 1e-9) {
-    trsf.SetRotation(gp_Ax1(gp_Pnt(0, 0, 0), gp_Dir(1, 0, 0)), M_PI);
-  } else {
-    const Vec3 axis = d.Cross({0, 0, 1}).Normalized();
-    trsf.SetRotation(gp_Ax1(gp_Pnt(0, 0, 0), gp_Dir(axis.x, axis.y, axis.z)),
-                     AngleDeg(d, {0, 0, 1}) * M_PI / 180.0);
-  }
-  // Moved() keeps the same TShapes, so the face index contract is unchanged.
-  return shape.Moved(TopLoc_Location(trsf));
-}
-
 absl::StatusOr<Recognition> RunStages(const Part& part, const Params& params,
                                       const Progress& progress) {
   Recognition out;
@@ -75,29 +57,36 @@ absl::StatusOr<Recognition> RunStages(const Part& part, const Params& params,
   const absl::Status cancelled = absl::CancelledError("recognition cancelled");
 
   if (!clock.Begin("model", 0.0)) return cancelled;
-  auto model_or = Model::Build(AlignToOpening(part.shape, params.opening_direction), params);
-  if (!model_or.ok()) return model_or.status();
-  const Model& model = **model_or;
+  // The model with the mold opening along +Z (4.1): the caller's direction, or the one
+  // core/opening_direction.h chooses from the part's shape.
+  auto oriented_or = BuildOrientedModel(part.shape, params);
+  if (!oriented_or.ok()) return oriented_or.status();
+  const OrientedModel& oriented = *oriented_or;
+  const Model& model = *oriented.model;
   clock.End();
-  // Split the model build into its own two timings.
+  // Split the model build into its own timings.
   out.timings.back().stage = "topology";
-  out.timings.back().ms = model.topology_ms;
-  out.timings.push_back({"edges", model.edges_ms});
-  out.timings.push_back({"tessellation", model.mesh_ms});
-  out.timings.push_back({"face_geometry", model.face_geometry_ms});
+  out.timings.back().ms = oriented.build.topology_ms;
+  out.timings.push_back({"edges", oriented.build.edges_ms});
+  out.timings.push_back({"tessellation", oriented.build.mesh_ms});
+  out.timings.push_back({"face_geometry", oriented.build.face_geometry_ms});
+  out.timings.push_back({"opening_direction", oriented.choice_ms + oriented.rebuild_ms});
+  out.opening_direction = oriented.opening_direction;
+  out.opening_direction_auto = oriented.automatic;
+  out.opening_direction_confidence = oriented.automatic ? oriented.choice.confidence : 0.0;
+  out.warnings = oriented.warnings;
 
   if (!clock.Begin("fillets", 0.30)) return cancelled;
   const FilletSet fillets = RecognizeFillets(model, params);
   if (!clock.Begin("holes", 0.35)) return cancelled;
   const HoleSet holes = RecognizeHoles(model, fillets, params);
   if (!clock.Begin("bvh", 0.40)) return cancelled;
-  auto rays_or = RayCaster::Build(model);
-  if (!rays_or.ok()) return rays_or.status();
-  const FaceRays rays(model, **rays_or, params.grazing_ray_lift_rel * model.Diagonal());
+  const FaceRays rays(model, *oriented.rays, params.grazing_ray_lift_rel * model.Diagonal());
   const std::vector<std::vector<int>> across = NeighboursAcrossFillets(model, fillets);
   StageContext ctx{model, fillets, holes, rays, params, across, progress.cancelled};
 
   if (!clock.Begin("separation", 0.45)) return cancelled;
+  out.timings.back().ms += oriented.bvh_ms;  // "bvh" just closed; its BVH came with the model
   const SeparationResult sep = SeparateInnerOuter(ctx);
   if (!clock.Begin("transition", 0.60)) return cancelled;
   const TransitionResult transition = ClassifyTransition(ctx, sep);

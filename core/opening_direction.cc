@@ -1,0 +1,417 @@
+#include "core/opening_direction.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <utility>
+
+#include <TopLoc_Location.hxx>
+#include <gp_Ax1.hxx>
+#include <gp_Ax3.hxx>
+#include <gp_Dir.hxx>
+#include <gp_Vec.hxx>
+
+#include "absl/strings/str_cat.h"
+#include "absl/strings/str_format.h"
+
+namespace shellseg {
+namespace {
+
+double MsSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+      .count();
+}
+
+// Angle between two lines (a and -a are the same line), degrees in [0, 90].
+double LineAngleDeg(const Vec3& a, const Vec3& b) {
+  const double angle = AngleDeg(a, b);
+  return std::min(angle, 180.0 - angle);
+}
+
+// Any unit vector perpendicular to unit d.
+Vec3 Perpendicular(const Vec3& d) {
+  const Vec3 helper = std::abs(d.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
+  return d.Cross(helper).Normalized();
+}
+
+Vec3 Transformed(const gp_Trsf& trsf, const Vec3& v) {
+  gp_Vec g(v.x, v.y, v.z);
+  g.Transform(trsf);
+  return {g.X(), g.Y(), g.Z()};
+}
+
+std::string Format(const Vec3& v) { return absl::StrFormat("(%.3f, %.3f, %.3f)", v.x, v.y, v.z); }
+
+// Eigenvectors of a symmetric 3x3 matrix by cyclic Jacobi rotations (columns of `vec`).
+void SymmetricEigenvectors(double a[3][3], double vec[3][3]) {
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) vec[i][j] = i == j ? 1.0 : 0.0;
+  }
+  for (int sweep = 0; sweep < 50; ++sweep) {
+    const double off = a[0][1] * a[0][1] + a[0][2] * a[0][2] + a[1][2] * a[1][2];
+    const double diag = a[0][0] * a[0][0] + a[1][1] * a[1][1] + a[2][2] * a[2][2];
+    if (off <= 1e-24 * std::max(diag, 1e-300)) return;
+    for (int p = 0; p < 2; ++p) {
+      for (int q = p + 1; q < 3; ++q) {
+        if (std::abs(a[p][q]) < 1e-300) continue;
+        const double theta = (a[q][q] - a[p][p]) / (2 * a[p][q]);
+        const double t = (theta >= 0 ? 1.0 : -1.0) /
+                         (std::abs(theta) + std::sqrt(theta * theta + 1));
+        const double c = 1 / std::sqrt(t * t + 1), s = t * c;
+        for (int k = 0; k < 3; ++k) {  // A <- A J
+          const double akp = a[k][p], akq = a[k][q];
+          a[k][p] = c * akp - s * akq;
+          a[k][q] = s * akp + c * akq;
+        }
+        for (int k = 0; k < 3; ++k) {  // A <- J^T A
+          const double apk = a[p][k], aqk = a[q][k];
+          a[p][k] = c * apk - s * aqk;
+          a[q][k] = s * apk + c * aqk;
+        }
+        for (int k = 0; k < 3; ++k) {  // V <- V J
+          const double vkp = vec[k][p], vkq = vec[k][q];
+          vec[k][p] = c * vkp - s * vkq;
+          vec[k][q] = s * vkp + c * vkq;
+        }
+      }
+    }
+  }
+}
+
+// Principal axes of the surface: eigenvectors of the area-weighted covariance of the
+// triangle centroids. A shell is thinnest along its opening, and a curved shell has no
+// large plane to take the axis from.
+std::vector<Vec3> PrincipalAxes(const Mesh& mesh) {
+  const auto vertex = [&](std::uint32_t i) {
+    return Vec3{mesh.positions[3 * i], mesh.positions[3 * i + 1], mesh.positions[3 * i + 2]};
+  };
+  double total = 0;
+  Vec3 mean;
+  std::vector<std::pair<Vec3, double>> centroids;
+  centroids.reserve(mesh.TriangleCount());
+  for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+    const Vec3 a = vertex(mesh.indices[t]), b = vertex(mesh.indices[t + 1]),
+               c = vertex(mesh.indices[t + 2]);
+    const double area = 0.5 * (b - a).Cross(c - a).Norm();
+    if (!(area > 0)) continue;
+    const Vec3 centroid = (a + b + c) * (1.0 / 3.0);
+    centroids.push_back({centroid, area});
+    mean = mean + centroid * area;
+    total += area;
+  }
+  if (total <= 0) return {};
+  mean = mean * (1.0 / total);
+  double cov[3][3] = {};
+  for (const auto& [p, w] : centroids) {
+    const Vec3 d = p - mean;
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) cov[i][j] += w * d[i] * d[j];
+    }
+  }
+  double vec[3][3];
+  SymmetricEigenvectors(cov, vec);
+  std::vector<Vec3> axes;
+  for (int k = 0; k < 3; ++k) axes.push_back(Vec3{vec[0][k], vec[1][k], vec[2][k]}.Normalized());
+  return axes;
+}
+
+// Planar faces, largest first: (face, area).
+std::vector<std::pair<int, double>> PlanarFacesByArea(const Model& model) {
+  std::vector<std::pair<int, double>> planes;
+  for (int f = 0; f < model.FaceCount(); ++f) {
+    const FaceInfo& fi = model.face(f);
+    if (fi.surface == SurfaceKind::kPlane && fi.area > 0) planes.push_back({f, fi.area});
+  }
+  std::sort(planes.begin(), planes.end(), [](const auto& a, const auto& b) {
+    return a.second != b.second ? a.second > b.second : a.first < b.first;
+  });
+  return planes;
+}
+
+// Candidate axes in order of preference: the model frame's Z (the caller's default),
+// X, Y; normals of planar faces with at least a tenth of the largest one's area (six
+// at most); the principal axes. Each one closer than merge_deg to an earlier one is
+// dropped.
+std::vector<OpeningCandidate> CandidateAxes(const Model& model, double merge_deg) {
+  std::vector<OpeningCandidate> out;
+  const auto add = [&](const Vec3& axis, const char* source) {
+    const Vec3 a = axis.Normalized();
+    if (a.Norm() == 0) return;
+    for (const OpeningCandidate& c : out) {
+      if (LineAngleDeg(c.axis, a) < merge_deg) return;
+    }
+    out.push_back(OpeningCandidate{a, source});
+  };
+  add({0, 0, 1}, "axis");
+  add({1, 0, 0}, "axis");
+  add({0, 1, 0}, "axis");
+  const std::vector<std::pair<int, double>> planes = PlanarFacesByArea(model);
+  constexpr int kMaxPlaneCandidates = 6;
+  constexpr double kMinPlaneAreaShare = 0.1;
+  for (size_t i = 0; i < planes.size() && i < kMaxPlaneCandidates; ++i) {
+    if (planes[i].second < kMinPlaneAreaShare * planes[0].second) break;
+    add(model.face(planes[i].first).primary.normal, "plane");
+  }
+  for (const Vec3& axis : PrincipalAxes(model.mesh())) add(axis, "principal");
+  return out;
+}
+
+// The cavity score of +axis (see the header): along each grid line, the air depth seen
+// from above (+axis side) minus that seen from below, each weighted by how enclosed the
+// air is, over the extent along the axis. Enclosure: of four rays cast across the line
+// (±u, ±v) from the middle of the air segment, the share that hit the part. The cavity
+// of a shell is walled in all round; the air under a flange or outer rib and under a
+// dome's outer skin is open to the outside.
+void ScoreCandidate(const Model& model, const RayCaster& rays, const Params& params,
+                    OpeningCandidate* candidate) {
+  const Vec3 d = candidate->axis;
+  const Vec3 u = Perpendicular(d), v = d.Cross(u).Normalized();
+  const std::vector<float>& pos = model.mesh().positions;
+  double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+  for (size_t i = 0; i + 2 < pos.size(); i += 3) {
+    const Vec3 p{pos[i], pos[i + 1], pos[i + 2]};
+    const double c[3] = {p.Dot(u), p.Dot(v), p.Dot(d)};
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = std::min(lo[k], c[k]);
+      hi[k] = std::max(hi[k], c[k]);
+    }
+  }
+  const double diag = std::max(model.Diagonal(), 1e-9);
+  const double lu = hi[0] - lo[0], lv = hi[1] - lo[1], extent = hi[2] - lo[2];
+  if (!(extent > 1e-6 * diag) || !(lu > 0) || !(lv > 0)) return;
+  // Square cells over the footprint, about opening_grid_lines of them.
+  const double g = params.opening_grid_lines;
+  const int nu = std::clamp(static_cast<int>(std::lround(std::sqrt(g * lu / lv))), 1,
+                            params.opening_grid_lines);
+  const int nv = std::max(1, static_cast<int>(std::lround(g / nu)));
+  // Lines sit just off the cell centres so that none runs exactly along a wall or
+  // through the edges of a part modelled on a regular grid.
+  constexpr double kLineOffset = 0.0731;
+  const double margin = 0.01 * diag;
+  std::vector<Ray> down, up;
+  down.reserve(static_cast<size_t>(nu) * nv);
+  up.reserve(static_cast<size_t>(nu) * nv);
+  for (int i = 0; i < nu; ++i) {
+    for (int j = 0; j < nv; ++j) {
+      const Vec3 foot = u * (lo[0] + (i + 0.5 + kLineOffset) * lu / nu) +
+                        v * (lo[1] + (j + 0.5 + kLineOffset) * lv / nv);
+      down.push_back(Ray{foot + d * (hi[2] + margin), -d});
+      up.push_back(Ray{foot + d * (lo[2] - margin), d});
+    }
+  }
+  std::vector<RayHit> down_hits(down.size()), up_hits(up.size());
+  rays.FirstHits(down, absl::MakeSpan(down_hits));
+  rays.FirstHits(up, absl::MakeSpan(up_hits));
+
+  // Air segments deep enough to matter get the enclosure rays (most lines on the
+  // shallow side and on axes across the shell do not).
+  const double min_depth = 0.02 * extent;
+  struct Segment {
+    size_t line;
+    bool from_above;
+    double depth;
+  };
+  std::vector<Segment> segments;
+  std::vector<Ray> across;
+  const Vec3 sideways[4] = {u, -u, v, -v};
+  int lines_hit = 0;
+  for (size_t l = 0; l < down.size(); ++l) {
+    // A line that misses from one side misses from the other: it never met the part.
+    if (!down_hits[l].hit() || !up_hits[l].hit()) continue;
+    ++lines_hit;
+    const double depth_above = std::clamp(down_hits[l].distance - margin, 0.0, extent);
+    const double depth_below = std::clamp(up_hits[l].distance - margin, 0.0, extent);
+    const auto add_segment = [&](const Ray& ray, double depth, bool from_above) {
+      if (depth < min_depth) return;
+      segments.push_back(Segment{l, from_above, depth});
+      const Vec3 middle = ray.origin + ray.direction * (margin + 0.5 * depth);
+      for (const Vec3& s : sideways) across.push_back(Ray{middle, s});
+    };
+    add_segment(down[l], depth_above, true);
+    add_segment(up[l], depth_below, false);
+  }
+  std::vector<bool> across_hits(across.size());
+  if (!across.empty()) {
+    // std::vector<bool> has no span; copy through a plain buffer.
+    std::unique_ptr<bool[]> buffer(new bool[across.size()]);
+    rays.AnyHits(across, absl::MakeSpan(buffer.get(), across.size()));
+    for (size_t k = 0; k < across.size(); ++k) across_hits[k] = buffer[k];
+  }
+  double sum = 0;
+  for (size_t s = 0; s < segments.size(); ++s) {
+    int enclosed = 0;
+    for (int k = 0; k < 4; ++k) enclosed += across_hits[4 * s + k] ? 1 : 0;
+    const double air = segments[s].depth * enclosed / 4.0;
+    sum += segments[s].from_above ? air : -air;
+  }
+  candidate->lines_hit = lines_hit;
+  candidate->score = lines_hit > 0 ? sum / (lines_hit * extent) : 0.0;
+}
+
+// The aligned frame's +X for an opening `direction` taken from a plane or principal
+// axis: the largest planar face standing upright (a wall) projected square to the
+// direction, else the principal axis most nearly square to it, so the paper's ±X, ±Y
+// rays (4.1.1) run along the part's walls.
+Vec3 HorizontalAxis(const Model& model, const Vec3& direction, double merge_deg) {
+  for (const auto& [f, area] : PlanarFacesByArea(model)) {
+    const Vec3& n = model.face(f).primary.normal;
+    if (std::abs(90.0 - AngleDeg(n, direction)) < merge_deg) {
+      return (n - direction * n.Dot(direction)).Normalized();
+    }
+  }
+  Vec3 best = Perpendicular(direction);
+  double best_dot = 1;
+  for (const Vec3& axis : PrincipalAxes(model.mesh())) {
+    const double dot = std::abs(axis.Dot(direction));
+    if (dot < best_dot) {
+      best_dot = dot;
+      best = (axis - direction * axis.Dot(direction)).Normalized();
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+gp_Trsf RotationToPlusZ(const Vec3& direction) {
+  const Vec3 d = direction.Normalized();
+  gp_Trsf trsf;
+  if (AngleDeg(d, {0, 0, 1}) < 1e-9) return trsf;
+  if (AngleDeg(d, {0, 0, -1}) < 1e-9) {
+    trsf.SetRotation(gp_Ax1(gp_Pnt(0, 0, 0), gp_Dir(1, 0, 0)), M_PI);
+  } else {
+    const Vec3 axis = d.Cross({0, 0, 1}).Normalized();
+    trsf.SetRotation(gp_Ax1(gp_Pnt(0, 0, 0), gp_Dir(axis.x, axis.y, axis.z)),
+                     AngleDeg(d, {0, 0, 1}) * M_PI / 180.0);
+  }
+  return trsf;
+}
+
+gp_Trsf RotationOf(const OpeningChoice& choice) {
+  const Vec3 d = choice.direction.Normalized();
+  const Vec3 x = (choice.x_axis - d * choice.x_axis.Dot(d)).Normalized();
+  gp_Trsf trsf;
+  if (AngleDeg(d, {0, 0, 1}) < 1e-9 && AngleDeg(x, {1, 0, 0}) < 1e-9) return trsf;
+  // SetTransformation(ax3) maps a point to its coordinates in ax3, whose Z is d and
+  // whose X is x: d becomes +Z, x becomes +X.
+  trsf.SetTransformation(gp_Ax3(gp_Pnt(0, 0, 0), gp_Dir(d.x, d.y, d.z), gp_Dir(x.x, x.y, x.z)));
+  return trsf;
+}
+
+OpeningChoice ChooseOpeningDirection(const Model& model, const RayCaster& rays,
+                                     const Params& params) {
+  OpeningChoice choice;
+  if (model.mesh().TriangleCount() == 0) {
+    choice.reason = "no tessellation: kept the default +Z";
+    choice.warnings.push_back("opening direction: the part has no triangles to look at; "
+                              "kept the default");
+    return choice;
+  }
+  choice.candidates = CandidateAxes(model, params.opening_merge_angle_deg);
+  for (OpeningCandidate& c : choice.candidates) ScoreCandidate(model, rays, params, &c);
+  // The default is candidate 0 (+Z of the model frame); remember its score before sorting.
+  const double default_score = choice.candidates[0].score;
+  std::stable_sort(choice.candidates.begin(), choice.candidates.end(),
+                   [](const OpeningCandidate& a, const OpeningCandidate& b) {
+                     return std::abs(a.score) > std::abs(b.score);
+                   });
+  const OpeningCandidate& best = choice.candidates[0];
+  const double best_score = std::abs(best.score);
+  const double runner_up = choice.candidates.size() > 1 ? std::abs(choice.candidates[1].score) : 0;
+
+  if (best_score < params.opening_min_score) {
+    choice.reason = absl::StrFormat(
+        "no cavity along any candidate axis (best %s score %.3f < %.3f): kept the default +Z",
+        Format(best.axis), best_score, params.opening_min_score);
+    choice.warnings.push_back(absl::StrCat(
+        "opening direction: the part shows no cavity (a flat plate?); kept the default. "
+        "Pass opening_direction with auto_opening_direction off if it is wrong (",
+        choice.reason, ")"));
+    return choice;
+  }
+  const Vec3 best_direction = best.score >= 0 ? best.axis : -best.axis;
+  // 4.1 reads the part in the caller's frame when that frame already does: the default
+  // keeps ties, so parts modelled with the opening along +Z are never turned.
+  if (default_score >= params.opening_min_score &&
+      default_score >= best_score - params.opening_tie_margin) {
+    choice.direction = {0, 0, 1};
+    choice.x_axis = {1, 0, 0};
+    choice.score = default_score;
+  } else {
+    choice.direction = best_direction;
+    choice.score = best_score;
+    bool on_axis = false;
+    for (const Vec3& axis : {Vec3{1, 0, 0}, Vec3{0, 1, 0}, Vec3{0, 0, 1}}) {
+      on_axis = on_axis || LineAngleDeg(axis, best_direction) < 1e-9;
+    }
+    // On an axis: the smallest turn keeps the other axes on axes (the part's walls stay
+    // square to ±X, ±Y). Off the axes: take the horizontal axes from the part.
+    choice.x_axis = on_axis ? Transformed(RotationToPlusZ(best_direction).Inverted(), {1, 0, 0})
+                            : HorizontalAxis(model, best_direction,
+                                             params.opening_merge_angle_deg);
+  }
+  choice.chosen = true;
+  // Confidence: the margin over the best other axis, and how deep the cavity is (a
+  // score of 0.2, a cavity a fifth of the part's depth over its footprint, is clear).
+  const double other = LineAngleDeg(choice.direction, best.axis) < 1e-9 ? runner_up : best_score;
+  const double margin = choice.score > 0 ? std::clamp((choice.score - other) / choice.score, 0.0, 1.0) : 0.0;
+  constexpr double kClearScore = 0.2;
+  choice.confidence = margin * std::min(1.0, choice.score / kClearScore);
+  choice.reason = absl::StrFormat("cavity opens towards %s: score %.3f, next axis %.3f, confidence %.2f",
+                                  Format(choice.direction), choice.score, other, choice.confidence);
+  if (choice.confidence < params.opening_min_confidence) {
+    choice.warnings.push_back(absl::StrCat(
+        "opening direction chosen with low confidence (", choice.reason,
+        "); pass opening_direction with auto_opening_direction off if it is wrong"));
+  }
+  return choice;
+}
+
+absl::StatusOr<OrientedModel> BuildOrientedModel(const TopoDS_Shape& shape,
+                                                 const Params& params) {
+  OrientedModel out;
+  const gp_Trsf to_default = RotationToPlusZ(params.opening_direction);
+  const bool turned = to_default.Form() != gp_Identity;
+  // Moved() keeps the same TShapes, so the face index contract is unchanged.
+  const TopoDS_Shape base = turned ? shape.Moved(TopLoc_Location(to_default)) : shape;
+  auto model_or = Model::Build(base, params);
+  if (!model_or.ok()) return model_or.status();
+  out.model = std::move(*model_or);
+  out.build = {out.model->topology_ms, out.model->edges_ms, out.model->mesh_ms,
+               out.model->face_geometry_ms};
+  auto t0 = std::chrono::steady_clock::now();
+  auto rays_or = RayCaster::Build(*out.model);
+  if (!rays_or.ok()) return rays_or.status();
+  out.rays = std::move(*rays_or);
+  out.bvh_ms = MsSince(t0);
+  out.opening_direction = params.opening_direction.Normalized();
+  if (!params.auto_opening_direction) return out;
+
+  t0 = std::chrono::steady_clock::now();
+  out.choice = ChooseOpeningDirection(*out.model, *out.rays, params);
+  out.choice_ms = MsSince(t0);
+  out.automatic = out.choice.chosen;
+  out.warnings = out.choice.warnings;
+  const gp_Trsf to_choice = RotationOf(out.choice);
+  if (to_choice.Form() == gp_Identity) return out;
+
+  // The chosen direction is not the default: the model is rebuilt on the turned shape.
+  // BRepMesh keeps the triangulation stored in the shared TShapes when it is fine enough
+  // for the turned part's deflection, so this costs the model's topology, edge and face
+  // passes and a second BVH, not a new tessellation.
+  t0 = std::chrono::steady_clock::now();
+  out.opening_direction = Transformed(to_default.Inverted(), out.choice.direction).Normalized();
+  model_or = Model::Build(base.Moved(TopLoc_Location(to_choice)), params);
+  if (!model_or.ok()) return model_or.status();
+  out.model = std::move(*model_or);
+  const double first_bvh_ms = out.bvh_ms;
+  const auto t_bvh = std::chrono::steady_clock::now();
+  rays_or = RayCaster::Build(*out.model);
+  if (!rays_or.ok()) return rays_or.status();
+  out.rays = std::move(*rays_or);
+  out.bvh_ms = MsSince(t_bvh);
+  out.rebuild_ms = MsSince(t0) - out.bvh_ms + first_bvh_ms;
+  return out;
+}
+
+}  // namespace shellseg

@@ -1,0 +1,247 @@
+#include "core/opening_direction.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <utility>
+
+#include <BRepAlgoAPI_Common.hxx>
+#include <BRepAlgoAPI_Cut.hxx>
+#include <BRepPrimAPI_MakeBox.hxx>
+#include <BRepPrimAPI_MakeCylinder.hxx>
+#include <BRepPrimAPI_MakeSphere.hxx>
+#include <TopLoc_Location.hxx>
+#include <gp_Ax1.hxx>
+#include <gp_Ax2.hxx>
+#include <gp_Vec.hxx>
+
+#include "gtest/gtest.h"
+
+namespace shellseg {
+namespace {
+
+gp_Trsf Rotation(const gp_Dir& axis, double degrees) {
+  gp_Trsf t;
+  t.SetRotation(gp_Ax1(gp_Pnt(0, 0, 0), axis), degrees * M_PI / 180.0);
+  return t;
+}
+
+// Angle between two lines (a and -a are one line), degrees.
+double LineAngle(const Vec3& a, const Vec3& b) {
+  const double angle = AngleDeg(a, b);
+  return std::min(angle, 180.0 - angle);
+}
+
+Vec3 Apply(const gp_Trsf& t, const Vec3& v) {
+  gp_Vec g(v.x, v.y, v.z);
+  g.Transform(t);
+  return {g.X(), g.Y(), g.Z()};
+}
+
+// A 100 x 60 x 30 box shell, 2 mm walls, open towards +Z.
+TopoDS_Shape OpenBox() {
+  const TopoDS_Shape outer = BRepPrimAPI_MakeBox(100, 60, 30).Shape();
+  const TopoDS_Shape cavity = BRepPrimAPI_MakeBox(gp_Pnt(2, 2, 2), gp_Pnt(98, 58, 31)).Shape();
+  return BRepAlgoAPI_Cut(outer, cavity).Shape();
+}
+
+// A round cup (radius 30, height 40, 2 mm wall) open towards +Z: no planar wall, so a
+// tilted cup's axis has to come from its bottom plane.
+TopoDS_Shape Cup() {
+  const TopoDS_Shape outer = BRepPrimAPI_MakeCylinder(30, 40).Shape();
+  const TopoDS_Shape cavity =
+      BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(0, 0, 2), gp_Dir(0, 0, 1)), 28, 40).Shape();
+  return BRepAlgoAPI_Cut(outer, cavity).Shape();
+}
+
+// A hemispherical bowl (radius 40, 2 mm wall) below z = 0, open towards +Z.
+TopoDS_Shape Bowl() {
+  const TopoDS_Shape shell = BRepAlgoAPI_Cut(BRepPrimAPI_MakeSphere(40).Shape(),
+                                             BRepPrimAPI_MakeSphere(38).Shape())
+                                 .Shape();
+  const TopoDS_Shape below = BRepPrimAPI_MakeBox(gp_Pnt(-50, -50, -50), gp_Pnt(50, 50, 0)).Shape();
+  return BRepAlgoAPI_Common(shell, below).Shape();
+}
+
+struct Chosen {
+  std::unique_ptr<Model> model;
+  std::unique_ptr<RayCaster> rays;
+  OpeningChoice choice;
+};
+
+Chosen Choose(const TopoDS_Shape& shape, const Params& params = {}) {
+  Chosen out;
+  auto model = Model::Build(shape, params);
+  EXPECT_TRUE(model.ok()) << model.status();
+  if (!model.ok()) return out;
+  out.model = std::move(*model);
+  auto rays = RayCaster::Build(*out.model);
+  EXPECT_TRUE(rays.ok()) << rays.status();
+  if (!rays.ok()) return out;
+  out.rays = std::move(*rays);
+  out.choice = ChooseOpeningDirection(*out.model, *out.rays, params);
+  return out;
+}
+
+TEST(RotationToPlusZTest, TakesEachAxisDirectionToPlusZAndKeepsAxesOnAxes) {
+  for (const Vec3& d : {Vec3{1, 0, 0}, Vec3{-1, 0, 0}, Vec3{0, 1, 0}, Vec3{0, -1, 0},
+                        Vec3{0, 0, 1}, Vec3{0, 0, -1}}) {
+    const gp_Trsf t = RotationToPlusZ(d);
+    EXPECT_LT(AngleDeg(Apply(t, d), {0, 0, 1}), 1e-9);
+    for (const Vec3& axis : {Vec3{1, 0, 0}, Vec3{0, 1, 0}}) {
+      const Vec3 image = Apply(t, axis);
+      const double largest = std::max({std::abs(image.x), std::abs(image.y), std::abs(image.z)});
+      EXPECT_NEAR(largest, 1.0, 1e-12);
+    }
+  }
+  EXPECT_EQ(RotationToPlusZ({0, 0, 1}).Form(), gp_Identity);
+  EXPECT_LT(AngleDeg(Apply(RotationToPlusZ({1, 2, -3}), Vec3{1, 2, -3}.Normalized()), {0, 0, 1}),
+            1e-9);
+}
+
+TEST(RotationOfTest, TakesDirectionToPlusZAndXAxisToPlusX) {
+  OpeningChoice choice;
+  choice.direction = Vec3{1, 1, 1}.Normalized();
+  choice.x_axis = Vec3{1, -1, 0}.Normalized();
+  const gp_Trsf t = RotationOf(choice);
+  EXPECT_LT(AngleDeg(Apply(t, choice.direction), {0, 0, 1}), 1e-9);
+  EXPECT_LT(AngleDeg(Apply(t, choice.x_axis), {1, 0, 0}), 1e-9);
+  EXPECT_EQ(RotationOf(OpeningChoice{}).Form(), gp_Identity);
+}
+
+TEST(ChooseOpeningDirectionTest, OpenBoxOpeningFoundInEveryAxisDirection) {
+  struct Case {
+    const char* name;
+    gp_Trsf turn;
+  };
+  const Case cases[] = {
+      {"+Z", gp_Trsf()},
+      {"-Z", Rotation(gp_Dir(1, 0, 0), 180)},
+      {"+X", Rotation(gp_Dir(0, 1, 0), 90)},
+      {"-X", Rotation(gp_Dir(0, 1, 0), -90)},
+      {"+Y", Rotation(gp_Dir(1, 0, 0), -90)},
+      {"-Y", Rotation(gp_Dir(1, 0, 0), 90)},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    const Chosen r = Choose(OpenBox().Moved(TopLoc_Location(c.turn)));
+    ASSERT_NE(r.model, nullptr);
+    const Vec3 expected = Apply(c.turn, {0, 0, 1});
+    EXPECT_TRUE(r.choice.chosen) << r.choice.reason;
+    // Axis directions stay exact axes (no tilt from a face normal's round-off).
+    EXPECT_LT(AngleDeg(r.choice.direction, expected), 1e-9) << r.choice.reason;
+    EXPECT_GT(r.choice.confidence, 0.5) << r.choice.reason;
+    EXPECT_TRUE(r.choice.warnings.empty());
+    // A deep cavity on one side of the opening axis, nothing across it.
+    ASSERT_FALSE(r.choice.candidates.empty());
+    const OpeningCandidate& best = r.choice.candidates[0];
+    EXPECT_LT(LineAngle(best.axis, expected), 1e-9);
+    EXPECT_GT(std::abs(best.score), 0.6);
+    for (size_t i = 1; i < r.choice.candidates.size(); ++i) {
+      EXPECT_LT(std::abs(r.choice.candidates[i].score), 0.1)
+          << r.choice.candidates[i].source << " candidate " << i;
+    }
+    // The chosen frame takes the opening to +Z.
+    EXPECT_LT(AngleDeg(Apply(RotationOf(r.choice), r.choice.direction), {0, 0, 1}), 1e-9);
+  }
+}
+
+TEST(ChooseOpeningDirectionTest, TiltedCupAndBowlFoundOffTheAxes) {
+  const gp_Trsf tilt = Rotation(gp_Dir(1, 2, 3), 37);
+  const Vec3 expected = Apply(tilt, {0, 0, 1});
+  for (const auto& [name, shape] : {std::pair{"cup", Cup()}, std::pair{"bowl", Bowl()}}) {
+    SCOPED_TRACE(name);
+    const Chosen r = Choose(shape.Moved(TopLoc_Location(tilt)));
+    ASSERT_NE(r.model, nullptr);
+    EXPECT_TRUE(r.choice.chosen) << r.choice.reason;
+    EXPECT_LT(AngleDeg(r.choice.direction, expected), 1.0) << r.choice.reason;
+    // The horizontal axis is square to the opening.
+    EXPECT_NEAR(r.choice.x_axis.Dot(r.choice.direction), 0.0, 1e-9);
+  }
+}
+
+TEST(ChooseOpeningDirectionTest, FlatPlateKeepsDefaultWithWarning) {
+  const Chosen r = Choose(BRepPrimAPI_MakeBox(100, 80, 2).Shape());
+  ASSERT_NE(r.model, nullptr);
+  EXPECT_FALSE(r.choice.chosen);
+  EXPECT_LT(AngleDeg(r.choice.direction, {0, 0, 1}), 1e-12);
+  ASSERT_EQ(r.choice.warnings.size(), 1u);
+  EXPECT_NE(r.choice.warnings[0].find("no cavity"), std::string::npos) << r.choice.warnings[0];
+  EXPECT_EQ(RotationOf(r.choice).Form(), gp_Identity);
+}
+
+TEST(ChooseOpeningDirectionTest, SymmetricShellKeepsDefault) {
+  // An H section (equal cavities above and below a middle web) has no one opening: both
+  // ways up, the default +Z is kept and the caller is warned.
+  const TopoDS_Shape block = BRepPrimAPI_MakeBox(100, 60, 40).Shape();
+  const TopoDS_Shape top = BRepPrimAPI_MakeBox(gp_Pnt(2, 2, 21), gp_Pnt(98, 58, 41)).Shape();
+  const TopoDS_Shape bottom = BRepPrimAPI_MakeBox(gp_Pnt(2, 2, -1), gp_Pnt(98, 58, 19)).Shape();
+  const TopoDS_Shape h = BRepAlgoAPI_Cut(BRepAlgoAPI_Cut(block, top).Shape(), bottom).Shape();
+  for (const gp_Trsf& turn : {gp_Trsf(), Rotation(gp_Dir(1, 0, 0), 180)}) {
+    const Chosen r = Choose(h.Moved(TopLoc_Location(turn)));
+    ASSERT_NE(r.model, nullptr);
+    EXPECT_FALSE(r.choice.chosen) << r.choice.reason;
+    EXPECT_LT(AngleDeg(r.choice.direction, {0, 0, 1}), 1e-12) << r.choice.reason;
+    EXPECT_FALSE(r.choice.warnings.empty());
+  }
+}
+
+TEST(BuildOrientedModelTest, TurnsThePartOnlyWhenTheOpeningIsNotTheDefault) {
+  // Opening towards +Y: the model is rebuilt with the opening along +Z.
+  const TopoDS_Shape turned = OpenBox().Moved(TopLoc_Location(Rotation(gp_Dir(1, 0, 0), -90)));
+  auto oriented = BuildOrientedModel(turned, Params{});
+  ASSERT_TRUE(oriented.ok()) << oriented.status();
+  EXPECT_TRUE(oriented->automatic);
+  EXPECT_LT(AngleDeg(oriented->opening_direction, {0, 1, 0}), 1e-9);
+  EXPECT_NEAR(oriented->model->box().Size().z, 30.0, 1e-6);
+  EXPECT_GT(oriented->rebuild_ms, 0.0);
+  ASSERT_NE(oriented->rays, nullptr);
+  // A ray down the cavity's middle meets the inner bottom, 2 mm above the outer one.
+  const Box3& box = oriented->model->box();
+  const Vec3 middle = (box.min + box.max) * 0.5;
+  const RayHit hit = oriented->rays->FirstHit(Ray{{middle.x, middle.y, box.max.z + 1}, {0, 0, -1}});
+  ASSERT_TRUE(hit.hit());
+  EXPECT_NEAR(hit.distance, 1 + 28, 0.1);
+
+  // Upright: no second build.
+  auto upright = BuildOrientedModel(OpenBox(), Params{});
+  ASSERT_TRUE(upright.ok()) << upright.status();
+  EXPECT_TRUE(upright->automatic);
+  EXPECT_EQ(upright->rebuild_ms, 0.0);
+}
+
+TEST(BuildOrientedModelTest, ExplicitDirectionIsUsedWhenAutoIsOff) {
+  const TopoDS_Shape turned = OpenBox().Moved(TopLoc_Location(Rotation(gp_Dir(0, 1, 0), 90)));
+  Params params;
+  params.auto_opening_direction = false;
+  params.opening_direction = {2, 0, 0};  // need not be unit
+  auto oriented = BuildOrientedModel(turned, params);
+  ASSERT_TRUE(oriented.ok()) << oriented.status();
+  EXPECT_FALSE(oriented->automatic);
+  EXPECT_TRUE(oriented->choice.candidates.empty());
+  EXPECT_LT(AngleDeg(oriented->opening_direction, {1, 0, 0}), 1e-12);
+  EXPECT_NEAR(oriented->model->box().Size().z, 30.0, 1e-6);
+
+  // Off and wrong: still used as given.
+  params.opening_direction = {0, 0, 1};
+  auto wrong = BuildOrientedModel(turned, params);
+  ASSERT_TRUE(wrong.ok()) << wrong.status();
+  EXPECT_FALSE(wrong->automatic);
+  EXPECT_NEAR(wrong->model->box().Size().z, 100.0, 1e-6);
+}
+
+TEST(ParamsTest, OpeningParametersAreValidated) {
+  Params p;
+  EXPECT_TRUE(p.Validate().ok());
+  p.opening_grid_lines = 3;
+  EXPECT_FALSE(p.Validate().ok());
+  p = Params{};
+  p.opening_min_score = -0.1;
+  EXPECT_FALSE(p.Validate().ok());
+  p = Params{};
+  p.opening_merge_angle_deg = std::nan("");
+  EXPECT_FALSE(p.Validate().ok());
+}
+
+}  // namespace
+}  // namespace shellseg
