@@ -356,6 +356,9 @@ FreeformPlan PlanFreeform(int variant, uint32_t seed) {
   p.dome_height = std::max(1.0, rng.Uniform(0.02, 0.06) * p.half_y);
   p.dome_twist = rng.Uniform(-0.4, 0.4);
   p.bottom_fillet = rng.Chance(0.7) ? rng.Uniform(t + 1, t + std::min(6.0, p.height / 5)) : 0;
+  // Without bottom blends a shell has 2 segments' faces + 3; more segments keep every
+  // variant above 20 faces (gen_common.md) whatever else it has.
+  if (p.bottom_fillet == 0) p.wall_segments = std::max(p.wall_segments, 8);
   p.rim_outer_fillet = rng.Chance(0.5) ? rng.Uniform(0.2, 0.45) * t : 0;
   p.rim_inner_fillet = rng.Chance(0.5) ? rng.Uniform(0.2, 0.45) * t : 0;
   p.foot_fillet = rng.Chance(0.6) ? rng.Uniform(0.2, 0.4) * t : 0;

@@ -61,7 +61,7 @@ TEST(FreeformPlanTest, VariantsStayInTheFamilyRanges) {
       EXPECT_GE(d, 1);
       EXPECT_LE(d, 5);
     }
-    EXPECT_GE(p.wall_segments, 5);
+    EXPECT_GE(p.wall_segments, p.bottom_fillet > 0 ? 5 : 8) << "at least 20 faces";
     EXPECT_GT(p.dome_height, 0);
     // Moldable along +Z: the wave changes slower with height than the draft widens.
     const double min_slope =
