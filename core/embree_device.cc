@@ -7,6 +7,8 @@
 namespace shellseg {
 namespace {
 
+constexpr const char* kDeviceConfig = "threads=1";
+
 // Embree raises errors on the calling thread, so the message of the call that just
 // failed is kept per thread and never mixed with another thread's Build.
 thread_local std::string last_embree_message;
@@ -33,7 +35,12 @@ struct DeviceHolder {
   absl::Status status;
 
   DeviceHolder() {
-    device = rtcNewDevice(nullptr);
+    // One build thread. A recognition job is sequential and the service runs one job
+    // per worker process (server/worker_pool.h): Embree's own TBB pool would only
+    // compete with the other workers for the cores (and spin-wait on them between
+    // builds), while a commit of the ~10^4-10^5 triangles of a part takes a few ms on
+    // one thread.
+    device = rtcNewDevice(kDeviceConfig);
     if (device == nullptr) {
       // A failed construction reports its code on the null device.
       const RTCError code = rtcGetDeviceError(nullptr);

@@ -10,8 +10,10 @@
 
 namespace shellseg {
 
-// Created on first use, thread-safely; lives until the process exits (scenes hold
-// their own reference, so a scene outliving static destruction is still valid).
+// Created on first use, thread-safely, with one build thread (Embree's default is one
+// per core; jobs run one per worker process, see embree_device.cc); lives until the
+// process exits (scenes hold their own reference, so a scene outliving static
+// destruction is still valid).
 // Fails (Internal) only if Embree cannot create a device at all, e.g. on a CPU
 // below the ISA it was compiled for; the failure is remembered, not retried.
 absl::StatusOr<RTCDevice> SharedEmbreeDevice();
