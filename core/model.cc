@@ -126,9 +126,7 @@ class ModelBuilder {
 
   absl::StatusOr<std::unique_ptr<Model>> Run() {
     auto t0 = std::chrono::steady_clock::now();
-    TopExp::MapShapes(model_->shape_, TopAbs_FACE, face_map_);
-    TopExp::MapShapes(model_->shape_, TopAbs_EDGE, edge_map_);
-    TopExp::MapShapes(model_->shape_, TopAbs_VERTEX, vertex_map_);
+    MapSubShapes(model_->shape_);
     if (face_map_.IsEmpty()) return absl::InvalidArgumentError("solid has no faces");
     // The one place where OCCT's 1-based maps become 0-based indices.
     for (int i = 1; i <= face_map_.Extent(); ++i) {
@@ -168,6 +166,30 @@ class ModelBuilder {
   }
 
  private:
+  // The face, edge and vertex maps in one depth-first walk, in exactly the order of
+  // TopExp::MapShapes(shape, FACE / EDGE / VERTEX) (TopExp_Explorer is this pre-order
+  // walk with composed orientations and locations, filtered by type), which walks the
+  // shape three times. An edge met again (its second face) adds no new vertex, so it is
+  // not descended into; the maps keep the first occurrence of each shape either way.
+  void MapSubShapes(const TopoDS_Shape& shape) {
+    switch (shape.ShapeType()) {
+      case TopAbs_FACE:
+        face_map_.Add(shape);
+        break;
+      case TopAbs_EDGE: {
+        const int before = edge_map_.Extent();
+        if (edge_map_.Add(shape) <= before) return;
+        break;
+      }
+      case TopAbs_VERTEX:
+        vertex_map_.Add(shape);
+        return;
+      default:
+        break;
+    }
+    for (TopoDS_Iterator it(shape); it.More(); it.Next()) MapSubShapes(it.Value());
+  }
+
   void BuildVertices() {
     const int nv = vertex_map_.Extent();
     model_->vertex_faces_.assign(nv, {});
