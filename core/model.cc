@@ -313,14 +313,30 @@ class ModelBuilder {
     const TopoDS_Edge& edge = model_->occ_edges_[ei];
     const TopoDS_Face& f0 = model_->occ_faces_[info.face0];
     const TopoDS_Face& f1 = model_->occ_faces_[info.face1];
-    double a0, b0, a1, b1;
-    Handle(Geom2d_Curve) pc0 = BRep_Tool::CurveOnSurface(edge, f0, a0, b0);
-    Handle(Geom2d_Curve) pc1 = BRep_Tool::CurveOnSurface(edge, f1, a1, b1);
-    if (pc0.IsNull() || pc1.IsNull()) return;
     const BRepAdaptor_Surface& s0 = SurfaceOf(info.face0);
     const BRepAdaptor_Surface& s1 = SurfaceOf(info.face1);
     const bool rev0 = f0.Orientation() == TopAbs_REVERSED;
     const bool rev1 = f1.Orientation() == TopAbs_REVERSED;
+    // A plane's normal is the same at every point (its D1 is the plane's axes wherever
+    // it is evaluated), so a planar side needs no pcurve: BRep_Tool::CurveOnSurface
+    // projects the 3D curve onto the plane anew on every call when the file stores no
+    // pcurve there, which was a third of this phase.
+    double a0 = 0, b0 = 0, a1 = 0, b1 = 0;
+    Handle(Geom2d_Curve) pc0, pc1;
+    const bool plane0 = s0.GetType() == GeomAbs_Plane, plane1 = s1.GetType() == GeomAbs_Plane;
+    if (!plane0) pc0 = BRep_Tool::CurveOnSurface(edge, f0, a0, b0);
+    if (!plane1) pc1 = BRep_Tool::CurveOnSurface(edge, f1, a1, b1);
+    if ((!plane0 && pc0.IsNull()) || (!plane1 && pc1.IsNull())) return;
+    Vec3 plane_normal0, plane_normal1;
+    bool plane_ok0 = false, plane_ok1 = false;
+    if (plane0) {
+      gp_Pnt unused;
+      plane_ok0 = OutwardNormal(s0, rev0, 0, 0, &unused, &plane_normal0);
+    }
+    if (plane1) {
+      gp_Pnt unused;
+      plane_ok1 = OutwardNormal(s1, rev1, 0, 0, &unused, &plane_normal1);
+    }
     const bool edge_rev0 = EdgeOrientationIn(info.face0, ei) == TopAbs_REVERSED;
     const int n = std::max(1, params_.edge_samples);
     double max_angle = 0, convex_votes = 0, concave_votes = 0;
@@ -332,12 +348,21 @@ class ModelBuilder {
       curve.D1(t, p, tangent);
       if (tangent.Magnitude() < 1e-12) continue;
       // The pcurves share the 3D curve's parameter (SameParameter edges).
-      const gp_Pnt2d uv0 = pc0->Value(a0 + (b0 - a0) * (t - first) / (last - first));
-      const gp_Pnt2d uv1 = pc1->Value(a1 + (b1 - a1) * (t - first) / (last - first));
-      gp_Pnt q0, q1;
-      Vec3 n0, n1;
-      if (!OutwardNormal(s0, rev0, uv0.X(), uv0.Y(), &q0, &n0)) continue;
-      if (!OutwardNormal(s1, rev1, uv1.X(), uv1.Y(), &q1, &n1)) continue;
+      Vec3 n0 = plane_normal0, n1 = plane_normal1;
+      if (plane0) {
+        if (!plane_ok0) continue;
+      } else {
+        const gp_Pnt2d uv0 = pc0->Value(a0 + (b0 - a0) * (t - first) / (last - first));
+        gp_Pnt q0;
+        if (!OutwardNormal(s0, rev0, uv0.X(), uv0.Y(), &q0, &n0)) continue;
+      }
+      if (plane1) {
+        if (!plane_ok1) continue;
+      } else {
+        const gp_Pnt2d uv1 = pc1->Value(a1 + (b1 - a1) * (t - first) / (last - first));
+        gp_Pnt q1;
+        if (!OutwardNormal(s1, rev1, uv1.X(), uv1.Y(), &q1, &n1)) continue;
+      }
       Vec3 t0 = ToVec(tangent).Normalized();
       if (edge_rev0) t0 = -t0;
       const double angle = AngleDeg(n0, n1);
