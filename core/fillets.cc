@@ -6,6 +6,8 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <memory>
+#include <tuple>
 #include <numeric>
 
 #include <BRepAdaptor_Surface.hxx>
@@ -92,12 +94,14 @@ bool BulgesOutward(const PrincipalCurvature& pc, double orientation_sign) {
   return pc.value * orientation_sign < 0;
 }
 
-BlendProbe ProbeFace(const TopoDS_Face& face, double orientation_sign, double r_max) {
+// `surface` is the face's restricted adaptor: its parameter range is the face's UV
+// bounds (BRepAdaptor_Surface(face, true) loads BRepTools::UVBounds).
+BlendProbe ProbeFace(const BRepAdaptor_Surface& surface, double orientation_sign,
+                     double r_max) {
   BlendProbe probe;
   try {
-    BRepAdaptor_Surface surface(face, /*R=*/true);
-    double u0, u1, v0, v1;
-    BRepTools::UVBounds(face, u0, u1, v0, v1);
+    const double u0 = surface.FirstUParameter(), u1 = surface.LastUParameter();
+    const double v0 = surface.FirstVParameter(), v1 = surface.LastVParameter();
     // The centre first: a blend is most curved across its middle (G2 blends flatten
     // toward their edges), so a centre flatter than r_max settles it in one evaluation.
     // Most curved faces of a part are walls and leave here.
@@ -215,6 +219,29 @@ void SortUnique(std::vector<int>* v) {
   v->erase(std::unique(v->begin(), v->end()), v->end());
 }
 
+// Whether two of the normals make more than `limit_deg` with each other. The normals
+// of a long chain repeat (one per side edge, many on the same planar terminal), so
+// exact repeats are dropped first and the pair scan stops at the first pair over the
+// limit: a chain along a rib grid has hundreds of terminal normals, and the plain scan
+// of every pair was quadratic in them.
+bool SpansMoreThan(std::vector<Vec3>* normals, double limit_deg) {
+  std::vector<Vec3>& n = *normals;
+  auto less = [](const Vec3& a, const Vec3& b) {
+    return std::tie(a.x, a.y, a.z) < std::tie(b.x, b.y, b.z);
+  };
+  auto same = [](const Vec3& a, const Vec3& b) {
+    return a.x == b.x && a.y == b.y && a.z == b.z;
+  };
+  std::sort(n.begin(), n.end(), less);
+  n.erase(std::unique(n.begin(), n.end(), same), n.end());
+  for (size_t i = 0; i < n.size(); ++i) {
+    for (size_t j = i + 1; j < n.size(); ++j) {
+      if (AngleDeg(n[i], n[j]) > limit_deg) return true;
+    }
+  }
+  return false;
+}
+
 }  // namespace
 
 bool IsTangentEdge(const EdgeInfo& e) {
@@ -237,6 +264,17 @@ FilletSet RecognizeFillets(const Model& model, const Params& params) {
   FilletSet result;
   result.fillet_of_face.assign(face_slots, -1);
 
+  // One restricted surface adaptor per curved face, made when first needed and shared
+  // by the probe (1) and the edge classification (2): building one walks every pcurve
+  // of the face for its UV bounds, which was half of this stage.
+  std::vector<std::unique_ptr<BRepAdaptor_Surface>> adaptors(face_slots);
+  auto surface_of = [&](int f) -> const BRepAdaptor_Surface& {
+    if (!adaptors[f]) {
+      adaptors[f] = std::make_unique<BRepAdaptor_Surface>(model.occ_face(f), /*R=*/true);
+    }
+    return *adaptors[f];
+  };
+
   // 1. Probe every curved face that has a tangent edge (a blend has at least one).
   std::vector<BlendProbe> probe(face_slots);
   std::vector<double> orientation(face_slots, 1.0);
@@ -254,7 +292,13 @@ FilletSet RecognizeFillets(const Model& model, const Params& params) {
     // nothing.
     if (fi.max_curvature > 0 && fi.max_curvature * r_max < kPrefilterCurvatureShare) continue;
     probe[f] = ProbeAnalytic(fi);
-    if (!probe[f].valid) probe[f] = ProbeFace(model.occ_face(f), orientation[f], r_max);
+    if (!probe[f].valid) {
+      try {
+        probe[f] = ProbeFace(surface_of(f), orientation[f], r_max);
+      } catch (const Standard_Failure&) {
+        probe[f] = BlendProbe{};
+      }
+    }
     probed[f] = probe[f].valid && probe[f].radius_mm <= r_max;
   }
 
@@ -269,7 +313,7 @@ FilletSet RecognizeFillets(const Model& model, const Params& params) {
     const TopoDS_Face& face = model.occ_face(f);
     bool has_side = false;
     try {
-      BRepAdaptor_Surface surface(face, /*R=*/true);
+      const BRepAdaptor_Surface& surface = surface_of(f);
       for (int e : model.face(f).edges) {
         const EdgeInfo& ei = model.edge(e);
         if (!IsTangentEdge(ei)) continue;
@@ -323,12 +367,10 @@ FilletSet RecognizeFillets(const Model& model, const Params& params) {
     // A chain that reaches fewer than two outside faces closes on itself (a hole or
     // pin cylinder in pieces) or hangs free: not a blend between faces.
     if (terminals[root].size() < 2) continue;
-    const std::vector<Vec3>& n = terminal_normals[root];
-    double span = 0;
-    for (size_t i = 0; i < n.size(); ++i) {
-      for (size_t j = i + 1; j < n.size(); ++j) span = std::max(span, AngleDeg(n[i], n[j]));
+    if (2 * concave_members[root] > members[root] &&
+        SpansMoreThan(&terminal_normals[root], kSlotEndSpanDeg)) {
+      continue;
     }
-    if (2 * concave_members[root] > members[root] && span > kSlotEndSpanDeg) continue;
     chain_ok[root] = 1;
   }
   for (int f = 0; f < nf; ++f) edge_blend[f] = candidate[f] && chain_ok[chains.Find(f)];
