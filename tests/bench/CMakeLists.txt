@@ -32,3 +32,8 @@ add_test(NAME bench_smoke
          COMMAND shellseg-bench --sets=grid --grid_faces=50 --max_rays=50
                  --benchmark_min_time=0.01 "--benchmark_filter=^(Stages|Rays|EndToEnd)/grid/50$")
 set_tests_properties(bench_smoke PROPERTIES LABELS "bench;smoke" TIMEOUT 120)
+
+# Quick per-stage after-load timing of a few parts (profiling aid; see after_load.cc).
+add_executable(shellseg-bench-after-load after_load.cc)
+target_link_libraries(shellseg-bench-after-load PRIVATE shellseg_bench_parts shellseg_core
+                      shellseg_warnings)
