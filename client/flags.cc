@@ -57,7 +57,8 @@ ABSL_FLAG(std::optional<double>, hole_max_perimeter_mm, std::nullopt,
 ABSL_FLAG(std::optional<double>, ridge_max_width_mm, std::nullopt,
           "d_w, mm: largest ridge width of the ridge transitions (paper 4.2.2).");
 ABSL_FLAG(std::optional<std::string>, opening_direction, std::nullopt,
-          "X,Y,Z: mold opening direction in part coordinates, non-zero (paper 4.1).");
+          "X,Y,Z: mold opening direction in part coordinates, non-zero (paper 4.1). "
+          "Giving it turns --auto_opening_direction off unless that is given too.");
 ABSL_FLAG(std::optional<double>, linear_deflection_rel, std::nullopt,
           "tessellation linear deflection as a fraction of the bounding-box diagonal "
           "[1e-5, 0.1].");
@@ -69,6 +70,25 @@ ABSL_FLAG(std::optional<double>, smooth_angle_deg, std::nullopt,
           "degrees [0.01, 20]: normals closer than this along an edge meet smoothly (G1).");
 ABSL_FLAG(std::optional<int>, edge_samples, std::nullopt,
           "points measured along each edge for convexity [1, 64].");
+ABSL_FLAG(std::optional<bool>, auto_opening_direction, std::nullopt,
+          "choose the mold opening direction from the part's shape (the axis its cavity "
+          "opens towards). Unset: on, unless --opening_direction is given. With "
+          "--opening_direction too, that direction is only the default of the choice; "
+          "--noauto_opening_direction alone reads the part along +Z as given.");
+ABSL_FLAG(std::optional<int>, opening_grid_lines, std::nullopt,
+          "automatic opening direction: grid lines per candidate axis [16, 65536].");
+ABSL_FLAG(std::optional<double>, opening_merge_angle_deg, std::nullopt,
+          "automatic opening direction: candidate axes closer than this, degrees, are one "
+          "[0, 30].");
+ABSL_FLAG(std::optional<double>, opening_min_score, std::nullopt,
+          "automatic opening direction: smallest cavity score that counts as a cavity; "
+          "below it the default is kept with a warning [0, 1].");
+ABSL_FLAG(std::optional<double>, opening_tie_margin, std::nullopt,
+          "automatic opening direction: the default wins when its score is within this of "
+          "the best [0, 1].");
+ABSL_FLAG(std::optional<double>, opening_min_confidence, std::nullopt,
+          "automatic opening direction: a choice below this confidence carries a warning "
+          "[0, 1].");
 
 namespace shellseg::cli {
 namespace {
@@ -88,13 +108,21 @@ const std::vector<FlagGroup>& FlagGroups() {
       {"Recognizer parameters (unset: the paper's default, core/params.h)",
        {"draft_angle_deg", "inclined_angle_deg", "facing_down_angle_deg", "fillet_max_radius_mm",
         "hole_max_perimeter_mm", "ridge_max_width_mm", "opening_direction", "linear_deflection_rel",
-        "angular_deflection_deg", "samples_per_face", "smooth_angle_deg", "edge_samples"}},
+        "angular_deflection_deg", "samples_per_face", "smooth_angle_deg", "edge_samples",
+        "auto_opening_direction", "opening_grid_lines", "opening_merge_angle_deg",
+        "opening_min_score", "opening_tie_margin", "opening_min_confidence"}},
   };
   return *groups;
 }
 
 bool IsOurFlag(const absl::CommandLineFlag& flag) {
   return absl::EndsWith(flag.Filename(), "client/flags.cc");
+}
+
+// Plain and tri-state (unset / true / false) booleans: both take --name alone for
+// true and --noname for false.
+bool IsBooleanFlag(const absl::CommandLineFlag& flag) {
+  return flag.IsOfType<bool>() || flag.IsOfType<std::optional<bool>>();
 }
 
 // The default a recognizer-parameter flag stands for, taken from core/params.h so
@@ -116,6 +144,13 @@ std::string ParamDefault(absl::string_view name) {
   if (name == "samples_per_face") return absl::StrCat(p.samples_per_face);
   if (name == "smooth_angle_deg") return absl::StrCat(p.smooth_angle_deg);
   if (name == "edge_samples") return absl::StrCat(p.edge_samples);
+  // Not p.auto_opening_direction: over the wire, unset depends on --opening_direction.
+  if (name == "auto_opening_direction") return "on unless --opening_direction is given";
+  if (name == "opening_grid_lines") return absl::StrCat(p.opening_grid_lines);
+  if (name == "opening_merge_angle_deg") return absl::StrCat(p.opening_merge_angle_deg);
+  if (name == "opening_min_score") return absl::StrCat(p.opening_min_score);
+  if (name == "opening_tie_margin") return absl::StrCat(p.opening_tie_margin);
+  if (name == "opening_min_confidence") return absl::StrCat(p.opening_min_confidence);
   return "";
 }
 
@@ -190,7 +225,7 @@ absl::StatusOr<CommandLine> ParseCommandLine(int argc, const char* const* argv) 
     bool negated = false;
     if ((flag == nullptr || !IsOurFlag(*flag)) && absl::StartsWith(name, "no")) {
       absl::CommandLineFlag* positive = absl::FindCommandLineFlag(name.substr(2));
-      if (positive != nullptr && IsOurFlag(*positive) && positive->IsOfType<bool>()) {
+      if (positive != nullptr && IsOurFlag(*positive) && IsBooleanFlag(*positive)) {
         flag = positive;
         negated = true;
         name = name.substr(2);
@@ -209,7 +244,7 @@ absl::StatusOr<CommandLine> ParseCommandLine(int argc, const char* const* argv) 
       text = "false";
     } else if (value.has_value()) {
       text = std::string(*value);
-    } else if (flag->IsOfType<bool>()) {
+    } else if (IsBooleanFlag(*flag)) {
       text = "true";
     } else if (i + 1 < argc) {
       text = argv[++i];

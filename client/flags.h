@@ -45,6 +45,14 @@ ABSL_DECLARE_FLAG(std::optional<double>, angular_deflection_deg);
 ABSL_DECLARE_FLAG(std::optional<int>, samples_per_face);
 ABSL_DECLARE_FLAG(std::optional<double>, smooth_angle_deg);
 ABSL_DECLARE_FLAG(std::optional<int>, edge_samples);
+// Automatic mold opening direction (core/opening_direction.h). Tri-state: unset means
+// on unless --opening_direction is given (the rule of RecognizeOptions).
+ABSL_DECLARE_FLAG(std::optional<bool>, auto_opening_direction);
+ABSL_DECLARE_FLAG(std::optional<int>, opening_grid_lines);
+ABSL_DECLARE_FLAG(std::optional<double>, opening_merge_angle_deg);
+ABSL_DECLARE_FLAG(std::optional<double>, opening_min_score);
+ABSL_DECLARE_FLAG(std::optional<double>, opening_tie_margin);
+ABSL_DECLARE_FLAG(std::optional<double>, opening_min_confidence);
 
 namespace shellseg::cli {
 

@@ -66,6 +66,14 @@ absl::StatusOr<v1::RecognizeOptions> OptionsFromFlags() {
   SHELLSEG_SET_IF_GIVEN(samples_per_face);
   SHELLSEG_SET_IF_GIVEN(smooth_angle_deg);
   SHELLSEG_SET_IF_GIVEN(edge_samples);
+  // Left unset when not given: the server then applies the rule of the .proto (on
+  // unless opening_direction is set), the same rule the embedded run applies.
+  SHELLSEG_SET_IF_GIVEN(auto_opening_direction);
+  SHELLSEG_SET_IF_GIVEN(opening_grid_lines);
+  SHELLSEG_SET_IF_GIVEN(opening_merge_angle_deg);
+  SHELLSEG_SET_IF_GIVEN(opening_min_score);
+  SHELLSEG_SET_IF_GIVEN(opening_tie_margin);
+  SHELLSEG_SET_IF_GIVEN(opening_min_confidence);
 #undef SHELLSEG_SET_IF_GIVEN
 
   // The server's own validation, run here too so that a bad parameter is a usage

@@ -57,6 +57,17 @@ void RenderSolid(const PartResult& part, const SolidResult& solid, std::string* 
                         part.file, s.solid_index(), s.solid_count(), s.solid_name(), s.face_count(),
                         s.edge_count(), s.length_unit());
 
+  // Which way the part was read (4.1 reads it with this direction turned to +Z):
+  // first, since every face type below depends on it.
+  // "+ 0.0" prints -0 as 0.
+  const v1::Vec3& d = s.opening_direction();
+  absl::StrAppendFormat(out, "  opening direction      %.3f %.3f %.3f  %s\n", d.x() + 0.0,
+                        d.y() + 0.0, d.z() + 0.0,
+                        s.opening_direction_auto()
+                            ? absl::StrFormat("(automatic, confidence %.2f)",
+                                              s.opening_direction_confidence())
+                            : std::string("(not automatic)"));
+
   const std::vector<int> counts = CountsByType(s);
   int total = 0;
   absl::StrAppend(out, "  face type              faces\n");

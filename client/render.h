@@ -11,7 +11,8 @@
 
 namespace shellseg::cli {
 
-// Per solid: counts per face type (all ten, with the total), transition type,
+// Per solid: the mold opening direction used (whether chosen automatically, and its
+// confidence), counts per face type (all ten, with the total), transition type,
 // outer bottom and wall types, parting line, protrusion groups, holes, fillets,
 // warnings and stage timings.
 std::string RenderTable(const PartResult& result);

@@ -40,7 +40,17 @@ absl::StatusOr<Params> ParamsFromOptions(const v1::RecognizeOptions& options) {
   SHELLSEG_TAKE(samples_per_face);
   SHELLSEG_TAKE(smooth_angle_deg);
   SHELLSEG_TAKE(edge_samples);
+  SHELLSEG_TAKE(opening_grid_lines);
+  SHELLSEG_TAKE(opening_merge_angle_deg);
+  SHELLSEG_TAKE(opening_min_score);
+  SHELLSEG_TAKE(opening_tie_margin);
+  SHELLSEG_TAKE(opening_min_confidence);
 #undef SHELLSEG_TAKE
+  // Unset: automatic unless the client named a direction, so clients written before
+  // the field existed keep the direction they pass (the contract in the .proto).
+  params.auto_opening_direction = options.has_auto_opening_direction()
+                                      ? options.auto_opening_direction()
+                                      : !options.has_opening_direction();
   if (options.has_opening_direction()) {
     const v1::Vec3& d = options.opening_direction();
     if (!std::isfinite(d.x()) || !std::isfinite(d.y()) || !std::isfinite(d.z())) {
@@ -69,7 +79,22 @@ void SetParamsInOptions(const Params& params, v1::RecognizeOptions* options) {
   options->set_samples_per_face(params.samples_per_face);
   options->set_smooth_angle_deg(params.smooth_angle_deg);
   options->set_edge_samples(params.edge_samples);
-  *options->mutable_opening_direction() = ToProto(params.opening_direction);
+  options->set_opening_grid_lines(params.opening_grid_lines);
+  options->set_opening_merge_angle_deg(params.opening_merge_angle_deg);
+  options->set_opening_min_score(params.opening_min_score);
+  options->set_opening_tie_margin(params.opening_tie_margin);
+  options->set_opening_min_confidence(params.opening_min_confidence);
+  // auto_opening_direction is always explicit, so its meaning never depends on whether
+  // opening_direction is present; the direction is sent only when it is not the
+  // default, so that options -> Params -> options keeps an unset direction unset.
+  options->set_auto_opening_direction(params.auto_opening_direction);
+  const Vec3 default_direction = Params{}.opening_direction;
+  const Vec3& d = params.opening_direction;
+  if (d.x != default_direction.x || d.y != default_direction.y || d.z != default_direction.z) {
+    *options->mutable_opening_direction() = ToProto(d);
+  } else {
+    options->clear_opening_direction();
+  }
 }
 
 absl::StatusOr<std::vector<int>> SelectSolids(const v1::RecognizeOptions& options,
@@ -235,6 +260,9 @@ v1::SolidSummary SummaryToProto(const Part& part, const Recognition& recognition
   }
   out.set_length_unit(file.length_unit);
   out.set_server_version(std::string(server_version));
+  *out.mutable_opening_direction() = ToProto(recognition.opening_direction);
+  out.set_opening_direction_auto(recognition.opening_direction_auto);
+  out.set_opening_direction_confidence(recognition.opening_direction_confidence);
   return out;
 }
 

@@ -26,13 +26,19 @@ namespace shellseg {
 inline constexpr size_t kMaxRequestIdLength = 128;
 
 // Params from the options: unset fields keep the paper's defaults (core/params.h),
-// then the whole is validated. Errors: InvalidArgument naming the field, e.g.
+// then the whole is validated. An unset auto_opening_direction means
+// !has_opening_direction() (a client that names a direction keeps it). Errors:
+// InvalidArgument naming the field, e.g.
 // "parameter draft_angle_deg = -1 is out of range [0, 30]".
 absl::StatusOr<Params> ParamsFromOptions(const v1::RecognizeOptions& options);
 
 // The reverse, for clients that gather parameters as Params (e.g. from flags):
 // sets every parameter field of `options`, leaving request_id, solids and
-// step_size_bytes untouched.
+// step_size_bytes untouched. auto_opening_direction is always set explicitly;
+// opening_direction only when it is not the default +Z (cleared otherwise), so
+// ParamsFromOptions gives `params` back (the direction normalized; fields the wire
+// does not carry, such as grazing_ray_lift_rel, at their defaults) and an unset
+// direction stays unset.
 void SetParamsInOptions(const Params& params, v1::RecognizeOptions* options);
 
 // The solid indices to recognize, ascending and without duplicates: the

@@ -13,6 +13,18 @@ foreach(_src ${_cli_unit_tests})
   gtest_discover_tests(integration_${_name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 endforeach()
 
+# Unit tests of proto/convert.{h,cc} (options <-> Params, Recognition -> summary).
+file(GLOB _proto_unit_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/proto_*_test.cc)
+foreach(_src ${_proto_unit_tests})
+  get_filename_component(_name ${_src} NAME_WE)
+  add_executable(integration_${_name} ${_src})
+  target_link_libraries(integration_${_name} PRIVATE shellseg_proto GTest::gtest GTest::gmock
+                        GTest::gtest_main shellseg_warnings)
+  # Prefixed so that `ctest -R proto` finds them.
+  gtest_discover_tests(integration_${_name} TEST_PREFIX "proto." DISCOVERY_TIMEOUT 60
+                       PROPERTIES TIMEOUT 120)
+endforeach()
+
 # The Python that has Debian's grpcio: /usr/bin/python3 even when a different
 # python3 comes first on PATH (pyenv, venv).
 find_program(SHELLSEG_TEST_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)

@@ -30,6 +30,8 @@ class FlagReset : public ::testing::Test {
     absl::SetFlag(&FLAGS_solids, {});
     absl::SetFlag(&FLAGS_draft_angle_deg, std::nullopt);
     absl::SetFlag(&FLAGS_opening_direction, std::nullopt);
+    absl::SetFlag(&FLAGS_auto_opening_direction, std::nullopt);
+    absl::SetFlag(&FLAGS_opening_grid_lines, std::nullopt);
     absl::SetFlag(&FLAGS_deadline, absl::InfiniteDuration());
   }
 };
@@ -82,6 +84,9 @@ TEST_F(FlagReset, HelpAndVersion) {
   const std::string help = HelpText("shellseg");
   EXPECT_THAT(help, HasSubstr("--draft_angle_deg (default 3)"));
   EXPECT_THAT(help, HasSubstr("--opening_direction (default 0,0,1)"));
+  EXPECT_THAT(help, HasSubstr("--auto_opening_direction (default on unless "
+                              "--opening_direction is given)"));
+  EXPECT_THAT(help, HasSubstr("--opening_grid_lines (default 576)"));
   EXPECT_THAT(help, HasSubstr("Exit codes:"));
 }
 
@@ -100,6 +105,43 @@ TEST_F(FlagReset, OptionsCarryOnlyTheGivenParameters) {
   ASSERT_TRUE(Parse({"recognize", "--draft_angle_deg=31"}).ok());
   EXPECT_THAT(std::string(OptionsFromFlags().status().message()),
               HasSubstr("draft_angle_deg = 31 is out of range"));
+}
+
+// --auto_opening_direction is tri-state: unset leaves the field unset (the server's
+// rule: on unless a direction is given); --name and --noname set it like a boolean.
+TEST_F(FlagReset, AutoOpeningDirectionIsTriState) {
+  ASSERT_TRUE(Parse({"recognize", "--opening_direction=0,-1,0"}).ok());
+  absl::StatusOr<v1::RecognizeOptions> options = OptionsFromFlags();
+  ASSERT_TRUE(options.ok()) << options.status();
+  EXPECT_FALSE(options->has_auto_opening_direction());
+  EXPECT_TRUE(options->has_opening_direction());
+
+  absl::StatusOr<CommandLine> cl = Parse({"recognize", "--auto-opening-direction"});
+  ASSERT_TRUE(cl.ok()) << cl.status();
+  EXPECT_EQ(absl::GetFlag(FLAGS_auto_opening_direction), std::optional<bool>(true));
+  EXPECT_THAT(cl->given_flags, ElementsAre(Pair("auto_opening_direction", "true")));
+
+  cl = Parse({"recognize", "--noauto_opening_direction", "--opening_grid_lines", "100"});
+  ASSERT_TRUE(cl.ok()) << cl.status();
+  EXPECT_EQ(absl::GetFlag(FLAGS_auto_opening_direction), std::optional<bool>(false));
+  // batch forwards what was given as --name=value; the forwarded form parses back.
+  EXPECT_THAT(cl->given_flags, ElementsAre(Pair("auto_opening_direction", "false"),
+                                           Pair("opening_grid_lines", "100")));
+  options = OptionsFromFlags();
+  ASSERT_TRUE(options.ok()) << options.status();
+  ASSERT_TRUE(options->has_auto_opening_direction());
+  EXPECT_FALSE(options->auto_opening_direction());
+  EXPECT_EQ(options->opening_grid_lines(), 100);
+
+  ASSERT_TRUE(Parse({"recognize", "--auto_opening_direction=true"}).ok());
+  EXPECT_EQ(absl::GetFlag(FLAGS_auto_opening_direction), std::optional<bool>(true));
+  EXPECT_THAT(std::string(Parse({"recognize", "--auto_opening_direction=maybe"}).status().message()),
+              HasSubstr("bad value for --auto_opening_direction"));
+  EXPECT_FALSE(Parse({"recognize", "--noauto_opening_direction=true"}).ok());
+
+  ASSERT_TRUE(Parse({"recognize", "--opening_grid_lines=4"}).ok());
+  EXPECT_THAT(std::string(OptionsFromFlags().status().message()),
+              HasSubstr("opening_grid_lines = 4 is out of range"));
 }
 
 TEST(ExitCodes, EachStatusClassHasItsCode) {

@@ -211,6 +211,7 @@ class ExitCodeTest(unittest.TestCase):
         # Parameters not given stay unset, so the server applies the paper's defaults.
         self.assertFalse(options.HasField("draft_angle_deg"))
         self.assertFalse(options.HasField("opening_direction"))
+        self.assertFalse(options.HasField("auto_opening_direction"))
 
     # Documentation.
     def test_help_documents_every_exit_code_and_docs_agree(self):

@@ -3,6 +3,7 @@ and per-type counts that add up to the face count."""
 
 import collections
 import json
+import math
 import os
 import re
 import tempfile
@@ -100,6 +101,32 @@ class JsonOutputTest(unittest.TestCase):
                         self.assertEqual(int(rows[c["type"][len("FACE_TYPE_"):]]), c["count"])
                     transition = solid["summary"]["transition_type"][len("TRANSITION_TYPE_"):]
                     self.assertRegex(block, rf"transition type\s+{transition}\n")
+                    summary = solid["summary"]
+                    d = summary["opening_direction"]
+                    shown = re.search(r"^  opening direction\s+(\S+) (\S+) (\S+)  \((.*)\)$",
+                                      block, re.M)
+                    self.assertIsNotNone(shown, block)
+                    for text, axis in zip(shown.groups()[:3], "xyz"):
+                        self.assertAlmostEqual(float(text), d.get(axis, 0.0), places=3)
+                    if summary["opening_direction_auto"]:
+                        self.assertEqual(
+                            shown.group(4),
+                            f"automatic, confidence {summary['opening_direction_confidence']:.2f}")
+                    else:
+                        self.assertEqual(shown.group(4), "not automatic")
+
+    def test_json_reports_the_opening_direction_used(self):
+        for part, text in self.documents.items():
+            with self.subTest(part=part):
+                for solid in json.loads(text)["solids"]:
+                    summary = solid["summary"]
+                    d = summary["opening_direction"]
+                    norm = math.sqrt(sum(d.get(axis, 0.0) ** 2 for axis in "xyz"))
+                    self.assertAlmostEqual(norm, 1.0, places=9)
+                    # Shipped parts have a clear cavity: the direction is chosen, not kept.
+                    self.assertIs(summary["opening_direction_auto"], True)
+                    self.assertGreater(summary["opening_direction_confidence"], 0)
+                    self.assertLessEqual(summary["opening_direction_confidence"], 1)
 
 
 if __name__ == "__main__":

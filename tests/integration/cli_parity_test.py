@@ -3,9 +3,11 @@ service with the C++ CLI (`shellseg --server`) and through the service with the
 independent Python client: per-face results and the summary, field by field."""
 
 import json
+import math
 import os
 import subprocess
 import sys
+import tempfile
 import unittest
 
 import grpc
@@ -26,6 +28,27 @@ def recognize_python(address, part, solids=(), params=None, chunk_size=64 * 1024
             channel, part, shellseg_client.make_options(solids, params), chunk_size,
             timeout=harness.CALL_TIMEOUT_S)
     return shellseg_client.to_document(part, summaries, faces)
+
+
+# Within the paper's draft angle (4.1.1) a direction reads the part the same.
+OPENING_TOLERANCE_DEG = 3.0
+
+
+def direction(summary):
+    """SolidSummary.opening_direction of a JSON summary (proto3 JSON leaves zeros out
+    of a message only when printing defaults is off; be safe either way)."""
+    d = summary["opening_direction"]
+    return (d.get("x", 0.0), d.get("y", 0.0), d.get("z", 0.0))
+
+
+def angle_deg(a, b):
+    dot = sum(x * y for x, y in zip(a, b))
+    norms = math.sqrt(sum(x * x for x in a)) * math.sqrt(sum(y * y for y in b))
+    return math.degrees(math.acos(max(-1.0, min(1.0, dot / norms))))
+
+
+def counts(summary):
+    return {c["type"]: c["count"] for c in summary["face_type_counts"]}
 
 
 def table_without_timings(text):
@@ -61,10 +84,12 @@ class ParityTest(unittest.TestCase):
     def test_parameters_reach_the_recognizer_in_every_mode(self):
         part = self.parts[0]
         # Flipping the mold opening direction swaps what is inner and outer, so a
-        # mode that dropped the parameter could not agree with the others.
+        # mode that dropped the parameter could not agree with the others. Both
+        # directions are given (so the automatic choice is off): left to itself, the
+        # recognizer may pick either.
         flipped_flags = ["--opening_direction=0,0,-1", "--samples_per_face=3"]
         flipped_params = {"opening_direction": (0, 0, -1), "samples_per_face": 3}
-        default = recognize_cli(self, part)
+        default = recognize_cli(self, part, "--opening_direction=0,0,1")
         embedded = recognize_cli(self, part, *flipped_flags)
         self.assertNotEqual([f["type"] for s in default["solids"] for f in s["faces"]],
                             [f["type"] for s in embedded["solids"] for f in s["faces"]],
@@ -73,6 +98,53 @@ class ParityTest(unittest.TestCase):
         harness.assert_same_result(self, embedded, remote, "remote C++ flipped")
         python = recognize_python(self.server.address, part, params=flipped_params)
         harness.assert_same_result(self, embedded, python, "remote Python flipped")
+
+    def test_turned_part_gets_its_opening_direction_in_every_mode(self):
+        # The two-solid part (an enclosure opening along +Z and its lid, -Z) turned so
+        # the enclosure opens along -Y: every mode finds the opening, reports it in
+        # the file's coordinates, and reads the part as it reads the upright one.
+        source = os.path.join(harness.SOURCE_DIR, "tests/data/ut61e-adaptor-enclosure-fusion.step")
+        upright = recognize_cli(self, source)
+        with tempfile.TemporaryDirectory() as tmp:
+            turned_part = os.path.join(tmp, "turned.step")
+            harness.write_quarter_turned_step(source, turned_part)
+            embedded = recognize_cli(self, turned_part)
+            remote = recognize_cli(self, turned_part, f"--server={self.server.address}")
+            python = recognize_python(self.server.address, turned_part)
+            harness.assert_same_result(self, embedded, remote, "remote C++ turned")
+            harness.assert_same_result(self, embedded, python, "remote Python turned")
+
+            self.assertEqual(len(embedded["solids"]), len(upright["solids"]))
+            for before, after in zip(upright["solids"], python["solids"]):
+                b, a = before["summary"], after["summary"]
+                with self.subTest(solid=b["solid_index"]):
+                    self.assertTrue(b["opening_direction_auto"])
+                    self.assertTrue(a["opening_direction_auto"])
+                    d = b["opening_direction"]
+                    expected = (d.get("x", 0.0), -d.get("z", 0.0), d.get("y", 0.0))
+                    self.assertLess(angle_deg(direction(a), expected), OPENING_TOLERANCE_DEG,
+                                    a["opening_direction"])
+                    self.assertGreater(a["opening_direction_confidence"], 0)
+                    self.assertEqual(counts(a), counts(b))
+            self.assertLess(angle_deg(direction(python["solids"][0]["summary"]), (0, -1, 0)),
+                            OPENING_TOLERANCE_DEG)
+
+            # Auto off: +Z is used as given, though the part opens along -Y.
+            fixed_flags = ["--solids=0", "--opening_direction=0,0,1", "--noauto_opening_direction"]
+            fixed_params = {"opening_direction": (0, 0, 1), "auto_opening_direction": "false"}
+            fixed = recognize_cli(self, turned_part, *fixed_flags)
+            fixed_remote = recognize_cli(self, turned_part, f"--server={self.server.address}",
+                                         *fixed_flags)
+            fixed_python = recognize_python(self.server.address, turned_part, solids=[0],
+                                            params=fixed_params)
+            harness.assert_same_result(self, fixed, fixed_remote, "remote C++ fixed +Z")
+            harness.assert_same_result(self, fixed, fixed_python, "remote Python fixed +Z")
+            summary = fixed_python["solids"][0]["summary"]
+            self.assertFalse(summary["opening_direction_auto"])
+            self.assertEqual(summary["opening_direction_confidence"], 0)
+            self.assertLess(angle_deg(direction(summary), (0, 0, 1)), 1e-9)
+            self.assertNotEqual(counts(summary), counts(upright["solids"][0]["summary"]),
+                                "reading the turned part along +Z changed nothing")
 
     def test_solid_selection_returns_exactly_the_requested_solids(self):
         for part in self.parts:

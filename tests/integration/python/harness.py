@@ -15,6 +15,7 @@ import glob
 import json
 import math
 import os
+import re
 import shutil
 import signal
 import subprocess
@@ -215,6 +216,36 @@ def assert_same_value(test, expected, actual, where, rel=1e-9, abs_tol=1e-9):
 def without_timings(summary):
     """A summary without its wall-clock timings, the one part that differs by run."""
     return {k: v for k, v in summary.items() if k != "timings"}
+
+
+_STEP_POINT_OR_DIRECTION = re.compile(
+    r"\b(CARTESIAN_POINT|DIRECTION)\s*\(\s*('(?:[^']|'')*')\s*,\s*\(([^()]*)\)\s*\)")
+
+
+def write_quarter_turned_step(source, destination):
+    """Writes `source` turned a quarter turn about +X, (x, y, z) -> (x, -z, y), so a
+    part that opens along +Z opens along -Y. Every 3D CARTESIAN_POINT and DIRECTION
+    of the file is turned (all of a STEP B-rep's positions and orientations are
+    made of these; 2D ones are parameter-space points and stay). The coordinates are
+    only swapped and negated as text, so the turn is exact and shares no code with
+    OCCT's writer."""
+    def negated(token):
+        return token[1:] if token.startswith("-") else "-" + token
+
+    def turn(match):
+        coordinates = [c.strip() for c in match.group(3).split(",")]
+        if len(coordinates) != 3:
+            return match.group(0)
+        x, y, z = coordinates
+        return f"{match.group(1)}({match.group(2)},({x},{negated(z)},{y}))"
+
+    with open(source, encoding="latin-1") as f:
+        text = f.read()
+    turned, count = _STEP_POINT_OR_DIRECTION.subn(turn, text)
+    if count == 0:
+        raise AssertionError(f"{source}: no CARTESIAN_POINT or DIRECTION to turn")
+    with open(destination, "w", encoding="latin-1") as f:
+        f.write(turned)
 
 
 def assert_same_result(test, expected, actual, label):

@@ -9,6 +9,7 @@ same way it answers `shellseg --server`.
 
 Usage: shellseg_client.py --server HOST:PORT PART.step [--chunk-size N]
        [--solids 0,2] [--deadline SECONDS] [--param NAME=VALUE ...]
+       (e.g. --param opening_direction=0,-1,0 --param auto_opening_direction=false)
 Prints {"file": ..., "solids": [{"summary": ..., "faces": [...]}]} like
 `shellseg recognize --json`. Exit 0 on success, 1 with "CODE: message" on stderr
 if the call fails.
@@ -39,6 +40,17 @@ def _requests(path, options, chunk_size):
             yield shellseg_pb2.RecognizeRequest(chunk=chunk)
 
 
+def _parse_bool(name, value):
+    if isinstance(value, bool):
+        return value
+    text = str(value).strip().lower()
+    if text in ("true", "1", "yes"):
+        return True
+    if text in ("false", "0", "no"):
+        return False
+    raise ValueError(f"{name}: '{value}' is not true or false")
+
+
 def make_options(solids=(), params=None, request_id="python-client"):
     """RecognizeOptions with the given solid indices and parameter overrides."""
     options = shellseg_pb2.RecognizeOptions(request_id=request_id, solids=list(solids))
@@ -48,8 +60,12 @@ def make_options(solids=(), params=None, request_id="python-client"):
             options.opening_direction.CopyFrom(shellseg_pb2.Vec3(x=x, y=y, z=z))
         else:
             field = options.DESCRIPTOR.fields_by_name[name]
-            is_int = field.type == field.TYPE_INT32
-            setattr(options, name, int(value) if is_int else float(value))
+            if field.type == field.TYPE_BOOL:
+                setattr(options, name, _parse_bool(name, value))
+            elif field.type == field.TYPE_INT32:
+                setattr(options, name, int(value))
+            else:
+                setattr(options, name, float(value))
     return options
 
 

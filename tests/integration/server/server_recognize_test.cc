@@ -196,6 +196,106 @@ TEST_F(ServerRecognizeTest, ExplicitDefaultsEqualUnsetParameters) {
             WithoutTimings(b.Summaries().at(0)).SerializeAsString());
 }
 
+// Within the paper's draft angle (4.1.1) a direction reads the part the same.
+constexpr double kOpeningToleranceDeg = 3.0;
+
+Vec3 FromProto(const v1::Vec3& v) { return {v.x(), v.y(), v.z()}; }
+
+// The part as designed, turned a quarter turn about +X: +Z goes to -Y (and -Z to +Y).
+Vec3 QuarterTurnAboutX(const Vec3& v) { return {v.x, -v.z, v.y}; }
+
+std::map<v1::FaceType, int> TypeCounts(const v1::SolidSummary& s) {
+  std::map<v1::FaceType, int> counts;
+  for (const v1::FaceTypeCount& c : s.face_type_counts()) counts[c.type()] = c.count();
+  return counts;
+}
+
+// A real part that does not open along +Z: the service finds its opening (reported in
+// the file's own coordinates) and reads it as it reads the upright part.
+TEST_F(ServerRecognizeTest, TurnedPartGetsItsOpeningDirectionChosen) {
+  auto stub = server_->NewStub();
+  CallSpec upright;
+  upright.step = ReadSourceFile(kTwoSolidPart);
+  CallSpec turned;
+  turned.step = TurnedStep(kTwoSolidPart, {1, 0, 0}, 90);
+  const CallResult a = Recognize(*stub, upright);
+  const CallResult b = Recognize(*stub, turned);
+  ASSERT_TRUE(a.status.ok()) << a.status.error_message();
+  ASSERT_TRUE(b.status.ok()) << b.status.error_message();
+  ExpectWellFormedStream(b, {0, 1});
+  const std::vector<v1::SolidSummary> as = a.Summaries(), bs = b.Summaries();
+  ASSERT_EQ(as.size(), 2u);
+  ASSERT_EQ(bs.size(), 2u);
+  // Solid 0 (the enclosure) opens along +Z as designed; solid 1 (its lid) along -Z.
+  EXPECT_LT(AngleDeg(FromProto(as[0].opening_direction()), {0, 0, 1}), kOpeningToleranceDeg);
+  EXPECT_LT(AngleDeg(FromProto(bs[0].opening_direction()), {0, -1, 0}), kOpeningToleranceDeg)
+      << bs[0].opening_direction().ShortDebugString();
+  for (size_t i = 0; i < 2; ++i) {
+    SCOPED_TRACE("solid " + std::to_string(i));
+    EXPECT_TRUE(as[i].opening_direction_auto());
+    EXPECT_TRUE(bs[i].opening_direction_auto());
+    EXPECT_NEAR(FromProto(bs[i].opening_direction()).Norm(), 1.0, 1e-9);
+    EXPECT_LT(AngleDeg(FromProto(bs[i].opening_direction()),
+                       QuarterTurnAboutX(FromProto(as[i].opening_direction()))),
+              kOpeningToleranceDeg);
+    EXPECT_GT(bs[i].opening_direction_confidence(), 0.0);
+    EXPECT_LE(bs[i].opening_direction_confidence(), 1.0);
+    EXPECT_EQ(bs[i].face_count(), as[i].face_count());
+    EXPECT_EQ(TypeCounts(bs[i]), TypeCounts(as[i]));
+    EXPECT_EQ(bs[i].transition_type(), as[i].transition_type());
+  }
+}
+
+// auto_opening_direction off: the client's direction is used as given, right or wrong;
+// a direction without auto_opening_direction means the same (clients that predate it).
+TEST_F(ServerRecognizeTest, ExplicitDirectionIsRespectedWithAutoOff) {
+  auto stub = server_->NewStub();
+  const std::string turned = TurnedStep(kTwoSolidPart, {1, 0, 0}, 90);
+  CallSpec automatic;
+  automatic.step = turned;
+  automatic.options.add_solids(0);
+  const CallResult chosen = Recognize(*stub, automatic);
+  ASSERT_TRUE(chosen.status.ok()) << chosen.status.error_message();
+
+  // The right direction, given: the same answer as the automatic choice.
+  CallSpec right = automatic;
+  right.options.set_auto_opening_direction(false);
+  right.options.mutable_opening_direction()->set_y(-1);
+  const CallResult r = Recognize(*stub, right);
+  ASSERT_TRUE(r.status.ok()) << r.status.error_message();
+  const v1::SolidSummary rs = r.Summaries().at(0);
+  EXPECT_FALSE(rs.opening_direction_auto());
+  EXPECT_EQ(rs.opening_direction_confidence(), 0.0);
+  EXPECT_LT(AngleDeg(FromProto(rs.opening_direction()), {0, -1, 0}), 1e-9);
+  EXPECT_EQ(TypeCounts(rs), TypeCounts(chosen.Summaries().at(0)));
+
+  // +Z with auto off on a part that opens along -Y: wrong, but what was asked.
+  for (const bool say_auto_off : {true, false}) {
+    SCOPED_TRACE(say_auto_off ? "auto_opening_direction = false" : "auto unset");
+    CallSpec wrong = automatic;
+    if (say_auto_off) wrong.options.set_auto_opening_direction(false);
+    wrong.options.mutable_opening_direction()->set_z(1);
+    const CallResult w = Recognize(*stub, wrong);
+    ASSERT_TRUE(w.status.ok()) << w.status.error_message();
+    const v1::SolidSummary ws = w.Summaries().at(0);
+    EXPECT_FALSE(ws.opening_direction_auto());
+    EXPECT_LT(AngleDeg(FromProto(ws.opening_direction()), {0, 0, 1}), 1e-9);
+    EXPECT_NE(TypeCounts(ws), TypeCounts(chosen.Summaries().at(0)))
+        << "reading the part along +Z should change its face types";
+  }
+
+  // Auto on with a direction: the direction is only the default; the part's own
+  // opening wins.
+  CallSpec hint = automatic;
+  hint.options.set_auto_opening_direction(true);
+  hint.options.mutable_opening_direction()->set_z(1);
+  const CallResult h = Recognize(*stub, hint);
+  ASSERT_TRUE(h.status.ok()) << h.status.error_message();
+  EXPECT_TRUE(h.Summaries().at(0).opening_direction_auto());
+  EXPECT_LT(AngleDeg(FromProto(h.Summaries().at(0).opening_direction()), {0, -1, 0}),
+            kOpeningToleranceDeg);
+}
+
 TEST_F(ServerRecognizeTest, ProgressStartsWithReadingAndRisesPerSolid) {
   auto stub = server_->NewStub();
   CallSpec spec;

@@ -10,6 +10,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -21,7 +22,10 @@
 #include <BRep_Builder.hxx>
 #include <Bnd_Box.hxx>
 #include <TopoDS_Compound.hxx>
+#include <gp_Ax1.hxx>
+#include <gp_Dir.hxx>
 #include <gp_Pln.hxx>
+#include <gp_Pnt.hxx>
 #include <gp_Trsf.hxx>
 
 #include "absl/strings/match.h"
@@ -90,6 +94,32 @@ const std::string& ManySolidsStep(int copies) {
   }
   cached = std::move(*step);
   return cached;
+}
+
+std::string TurnedStep(std::string_view relative_path, const Vec3& axis, double degrees) {
+  const std::string path(relative_path);
+  absl::StatusOr<LoadedStep> loaded = LoadStep(ReadSourceFile(path));
+  if (!loaded.ok()) {
+    std::fprintf(stderr, "cannot load %s: %s\n", path.c_str(),
+                 std::string(loaded.status().message()).c_str());
+    std::abort();
+  }
+  gp_Trsf turn;
+  turn.SetRotation(gp_Ax1(gp_Pnt(0, 0, 0), gp_Dir(axis.x, axis.y, axis.z)),
+                   degrees * M_PI / 180.0);
+  BRep_Builder builder;
+  TopoDS_Compound compound;
+  builder.MakeCompound(compound);
+  for (const Part& part : loaded->parts) {
+    builder.Add(compound, BRepBuilderAPI_Transform(part.shape, turn, /*theCopy=*/true).Shape());
+  }
+  absl::StatusOr<std::string> step = WriteStep(compound);
+  if (!step.ok()) {
+    std::fprintf(stderr, "cannot write the turned part: %s\n",
+                 std::string(step.status().message()).c_str());
+    std::abort();
+  }
+  return *step;
 }
 
 std::string FaceOnlyStep() {

@@ -24,6 +24,7 @@
 #include <nlohmann/json.hpp>
 
 #include "absl/time/time.h"
+#include "core/geom.h"
 #include "grpc/health/v1/health.grpc.pb.h"
 #include "shellseg/v1/shellseg.grpc.pb.h"
 
@@ -40,6 +41,10 @@ inline constexpr char kOneSolidPart[] = "tests/data/gp-bench-display-enclosure-f
 const std::string& ManySolidsStep(int copies);
 // A valid STEP file whose only shape is a planar face: no solid.
 std::string FaceOnlyStep();
+// The solids of the STEP file at `relative_path`, turned by `degrees` about `axis`
+// through the origin (geometry transformed, not only located) and written by OCCT:
+// a real part in an orientation other than the one it was designed in.
+std::string TurnedStep(std::string_view relative_path, const Vec3& axis, double degrees);
 
 class TestServer {
  public:
