@@ -60,6 +60,17 @@ PartScore ScorePart(const gen::LabeledPart& part, const Recognition& result, dou
   return s;
 }
 
+std::string OpeningDirectionCell(const Recognition& result) {
+  const Vec3& d = result.opening_direction;
+  // "+ 0.0" turns -0 into 0, so an axis reads "0.00 -1.00 0.00".
+  return absl::StrFormat("%.2f %.2f %.2f", d.x + 0.0, d.y + 0.0, d.z + 0.0);
+}
+
+std::string OpeningConfidenceCell(const Recognition& result) {
+  if (!result.opening_direction_auto) return "kept";
+  return absl::StrFormat("%.2f", result.opening_direction_confidence);
+}
+
 std::string AccuracyMarkdown(const std::vector<PartScore>& scores) {
   std::string md;
   absl::StrAppend(&md,

@@ -38,6 +38,14 @@ PartScore ScorePart(const gen::LabeledPart& part, const Recognition& result, dou
 // Markdown report: per-part table, per-family and overall accuracy, confusion matrix.
 std::string AccuracyMarkdown(const std::vector<PartScore>& scores);
 
+// Cells of the real-corpus table for the mold opening direction a part was read
+// along (Recognition::opening_direction, the part's own coordinates): "0.00 -1.00 0.00"
+// (-0 printed as 0), and the confidence of an automatic choice ("0.87"), or "kept"
+// when the direction was not chosen automatically (the caller's, or the default kept
+// for a part that showed no clear cavity).
+std::string OpeningDirectionCell(const Recognition& result);
+std::string OpeningConfidenceCell(const Recognition& result);
+
 }  // namespace shellseg::eval
 
 #endif  // SHELLSEG_TESTS_EVAL_ACCURACY_H_

@@ -34,12 +34,17 @@ double Ms(std::chrono::steady_clock::time_point t0) {
 
 std::string CorpusSection(const std::string& dir, int* errors) {
   std::string md =
-      "\n## Real parts (../shared/corpus/real)\n\nNo labels: face counts per type, "
-      "transition and outer types, time (STEP read excluded, recognition including "
-      "tessellation). `sum ok` checks that the counts add up to the face count.\n\n"
-      "| File | Solid | Faces | TRANS | IW | ISW | IB | IP | OW | OB | FL | OP | TH | "
-      "Transition | Bottom | Wall | Groups | Holes | Fillets | sum ok | ms |\n"
-      "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+      "\n## Real parts (../shared/corpus/real)\n\nNo labels: the mold opening direction "
+      "the part was read along (chosen automatically, in the file's coordinates) and its "
+      "confidence (`kept`: not chosen, the default +Z kept because the part showed no "
+      "clear cavity), face counts per type, transition and outer types, time (STEP read "
+      "excluded, recognition including tessellation and the direction choice). `sum ok` "
+      "checks that the counts add up to the face count.\n\n"
+      "| File | Solid | Faces | opening dir | confidence | TRANS | IW | ISW | IB | IP | OW | "
+      "OB | FL | OP | TH | Transition | Bottom | Wall | Groups | Holes | Fillets | sum ok | "
+      "ms |\n"
+      "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
+      "---|---|\n";
   std::ifstream manifest(dir + "/MANIFEST.tsv");
   std::string line;
   std::getline(manifest, line);
@@ -69,7 +74,8 @@ std::string CorpusSection(const std::string& dir, int* errors) {
       int sum = 0;
       for (int v : c) sum += v;
       absl::StrAppend(&md, "| ", file, " | ", part.solid_index, " | ", r->face_count, " | ",
-                      absl::StrJoin(c, " | "), " | ", std::string(TransitionTypeName(r->transition)), " | ",
+                      eval::OpeningDirectionCell(*r), " | ", eval::OpeningConfidenceCell(*r),
+                      " | ", absl::StrJoin(c, " | "), " | ", std::string(TransitionTypeName(r->transition)), " | ",
                       std::string(ConcavityTypeName(r->outer_bottom)), " | ",
                       std::string(ConcavityTypeName(r->outer_wall)), " | ", r->protrusion_groups.size(),
                       " | ", r->holes.size(), " | ", r->fillets.size(), " | ",
@@ -77,7 +83,8 @@ std::string CorpusSection(const std::string& dir, int* errors) {
                       absl::StrFormat("%.1f", ms), " |\n");
       if (sum != r->face_count) ++*errors;
       std::cerr << file << " solid " << part.solid_index << ": " << r->face_count
-                << " faces, " << ms << " ms\n";
+                << " faces, opening " << eval::OpeningDirectionCell(*r) << " ("
+                << eval::OpeningConfidenceCell(*r) << "), " << ms << " ms\n";
     }
   }
   return md;
