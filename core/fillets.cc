@@ -401,6 +401,26 @@ FilletSet RecognizeFillets(const Model& model, const Params& params) {
       vertex_blend[f] = 1;
     }
   }
+  // A compact patch that continues one blend's chain into a corner where it also meets
+  // the ends of two other chains (OCCT's corner of a wall-wall fillet over the wall-
+  // bottom fillets) is that corner's vertex blend, not a piece of the long blend: it
+  // joins what all three join (the fillet priority of 4.3 then sees the bottom).
+  for (int f = 0; f < nf; ++f) {
+    if (!edge_blend[f] || vertex_blend[f]) continue;
+    std::vector<int> met_chains;
+    for (int e : model.face(f).edges) {
+      const EdgeInfo& ei = model.edge(e);
+      if (!IsTangentEdge(ei)) continue;
+      const int g = ei.Other(f);
+      if (edge_blend[g] && !is_side(e, g) && chains.Find(g) != chains.Find(f)) {
+        met_chains.push_back(chains.Find(g));
+      }
+    }
+    SortUnique(&met_chains);
+    const Vec3 size = model.face(f).box.Size();
+    const double extent = std::max({size.x, size.y, size.z});
+    if (met_chains.size() >= 2 && extent <= 4.0 * probe[f].radius_mm) vertex_blend[f] = 1;
+  }
   for (int f = 0; f < nf; ++f) {
     if (vertex_blend[f]) edge_blend[f] = 0;
   }

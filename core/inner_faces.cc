@@ -52,12 +52,15 @@ void RecognizeWalls(InnerState& s) {
     }
   }
   // (3a) a wall has the outer shell right behind it: the ray along -n_f must meet an
-  // outer face first.
+  // outer face first. Near the rim the shell's outside may be a transition face: the
+  // inner face of an open step's tongue has the tongue's riser behind it (Fig. 2c).
   std::map<int, std::vector<std::pair<double, int>>> by_outer;
   for (int f : rw) {
     double d = 0;
     const int fo = ctx.rays.ClosestFace(f, RayDir::kAntiNormal, &d);
-    if (s.Outer(fo)) by_outer[fo].push_back({d, f});
+    if (s.Outer(fo) || (fo >= 0 && fo != f && s.Is(fo, FaceType::kTransition))) {
+      by_outer[fo].push_back({d, f});
+    }
   }
   // (3b) several walls pointing at one outer face: the closest stays. Faces at the
   // same distance (a wall split into pieces) all stay; deeper layers (step walls)
@@ -69,6 +72,25 @@ void RecognizeWalls(InnerState& s) {
       if (d <= dmin * 1.25 + 1e-4 * ctx.model.Diagonal()) s.type[f] = FaceType::kInnerWall;
     }
   }
+}
+
+// Whether f has the outer skin within `depth` along -n_f: at half of its samples, by
+// area or by count (an outer rib or pad under part of a floor deepens the material
+// there; a solid boss under a blind hole's floor deepens it everywhere).
+bool ShellBehind(const InnerState& s, int f, double depth) {
+  const std::vector<RayHit>& hits = s.ctx.rays.SampleHits(f, RayDir::kAntiNormal);
+  const std::vector<FaceSample>& samples = s.ctx.face(f).samples;
+  double yes = 0, total = 0;
+  int yes_count = 0;
+  for (size_t i = 0; i < hits.size(); ++i) {
+    total += samples[i].weight;
+    if (hits[i].hit() && hits[i].distance <= depth && s.Outer(hits[i].face)) {
+      yes += samples[i].weight;
+      ++yes_count;
+    }
+  }
+  return (total > 0 && yes >= 0.5 * total) ||
+         (!hits.empty() && 2 * yes_count >= static_cast<int>(hits.size()));
 }
 
 bool AdjacentToHole(const StageContext& ctx, int e) {
@@ -85,6 +107,10 @@ void RecognizeBottoms(InnerState& s) {
   const Model& m = ctx.model;
   const int n = ctx.FaceCount();
   std::set<int> g_rb;
+  // A bottom is the shell's floor: the outer skin lies about one wall thickness under
+  // it. The floor of a blind hole in a solid boss passes the edge test too, with the
+  // boss's whole height of material under it.
+  const double shell_depth = 3.0 * EstimateShellThickness(ctx, s.sep.side);
   // (1) initial bottoms: not fillets, nearly horizontal (θ_f <= θ_t; the paper's
   // "θ_f > θ_t" contradicts "most bottom faces are horizontal"), and every edge of
   // the outer loop concave, except those onto hole faces.
@@ -110,7 +136,7 @@ void RecognizeBottoms(InnerState& s) {
         if (ConnectedConvexly(ctx, f, ei.Other(f))) all_concave = false;
       }
     }
-    if (all_concave) g_rb.insert(f);
+    if (all_concave && ShellBehind(s, f, shell_depth)) g_rb.insert(f);
   }
   // (2) fillets touching the bottoms' outer-loop vertices, and small non-fillet faces
   // joined convexly to a bottom. A fillet qualifies only when it blends a bottom face
@@ -134,6 +160,28 @@ void RecognizeBottoms(InnerState& s) {
           grown = true;
         }
       }
+    }
+  }
+  // (2') A wall-to-bottom blend too large for a fillet (radius above r_max, so no
+  // priority rule reaches it): a curved face meeting a bottom and a wall tangentially.
+  // It is what the fillet would be, bottom (protrusion > bottom > wall, 4.3 intro),
+  // also when ribs cut it into pieces.
+  auto smooth_to = [&](int f, const auto& pred) {
+    for (int e : ctx.face(f).edges) {
+      const EdgeInfo& ei = m.edge(e);
+      if (ei.is_seam || ei.face1 < 0 || ei.convexity != EdgeConvexity::kSmooth) continue;
+      if (pred(ei.Other(f))) return true;
+    }
+    return false;
+  };
+  for (int f = 0; f < n; ++f) {
+    if (!s.Undetermined(f) || ctx.IsFillet(f) || g_rb.count(f) ||
+        ctx.face(f).surface == SurfaceKind::kPlane) {
+      continue;
+    }
+    if (smooth_to(f, [&](int a) { return g_rb.count(a) > 0; }) &&
+        smooth_to(f, [&](int a) { return s.Is(a, FaceType::kInnerWall); })) {
+      g_rb.insert(f);
     }
   }
   // (3) isolated bottom fillets between a wall and a rib.
@@ -325,21 +373,28 @@ void ApplyFilletPriority(InnerState& s) {
       default: return 0;
     }
   };
-  for (int f = 0; f < ctx.FaceCount(); ++f) {
-    if (!s.Inner(f) || !ctx.IsFillet(f) || s.Is(f, FaceType::kTransition)) continue;
-    // The fillet's own provisional type (4.3.4 groups lone fillets too) yields to the
-    // types of the faces it blends.
-    int best = 0;
-    FaceType best_type = s.type[f].value_or(FaceType::kInnerProtrusion);
-    for (int j : ctx.fillets.fillets[ctx.fillets.fillet_of_face[f]].joins) {
-      if (!s.Inner(j) || !s.type[j]) continue;
-      const int r = rank(*s.type[j]);
-      if (r > best) {
-        best = r;
-        best_type = *s.type[j];
+  // A vertex blend may join edge blends that are settled here too: repeat until no
+  // type changes (bounded: each pass only follows the joins one step further).
+  for (int pass = 0; pass < 8; ++pass) {
+    bool changed = false;
+    for (int f = 0; f < ctx.FaceCount(); ++f) {
+      if (!s.Inner(f) || !ctx.IsFillet(f) || s.Is(f, FaceType::kTransition)) continue;
+      // The fillet's own provisional type (4.3.4 groups lone fillets too) yields to the
+      // types of the faces it blends.
+      int best = 0;
+      FaceType best_type = s.type[f].value_or(FaceType::kInnerProtrusion);
+      for (int j : ctx.fillets.fillets[ctx.fillets.fillet_of_face[f]].joins) {
+        if (!s.Inner(j) || !s.type[j]) continue;
+        const int r = rank(*s.type[j]);
+        if (r > best) {
+          best = r;
+          best_type = *s.type[j];
+        }
       }
+      changed = changed || !s.Is(f, best_type);
+      s.type[f] = best_type;
     }
-    s.type[f] = best_type;
+    if (!changed) break;
   }
 }
 

@@ -88,7 +88,33 @@ void InitialWallBottom(OuterState& s) {
   // A blend whose faces all got one type is that type (fillet priority, 4.3 and
   // 4.4.5 (5)): a rounded vertical corner of two outer walls is wall, although its
   // ±X/±Y lines run inside the walls and meet no inner face (C4 = 0).
+  // A blend above r_max (no fillet, so it gets no joins) is read the same way from the
+  // faces it meets tangentially: a large rounded corner of two outer walls is wall.
   std::vector<std::pair<int, FaceType>> settled;
+  for (int f = 0; f < ctx.FaceCount(); ++f) {
+    if (!s.Outer(f) || ctx.IsFillet(f) || s.on_parting_line[f] ||
+        ctx.face(f).surface == SurfaceKind::kPlane) {
+      continue;
+    }
+    std::optional<FaceType> common;
+    bool agree = true;
+    int tangent = 0;
+    for (int e : ctx.face(f).edges) {
+      const EdgeInfo& ei = ctx.edge(e);
+      if (ei.is_seam || ei.face1 < 0 || ei.convexity != EdgeConvexity::kSmooth) continue;
+      const int g = ei.Other(f);
+      if (ctx.IsFillet(g)) continue;
+      if (!s.Outer(g) || !s.type[g] || (common && *common != *s.type[g])) {
+        agree = false;
+        break;
+      }
+      common = s.type[g];
+      ++tangent;
+    }
+    if (agree && common && tangent >= 2) settled.push_back({f, *common});
+  }
+  for (const auto& [f, t] : settled) s.type[f] = t;
+  settled.clear();
   for (int f = 0; f < ctx.FaceCount(); ++f) {
     if (!s.Outer(f) || !ctx.IsFillet(f) || s.on_parting_line[f]) continue;
     const std::vector<int>& joins = ctx.fillets.Of(f).joins;
@@ -439,21 +465,28 @@ void FinalWallBottom(OuterState& s, const std::set<int>& max_gb) {
   // (2) only one bottom group stays bottom: the paper keeps the one with the most faces;
   // here the one holding the main bottom of step 4, else the largest by area (an outer
   // rib's underside ring, split at every corner, has more faces than a plain bottom).
+  // An outer rib across the bottom cuts it into pieces of one plane: every group holding
+  // such a piece is that bottom.
+  const std::vector<std::vector<int>> same = SameSurfaceFaces(ctx.model);
   auto bottoms = GroupsOf(s, FaceType::kOuterBottom);
-  size_t best = 0;
-  double best_score = -1;
+  std::vector<bool> keep(bottoms.size(), false);
+  bool any_main = false;
+  size_t largest = 0;
+  double largest_area = -1;
   for (size_t i = 0; i < bottoms.size(); ++i) {
-    double area = 0, main = 0;
+    double area = 0;
     for (int f : bottoms[i]) {
       area += ctx.face(f).area;
-      if (max_gb.count(f)) main += ctx.face(f).area;
+      bool main = max_gb.count(f) > 0;
+      for (int o : same[f]) main = main || max_gb.count(o) > 0;
+      keep[i] = keep[i] || main;
     }
-    // Groups with main-bottom area rank above all others, by that area.
-    const double score = main > 0 ? main + 1e12 : area;
-    if (score > best_score) best_score = score, best = i;
+    any_main = any_main || keep[i];
+    if (area > largest_area) largest_area = area, largest = i;
   }
+  if (!any_main && !bottoms.empty()) keep[largest] = true;
   for (size_t i = 0; i < bottoms.size(); ++i) {
-    if (i == best) continue;
+    if (keep[i]) continue;
     for (int f : bottoms[i]) s.type[f] = FaceType::kOuterWall;
   }
   // (3)-(5) wall groups between flange and transition are flange; isolated wall groups
@@ -637,6 +670,21 @@ void ProtrusionsNonConcaveWall(OuterState& s, const std::set<int>& max_gb) {
       stack.push_back(a);
     }
   }
+  // A bottom face ringed by protrusion faces only is the end of one (a boss on the
+  // bottom whose drafted side was first taken for bottom, the floor of its blind
+  // hole): protrusion.
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (int f = 0; f < ctx.FaceCount(); ++f) {
+      if (!s.Outer(f) || !s.Is(f, FaceType::kOuterBottom)) continue;
+      bool ringed = !ctx.face(f).adjacent.empty();
+      for (int a : ctx.face(f).adjacent) ringed = ringed && s.Is(a, FaceType::kOuterProtrusion);
+      if (ringed) {
+        s.type[f] = FaceType::kOuterProtrusion;
+        changed = true;
+      }
+    }
+  }
   ReassignOuterFillets(s);
 }
 
@@ -712,9 +760,23 @@ OuterResult RecognizeOuterFaces(const StageContext& ctx, const SeparationResult&
       s.type[f] = ctx.Theta(f) > ctx.params.facing_down_angle_deg ? FaceType::kOuterBottom
                                                                    : FaceType::kOuterWall;
     }
+    // The main bottom: the ring and the sunken region's own bottom (its largest
+    // facing-down group by area), not every facing-down face in it: the end faces of
+    // bosses standing in the recess are protrusions (4.4.5).
     max_gb = g_cb;
-    for (int f : g_cw) {
-      if (s.Is(f, FaceType::kOuterBottom)) max_gb.insert(f);
+    {
+      const std::set<int> cw(g_cw.begin(), g_cw.end());
+      std::vector<int> best;
+      double best_area = -1;
+      for (const auto& g : ConnectedGroups(
+               ctx.model,
+               [&](int f) { return cw.count(f) > 0 && s.Is(f, FaceType::kOuterBottom); },
+               [](int) { return true; })) {
+        double a = 0;
+        for (int f : g) a += ctx.face(f).area;
+        if (a > best_area) best_area = a, best = g;
+      }
+      max_gb.insert(best.begin(), best.end());
     }
     RecognizeFlanges(s, max_gb);
   }

@@ -169,7 +169,10 @@ std::vector<Candidate> ClassifyCandidates(const StageContext& ctx, std::vector<b
       for (int f = 0; f < n; ++f) {
         if (cand[f] == Candidate::kOuter || cand[f] == Candidate::kThroughHole) continue;
         const bool face_region_one = ctx.Theta(f) <= region_limit(f);
-        if (face_region_one != region_one || settled[f]) continue;
+        // The Region I pass revisits every face still open: a face with samples on
+        // both sides of 90°+ε (a freeform wall drafted near ε, Fig. 18a) gets its
+        // Region I samples counted once its neighbours have settled.
+        if ((!region_one && face_region_one) || settled[f]) continue;
         // Mixed-region faces: both passes add their samples' votes.
         wall_share[f] = marked_share[f] = 0;
         decide(f, true);

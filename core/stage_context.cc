@@ -120,6 +120,16 @@ bool ConnectedWith(const StageContext& ctx, int a, int b, EdgeConvexity want) {
     // fillet says so itself; a blend above r_max (no fillet) by how its normals spread.
     for (int f : {a, b}) {
       if (ctx.face(f).surface == SurfaceKind::kPlane) continue;
+      // Only along the sides it blends: where a fillet's end runs into another blend
+      // (a rib's root fillet meeting the wall's rounded corner) the tangent edge joins
+      // two blends of opposite sense and says nothing of either face's connection.
+      if (ctx.IsFillet(f)) {
+        const std::vector<int>& joins = ctx.fillets.Of(f).joins;
+        const int other = f == a ? b : a;
+        if (!joins.empty() && std::find(joins.begin(), joins.end(), other) == joins.end()) {
+          continue;
+        }
+      }
       const bool convex =
           ctx.IsFillet(f) ? ctx.fillets.Of(f).convex : BulgesOutward(ctx.model, f);
       if (convex == (want == EdgeConvexity::kConvex)) return true;

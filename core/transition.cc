@@ -95,8 +95,23 @@ bool DetectOpenStep(const StageContext& ctx, const SeparationResult& sep,
     }
   }
   if (weight > 0) centre = centre * (1.0 / weight);
+  // f's neighbours, and the faces an edge blend next to f joins f to: a tongue's riser
+  // usually meets its top through a small blend. (Not every face a vertex blend at the
+  // tongue's end touches: the inner wall below is no neighbour of the tongue's top.)
+  auto blended_neighbours = [&](int f) {
+    std::set<int> out(ctx.face(f).adjacent.begin(), ctx.face(f).adjacent.end());
+    for (int a : ctx.face(f).adjacent) {
+      if (!ctx.IsFillet(a) || ctx.fillets.Of(a).vertex_blend) continue;
+      const std::vector<int>& joins = ctx.fillets.Of(a).joins;
+      if (std::find(joins.begin(), joins.end(), f) == joins.end()) continue;
+      for (int j : joins) {
+        if (j != f) out.insert(j);
+      }
+    }
+    return out;
+  };
   for (int f : g_ut) {
-    for (int n : ctx.face(f).adjacent) {
+    for (int n : blended_neighbours(f)) {
       // Fillets are judged by the faces they blend, not on their own: the inner
       // corner fillets under a tongue that ends inside them touch G_dtr too.
       if (ut.count(n) || ctx.IsThroughHole(n) || ctx.IsFillet(n) || FacingUp(ctx, n)) continue;
@@ -156,6 +171,20 @@ bool DetectOpenStep(const StageContext& ctx, const SeparationResult& sep,
   faces->insert(g_dtr.begin(), g_dtr.end());
   faces->insert(g_out.begin(), g_out.end());
   faces->insert(g_ut.begin(), g_ut.end());
+  // The blends among them are transition faces too (4.2.4), vertex blends included.
+  for (bool grown = true; grown;) {
+    grown = false;
+    for (int f = 0; f < ctx.FaceCount(); ++f) {
+      if (faces->count(f) || !IsInner(sep, f) || !ctx.IsFillet(f)) continue;
+      const std::vector<int>& joins = ctx.fillets.Of(f).joins;
+      bool all_in = !joins.empty();
+      for (int j : joins) all_in = all_in && faces->count(j) > 0;
+      if (all_in) {
+        faces->insert(f);
+        grown = true;
+      }
+    }
+  }
   return true;
 }
 
