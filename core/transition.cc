@@ -194,7 +194,13 @@ bool DetectOpenStep(const StageContext& ctx, const SeparationResult& sep,
 // and step types are read off the cross-section this zone describes (4.2.2, 4.2.3).
 std::set<int> RimZone(const StageContext& ctx, const SeparationResult& sep,
                       const std::vector<int>& g_dtr) {
-  const double d_w = ctx.params.ridge_max_width_mm;
+  // d_w bounds the rim's features in millimetres; on a shallow part (a knob, a lid)
+  // that reaches down to the floor, so the zone is also held to a quarter of the part's
+  // height, never less than one and a half wall thicknesses (a rim riser or ridge is
+  // about a wall thick).
+  const double d_w = std::min(
+      ctx.params.ridge_max_width_mm,
+      std::max(0.25 * ctx.model.box().Size().z, 1.5 * EstimateShellThickness(ctx, sep.side)));
   double z_lo = std::numeric_limits<double>::infinity(), z_hi = -z_lo;
   for (int e : sep.parting_line) {
     z_lo = std::min(z_lo, ctx.edge(e).midpoint.z);
@@ -352,6 +358,8 @@ TransitionResult ClassifyTransition(const StageContext& ctx, const SeparationRes
   const std::set<int> simple = SimpleTransitionFaces(ctx, sep, r.g_dtr, on_pl);
   const std::vector<int> dtr(simple.begin(), simple.end());
   const std::set<int> zone = RimZone(ctx, sep, dtr);
+  r.notes.push_back(absl::StrCat("rim zone: ", zone.size(), " faces from ", dtr.size(),
+                                 " on the parting line"));
   const RimSides sides = PairSides(ctx, zone);
   if (DetectOpenStep(ctx, sep, dtr, &faces, &r.notes)) {
     r.type = TransitionType::kOpenStep;

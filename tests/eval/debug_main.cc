@@ -1,6 +1,8 @@
 // shellseg-debug: prints every stage's intermediate per-face data for one generated
 // part, next to its labels. A developer tool for reading the rules against a part.
+#include <fstream>
 #include <iostream>
+#include <iterator>
 
 #include "absl/flags/flag.h"
 #include "absl/flags/parse.h"
@@ -12,6 +14,8 @@
 #include "core/holes.h"
 #include "core/inner_faces.h"
 #include "core/model.h"
+#include "core/opening_direction.h"
+#include "core/step_loader.h"
 #include "core/outer_faces.h"
 #include "core/ray_caster.h"
 #include "core/separation.h"
@@ -21,26 +25,54 @@
 ABSL_FLAG(std::string, family, "open_box", "generator family");
 ABSL_FLAG(int, variant, 0, "variant");
 ABSL_FLAG(uint32_t, seed, 1, "seed");
+ABSL_FLAG(std::string, step, "",
+          "a STEP file to read instead of a generated part (no labels; oriented as Recognize does)");
+ABSL_FLAG(int, solid, 0, "with --step: which solid");
 ABSL_FLAG(std::vector<std::string>, rays, {},
           "face indices whose per-sample ray hits (all 8 directions) are printed");
 
 int main(int argc, char** argv) {
   using namespace shellseg;
   absl::ParseCommandLine(argc, argv);
-  auto part = gen::Generate(absl::GetFlag(FLAGS_family), absl::GetFlag(FLAGS_variant),
-                            absl::GetFlag(FLAGS_seed));
-  if (!part.ok()) {
-    std::cerr << part.status() << "\n";
+  Params params;
+  gen::LabeledPart labeled;
+  std::unique_ptr<Model> owned_model;
+  std::unique_ptr<RayCaster> owned_rays;
+  if (!absl::GetFlag(FLAGS_step).empty()) {
+    std::ifstream in(absl::GetFlag(FLAGS_step), std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    auto parts = LoadStep(bytes);
+    if (!parts.ok() || absl::GetFlag(FLAGS_solid) >= static_cast<int>(parts->parts.size())) {
+      std::cerr << (parts.ok() ? "no such solid" : parts.status().ToString()) << "\n";
+      return 1;
+    }
+    labeled.part = parts->parts[absl::GetFlag(FLAGS_solid)];
+  } else {
+    auto part = gen::Generate(absl::GetFlag(FLAGS_family), absl::GetFlag(FLAGS_variant),
+                              absl::GetFlag(FLAGS_seed));
+    if (!part.ok()) {
+      std::cerr << part.status() << "\n";
+      return 1;
+    }
+    labeled = std::move(*part);
+  }
+  auto oriented = BuildOrientedModel(labeled.part.shape, params);
+  if (!oriented.ok()) {
+    std::cerr << oriented.status() << "\n";
     return 1;
   }
-  Params params;
-  auto model = Model::Build(part->part.shape, params);
-  if (!model.ok()) return 1;
-  const Model& m = **model;
+  owned_model = std::move(oriented->model);
+  owned_rays = std::move(oriented->rays);
+  std::cout << absl::StrFormat("opening direction (%.2f %.2f %.2f)\n", oriented->opening_direction.x,
+                               oriented->opening_direction.y, oriented->opening_direction.z);
+  const Model& m = *owned_model;
+  std::cout << absl::StrFormat("box (%.2f %.2f %.2f)-(%.2f %.2f %.2f)\n", m.box().min.x,
+                               m.box().min.y, m.box().min.z, m.box().max.x, m.box().max.y,
+                               m.box().max.z);
+  const gen::LabeledPart* part = &labeled;
   FilletSet fillets = RecognizeFillets(m, params);
   HoleSet holes = RecognizeHoles(m, fillets, params);
-  auto rc = RayCaster::Build(m);
-  FaceRays rays(m, **rc, params.grazing_ray_lift_rel * m.Diagonal());
+  FaceRays rays(m, *owned_rays, params.grazing_ray_lift_rel * m.Diagonal());
   const auto across = NeighboursAcrossFillets(m, fillets);
   StageContext ctx{m, fillets, holes, rays, params, across, nullptr};
   SeparationResult sep = SeparateInnerOuter(ctx);
@@ -64,13 +96,16 @@ int main(int argc, char** argv) {
     if (inner.type[f]) type = std::string(FaceTypeName(*inner.type[f]));
     if (outer.type[f]) type = std::string(FaceTypeName(*outer.type[f]));
     std::string label;
-    for (FaceType t : part->faces[f].accepted) label += std::string(FaceTypeName(t)) + " ";
+    if (f < static_cast<int>(part->faces.size())) {
+      for (FaceType t : part->faces[f].accepted) label += std::string(FaceTypeName(t)) + " ";
+    }
     std::cout << absl::StrFormat(
         "%3d %-8s r=%5.2f th=%6.1f z=%7.2f cand=%-5s%s side=%-4s %-3s got=%-16s want=%-18s %s\n", f,
         SurfaceKindName(fi.surface), fi.radius, fi.primary.theta_deg, fi.centroid.z,
         cand[static_cast<int>(sep.candidate[f])], sep.marked[f] ? "*" : " ",
         side[static_cast<int>(sep.side[f])], fillets.IsFillet(f) ? "F" : "",
-        type, label, part->faces[f].origin.substr(0, 60));
+        type, label,
+        f < static_cast<int>(part->faces.size()) ? part->faces[f].origin.substr(0, 60) : "");
   }
   const char* dir_names[] = {"+X", "-X", "+Y", "-Y", "+Z", "-Z", "n", "-n"};
   for (const std::string& fs : absl::GetFlag(FLAGS_rays)) {

@@ -16,12 +16,10 @@ namespace {
 constexpr double kDefaultFloor = 0.98;
 const std::map<std::string, double>& Floors() {
   static const auto* floors = new std::map<std::string, double>{
-      // Known gaps (docs/ACCURACY.md, recognizer issue notes): outer ribs that girdle
-      // the walls near the rim (concave wall type), some sunken outer bottoms, blends
-      // at open-step tongue ends, bottom bosses. Each floor sits just under what the
+      // Known gap (docs/ACCURACY.md): a sunken outer bottom crossed by a rib is not
+      // detected as the concave bottom type. The floor sits just under what the
       // recognizer reaches today, so a regression fails here.
-      {"outer_ribs", 0.33}, {"concave_bottom", 0.72}, {"rim_open_step", 0.90},
-      {"outer_sparse", 0.93}, {"rim_step", 0.97},
+      {"concave_bottom", 0.90},
   };
   return *floors;
 }
@@ -67,13 +65,10 @@ TEST_P(FamilyAccuracyTest, MeetsFloorAndInvariants) {
     faces += score.faces;
     failed += score.failed;
     for (const std::string& m : score.mismatches) std::cerr << part->name << " " << m << "\n";
-    // The transition type must be right on every part but the outer-rib family, whose
-    // girdle ribs near the rim still read as a step (known gap).
-    if (family != "outer_ribs") {
-      EXPECT_TRUE(score.transition_ok)
-          << part->name << ": transition " << TransitionTypeName(score.got_transition)
-          << " expected " << TransitionTypeName(score.expected_transition);
-    }
+    // The transition type must be right on every part.
+    EXPECT_TRUE(score.transition_ok)
+        << part->name << ": transition " << TransitionTypeName(score.got_transition)
+        << " expected " << TransitionTypeName(score.expected_transition);
   }
   ASSERT_GT(faces, 0);
   const double accuracy = static_cast<double>(faces - failed) / faces;
