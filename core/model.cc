@@ -242,15 +242,6 @@ class ModelBuilder {
     }
   }
 
-  // Orientation of edge `e` as it is used by face `f` (composed with the face's
-  // own orientation, which is what TopExp_Explorer returns); recorded once per face.
-  TopAbs_Orientation EdgeOrientationIn(int f, int e) const {
-    for (const auto& [edge, orientation] : edge_orientation_[f]) {
-      if (edge == e) return orientation;
-    }
-    return TopAbs_FORWARD;
-  }
-
   // One surface adaptor per face, shared by all its edges (building one is costly for
   // B-spline surfaces).
   const BRepAdaptor_Surface& SurfaceOf(int f) {
@@ -264,6 +255,19 @@ class ModelBuilder {
     std::vector<std::vector<int>> edge_faces(ne);
     for (int fi = 0; fi < static_cast<int>(model_->faces_.size()); ++fi) {
       for (int e : model_->faces_[fi].edges) edge_faces[e].push_back(fi);
+    }
+    // Orientation of each edge as face0 (its lowest-index face) uses it, composed with
+    // the face's own orientation (what TopExp_Explorer returns): the first use in that
+    // face's wires. Looked up per edge, a scan of face0's uses was O(E^2) on a face
+    // with E edges (a floor carrying hundreds of hole loops).
+    orientation_in_face0_.assign(ne, TopAbs_FORWARD);
+    std::vector<char> orientation_known(ne, 0);
+    for (int fi = 0; fi < static_cast<int>(edge_orientation_.size()); ++fi) {
+      for (const auto& [e, orientation] : edge_orientation_[fi]) {
+        if (orientation_known[e] || edge_faces[e].empty() || edge_faces[e][0] != fi) continue;
+        orientation_in_face0_[e] = orientation;
+        orientation_known[e] = 1;
+      }
     }
     for (int ei = 0; ei < ne; ++ei) {
       const TopoDS_Edge& edge = model_->occ_edges_[ei];
@@ -337,7 +341,7 @@ class ModelBuilder {
       gp_Pnt unused;
       plane_ok1 = OutwardNormal(s1, rev1, 0, 0, &unused, &plane_normal1);
     }
-    const bool edge_rev0 = EdgeOrientationIn(info.face0, ei) == TopAbs_REVERSED;
+    const bool edge_rev0 = orientation_in_face0_[ei] == TopAbs_REVERSED;
     const int n = std::max(1, params_.edge_samples);
     double max_angle = 0, convex_votes = 0, concave_votes = 0;
     const double first = curve.FirstParameter(), last = curve.LastParameter();
@@ -688,7 +692,9 @@ class ModelBuilder {
 
   const Params& params_;
   std::unique_ptr<Model> model_;
+  // Per face, each use of an edge in its wires: (edge, orientation).
   std::vector<std::vector<std::pair<int, TopAbs_Orientation>>> edge_orientation_;
+  std::vector<TopAbs_Orientation> orientation_in_face0_;  // per edge, see BuildEdges
   std::vector<std::unique_ptr<BRepAdaptor_Surface>> adaptors_;
   TopTools_IndexedMapOfShape face_map_, edge_map_, vertex_map_;
   double diag_ = 1;
