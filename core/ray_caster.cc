@@ -51,18 +51,18 @@ constexpr double kStartOffsetRel = 1e-6;
 // single precision in Embree, so a smaller offset would be lost in rounding.
 constexpr double kStartOffsetUlps = 16.0;
 
-// BVH quality. A part is traced with only ~20 rays per face (its samples along +Z,
-// -Z, its normals and nearest axis), so the build dominates: on one build thread
-// (embree_device.cc), 1000-face parts (40k-49k triangles, 17k-19k such rays), thread
-// CPU ms build + trace: MEDIUM (binned SAH) 11.0 + 5.9 and 17.1 + 8.4, LOW (Morton)
-// 2.5 + 8.2 and 3.3 + 9.7: LOW traces ~15-40% slower and builds 4-5x faster, half
-// the total. HIGH (spatial splits) built 1.5-5x slower than MEDIUM for no consistent
-// query gain. 8-wide packets were no faster than single rays for these incoherent
-// rays, so the batch forms loop rtcIntersect1. The builders store triangles
-// differently, so a ray at a tie (grazing its face, through a shared edge, at the
-// self-skip window's edge) may answer differently: 0.1-0.5% of those rays did; the
-// face votes absorb it (shellseg-eval families and real corpus unchanged).
-constexpr RTCBuildQuality kBuildQuality = RTC_BUILD_QUALITY_LOW;
+// BVH quality. A part is traced with only ~20 rays per face, so the build dominates:
+// on one build thread (embree_device.cc), 1000-face parts (40k-49k triangles, 17k-19k
+// rays), thread CPU ms build + trace: MEDIUM (binned SAH) 11.0 + 5.9 and 17.1 + 8.4,
+// LOW (Morton) 2.5 + 8.2 and 3.3 + 9.7. LOW is not used: after a LOW commit on the
+// calling thread, OCCT code run later on that thread misbehaves (BRepMesh_IncrementalMesh
+// of a fresh shape throws "initParameters : invalid parameter value"; recognition
+// results changed between runs of the same sources), which points at floating-point
+// control state left behind by Embree 3.13's Morton builder. HIGH (spatial splits)
+// built 1.5-5x slower than MEDIUM for no consistent query gain. 8-wide packets were no
+// faster than single rays for these incoherent rays, so the batch forms loop
+// rtcIntersect1.
+constexpr RTCBuildQuality kBuildQuality = RTC_BUILD_QUALITY_MEDIUM;
 
 // An own-face crossing inside the self-skip window.
 struct WindowCrossing {
