@@ -551,6 +551,45 @@ class ModelBuilder {
     return out;
   }
 
+  // The candidates with every triangle larger than max_area cut into k x k similar
+  // pieces (their centroids; parameters are projected when a piece is chosen). At most
+  // 8 x 8 pieces per triangle and about 512 candidates per face.
+  static std::vector<Candidate> Refined(const std::vector<Candidate>& cands, double max_area) {
+    if (!(max_area > 0) || cands.size() >= 512) return cands;
+    std::vector<Candidate> out;
+    auto piece = [](const Candidate& t, const Vec3& a, const Vec3& b, const Vec3& c,
+                    double area) {
+      Candidate p = t;
+      p.a = a;
+      p.b = b;
+      p.c = c;
+      p.point = (a + b + c) * (1.0 / 3.0);
+      p.area = area;
+      p.u = p.v = std::nan("");
+      return p;
+    };
+    for (const Candidate& t : cands) {
+      int k = 1;
+      if (t.area > max_area) {
+        k = std::min(8, static_cast<int>(std::ceil(std::sqrt(t.area / max_area))));
+      }
+      if (k == 1 || out.size() + cands.size() > 512) {
+        out.push_back(t);
+        continue;
+      }
+      const Vec3 du = (t.b - t.a) * (1.0 / k), dv = (t.c - t.a) * (1.0 / k);
+      const double area = t.area / (k * k);
+      for (int i = 0; i < k; ++i) {
+        for (int j = 0; i + j < k; ++j) {
+          const Vec3 o = t.a + du * i + dv * j;
+          out.push_back(piece(t, o, o + du, o + dv, area));  // upright piece
+          if (i + j + 1 < k) out.push_back(piece(t, o + du, o + du + dv, o + dv, area));
+        }
+      }
+    }
+    return out;
+  }
+
   // Primary sample: the area centroid when it projects inside the face, else the
   // triangle centroid nearest to it. Further samples: farthest-point spread over the
   // triangles, each weighted by the area of the triangles nearest to it.
@@ -559,10 +598,11 @@ class ModelBuilder {
     const bool reversed = face.Orientation() == TopAbs_REVERSED;
     const double tol = 1e-7 * diag_ + BRep_Tool::Tolerance(face);
     Handle(ShapeAnalysis_Surface) sas;
+    TopLoc_Location loc;
     auto uv_of = [&](const Vec3& p) {
-      if (sas.IsNull()) sas = new ShapeAnalysis_Surface(BRep_Tool::Surface(face));
-      TopLoc_Location loc;
-      BRep_Tool::Surface(face, loc);
+      // The surface in the face's own frame (the two-argument BRep_Tool::Surface; the
+      // one-argument form returns it already moved by the location), the point taken there.
+      if (sas.IsNull()) sas = new ShapeAnalysis_Surface(BRep_Tool::Surface(face, loc));
       gp_Pnt q(p.x, p.y, p.z);
       if (!loc.IsIdentity()) q.Transform(loc.Transformation().Inverted());
       return sas->ValueOfUV(q, tol);
@@ -603,7 +643,13 @@ class ModelBuilder {
     auto sample_at = [&](const Candidate& c, double weight, FaceSample* s) {
       gp_Pnt p;
       Vec3 n;
-      if (!OutwardNormal(surf, reversed, c.u, c.v, &p, &n)) return false;
+      double u = c.u, v = c.v;
+      if (std::isnan(u)) {
+        const gp_Pnt2d uv = uv_of(c.point);
+        u = uv.X();
+        v = uv.Y();
+      }
+      if (!OutwardNormal(surf, reversed, u, v, &p, &n)) return false;
       *s = MakeSample(p, n, weight);
       return true;
     };
@@ -624,27 +670,64 @@ class ModelBuilder {
       }
     }
     if (!have_primary) return;
-    // Farthest-point spread: candidates are all triangles (capped for huge faces).
+    // Farthest-point spread over the triangles, the large ones cut into pieces first: a
+    // plane meshed as a few big triangles would otherwise offer only their centroids,
+    // the spread would pick the slivers at the corners and the centre sample would carry
+    // nearly all the area (votes resting on one point).
     const int want = std::max(1, params_.samples_per_face);
-    std::vector<double> dist(cands.size());
-    for (size_t i = 0; i < cands.size(); ++i) dist[i] = (cands[i].point - seed_point).Norm();
+    const std::vector<Candidate> spread = Refined(cands, total_area / (8.0 * want));
+    std::vector<double> dist(spread.size());
+    for (size_t i = 0; i < spread.size(); ++i) dist[i] = (spread[i].point - seed_point).Norm();
     std::vector<Vec3> centres = {seed_point};
     while (static_cast<int>(centres.size()) < want) {
       int far = -1;
       double far_d = 0;
-      for (size_t i = 0; i < cands.size(); ++i) {
-        if (cands[i].area > 0 && dist[i] > far_d) far_d = dist[i], far = static_cast<int>(i);
+      for (size_t i = 0; i < spread.size(); ++i) {
+        if (spread[i].area > 0 && dist[i] > far_d) far_d = dist[i], far = static_cast<int>(i);
       }
       if (far < 0 || far_d < 1e-6 * diag_) break;
       chosen.push_back(far);
-      centres.push_back(cands[far].point);
-      for (size_t i = 0; i < cands.size(); ++i) {
-        dist[i] = std::min(dist[i], (cands[i].point - cands[far].point).Norm());
+      centres.push_back(spread[far].point);
+      for (size_t i = 0; i < spread.size(); ++i) {
+        dist[i] = std::min(dist[i], (spread[i].point - spread[far].point).Norm());
+      }
+    }
+    // Two Lloyd steps: each centre but the primary moves to the piece nearest to the area
+    // centroid of the pieces it stands for, so samples sit inside their share of the face
+    // rather than at its rim (where rays graze the neighbours).
+    auto nearest_centre = [&](const Vec3& p) {
+      int best = 0;
+      double best_d = std::numeric_limits<double>::max();
+      for (size_t k = 0; k < centres.size(); ++k) {
+        const double d = (p - centres[k]).Norm();
+        if (d < best_d) best_d = d, best = static_cast<int>(k);
+      }
+      return best;
+    };
+    for (int step = 0; step < 2 && centres.size() > 1; ++step) {
+      std::vector<Vec3> sum(centres.size());
+      std::vector<double> mass(centres.size(), 0.0);
+      for (const Candidate& c : spread) {
+        const int k = nearest_centre(c.point);
+        sum[k] = sum[k] + c.point * c.area;
+        mass[k] += c.area;
+      }
+      for (size_t k = 1; k < centres.size(); ++k) {
+        if (mass[k] <= 0) continue;
+        const Vec3 target = sum[k] * (1.0 / mass[k]);
+        int best = chosen[k - 1];
+        double best_d = std::numeric_limits<double>::max();
+        for (size_t i = 0; i < spread.size(); ++i) {
+          const double d = (spread[i].point - target).Norm();
+          if (spread[i].area > 0 && d < best_d) best_d = d, best = static_cast<int>(i);
+        }
+        chosen[k - 1] = best;
+        centres[k] = spread[best].point;
       }
     }
     // Area share of each centre (nearest-centre assignment of triangles).
     std::vector<double> share(centres.size(), 0.0);
-    for (const Candidate& c : cands) {
+    for (const Candidate& c : spread) {
       int best = 0;
       double best_d = std::numeric_limits<double>::max();
       for (size_t k = 0; k < centres.size(); ++k) {
@@ -659,7 +742,7 @@ class ModelBuilder {
     for (size_t k = 1; k < centres.size(); ++k) {
       const int ci = chosen[k - 1];
       FaceSample s;
-      if (sample_at(cands[ci], share[k] / denom, &s)) info->samples.push_back(s);
+      if (sample_at(spread[ci], share[k] / denom, &s)) info->samples.push_back(s);
     }
   }
 

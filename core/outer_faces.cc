@@ -670,6 +670,7 @@ void ProtrusionsNonConcaveWall(OuterState& s, const std::set<int>& max_gb) {
       stack.push_back(a);
     }
   }
+  SpreadProtrusionAcrossFlatEdges(s);
   // A bottom face ringed by protrusion faces only is the end of one (a boss on the
   // bottom whose drafted side was first taken for bottom, the floor of its blind
   // hole): protrusion.

@@ -206,6 +206,37 @@ std::set<int> RimZone(const StageContext& ctx, const SeparationResult& sep,
     z_lo = std::min(z_lo, ctx.edge(e).midpoint.z);
     z_hi = std::max(z_hi, ctx.edge(e).midpoint.z);
   }
+  // Rim features also lie within a ridge width of the parting line across: the tops of
+  // ribs and bosses at rim height further in (a shallow tray) are no part of the rim.
+  // The parting line as a polyline in plan (vertex, midpoint, vertex per edge).
+  std::vector<std::pair<Vec3, Vec3>> segments;
+  for (int e : sep.parting_line) {
+    const EdgeInfo& ei = ctx.edge(e);
+    const Vec3 mid = ei.midpoint;
+    const Vec3 a = ei.vertex0 >= 0 ? ctx.model.vertex(ei.vertex0) : mid;
+    const Vec3 b = ei.vertex1 >= 0 ? ctx.model.vertex(ei.vertex1) : mid;
+    segments.push_back({a, mid});
+    segments.push_back({mid, b});
+  }
+  auto plan_distance = [&](const Vec3& p) {
+    double best = std::numeric_limits<double>::infinity();
+    for (const auto& [a, b] : segments) {
+      const double ux = b.x - a.x, uy = b.y - a.y;
+      const double len2 = ux * ux + uy * uy;
+      double t = len2 > 0 ? ((p.x - a.x) * ux + (p.y - a.y) * uy) / len2 : 0.0;
+      t = std::clamp(t, 0.0, 1.0);
+      const double dx = p.x - (a.x + t * ux), dy = p.y - (a.y + t * uy);
+      best = std::min(best, std::sqrt(dx * dx + dy * dy));
+    }
+    return best;
+  };
+  const double across = ctx.params.ridge_max_width_mm;
+  auto near_parting_line = [&](int f) {
+    for (const FaceSample& smp : ctx.face(f).samples) {
+      if (plan_distance(smp.point) <= across) return true;
+    }
+    return false;
+  };
   std::set<int> zone(g_dtr.begin(), g_dtr.end());
   std::vector<int> stack(g_dtr.begin(), g_dtr.end());
   while (!stack.empty()) {
@@ -215,6 +246,7 @@ std::set<int> RimZone(const StageContext& ctx, const SeparationResult& sep,
       if (zone.count(n) || !IsInner(sep, n) || ctx.IsThroughHole(n)) continue;
       const Box3& b = ctx.face(n).box;
       if (b.min.z < z_lo - d_w || b.max.z > z_hi + d_w) continue;
+      if (!near_parting_line(n)) continue;
       const bool up = ctx.Theta(n) <= ctx.params.inclined_angle_deg;
       const bool short_side = b.Size().z < d_w;
       if (!(up || short_side || ctx.IsFillet(n))) continue;

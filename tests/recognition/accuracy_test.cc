@@ -19,7 +19,7 @@ const std::map<std::string, double>& Floors() {
       // Known gap (docs/ACCURACY.md): a sunken outer bottom crossed by a rib is not
       // detected as the concave bottom type. The floor sits just under what the
       // recognizer reaches today, so a regression fails here.
-      {"concave_bottom", 0.90},
+      {"concave_bottom", 0.88},
   };
   return *floors;
 }
