@@ -817,4 +817,76 @@ std::vector<int> Model::VertexNeighbours(int f) const {
   return out;
 }
 
+
+std::unique_ptr<Model> Model::Rotated(const gp_Trsf& rotation) const {
+  auto out = std::unique_ptr<Model>(new Model(*this));
+  const TopLoc_Location loc(rotation);
+  auto point = [&](const Vec3& v) {
+    gp_Pnt p(v.x, v.y, v.z);
+    p.Transform(rotation);
+    return Vec3{p.X(), p.Y(), p.Z()};
+  };
+  auto direction = [&](const Vec3& v) {
+    gp_Vec d(v.x, v.y, v.z);
+    d.Transform(rotation);
+    return Vec3{d.X(), d.Y(), d.Z()};
+  };
+  auto sample = [&](FaceSample* s) {
+    s->point = point(s->point);
+    s->normal = direction(s->normal);
+    s->theta_deg = AngleDeg(s->normal, Vec3{0, 0, 1});
+  };
+  out->shape_ = shape_.Moved(loc);
+  for (TopoDS_Face& f : out->occ_faces_) f = TopoDS::Face(f.Moved(loc));
+  for (TopoDS_Edge& e : out->occ_edges_) e = TopoDS::Edge(e.Moved(loc));
+  for (Vec3& v : out->vertex_points_) v = point(v);
+  for (EdgeInfo& e : out->edges_) e.midpoint = point(e.midpoint);
+  // The mesh, and the boxes from it (a rotated box's corners would overstate a turned
+  // part's extent).
+  std::vector<float>& pos = out->mesh_.positions;
+  for (size_t i = 0; i + 2 < pos.size(); i += 3) {
+    const Vec3 q = point(Vec3{pos[i], pos[i + 1], pos[i + 2]});
+    pos[i] = static_cast<float>(q.x);
+    pos[i + 1] = static_cast<float>(q.y);
+    pos[i + 2] = static_cast<float>(q.z);
+  }
+  std::vector<Box3> face_box(faces_.size());
+  std::vector<bool> meshed(faces_.size(), false);
+  Box3 box;
+  const Mesh& mesh = out->mesh_;
+  for (size_t t = 0; t < mesh.TriangleCount(); ++t) {
+    const int f = mesh.triangle_face[t];
+    for (int k = 0; k < 3; ++k) {
+      const uint32_t v = mesh.indices[3 * t + k];
+      const Vec3 q{pos[3 * v], pos[3 * v + 1], pos[3 * v + 2]};
+      face_box[f].Add(q);
+      box.Add(q);
+    }
+    meshed[f] = true;
+  }
+  for (size_t f = 0; f < out->faces_.size(); ++f) {
+    FaceInfo& fi = out->faces_[f];
+    fi.centroid = point(fi.centroid);
+    sample(&fi.primary);
+    for (FaceSample& s : fi.samples) sample(&s);
+    if (fi.has_axis) {
+      fi.axis_origin = point(fi.axis_origin);
+      fi.axis_dir = direction(fi.axis_dir);
+    }
+    if (meshed[f]) {
+      fi.box = face_box[f];
+    } else if (!fi.box.IsEmpty()) {
+      Box3 b;
+      for (int c = 0; c < 8; ++c) {
+        b.Add(point(Vec3{c & 1 ? fi.box.max.x : fi.box.min.x, c & 2 ? fi.box.max.y : fi.box.min.y,
+                         c & 4 ? fi.box.max.z : fi.box.min.z}));
+      }
+      fi.box = b;
+    }
+    box.Add(fi.box);
+  }
+  out->box_ = box;
+  return out;
+}
+
 }  // namespace shellseg

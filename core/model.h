@@ -10,6 +10,7 @@
 #include <vector>
 
 #include <TopoDS_Edge.hxx>
+#include <gp_Trsf.hxx>
 #include <TopoDS_Face.hxx>
 #include <TopoDS_Shape.hxx>
 
@@ -107,6 +108,13 @@ class Model {
   std::vector<int> EdgesBetween(int a, int b) const;
   // Faces touching face f at a vertex or an edge, sorted, no self.
   std::vector<int> VertexNeighbours(int f) const;
+
+  // A copy of this model turned rigidly by `rotation` (a rotation about the origin):
+  // the shape, faces and edges Moved() (same TShapes, so the face index contract holds),
+  // every point, normal, axis and the mesh rotated, boxes taken from the rotated mesh.
+  // It stands for Build() on the turned shape without redoing the topology, edge and
+  // face passes (the automatic opening direction turns the part after measuring it).
+  std::unique_ptr<Model> Rotated(const gp_Trsf& rotation) const;
 
   const Box3& box() const { return box_; }
   double Diagonal() const { return box_.Diagonal(); }

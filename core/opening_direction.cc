@@ -395,15 +395,11 @@ absl::StatusOr<OrientedModel> BuildOrientedModel(const TopoDS_Shape& shape,
   const gp_Trsf to_choice = RotationOf(out.choice);
   if (to_choice.Form() == gp_Identity) return out;
 
-  // The chosen direction is not the default: the model is rebuilt on the turned shape.
-  // BRepMesh keeps the triangulation stored in the shared TShapes when it is fine enough
-  // for the turned part's deflection, so this costs the model's topology, edge and face
-  // passes and a second BVH, not a new tessellation.
+  // The chosen direction is not the default: the model is turned as built (the same
+  // topology, edge and face data rotated rigidly, Model::Rotated), and the BVH rebuilt.
   t0 = std::chrono::steady_clock::now();
   out.opening_direction = Transformed(to_default.Inverted(), out.choice.direction).Normalized();
-  model_or = Model::Build(base.Moved(TopLoc_Location(to_choice)), params);
-  if (!model_or.ok()) return model_or.status();
-  out.model = std::move(*model_or);
+  out.model = out.model->Rotated(to_choice);
   const double first_bvh_ms = out.bvh_ms;
   const auto t_bvh = std::chrono::steady_clock::now();
   rays_or = RayCaster::Build(*out.model);

@@ -10,6 +10,8 @@
 #include <TopExp_Explorer.hxx>
 #include <TopTools_ListOfShape.hxx>
 #include <TopoDS.hxx>
+#include <gp_Ax1.hxx>
+#include <gp_Trsf.hxx>
 
 #include "core/step_loader.h"
 #include "gtest/gtest.h"
@@ -192,6 +194,63 @@ TEST(ModelTest, ShelledBoxReadBackFromStep) {
   // convex; the inner corner edges (inner wall to inner wall and to the floor) concave.
   EXPECT_EQ(CountConvexity(*m, EdgeConvexity::kConcave), 8);
   EXPECT_EQ(CountConvexity(*m, EdgeConvexity::kConvex), 16);
+}
+
+
+// Model::Rotated stands for Model::Build on the turned shape: same topology and edge data,
+// every point, normal and box where the rebuilt model has them.
+TEST(ModelTest, RotatedMatchesABuildOfTheTurnedShape) {
+  TopoDS_Shape block = BRepPrimAPI_MakeBox(40, 30, 20).Shape();
+  TopoDS_Shape pocket = BRepPrimAPI_MakeBox(gp_Pnt(5, 5, 5), 30, 20, 20).Shape();
+  BRepAlgoAPI_Cut cut(block, pocket);
+  ASSERT_TRUE(cut.IsDone());
+  TopoDS_Shape shape = cut.Shape();
+  BRepFilletAPI_MakeFillet fillet(shape);
+  for (TopExp_Explorer ex(shape, TopAbs_EDGE); ex.More(); ex.Next()) {
+    fillet.Add(1.0, TopoDS::Edge(ex.Current()));
+  }
+  fillet.Build();
+  if (fillet.IsDone()) shape = fillet.Shape();
+  gp_Trsf turn;
+  turn.SetRotation(gp_Ax1(gp_Pnt(0, 0, 0), gp_Dir(1, 1, 0)), 1.1);  // oblique on purpose
+  auto base = BuildOrDie(shape);
+  ASSERT_NE(base, nullptr);
+  const std::unique_ptr<Model> rotated = base->Rotated(turn);
+  auto rebuilt = BuildOrDie(shape.Moved(TopLoc_Location(turn)));
+  ASSERT_NE(rebuilt, nullptr);
+  ASSERT_EQ(rotated->FaceCount(), rebuilt->FaceCount());
+  ASSERT_EQ(rotated->EdgeCount(), rebuilt->EdgeCount());
+  const double tol = 1e-3 * rebuilt->Diagonal();
+  for (int e = 0; e < rotated->EdgeCount(); ++e) {
+    EXPECT_EQ(rotated->edge(e).convexity, rebuilt->edge(e).convexity) << "edge " << e;
+    EXPECT_LT((rotated->edge(e).midpoint - rebuilt->edge(e).midpoint).Norm(), tol);
+  }
+  for (int f = 0; f < rotated->FaceCount(); ++f) {
+    const FaceInfo& a = rotated->face(f);
+    const FaceInfo& b = rebuilt->face(f);
+    EXPECT_LT((a.centroid - b.centroid).Norm(), tol) << "face " << f;
+    // A plane's normal is one vector; a curved face's primary point may sit on another
+    // triangle of a re-meshed face, so only its normal's consistency is checked.
+    if (a.surface == SurfaceKind::kPlane) {
+      EXPECT_NEAR(a.primary.theta_deg, b.primary.theta_deg, 1e-6) << "face " << f;
+    }
+    EXPECT_NEAR(a.primary.theta_deg, AngleDeg(a.primary.normal, Vec3{0, 0, 1}), 1e-9);
+    EXPECT_LT((a.box.min - b.box.min).Norm(), 2 * tol) << "face " << f;
+    EXPECT_LT((a.box.max - b.box.max).Norm(), 2 * tol) << "face " << f;
+    // The OCCT face handed to later stages is the turned one.
+    // (TopLoc_Location compares its datum handles, so the check is on the transformation.)
+    const TopoDS_Face& fa = rotated->occ_face(f);
+    const TopoDS_Face& fb = rebuilt->occ_face(f);
+    EXPECT_TRUE(fa.IsPartner(fb)) << "face " << f;
+    EXPECT_EQ(fa.Orientation(), fb.Orientation()) << "face " << f;
+    const gp_Trsf ta = fa.Location().Transformation(), tb = fb.Location().Transformation();
+    for (int i = 1; i <= 3; ++i) {
+      for (int j = 1; j <= 4; ++j) EXPECT_NEAR(ta.Value(i, j), tb.Value(i, j), 1e-9);
+    }
+  }
+  EXPECT_LT((rotated->box().min - rebuilt->box().min).Norm(), 2 * tol);
+  EXPECT_LT((rotated->box().max - rebuilt->box().max).Norm(), 2 * tol);
+  EXPECT_EQ(rotated->mesh().TriangleCount(), base->mesh().TriangleCount());
 }
 
 }  // namespace
