@@ -89,22 +89,22 @@ struct OrientedModel {
   bool automatic = false;          // chosen by ChooseOpeningDirection (not the caller's)
   OpeningChoice choice;            // empty candidates when auto was off
   std::vector<std::string> warnings;
-  // Phases of the first model build, ms (Model's own timings; a rebuild reuses the
-  // tessellation, so these are the part's real costs).
+  // Phases of the model build, ms (Model's own timings; turning the part rotates the
+  // built model, so these are the part's real costs).
   struct BuildTimings {
     double topology_ms = 0, edges_ms = 0, mesh_ms = 0, face_geometry_ms = 0;
   } build;
   // ms: scoring the candidates; the extra cost of turning the part when the chosen
-  // direction is not the default (second model build and the first, discarded BVH;
+  // direction is not the default (Model::Rotated and the first, discarded BVH;
   // 0 otherwise); building the BVH the stages use.
   double choice_ms = 0, rebuild_ms = 0, bvh_ms = 0;
 };
 
 // Builds the model of `shape` with the mold opening along +Z: rotated by
 // Params::opening_direction, then, if Params::auto_opening_direction, by the direction
-// ChooseOpeningDirection picks on that model (the model and ray caster are rebuilt only
-// when it differs from the default; the tessellation already stored in the shape is
-// reused). Errors as Model::Build and RayCaster::Build.
+// ChooseOpeningDirection picks on that model (when it differs from the default the model
+// is turned with Model::Rotated and the ray caster rebuilt). Errors as Model::Build and
+// RayCaster::Build.
 absl::StatusOr<OrientedModel> BuildOrientedModel(const TopoDS_Shape& shape,
                                                  const Params& params);
 

@@ -467,7 +467,7 @@ void FinalWallBottom(OuterState& s, const std::set<int>& max_gb) {
   // rib's underside ring, split at every corner, has more faces than a plain bottom).
   // An outer rib across the bottom cuts it into pieces of one plane: every group holding
   // such a piece is that bottom.
-  const std::vector<std::vector<int>> same = SameSurfaceFaces(ctx.model);
+  const std::vector<std::vector<int>>& same = ctx.same_surface;
   auto bottoms = GroupsOf(s, FaceType::kOuterBottom);
   std::vector<bool> keep(bottoms.size(), false);
   bool any_main = false;
@@ -573,7 +573,7 @@ void ReassignOuterFillets(OuterState& s) {
 // a piece touching a protrusion piece that way is protrusion too.
 void SpreadProtrusionAcrossFlatEdges(OuterState& s) {
   const StageContext& ctx = s.ctx;
-  const std::vector<std::vector<int>> same = SameSurfaceFaces(ctx.model);
+  const std::vector<std::vector<int>>& same = ctx.same_surface;
   std::vector<int> stack;
   for (int f = 0; f < ctx.FaceCount(); ++f) {
     if (s.Outer(f) && s.Is(f, FaceType::kOuterProtrusion) && !ctx.IsFillet(f)) stack.push_back(f);

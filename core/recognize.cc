@@ -83,7 +83,9 @@ absl::StatusOr<Recognition> RunStages(const Part& part, const Params& params,
   if (!clock.Begin("bvh", 0.40)) return cancelled;
   const FaceRays rays(model, *oriented.rays, params.grazing_ray_lift_rel * model.Diagonal());
   const std::vector<std::vector<int>> across = NeighboursAcrossFillets(model, fillets);
-  StageContext ctx{model, fillets, holes, rays, params, across, progress.cancelled};
+  const std::vector<std::vector<int>> same_surface = SameSurfaceFaces(model);
+  StageContext ctx{model,  fillets, holes,        rays,
+                   params, across,  same_surface, progress.cancelled};
 
   if (!clock.Begin("separation", 0.45)) return cancelled;
   out.timings.back().ms += oriented.bvh_ms;  // "bvh" just closed; its BVH came with the model

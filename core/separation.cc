@@ -99,7 +99,7 @@ std::vector<Candidate> ClassifyCandidates(const StageContext& ctx, std::vector<b
     return 90.0 + (short_face ? std::max(p.draft_angle_deg, p.inclined_angle_deg)
                               : p.draft_angle_deg);
   };
-  const std::vector<std::vector<int>> same_surface = SameSurfaceFaces(ctx.model);
+  const std::vector<std::vector<int>>& same_surface = ctx.same_surface;
   auto decide = [&](int f, bool region_one) {
     bool touches_outer = false;
     for (int g : ctx.across_fillets[f]) touches_outer |= cand[g] == Candidate::kOuter;
@@ -238,7 +238,7 @@ void ModifyCandidates(const StageContext& ctx, std::vector<Candidate>* cand) {
       touches_outer[g] = touches_outer[g] || IsOuterSkinByVisibility(ctx, f);
     }
   }
-  const std::vector<std::vector<int>> same_surface = SameSurfaceFaces(m);
+  const std::vector<std::vector<int>>& same_surface = ctx.same_surface;
   for (bool changed = true; changed;) {
     changed = false;
     for (size_t g = 0; g < wall_groups.size(); ++g) {

@@ -26,6 +26,8 @@ struct StageContext {
   // see "adjacent" across an edge blend or vertex blend (paper 3: fillet data enable
   // the evaluation of faces across any EBF or VBF). Built by NeighboursAcrossFillets.
   const std::vector<std::vector<int>>& across_fillets;
+  // Per face, the faces on the same underlying surface (SameSurfaceFaces).
+  const std::vector<std::vector<int>>& same_surface;
   // Polled in long loops; true stops the stage (it returns what it has and the
   // composite Recognize() reports Cancelled).
   std::function<bool()> cancelled;

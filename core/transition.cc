@@ -231,11 +231,19 @@ std::set<int> RimZone(const StageContext& ctx, const SeparationResult& sep,
     return best;
   };
   const double across = ctx.params.ridge_max_width_mm;
+  // Memoised: a face is met from each zone face next to it.
+  std::vector<signed char> near(ctx.FaceCount(), -1);
   auto near_parting_line = [&](int f) {
-    for (const FaceSample& smp : ctx.face(f).samples) {
-      if (plan_distance(smp.point) <= across) return true;
+    if (near[f] < 0) {
+      near[f] = 0;
+      for (const FaceSample& smp : ctx.face(f).samples) {
+        if (plan_distance(smp.point) <= across) {
+          near[f] = 1;
+          break;
+        }
+      }
     }
-    return false;
+    return near[f] == 1;
   };
   std::set<int> zone(g_dtr.begin(), g_dtr.end());
   std::vector<int> stack(g_dtr.begin(), g_dtr.end());

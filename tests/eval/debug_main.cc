@@ -74,7 +74,8 @@ int main(int argc, char** argv) {
   HoleSet holes = RecognizeHoles(m, fillets, params);
   FaceRays rays(m, *owned_rays, params.grazing_ray_lift_rel * m.Diagonal());
   const auto across = NeighboursAcrossFillets(m, fillets);
-  StageContext ctx{m, fillets, holes, rays, params, across, nullptr};
+  const auto same_surface = SameSurfaceFaces(m);
+  StageContext ctx{m, fillets, holes, rays, params, across, same_surface, nullptr};
   SeparationResult sep = SeparateInnerOuter(ctx);
   TransitionResult tr = ClassifyTransition(ctx, sep);
   InnerResult inner = RecognizeInnerFaces(ctx, sep, tr);
