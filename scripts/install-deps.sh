@@ -15,7 +15,7 @@ PACKAGES=(
   libspdlog-dev libfmt-dev nlohmann-json3-dev
   prometheus-cpp-dev libcivetweb-dev
   python3 python3-grpcio python3-protobuf python3-grpc-tools
-  gnuplot-nox curl
+  gnuplot-nox curl libpng-dev  # libpng: shellseg-render (tests/eval)
   openssl util-linux  # CLI TLS test certificates; setpriv --pdeathsig in integration tests
 )
 

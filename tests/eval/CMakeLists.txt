@@ -9,3 +9,8 @@ target_link_libraries(shellseg-eval PRIVATE shellseg_eval absl::flags absl::flag
 add_executable(shellseg-debug debug_main.cc)
 target_link_libraries(shellseg-debug PRIVATE shellseg_eval absl::flags absl::flags_parse
                       shellseg_warnings)
+# shellseg-render: PNG of a part coloured by recognized type (judging real parts by eye).
+find_package(PNG REQUIRED)
+add_executable(shellseg-render render_main.cc)
+target_link_libraries(shellseg-render PRIVATE shellseg_eval PNG::PNG absl::flags
+                      absl::flags_parse shellseg_warnings)

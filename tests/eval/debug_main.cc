@@ -61,6 +61,11 @@ int main(int argc, char** argv) {
     std::cerr << oriented.status() << "\n";
     return 1;
   }
+  std::cout << "opening: " << oriented->choice.reason << "\n";
+  for (const OpeningCandidate& c : oriented->choice.candidates) {
+    std::cout << absl::StrFormat("  candidate (%.2f %.2f %.2f) %-9s score %+.3f lines %d\n",
+                                 c.axis.x, c.axis.y, c.axis.z, c.source, c.score, c.lines_hit);
+  }
   owned_model = std::move(oriented->model);
   owned_rays = std::move(oriented->rays);
   std::cout << absl::StrFormat("opening direction (%.2f %.2f %.2f)\n", oriented->opening_direction.x,
@@ -125,6 +130,23 @@ int main(int argc, char** argv) {
       for (int j : fillets.Of(f).joins) std::cout << " " << j;
     }
     std::cout << "\n";
+    for (const Hole& h : holes.holes) {
+      if (!std::binary_search(h.faces.begin(), h.faces.end(), f)) continue;
+      std::cout << absl::StrFormat("  in %s hole (perimeter %.1f mm, %d mouths), faces",
+                                   h.through ? "a through" : "a blind", h.perimeter_mm,
+                                   h.boundary_loops.size());
+      for (int g : h.faces) std::cout << " " << g;
+      std::cout << "\n";
+    }
+    const char* convexity[] = {"convex", "concave", "smooth"};
+    for (int a : fi.adjacent) {
+      for (int e : m.EdgesBetween(f, a)) {
+        const EdgeInfo& ei = m.edge(e);
+        std::cout << absl::StrFormat("  edge %d to %d: %s, normal angle %.2f deg, z %.2f\n", e, a,
+                                     convexity[static_cast<int>(ei.convexity)],
+                                     ei.normal_angle_deg, ei.midpoint.z);
+      }
+    }
     for (size_t si = 0; si < fi.samples.size(); ++si) {
       const FaceSample& smp = fi.samples[si];
       std::cout << absl::StrFormat("  s%zu p=(%.2f %.2f %.2f) n=(%.2f %.2f %.2f) w=%.2f:", si,
