@@ -19,6 +19,8 @@ absl::StatusOr<LabeledPart> BuildThroughHoles(int variant, uint32_t seed);
 absl::StatusOr<LabeledPart> BuildStepWall(int variant, uint32_t seed);
 absl::StatusOr<LabeledPart> BuildCurved(int variant, uint32_t seed);
 absl::StatusOr<LabeledPart> BuildLarge(int variant, uint32_t seed);
+// families_rim_details.cc (cable notches cut down from the rim, chamfered rims)
+absl::StatusOr<LabeledPart> BuildRimDetails(int variant, uint32_t seed);
 // families_freeform.cc (B-spline walls and domed bottom; plan in families_freeform.h)
 absl::StatusOr<LabeledPart> BuildFreeform(int variant, uint32_t seed);
 

@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include <BRepAdaptor_Surface.hxx>
 #include <BRepBuilderAPI_MakeFace.hxx>
 #include <BRepBuilderAPI_MakePolygon.hxx>
 #include <BRepPrimAPI_MakeBox.hxx>
@@ -670,7 +671,96 @@ absl::StatusOr<LabeledPart> BuildOuterRibs(int variant, uint32_t seed) {
 // reverse side of the transition face, as in the paper's case 16) and its outer edge face
 // lie between the outer wall and the rim, so both are FLANGE. The rim (the lip's top) is
 // the transition. Some variants have screw holes through the lip (THROUGH_HOLE).
+// Mounting tabs: lips along part of the rim only (a screw tab each side, as on real
+// enclosures, e.g. the corpus' gp-bench display box). The tab's top continues the rim
+// (TRANSITION), its underside and edges are FLANGE (Fig. 1c); the outer wall they stand
+// out of still runs from the rim down to the bottom and stays OUTER_WALL, even where it
+// meets a tab's edge and the rim at once (4.4.3.4 (4) must not spread along it).
+absl::StatusOr<LabeledPart> BuildFlangeTabs(int variant, uint32_t seed) {
+  Rng rng("flange_tabs", variant, seed);
+  const ShellDims d = shell_blocks::RandomShellDims(rng, 1.5, 3.0);
+  const double t = d.thickness;
+  const double lip_width = rng.Uniform(5, 12);
+  const double lip_thickness = rng.Uniform(1.5, 4);
+  const double lip_z0 = d.height - lip_thickness;
+  absl::StatusOr<LabeledShape> part =
+      shell_blocks::OuterBody(d, d.height, Role(FaceType::kTransition, "rim"));
+  if (!part.ok()) return part.status();
+  // Tabs on the straight stretch of the X sides, and of the Y sides on some parts. The
+  // tab's root sits inside the wall (half a thickness in), never reaching the cavity.
+  const double wall_x = shell_blocks::HalfExtentAt(d.plan.half_x, d.plan, 0, lip_z0);
+  const double wall_y = shell_blocks::HalfExtentAt(d.plan.half_y, d.plan, 0, lip_z0);
+  const bool y_tabs = rng.Chance(0.5);
+  const double tab_w = rng.Uniform(8, std::max(9.0, std::min(20.0, d.plan.half_y - d.plan.corner_radius)));
+  struct Tab {
+    double x0, x1, y0, y1;
+  };
+  std::vector<Tab> tabs = {{wall_x - t / 2, wall_x + lip_width, -tab_w / 2, tab_w / 2},
+                           {-wall_x - lip_width, -wall_x + t / 2, -tab_w / 2, tab_w / 2}};
+  if (y_tabs) {
+    tabs.push_back({-tab_w / 2, tab_w / 2, wall_y - t / 2, wall_y + lip_width});
+    tabs.push_back({-tab_w / 2, tab_w / 2, -wall_y - lip_width, -wall_y + t / 2});
+  }
+  const bool screw_holes = rng.Chance(0.6);
+  for (size_t i = 0; i < tabs.size(); ++i) {
+    const Tab& b = tabs[i];
+    TopoDS_Shape box;
+    try {
+      box = BRepPrimAPI_MakeBox(gp_Pnt(b.x0, b.y0, lip_z0), gp_Pnt(b.x1, b.y1, d.height)).Shape();
+    } catch (const Standard_Failure& e) {
+      return absl::InternalError(absl::StrCat("flange tab: ", e.GetMessageString()));
+    }
+    absl::StatusOr<LabeledShape> tab = LabelShape(box, [&](const TopoDS_Face& f)
+                                                       -> std::optional<FaceRole> {
+      const gp_Pln pln = BRepAdaptor_Surface(f).Plane();
+      const gp_Dir n = pln.Axis().Direction();
+      if (std::fabs(n.Z()) > 0.9) {
+        const bool top = pln.Location().Z() > lip_z0 + lip_thickness / 2;
+        return top ? Role(FaceType::kTransition, "tab top")
+                   : Role(FaceType::kFlange, "tab underside");
+      }
+      return Role(FaceType::kFlange, "tab edge");
+    });
+    if (!tab.ok()) return tab.status();
+    part = Fuse(*part, *tab);
+    if (!part.ok()) return part.status();
+    if (screw_holes) {
+      // The first two tabs stand out along X, the others along Y.
+      const double mid = (i < 2 ? wall_x : wall_y) + lip_width / 2;
+      const double cx = i < 2 ? (b.x0 > 0 ? mid : -mid) : 0;
+      const double cy = i < 2 ? 0 : (b.y0 > 0 ? mid : -mid);
+      const double r = std::min(0.3 * lip_width, 0.3 * tab_w);
+      absl::StatusOr<LabeledShape> hole = ToolSolid(
+          [&] {
+            return BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(cx, cy, lip_z0 - 1), gp_Dir(0, 0, 1)), r,
+                                            lip_thickness + 2)
+                .Shape();
+          },
+          Role(FaceType::kThroughHole, absl::StrCat("tab screw hole ", i)));
+      if (!hole.ok()) return hole.status();
+      part = Cut(*part, *hole);
+      if (!part.ok()) return part.status();
+    }
+  }
+  part = CutCavity(*part, d, t);
+  if (!part.ok()) return part.status();
+  // Root fillet between a tab's underside and the wall (concave: FLANGE or OUTER_WALL).
+  const double r_root = rng.Chance(0.6) ? rng.Uniform(0.4, std::min(1.5, 0.3 * lip_width)) : 0;
+  part = shell_blocks::FilletSelected(
+      *part,
+      [](const FaceRole& a, const FaceRole& b) {
+        return OriginIs(a, "tab underside") && !b.fillet && Accepts(b, FaceType::kOuterWall);
+      },
+      r_root);
+  if (!part.ok()) return part.status();
+  part = FilletRim(*part, 0, rng.Chance(0.5) ? rng.Uniform(0.2, 0.4) * t : 0);
+  if (!part.ok()) return part.status();
+  return FinishPart("flange", variant, seed, *part, PartTypes{});
+}
+
 absl::StatusOr<LabeledPart> BuildFlange(int variant, uint32_t seed) {
+  // Odd variants: tabs along part of the rim; even: a lip all round.
+  if (variant % 2 == 1) return BuildFlangeTabs(variant, seed);
   Rng rng("flange", variant, seed);
   const ShellDims d = shell_blocks::RandomShellDims(rng, 1.5, 3.0);
   const double t = d.thickness;

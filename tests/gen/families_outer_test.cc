@@ -205,8 +205,11 @@ void ExpectOuterSideOnly(const LabeledPart& p) {
   }
 }
 
-// The rim of a simple transition: one plain TRANSITION face, planar, facing +Z, on top.
-void ExpectSimpleRimOnTop(const std::vector<Face>& faces, double zmax, double tol) {
+// The rim of a simple transition: one plain TRANSITION face, planar, facing +Z, on top
+// (`pieces` > 1: mounting tabs continue the rim and split it into that many pieces at
+// most, all on top).
+void ExpectSimpleRimOnTop(const std::vector<Face>& faces, double zmax, double tol,
+                          int pieces = 1) {
   int rims = 0;
   for (const Face& f : faces) {
     if (f.label->fillet || !IsExactly(*f.label, T::kTransition)) continue;
@@ -214,7 +217,12 @@ void ExpectSimpleRimOnTop(const std::vector<Face>& faces, double zmax, double to
     EXPECT_TRUE(f.facing_up()) << f.index;
     EXPECT_NEAR(f.g.centroid.Z(), zmax, tol) << f.index;
   }
-  EXPECT_EQ(rims, 1);
+  if (pieces == 1) {
+    EXPECT_EQ(rims, 1);
+  } else {
+    EXPECT_GE(rims, 1);
+    EXPECT_LE(rims, pieces);
+  }
 }
 
 // The shell's own faces (paper 3, Fig. 1) have the orientation their type implies: walls
@@ -298,8 +306,11 @@ TEST_P(GenBFamilyTest, LabelsMatchTheFamilyGeometry) {
           << "the ribs should split the outer walls into regions";
     }
   } else if (family == "flange") {
+    // Odd variants: mounting tabs (2 or 4) instead of a lip all round; each tab's top
+    // continues the rim, each has its own underside.
+    const bool tabs = std::get<1>(GetParam()) % 2 == 1;
     EXPECT_EQ(p.transition, TransitionType::kSimple);
-    ExpectSimpleRimOnTop(faces, z1, tol);
+    ExpectSimpleRimOnTop(faces, z1, tol, tabs ? 9 : 1);
     EXPECT_TRUE(p.protrusion_groups.empty());
     int undersides = 0;
     for (const Face& f : faces) {
@@ -312,7 +323,11 @@ TEST_P(GenBFamilyTest, LabelsMatchTheFamilyGeometry) {
       undersides += f.facing_down();
     }
     EXPECT_GE(CountExactly(p, T::kFlange), 1);
-    EXPECT_EQ(undersides, 1) << "one underside face below the rim";
+    if (tabs) {
+      EXPECT_TRUE(undersides == 2 || undersides == 4) << undersides << " tab undersides";
+    } else {
+      EXPECT_EQ(undersides, 1) << "one underside face below the rim";
+    }
     int holes = 0;
     for (const Face& f : faces) {
       if (!IsExactly(*f.label, T::kThroughHole)) continue;

@@ -43,6 +43,7 @@ const std::vector<Family>& Families() {
       {"rim_extruded_ridge", &BuildRimExtrudedRidge},
       {"rim_depressed_ridge", &BuildRimDepressedRidge},
 #endif
+      {"rim_details", &BuildRimDetails},
   };
   return *kFamilies;
 }

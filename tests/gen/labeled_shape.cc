@@ -13,6 +13,7 @@
 #include <BRepBndLib.hxx>
 #include <BRepBuilderAPI_Transform.hxx>
 #include <BRepCheck_Analyzer.hxx>
+#include <BRepFilletAPI_MakeChamfer.hxx>
 #include <BRepFilletAPI_MakeFillet.hxx>
 #include <BRepGProp.hxx>
 #include <BRepOffsetAPI_DraftAngle.hxx>
@@ -408,6 +409,52 @@ absl::StatusOr<LabeledShape> FilletEdges(const LabeledShape& s,
     return MakeResult(result, std::move(roles), "FilletEdges");
   } catch (const Standard_Failure& e) {
     return absl::InternalError(absl::StrCat("FilletEdges: ", OcctMessage(e)));
+  }
+}
+
+absl::StatusOr<LabeledShape> ChamferEdges(const LabeledShape& s,
+                                          const std::vector<FilletEdge>& edges,
+                                          const FaceRole& role) {
+  if (edges.empty()) return s;
+  try {
+    BRepFilletAPI_MakeChamfer chamfer(s.shape);
+    for (const FilletEdge& e : edges) {
+      if (!(e.radius > 0)) return absl::InvalidArgumentError("chamfer distance must be > 0");
+      chamfer.Add(e.radius, e.edge);
+    }
+    chamfer.Build();
+    if (!chamfer.IsDone()) {
+      return absl::InternalError(absl::StrCat("ChamferEdges: chamfer of ", edges.size(),
+                                              " edge(s) failed"));
+    }
+    const TopoDS_Shape result = chamfer.Shape();
+    if (!BRepCheck_Analyzer(result).IsValid()) {
+      return absl::InternalError(absl::StrCat("ChamferEdges: chamfer of ", edges.size(),
+                                              " edge(s) gave an invalid solid"));
+    }
+    const TopTools_IndexedMapOfShape result_faces = FaceMap(result);
+    FaceRoleMap roles;
+    if (absl::Status st = CarryRoles(s, chamfer, result_faces, "ChamferEdges", &roles);
+        !st.ok()) {
+      return st;
+    }
+    // Chamfer faces are generated from the edges (and, at corners, their vertices).
+    TopTools_IndexedMapOfShape sources;
+    for (int ic = 1; ic <= chamfer.NbContours(); ++ic) {
+      for (int j = 1; j <= chamfer.NbEdges(ic); ++j) {
+        sources.Add(chamfer.Edge(ic, j));
+        TopExp::MapShapes(chamfer.Edge(ic, j), TopAbs_VERTEX, sources);
+      }
+    }
+    for (int i = 1; i <= sources.Extent(); ++i) {
+      for (const TopoDS_Shape& g : chamfer.Generated(sources(i))) {
+        if (g.ShapeType() != TopAbs_FACE || !result_faces.Contains(g)) continue;
+        if (absl::Status st = Assign(g, role, "ChamferEdges", &roles); !st.ok()) return st;
+      }
+    }
+    return MakeResult(result, std::move(roles), "ChamferEdges");
+  } catch (const Standard_Failure& e) {
+    return absl::InternalError(absl::StrCat("ChamferEdges: ", OcctMessage(e)));
   }
 }
 

@@ -146,6 +146,11 @@ absl::StatusOr<LabeledShape> FilletEdges(const LabeledShape& s,
 // case: original faces stay the outer skin). The offset twin of a face gets
 // `twin_role(role of the face)`; faces generated from the edges of the removed faces
 // (the rim of the opening) get `rim_role(role of the removed face)`.
+// Equal-distance chamfers (`radius` is the distance); every chamfer face gets `role`.
+absl::StatusOr<LabeledShape> ChamferEdges(const LabeledShape& s,
+                                          const std::vector<FilletEdge>& edges,
+                                          const FaceRole& role);
+
 using RoleMapFn = std::function<absl::StatusOr<FaceRole>(const FaceRole&)>;
 absl::StatusOr<LabeledShape> ThickSolid(const LabeledShape& s,
                                         const std::vector<TopoDS_Face>& open_faces,
