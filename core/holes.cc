@@ -288,7 +288,32 @@ class HoleFinder {
         if (s.normal.Dot(radial) < 0) inward += ww;
       }
     }
-    return total > 0 && wall >= kMinWallAreaShare * total && inward >= kMinInwardWallShare * wall;
+    return total > 0 && wall >= kMinWallAreaShare * total && inward >= kMinInwardWallShare * wall &&
+           !HasIsland(r);
+  }
+
+  // A round wall along the region's axis that bulges out of its own axis (a boss or a pin
+  // standing in the region) makes the region a moat round it: a rib cell around a
+  // screw boss on a floor, whose rib sides do face the axis. Holes have no islands.
+  bool HasIsland(const Region& r) const {
+    for (int f : r.faces) {
+      const FaceInfo& fi = model_.face(f);
+      if (!fi.has_axis || (fi.surface != SurfaceKind::kCylinder && fi.surface != SurfaceKind::kCone)) {
+        continue;
+      }
+      const Vec3 own = fi.axis_dir.Normalized();
+      if (std::abs(own.Dot(r.axis)) < std::cos(kCoaxialMaxAngleDeg * M_PI / 180)) continue;
+      double out = 0, total = 0;
+      for (const FaceSample& smp : fi.samples) {
+        const Vec3 d = smp.point - fi.axis_origin;
+        const Vec3 radial = d - own * d.Dot(own);
+        if (radial.Norm() < 1e-9 * model_.Diagonal()) continue;
+        total += smp.weight;
+        if (smp.normal.Dot(radial) > 0) out += smp.weight;
+      }
+      if (total > 0 && out >= 0.8 * total) return true;
+    }
+    return false;
   }
 
   // Winding number of the loop's projection on the plane square to the axis, around

@@ -26,12 +26,21 @@ void RecognizeWalls(InnerState& s) {
   const StageContext& ctx = s.ctx;
   const int n = ctx.FaceCount();
   std::vector<int> g_rw;
-  // (1) initial walls: connected to a transition face by a convex edge.
+  // (1) initial walls: connected to a transition face by a convex edge, along the
+  // wall's top (a wall hangs from the rim). A notch cut down through the wall meets the
+  // floor's blend convexly too, but across the blend's whole height.
+  auto along_top = [&](int f, int a) {
+    const Box3& b = ctx.face(f).box;
+    for (int e : ctx.model.EdgesBetween(f, a)) {
+      if (ctx.edge(e).midpoint.z >= b.max.z - 0.25 * b.Size().z) return true;
+    }
+    return false;
+  };
   for (int f = 0; f < n; ++f) {
     if (!s.Undetermined(f)) continue;
     for (int a : ctx.face(f).adjacent) {
       if (s.Is(a, FaceType::kTransition) && ConnectedConvexly(ctx, a, f) &&
-          ctx.Theta(f) > ctx.params.inclined_angle_deg) {
+          ctx.Theta(f) > ctx.params.inclined_angle_deg && along_top(f, a)) {
         g_rw.push_back(f);
         break;
       }
@@ -121,6 +130,13 @@ void RecognizeBottoms(InnerState& s) {
     for (int e : ctx.face(f).outer_loop) {
       const EdgeInfo& ei = m.edge(e);
       if (ei.is_seam || ei.face1 < 0 || AdjacentToHole(ctx, e)) continue;
+      // Where a slot cut through the side wall reaches the floor, the floor runs out
+      // to the outer wall over the slot's width: an opening, like a hole's edge.
+      if (s.Outer(ei.Other(f))) continue;
+      // Pieces of the face's own surface (a floor split where a notch or a rib's end
+      // meets it) continue it across the edge.
+      const auto& same = ctx.same_surface[f];
+      if (std::find(same.begin(), same.end(), ei.Other(f)) != same.end()) continue;
       if (!ConnectedConcavely(ctx, f, ei.Other(f))) {
         all_concave = false;
         break;

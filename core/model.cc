@@ -370,6 +370,10 @@ class ModelBuilder {
       Vec3 t0 = ToVec(tangent).Normalized();
       if (edge_rev0) t0 = -t0;
       const double angle = AngleDeg(n0, n1);
+      // Two faces of a valid solid never fold back onto each other across an edge: a
+      // near-opposite pair of normals is a failed evaluation (a singular point of an
+      // offset surface, a pcurve run off its face), not a measurement.
+      if (angle > 175.0) continue;
       max_angle = std::max(max_angle, angle);
       if (angle < params_.smooth_angle_deg) continue;
       const double s = n1.Dot(n0.Cross(t0));

@@ -271,6 +271,23 @@ Vec3 HorizontalAxis(const Model& model, const Vec3& direction, double merge_deg)
   return best;
 }
 
+// Area of the part's shadow on a plane across `axis` (half the projected area of the
+// closed surface). A shell's footprint along its opening is its bottom; across, only its
+// walls' edges.
+double Footprint(const Model& model, const Vec3& axis) {
+  const Mesh& mesh = model.mesh();
+  double sum = 0;
+  for (size_t t = 0; t < mesh.TriangleCount(); ++t) {
+    auto p = [&](int k) {
+      const uint32_t i = mesh.indices[3 * t + k];
+      return Vec3{mesh.positions[3 * i], mesh.positions[3 * i + 1], mesh.positions[3 * i + 2]};
+    };
+    const Vec3 n = (p(1) - p(0)).Cross(p(2) - p(0));  // twice the triangle's area
+    sum += std::abs(n.Dot(axis));
+  }
+  return 0.25 * sum;
+}
+
 }  // namespace
 
 gp_Trsf RotationToPlusZ(const Vec3& direction) {
@@ -315,6 +332,37 @@ OpeningChoice ChooseOpeningDirection(const Model& model, const RayCaster& rays,
                    [](const OpeningCandidate& a, const OpeningCandidate& b) {
                      return std::abs(a.score) > std::abs(b.score);
                    });
+  // Near ties: a tray open on one side as well as on top (a U-shaped card shell) shows
+  // as deep a "cavity" along the channel as along its true opening. The shell's
+  // footprint settles it: its bottom faces the opening; across, only wall edges show.
+  // The first candidate is then the near-tied one with the clearly largest footprint.
+  double footprint_ratio = 0;  // chosen footprint / the best other near-tied one
+  {
+    const double top = std::abs(choice.candidates[0].score);
+    size_t tied = 0;
+    while (tied < choice.candidates.size() &&
+           std::abs(choice.candidates[tied].score) >= top - params.opening_tie_margin) {
+      ++tied;
+    }
+    if (tied > 1 && top >= params.opening_min_score) {
+      std::vector<double> fp(tied);
+      for (size_t i = 0; i < tied; ++i) fp[i] = Footprint(model, choice.candidates[i].axis);
+      size_t widest = 0;
+      for (size_t i = 1; i < tied; ++i) {
+        if (fp[i] > fp[widest]) widest = i;
+      }
+      double second = 0;
+      for (size_t i = 0; i < tied; ++i) {
+        if (i != widest) second = std::max(second, fp[i]);
+      }
+      constexpr double kClearFootprint = 1.5;  // a bottom against wall edges: several times
+      if (second > 0 && fp[widest] >= kClearFootprint * second) {
+        footprint_ratio = fp[widest] / second;
+        std::rotate(choice.candidates.begin(), choice.candidates.begin() + widest,
+                    choice.candidates.begin() + widest + 1);
+      }
+    }
+  }
   const OpeningCandidate& best = choice.candidates[0];
   const double best_score = std::abs(best.score);
   const double runner_up = choice.candidates.size() > 1 ? std::abs(choice.candidates[1].score) : 0;
@@ -332,8 +380,10 @@ OpeningChoice ChooseOpeningDirection(const Model& model, const RayCaster& rays,
   const Vec3 best_direction = best.score >= 0 ? best.axis : -best.axis;
   // 4.1 reads the part in the caller's frame when that frame already does: the default
   // keeps ties, so parts modelled with the opening along +Z are never turned.
+  const bool default_is_best = LineAngleDeg(best.axis, Vec3{0, 0, 1}) < 1e-9;
   if (default_score >= params.opening_min_score &&
-      default_score >= best_score - params.opening_tie_margin) {
+      default_score >= best_score - params.opening_tie_margin &&
+      (footprint_ratio == 0 || default_is_best)) {
     choice.direction = {0, 0, 1};
     choice.x_axis = {1, 0, 0};
     choice.score = default_score;
@@ -356,9 +406,16 @@ OpeningChoice ChooseOpeningDirection(const Model& model, const RayCaster& rays,
   const double other = LineAngleDeg(choice.direction, best.axis) < 1e-9 ? runner_up : best_score;
   const double margin = choice.score > 0 ? std::clamp((choice.score - other) / choice.score, 0.0, 1.0) : 0.0;
   constexpr double kClearScore = 0.2;
-  choice.confidence = margin * std::min(1.0, choice.score / kClearScore);
+  // When the footprint broke a tie, its clarity stands for the margin.
+  const double footprint_margin = footprint_ratio > 0 ? 1.0 - 1.0 / footprint_ratio : 0.0;
+  choice.confidence = std::max(margin, footprint_margin) * std::min(1.0, choice.score / kClearScore);
   choice.reason = absl::StrFormat("cavity opens towards %s: score %.3f, next axis %.3f, confidence %.2f",
                                   Format(choice.direction), choice.score, other, choice.confidence);
+  if (footprint_ratio > 0) {
+    absl::StrAppend(&choice.reason,
+                    absl::StrFormat(" (near tie settled by the footprint, %.1fx the other's)",
+                                    footprint_ratio));
+  }
   if (choice.confidence < params.opening_min_confidence) {
     choice.warnings.push_back(absl::StrCat(
         "opening direction chosen with low confidence (", choice.reason,

@@ -1,5 +1,6 @@
 #include "core/outer_faces.h"
 
+#include <limits>
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -194,6 +195,29 @@ std::vector<int> DetectConcaveBottom(OuterState& s, std::set<int>* g_cb_out) {
   for (int f : g_cb) ring_box.Add(ctx.face(f).box);
   const Box3& part = ctx.model.box();
   if (ring_box.min.z > part.min.z + 0.25 * part.Size().z) return {};
+  // The foot is one band round the part: its lowest faces hang together (across the
+  // blends at its corners). The undersides of outer ribs that run down the walls and
+  // under the bottom are the lowest faces too, and they touch the outer walls, but
+  // each rib's apart from the next (4.4.5 takes them as protrusions).
+  {
+    const double foot_tol =
+        std::max(EstimateShellThickness(ctx, s.sep.side), 1e-3 * ctx.model.Diagonal());
+    std::set<int> foot;
+    for (int f : g_cb) {
+      if (ctx.face(f).box.min.z <= ring_box.min.z + foot_tol) foot.insert(f);
+    }
+    std::set<int> reached;
+    std::vector<int> stack{*foot.begin()};
+    reached.insert(*foot.begin());
+    while (!stack.empty()) {
+      const int f = stack.back();
+      stack.pop_back();
+      for (int a : ctx.across_fillets[f]) {
+        if (foot.count(a) && reached.insert(a).second) stack.push_back(a);
+      }
+    }
+    if (reached.size() != foot.size()) return {};
+  }
   // (5) Faces inside the ring that rise into the part: starting next to G_cb, faces
   // whose ray along -n_f meets the outer walls of G_ow (they are the sunken region's
   // walls, parallel to the outer walls) are concave-wall faces G_cw. Besides G_ncb,
@@ -208,9 +232,22 @@ std::vector<int> DetectConcaveBottom(OuterState& s, std::set<int>* g_cb_out) {
       }
     }
   }
-  // Above the ring's lowest point (its blends rise a little; the sunken region's own
-  // blends start right there).
-  const double ring_z = ring_box.min.z + 1e-3 * ctx.model.Diagonal();
+  // Above the ring's lowest point: the sunken region's own blends start right there
+  // (on a shallow recess their centroids sit a fraction of a millimetre above it). The
+  // ring's outer blends, which join the outer walls, rise as much but are the skin.
+  const double ring_z = ring_box.min.z + 1e-4 * ctx.model.Diagonal();
+  // A corner's vertex blend joins the edge blends that do (one level down).
+  auto blends_outer_wall = [&](int f) {
+    if (!ctx.IsFillet(f)) return false;
+    for (int j : ctx.fillets.Of(f).joins) {
+      if (g_ow.count(j)) return true;
+      if (!ctx.IsFillet(j)) continue;
+      for (int k : ctx.fillets.Of(j).joins) {
+        if (g_ow.count(k)) return true;
+      }
+    }
+    return false;
+  };
   std::set<int> seen;
   while (!seeds.empty()) {
     const int f = seeds.back();
@@ -218,7 +255,7 @@ std::vector<int> DetectConcaveBottom(OuterState& s, std::set<int>* g_cb_out) {
     if (!seen.insert(f).second) continue;
     // A sunken-region face lies above the ring and within it.
     const Vec3& c = ctx.face(f).centroid;
-    if (ctx.holes.IsHoleFace(f) || c.z <= ring_z || c.x < ring_box.min.x || c.x > ring_box.max.x || c.y < ring_box.min.y ||
+    if (ctx.holes.IsHoleFace(f) || blends_outer_wall(f) || c.z <= ring_z || c.x < ring_box.min.x || c.x > ring_box.max.x || c.y < ring_box.min.y ||
         c.y > ring_box.max.y) {
       continue;
     }
@@ -401,6 +438,10 @@ void RecognizeFlanges(OuterState& s, const std::set<int>& max_gb) {
       if (ctx.face(t).samples[i].normal.z < kMinFacingCosine) continue;
       const int fc = hits[i].face;
       if (fc < 0 || !s.Outer(fc) || s.Is(fc, FaceType::kTransition)) continue;
+      // Nor is the main outer bottom (step 4's Max(GB)), which (B) excludes too: a notch
+      // cut down into the rim of a shallow box puts a transition face a few thicknesses
+      // above it.
+      if (max_gb.count(fc)) continue;
       if (hits[i].distance >= d_z) continue;
       const double th = ctx.Theta(fc);
       if (th >= ctx.params.facing_down_angle_deg) {
@@ -491,6 +532,7 @@ void FinalWallBottom(OuterState& s, const std::set<int>& max_gb) {
   }
   // (3)-(5) wall groups between flange and transition are flange; isolated wall groups
   // are bottom.
+  const double band = EstimateShellThickness(ctx, s.sep.side);
   for (const auto& g : GroupsOf(s, FaceType::kOuterWall)) {
     bool flange = false, transition = false, bottom = false;
     for (int f : g) {
@@ -498,8 +540,25 @@ void FinalWallBottom(OuterState& s, const std::set<int>& max_gb) {
       transition |= AdjacentToType(s, f, FaceType::kTransition) || s.on_parting_line[f];
       bottom |= AdjacentToType(s, f, FaceType::kOuterBottom);
     }
-    if (flange && transition) {
+    if (flange && transition && !bottom) {
       for (int f : g) s.type[f] = FaceType::kFlange;
+    } else if (flange && transition) {
+      // (4) "a face adjacent to both flange and transition": the edge of a lip between
+      // the rim top and the lip's underside. When the group also runs down to the
+      // bottom it is the outer wall itself, with lips (mounting tabs) along part of the
+      // rim only: then only the faces that stay within the height of the lip they touch
+      // (reaching below its underside by no more than a wall thickness or the lip's own
+      // height, as where a root fillet runs under the lip) are the lip's edges.
+      for (int f : g) {
+        if (!AdjacentToType(s, f, FaceType::kTransition) && !s.on_parting_line[f]) continue;
+        double lip_bottom = std::numeric_limits<double>::infinity();
+        for (int n : ctx.model.face(f).adjacent) {
+          if (s.Is(n, FaceType::kFlange)) lip_bottom = std::min(lip_bottom, ctx.face(n).box.min.z);
+        }
+        const Box3& fb = ctx.face(f).box;
+        const double reach = std::max(band, fb.max.z - lip_bottom);
+        if (fb.min.z >= lip_bottom - reach) s.type[f] = FaceType::kFlange;
+      }
     } else if (!flange && !transition && !bottom) {
       for (int f : g) s.type[f] = FaceType::kOuterBottom;
     }
@@ -756,6 +815,22 @@ OuterResult RecognizeOuterFaces(const StageContext& ctx, const SeparationResult&
       bool all_in = true;
       for (int j : ctx.fillets.Of(f).joins) all_in &= s.skirt.count(j) > 0;
       if (all_in) s.skirt.insert(f);
+    }
+    // Blends on the skirt's inner side (between its walls and the sunken bottom, and
+    // their corner blends) are the skirt too: the foot's corner blend looks diagonally
+    // through the skirt onto them. One pass over a snapshot, so it does not run on along
+    // chains of blends to a rib in the recess.
+    {
+      const std::set<int> snapshot = s.skirt;
+      for (int f = 0; f < n; ++f) {
+        if (!s.Outer(f) || !ctx.IsFillet(f) || snapshot.count(f)) continue;
+        for (int j : ctx.fillets.Of(f).joins) {
+          if (snapshot.count(j)) {
+            s.skirt.insert(f);
+            break;
+          }
+        }
+      }
     }
     for (int f : g_cw) {
       s.type[f] = ctx.Theta(f) > ctx.params.facing_down_angle_deg ? FaceType::kOuterBottom

@@ -145,7 +145,26 @@ bool DetectOpenStep(const StageContext& ctx, const SeparationResult& sep,
       return false;
     }
   }
+  // A vertical corner round between two inner walls too large for a fillet (r > r_max)
+  // is judged like the corner fillets above: where the tongue ends inside it, it meets
+  // the simple rim beyond as the walls' corner does, not as a tongue's inner face.
+  auto corner_round = [&](int f) {
+    const FaceInfo& fi = ctx.face(f);
+    if (fi.surface == SurfaceKind::kPlane || !fi.has_axis ||
+        std::abs(fi.axis_dir.Normalized().z) < 0.9) {
+      return false;
+    }
+    std::set<int> tangent_walls;
+    for (int e : fi.edges) {
+      const EdgeInfo& ei = ctx.edge(e);
+      if (ei.is_seam || ei.face1 < 0 || ei.convexity != EdgeConvexity::kSmooth) continue;
+      const int o = ei.Other(f);
+      if (std::abs(ctx.Theta(o) - 90.0) <= ctx.params.inclined_angle_deg) tangent_walls.insert(o);
+    }
+    return tangent_walls.size() >= 2;
+  };
   for (int f : g_in) {
+    if (corner_round(f)) continue;
     if (touches_dtr(f) && !dtr.count(f)) {
       notes->push_back(absl::StrCat("open step: G_in face ", f, " touches G_dtr"));
       return false;
@@ -198,13 +217,28 @@ std::set<int> RimZone(const StageContext& ctx, const SeparationResult& sep,
   // that reaches down to the floor, so the zone is also held to a quarter of the part's
   // height, never less than one and a half wall thicknesses (a rim riser or ridge is
   // about a wall thick).
-  const double d_w = std::min(
-      ctx.params.ridge_max_width_mm,
-      std::max(0.25 * ctx.model.box().Size().z, 1.5 * EstimateShellThickness(ctx, sep.side)));
-  double z_lo = std::numeric_limits<double>::infinity(), z_hi = -z_lo;
+  // The thickness estimate can exceed that on a shallow tray with a wide rim; the zone
+  // then still stops at 40 % of the height, short of the floor.
+  const double height = ctx.model.box().Size().z;
+  const double d_w =
+      std::min({ctx.params.ridge_max_width_mm, 0.4 * height,
+                std::max(0.25 * height, 1.5 * EstimateShellThickness(ctx, sep.side))});
+  // The rim's height band: from the top of the parting line down to where most of its
+  // length runs (the length-weighted 10 % quantile), so that the few edges that run down
+  // a slot cut through the wall to the floor do not pull the whole floor into the zone.
+  double z_hi = -std::numeric_limits<double>::infinity(), total = 0;
+  std::vector<std::pair<double, double>> z_len;  // (midpoint z, length)
   for (int e : sep.parting_line) {
-    z_lo = std::min(z_lo, ctx.edge(e).midpoint.z);
     z_hi = std::max(z_hi, ctx.edge(e).midpoint.z);
+    z_len.push_back({ctx.edge(e).midpoint.z, ctx.edge(e).length});
+    total += ctx.edge(e).length;
+  }
+  std::sort(z_len.begin(), z_len.end());
+  double z_lo = z_len.empty() ? z_hi : z_len.front().first, run = 0;
+  for (const auto& [z, len] : z_len) {
+    run += len;
+    z_lo = z;
+    if (run >= 0.1 * total) break;
   }
   // Rim features also lie within a ridge width of the parting line across: the tops of
   // ribs and bosses at rim height further in (a shallow tray) are no part of the rim.
@@ -266,6 +300,12 @@ std::set<int> RimZone(const StageContext& ctx, const SeparationResult& sep,
   return zone;
 }
 
+// Mean horizontal length of a near-vertical face: its area over its height (its plan
+// box would count the lean of a tall drafted face as length).
+double HorizontalRun(const FaceInfo& f) {
+  return f.area / std::max(f.box.Size().z, 1e-9);
+}
+
 struct RimSides {
   std::vector<std::pair<int, int>> back_to_back;  // ridge sides (material between)
   std::vector<std::pair<int, int>> face_to_face;  // groove sides (air between)
@@ -273,10 +313,14 @@ struct RimSides {
 };
 
 // Pairs of parallel, opposite, near-vertical faces of the zone (4.2.2 (a), 4.2.3 (a)).
-RimSides PairSides(const StageContext& ctx, const std::set<int>& zone) {
+// Ridge and groove sides run along the rim; the two sides of a notch cut down through
+// the wall face each other across it too, but each is only about a wall thickness long
+// in plan: sides shorter than `min_run` are left out.
+RimSides PairSides(const StageContext& ctx, const std::set<int>& zone, double min_run) {
   std::vector<int> sides;
   for (int f : zone) {
-    if (!ctx.IsFillet(f) && std::abs(ctx.Theta(f) - 90.0) <= ctx.params.inclined_angle_deg) {
+    if (!ctx.IsFillet(f) && std::abs(ctx.Theta(f) - 90.0) <= ctx.params.inclined_angle_deg &&
+        HorizontalRun(ctx.face(f)) >= min_run) {
       sides.push_back(f);
     }
   }
@@ -361,11 +405,17 @@ bool DetectDepressedRidge(const StageContext& ctx, const std::set<int>& zone,
 // Step (Fig. 2b) with the lower face on the inside (a rebate): a short riser facing the
 // cavity between an upper rim face (convex at its top) and a lower one (concave at its
 // foot). The outward step, whose riser is an outer face, is settled in 4.4.3.1.
-bool DetectInwardStep(const StageContext& ctx, const std::set<int>& zone) {
+bool DetectInwardStep(const StageContext& ctx, const SeparationResult& sep,
+                      const std::set<int>& zone) {
+  // A step's riser runs along the rim. The side of a notch cut down through the wall
+  // (a cable slot) has the same up-facing faces above and below it but crosses the
+  // wall: it is about a wall thickness long in plan, a riser many times that.
+  const double min_run = 3.0 * EstimateShellThickness(ctx, sep.side);
   for (int f : zone) {
     if (ctx.IsFillet(f) || std::abs(ctx.Theta(f) - 90.0) > ctx.params.inclined_angle_deg) {
       continue;
     }
+    if (HorizontalRun(ctx.face(f)) < min_run) continue;
     if (HasUpFacingNeighbour(ctx, zone, f, /*below=*/false, /*concave=*/false) &&
         HasUpFacingNeighbour(ctx, zone, f, /*below=*/true, /*concave=*/true)) {
       return true;
@@ -387,6 +437,44 @@ TransitionResult ClassifyTransition(const StageContext& ctx, const SeparationRes
       if (f >= 0 && IsInner(sep, f)) on_pl[f] = true;
     }
   }
+  // A cut through the side wall down to the floor (a connector slot) lets the inner
+  // floor meet the outer wall over the slot's width: by 4.2's adjacency the floor would
+  // be a transition face. A face deep below the rim that touches the parting line over a
+  // small part of its boundary, or that reaches far from it, is the floor (or wall) the
+  // opening exposes, not the rim.
+  {
+    double pl_top = -std::numeric_limits<double>::infinity();
+    std::vector<double> pl_length(n, 0.0);
+    for (int e : sep.parting_line) {
+      const EdgeInfo& ei = ctx.edge(e);
+      pl_top = std::max(pl_top, ctx.edge(e).midpoint.z);
+      for (int f : {ei.face0, ei.face1}) {
+        if (f >= 0) pl_length[f] += ei.length;
+      }
+    }
+    // The same for the floor's strip inside the slot when the CAD system left it a
+    // face of its own: a piece of a larger face's surface that is off the parting line.
+    const double deep = 0.25 * ctx.model.box().Size().z;
+    const std::vector<bool> was_on_pl = on_pl;
+    for (int f = 0; f < n; ++f) {
+      if (!on_pl[f] || ctx.face(f).box.max.z > pl_top - deep) continue;
+      double perimeter = 0;
+      for (int e : ctx.face(f).edges) perimeter += ctx.edge(e).length;
+      bool floor_piece = false;
+      for (int g : ctx.same_surface[f]) {
+        const auto& adj = ctx.face(f).adjacent;
+        floor_piece = floor_piece || (!was_on_pl[g] && ctx.face(g).area > ctx.face(f).area &&
+                                      std::binary_search(adj.begin(), adj.end(), g));
+      }
+      // Where a side of the part has no wall at all (a base plate walled on three
+      // sides, a card tray), the floor meets the outer skin along that whole side: the
+      // floor reaches far from its parting-line edges (area over their length, a wall
+      // thickness for a notch's floor, the floor's depth here).
+      const bool reaches_far =
+          pl_length[f] > 0 && ctx.face(f).area / pl_length[f] > ctx.params.ridge_max_width_mm;
+      if (pl_length[f] < 0.1 * perimeter || floor_piece || reaches_far) on_pl[f] = false;
+    }
+  }
   for (int f = 0; f < n; ++f) {
     if (on_pl[f]) r.g_dtr.push_back(f);
   }
@@ -400,7 +488,7 @@ TransitionResult ClassifyTransition(const StageContext& ctx, const SeparationRes
   const std::set<int> zone = RimZone(ctx, sep, dtr);
   r.notes.push_back(absl::StrCat("rim zone: ", zone.size(), " faces from ", dtr.size(),
                                  " on the parting line"));
-  const RimSides sides = PairSides(ctx, zone);
+  const RimSides sides = PairSides(ctx, zone, 3.0 * EstimateShellThickness(ctx, sep.side));
   if (DetectOpenStep(ctx, sep, dtr, &faces, &r.notes)) {
     r.type = TransitionType::kOpenStep;
   } else if (!sides.too_wide && DetectExtrudedRidge(ctx, zone, sides)) {
@@ -409,12 +497,30 @@ TransitionResult ClassifyTransition(const StageContext& ctx, const SeparationRes
   } else if (!sides.too_wide && DetectDepressedRidge(ctx, zone, sides)) {
     r.type = TransitionType::kDepressedRidge;
     faces = zone;
-  } else if (DetectInwardStep(ctx, zone)) {
+  } else if (DetectInwardStep(ctx, sep, zone)) {
     r.type = TransitionType::kStep;
     faces = zone;
   } else {
     faces.clear();
     r.type = TransitionType::kSimple;
+    // A rim finished with chamfers instead of fillets: the outer chamfer is on the
+    // parting line, the rim top and the inner chamfer are not, yet they are the rim as
+    // much as rim fillets are (4.2.4). Faces of the rim zone that face up or lean like a
+    // chamfer (no steeper than 45° + θ_t), joined convexly to the rim, join it.
+    const double cap_deg = 45.0 + ctx.params.inclined_angle_deg;
+    std::vector<int> stack(simple.begin(), simple.end());
+    std::set<int> rim(simple.begin(), simple.end());
+    while (!stack.empty()) {
+      const int f = stack.back();
+      stack.pop_back();
+      for (int a : ctx.face(f).adjacent) {
+        if (rim.count(a) || !zone.count(a) || ctx.Theta(a) > cap_deg) continue;
+        if (!AnyEdgeBetween(ctx.model, f, a, EdgeConvexity::kConvex)) continue;
+        rim.insert(a);
+        faces.insert(a);
+        stack.push_back(a);
+      }
+    }
   }
   // Every type keeps the simple transition's faces (G_dtr and their fillets).
   for (int f : simple) faces.insert(f);
@@ -427,6 +533,29 @@ TransitionResult ClassifyTransition(const StageContext& ctx, const SeparationRes
         joined += faces.count(j) ? 1 : 0;
       }
       if (joined >= 2) faces.insert(f);
+    }
+  }
+  // A piece of a transition face's own surface, cut off by the edges of features that
+  // meet the rim (a mounting tab's top continuing the rim plane leaves a strip of rim
+  // over the wall), is that rim face to the designer although no outer face touches it
+  // (4.2's definition goes by adjacency). Only pieces ringed by transition faces: a rib
+  // top flush with the rim meets the rib's sides and stays a protrusion.
+  for (bool grew = true; grew;) {
+    grew = false;
+    for (int f = 0; f < n; ++f) {
+      if (faces.count(f) || !IsInner(sep, f) || ctx.IsThroughHole(f)) continue;
+      const auto& adj = ctx.face(f).adjacent;
+      if (adj.empty()) continue;
+      bool ringed = true, shares_surface = false;
+      for (int a : adj) {
+        ringed = ringed && faces.count(a) > 0;
+        const auto& same = ctx.same_surface[f];
+        shares_surface = shares_surface || std::find(same.begin(), same.end(), a) != same.end();
+      }
+      if (ringed && shares_surface) {
+        faces.insert(f);
+        grew = true;
+      }
     }
   }
   for (int f : faces) {

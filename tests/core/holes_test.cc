@@ -304,6 +304,35 @@ TEST(HolesTest, BossIsNotAHoleButItsBlindHoleIs) {
   }
 }
 
+
+TEST(HolesTest, RibCellAroundABossIsNotAHole) {
+  // Four ribs 1.5 mm thick on a plate close a 20 x 20 mm cell (mouth perimeter 80 mm,
+  // under l_max) round a boss r = 4 with a blind hole r = 1.5: the rib sides face the
+  // cell's axis like a pocket's walls, but the boss standing in it makes it a moat, not
+  // a hole (the corpus-scale `large` family has such cells). The boss's own blind hole
+  // is still found.
+  TopoDS_Shape part = Plate(60, 60, 2);
+  const double c = 30, half = 10, rib = 1.5, h = 12;
+  auto rib_box = [&](double x0, double y0, double x1, double y1) {
+    return BRepPrimAPI_MakeBox(gp_Pnt(x0, y0, 2), gp_Pnt(x1, y1, 2 + h)).Shape();
+  };
+  for (const TopoDS_Shape& r :
+       {rib_box(c - half - rib, c - half - rib, c + half + rib, c - half),
+        rib_box(c - half - rib, c + half, c + half + rib, c + half + rib),
+        rib_box(c - half - rib, c - half, c - half, c + half),
+        rib_box(c + half, c - half, c + half + rib, c + half)}) {
+    part = BRepAlgoAPI_Fuse(part, r).Shape();
+  }
+  part = BRepAlgoAPI_Fuse(part, VerticalCylinder(c, c, 2, 4, 8)).Shape();
+  part = BRepAlgoAPI_Cut(part, VerticalCylinder(c, c, 4, 1.5, 10)).Shape();
+  const Recognized r = Recognize(part);
+  ASSERT_NE(r.model, nullptr);
+  ASSERT_EQ(r.holes.holes.size(), 1u);
+  for (int f : r.holes.holes[0].faces) {
+    const Vec3& p = r.model->face(f).primary.point;
+    EXPECT_TRUE(OnCylinder(p, c, c, 1.5) || std::abs(p.z - 4) < 1e-6) << "face " << f;
+  }
+}
 TEST(HolesTest, FilletedAndChamferedMouthsBelongToTheHole) {
   // Through hole r = 3 in a 6 mm plate; its top mouth edge filleted r = 1 (a convex
   // torus) and its bottom mouth countersunk (a cone).

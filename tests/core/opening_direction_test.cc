@@ -170,6 +170,23 @@ TEST(ChooseOpeningDirectionTest, FlatPlateKeepsDefaultWithWarning) {
   EXPECT_EQ(RotationOf(r.choice).Form(), gp_Identity);
 }
 
+TEST(ChooseOpeningDirectionTest, TrayOpenOnOneSideOpensAlongItsPlateNormal) {
+  // A card tray (the corpus' Framework expansion card shell): a 30 x 32 mm plate, 1 mm
+  // thick, facing +Y, with 6.8 mm walls on three sides, open at the top (+Z) as well as
+  // towards +Y. Along Z the channel between the side walls looks as deep as the tray
+  // does along Y; the tray's bottom, its footprint along Y, settles it.
+  TopoDS_Shape tray = BRepPrimAPI_MakeBox(gp_Pnt(0, 0, 0), gp_Pnt(30, 6.8, 32)).Shape();
+  tray = BRepAlgoAPI_Cut(tray, BRepPrimAPI_MakeBox(gp_Pnt(1, 1, 1), gp_Pnt(29, 8, 33)).Shape())
+             .Shape();
+  const Chosen r = Choose(tray);
+  ASSERT_NE(r.model, nullptr);
+  EXPECT_TRUE(r.choice.chosen) << r.choice.reason;
+  EXPECT_LT(AngleDeg(r.choice.direction, {0, 1, 0}), 1e-9) << r.choice.reason;
+  EXPECT_GE(r.choice.confidence, 0.3) << r.choice.reason;
+  // The two scores are within the tie margin (the default +Z would be kept on them).
+  EXPECT_NE(r.choice.reason.find("footprint"), std::string::npos) << r.choice.reason;
+}
+
 TEST(ChooseOpeningDirectionTest, SymmetricShellKeepsDefault) {
   // An H section (equal cavities above and below a middle web) has no one opening: both
   // ways up, the default +Z is kept and the caller is warned.

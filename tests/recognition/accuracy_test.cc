@@ -15,12 +15,9 @@ namespace {
 // full run). A family missing here must reach the default floor.
 constexpr double kDefaultFloor = 0.98;
 const std::map<std::string, double>& Floors() {
-  static const auto* floors = new std::map<std::string, double>{
-      // Known gap (docs/ACCURACY.md): a sunken outer bottom crossed by a rib is not
-      // detected as the concave bottom type. The floor sits just under what the
-      // recognizer reaches today, so a regression fails here.
-      {"concave_bottom", 0.88},
-  };
+  // Every family reaches the default today; a family that cannot would be listed here
+  // with the reason and the floor just under what it reaches.
+  static const auto* floors = new std::map<std::string, double>{};
   return *floors;
 }
 
@@ -69,6 +66,9 @@ TEST_P(FamilyAccuracyTest, MeetsFloorAndInvariants) {
     EXPECT_TRUE(score.transition_ok)
         << part->name << ": transition " << TransitionTypeName(score.got_transition)
         << " expected " << TransitionTypeName(score.expected_transition);
+    // And the outer bottom and wall types (4.4.2, 4.4.3.5).
+    EXPECT_TRUE(score.bottom_type_ok) << part->name << ": outer bottom type";
+    EXPECT_TRUE(score.wall_type_ok) << part->name << ": outer wall type";
   }
   ASSERT_GT(faces, 0);
   const double accuracy = static_cast<double>(faces - failed) / faces;
