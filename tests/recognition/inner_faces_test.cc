@@ -1,0 +1,157 @@
+// Stage 4.3 on its own (core/inner_faces.h): the type of every inner face (wall, step
+// wall, bottom, protrusion, transition), against the generator's labels and on
+// hand-built box shells.
+#include "core/inner_faces.h"
+
+#include <string>
+#include <vector>
+
+#include "gtest/gtest.h"
+#include "tests/recognition/stage_fixture.h"
+
+namespace shellseg {
+namespace {
+
+using stage_test::PartSpec;
+using stage_test::StagedPart;
+
+// Every face separated to the inner side gets an inner type from its label's accepted
+// set; faces on the other sides get none from this stage. Returns, per face type, how
+// many faces got it.
+std::vector<int> ExpectInnerTypesAccepted(const StagedPart& s) {
+  std::vector<int> counts(kFaceTypeCount, 0);
+  EXPECT_TRUE(s.HasLabels());
+  EXPECT_EQ(s.inner.type.size(), static_cast<size_t>(s.FaceCount()));
+  for (int f = 0; f < s.FaceCount(); ++f) {
+    if (s.sep.side[f] != Side::kInner) {
+      EXPECT_FALSE(s.inner.type[f].has_value()) << s.Describe(f) << " is not an inner face";
+      continue;
+    }
+    if (!s.inner.type[f].has_value()) {
+      ADD_FAILURE() << s.Describe(f) << ": inner face left untyped";
+      continue;
+    }
+    const FaceType got = *s.inner.type[f];
+    EXPECT_EQ(SideOf(got), Side::kInner) << s.Describe(f);
+    EXPECT_TRUE(stage_test::Accepts(s.labeled.faces[f], got))
+        << s.Describe(f) << ": got " << FaceTypeName(got);
+    ++counts[static_cast<int>(got)];
+  }
+  return counts;
+}
+
+struct InnerCase {
+  PartSpec part;
+  FaceType feature;  // the inner type this part is for: at least one face must get it
+};
+void PrintTo(const InnerCase& c, std::ostream* os) { *os << SpecName(c.part); }
+
+class InnerFacesOnGeneratedPart : public ::testing::TestWithParam<InnerCase> {};
+
+TEST_P(InnerFacesOnGeneratedPart, TypesInAcceptedSets) {
+  const PartSpec& spec = GetParam().part;
+  auto staged = stage_test::RunGenerated(spec.family, spec.variant, spec.seed);
+  ASSERT_TRUE(staged.ok()) << staged.status();
+  const StagedPart& s = **staged;
+  const std::vector<int> counts = ExpectInnerTypesAccepted(s);
+  EXPECT_GT(counts[static_cast<int>(GetParam().feature)], 0)
+      << s.labeled.name << ": no face got " << FaceTypeName(GetParam().feature);
+  // Every shell has walls and a bottom.
+  EXPECT_GT(counts[static_cast<int>(FaceType::kInnerWall)], 0) << s.labeled.name;
+  EXPECT_GT(counts[static_cast<int>(FaceType::kInnerBottom)], 0) << s.labeled.name;
+}
+
+// Ribs and bosses on the floor (4.3.4; their root fillets: protrusion > bottom > wall,
+// 4.3), a multi-layer inner wall (4.3.3), and B-spline walls over a domed bottom.
+INSTANTIATE_TEST_SUITE_P(
+    Parts, InnerFacesOnGeneratedPart,
+    ::testing::Values(InnerCase{{"ribs_bosses", 0, 1}, FaceType::kInnerProtrusion},
+                      InnerCase{{"ribs_bosses", 3, 7}, FaceType::kInnerProtrusion},
+                      InnerCase{{"step_wall", 2, 1}, FaceType::kInnerStepWall},
+                      InnerCase{{"freeform", 1, 7}, FaceType::kInnerBottom}),
+    [](const ::testing::TestParamInfo<InnerCase>& info) { return SpecName(info.param.part); });
+
+// rim_details variant 1: one notch cut down to the floor. The floor then runs out
+// through the wall to the outer skin, but it is still the inner bottom (4.3.2), and the
+// notch's sides stay transition faces.
+TEST(InnerFacesOnNotchedRim, FloorThroughTheNotchStaysInnerBottom) {
+  auto staged = stage_test::RunGenerated("rim_details", 1, 7);
+  ASSERT_TRUE(staged.ok()) << staged.status();
+  const StagedPart& s = **staged;
+  ExpectInnerTypesAccepted(s);
+  const std::vector<int> floor =
+      stage_test::FacesWithOriginPrefix(s.labeled, "inner bottom (through the notch)");
+  ASSERT_FALSE(floor.empty()) << s.labeled.name << ": no notch down to the floor";
+  for (int f : floor) {
+    ASSERT_TRUE(s.inner.type[f].has_value()) << s.Describe(f);
+    EXPECT_EQ(*s.inner.type[f], FaceType::kInnerBottom) << s.Describe(f);
+  }
+  const std::vector<int> sides = stage_test::FacesWithOriginPrefix(s.labeled, "notch side");
+  ASSERT_FALSE(sides.empty());
+  for (int f : sides) {
+    ASSERT_TRUE(s.inner.type[f].has_value()) << s.Describe(f);
+    EXPECT_EQ(*s.inner.type[f], FaceType::kTransition) << s.Describe(f);
+  }
+}
+
+// The hand-built box shell: four inner walls, the inner bottom and the rim, exactly.
+TEST(InnerFacesOnBoxShell, WallsBottomAndRim) {
+  const stage_test::BoxShellDims dims;
+  auto staged = stage_test::RunStages(stage_test::BoxShell(dims));
+  ASSERT_TRUE(staged.ok()) << staged.status();
+  const StagedPart& s = **staged;
+  std::vector<int> counts(kFaceTypeCount, 0);
+  for (int f = 0; f < s.FaceCount(); ++f) {
+    const std::optional<FaceType> type = stage_test::BoxShellFaceType(*s.model, f, dims);
+    ASSERT_TRUE(type.has_value()) << "face " << f;
+    if (SideOf(*type) != Side::kInner) {
+      EXPECT_FALSE(s.inner.type[f].has_value()) << "outer face " << f;
+      continue;
+    }
+    ASSERT_TRUE(s.inner.type[f].has_value()) << "face " << f;
+    EXPECT_EQ(*s.inner.type[f], *type) << "face " << f;
+    ++counts[static_cast<int>(*s.inner.type[f])];
+  }
+  EXPECT_EQ(counts[static_cast<int>(FaceType::kInnerWall)], 4);
+  EXPECT_EQ(counts[static_cast<int>(FaceType::kInnerBottom)], 1);
+  EXPECT_EQ(counts[static_cast<int>(FaceType::kTransition)], 1);
+}
+
+// The box shell with a rib standing on its floor (not touching the walls): the rib's
+// top and four sides are inner protrusions (4.3.4); the floor around it is still the
+// inner bottom and the walls still inner walls.
+TEST(InnerFacesOnBoxShell, RibOnTheFloorIsAProtrusion) {
+  const stage_test::BoxShellDims dims;
+  const double rib_half_length = 20, rib_half_width = 1, rib_height = 10;
+  const TopoDS_Shape rib =
+      BRepPrimAPI_MakeBox(gp_Pnt(-rib_half_length, -rib_half_width, dims.thickness - 0.5),
+                          gp_Pnt(rib_half_length, rib_half_width, dims.thickness + rib_height))
+          .Shape();
+  auto staged = stage_test::RunStages(BRepAlgoAPI_Fuse(stage_test::BoxShell(dims), rib).Shape());
+  ASSERT_TRUE(staged.ok()) << staged.status();
+  const StagedPart& s = **staged;
+  int rib_faces = 0;
+  for (int f = 0; f < s.FaceCount(); ++f) {
+    const FaceInfo& fi = s.model->face(f);
+    const bool on_rib =
+        fi.box.min.z > dims.thickness - 1e-6 && fi.box.max.x < rib_half_length + 1e-6 &&
+        fi.box.min.x > -rib_half_length - 1e-6 && fi.box.max.y < rib_half_width + 1e-6 &&
+        fi.box.min.y > -rib_half_width - 1e-6;
+    if (on_rib) {
+      ++rib_faces;
+      ASSERT_TRUE(s.inner.type[f].has_value()) << "rib face " << f;
+      EXPECT_EQ(*s.inner.type[f], FaceType::kInnerProtrusion) << "rib face " << f;
+      continue;
+    }
+    const std::optional<FaceType> type = stage_test::BoxShellFaceType(*s.model, f, dims);
+    ASSERT_TRUE(type.has_value()) << "face " << f;
+    if (SideOf(*type) == Side::kInner) {
+      ASSERT_TRUE(s.inner.type[f].has_value()) << "face " << f;
+      EXPECT_EQ(*s.inner.type[f], *type) << "face " << f;
+    }
+  }
+  EXPECT_EQ(rib_faces, 5);
+}
+
+}  // namespace
+}  // namespace shellseg

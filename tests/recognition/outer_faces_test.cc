@@ -1,0 +1,190 @@
+// Stage 4.4 on its own (core/outer_faces.h): outer face types (outer wall, outer
+// bottom, flange, outer protrusion) and the outer bottom and wall concavity types,
+// against the generator's labels and on a hand-built box shell.
+#include "core/outer_faces.h"
+
+#include <string>
+#include <vector>
+
+#include "gtest/gtest.h"
+#include "tests/recognition/stage_fixture.h"
+
+namespace shellseg {
+namespace {
+
+using stage_test::PartSpec;
+using stage_test::StagedPart;
+
+// Every face separated to the outer side gets a type from its label's accepted set (an
+// outer type, or TRANSITION where 4.4.3.1 moves the parting line); faces separated to
+// the inner side or into a hole get none from this stage. The part's bottom and wall
+// types equal the labels. Returns, per face type, how many faces got it.
+std::vector<int> ExpectOuterTypesAccepted(const StagedPart& s) {
+  std::vector<int> counts(kFaceTypeCount, 0);
+  EXPECT_TRUE(s.HasLabels());
+  EXPECT_EQ(s.outer.type.size(), static_cast<size_t>(s.FaceCount()));
+  for (int f = 0; f < s.FaceCount(); ++f) {
+    if (s.sep.side[f] != Side::kOuter) {
+      EXPECT_FALSE(s.outer.type[f].has_value()) << s.Describe(f) << " is not an outer face";
+      continue;
+    }
+    if (!s.outer.type[f].has_value()) {
+      ADD_FAILURE() << s.Describe(f) << ": outer face left untyped";
+      continue;
+    }
+    const FaceType got = *s.outer.type[f];
+    EXPECT_TRUE(stage_test::Accepts(s.labeled.faces[f], got))
+        << s.Describe(f) << ": got " << FaceTypeName(got);
+    ++counts[static_cast<int>(got)];
+  }
+  EXPECT_EQ(s.outer.bottom_type, s.labeled.outer_bottom)
+      << s.labeled.name << ": outer bottom " << ConcavityTypeName(s.outer.bottom_type)
+      << ", labelled " << ConcavityTypeName(s.labeled.outer_bottom);
+  EXPECT_EQ(s.outer.wall_type, s.labeled.outer_wall)
+      << s.labeled.name << ": outer wall " << ConcavityTypeName(s.outer.wall_type) << ", labelled "
+      << ConcavityTypeName(s.labeled.outer_wall);
+  return counts;
+}
+
+struct OuterCase {
+  PartSpec part;
+  FaceType feature;      // the outer type this part is for: some face must get it
+  ConcavityType bottom;  // expected bottom and wall types (the labels must agree)
+  ConcavityType wall;
+};
+void PrintTo(const OuterCase& c, std::ostream* os) { *os << SpecName(c.part); }
+
+class OuterFacesOnGeneratedPart : public ::testing::TestWithParam<OuterCase> {};
+
+TEST_P(OuterFacesOnGeneratedPart, TypesInAcceptedSetsAndConcavityTypes) {
+  const OuterCase& c = GetParam();
+  auto staged = stage_test::RunGenerated(c.part.family, c.part.variant, c.part.seed);
+  ASSERT_TRUE(staged.ok()) << staged.status();
+  const StagedPart& s = **staged;
+  ASSERT_EQ(s.labeled.outer_bottom, c.bottom) << s.labeled.name;
+  ASSERT_EQ(s.labeled.outer_wall, c.wall) << s.labeled.name;
+  const std::vector<int> counts = ExpectOuterTypesAccepted(s);
+  EXPECT_GT(counts[static_cast<int>(c.feature)], 0)
+      << s.labeled.name << ": no face got " << FaceTypeName(c.feature);
+  EXPECT_GT(counts[static_cast<int>(FaceType::kOuterWall)], 0) << s.labeled.name;
+  EXPECT_GT(counts[static_cast<int>(FaceType::kOuterBottom)], 0) << s.labeled.name;
+}
+
+constexpr ConcavityType kNon = ConcavityType::kNonConcave;
+constexpr ConcavityType kConcave = ConcavityType::kConcave;
+
+// A lip all round the rim (FLANGE, Fig. 1c); ribs on the outer walls (OUTER_PROTRUSION,
+// a CONCAVE wall, 4.4.3.5); sparse outer features (feet, bosses).
+INSTANTIATE_TEST_SUITE_P(
+    Parts, OuterFacesOnGeneratedPart,
+    ::testing::Values(OuterCase{{"flange", 0, 1}, FaceType::kFlange, kNon, kNon},
+                      OuterCase{{"outer_ribs", 0, 1}, FaceType::kOuterProtrusion, kNon, kConcave},
+                      OuterCase{{"outer_sparse", 0, 1}, FaceType::kOuterProtrusion, kNon, kNon}),
+    [](const ::testing::TestParamInfo<OuterCase>& info) { return SpecName(info.param.part); });
+
+// flange variant 1, mounting tabs: lips along part of the rim only. The tabs' edges and
+// undersides are FLANGE; the outer wall they stand out of still runs from the rim down
+// to the bottom and stays OUTER_WALL, even where it meets a tab's edge and the rim at
+// once (4.4.3.4 (4) must not spread the flange along it).
+TEST(OuterFacesOnFlangeTabs, TabsAreFlangeAndTheWallBehindStaysOuterWall) {
+  auto staged = stage_test::RunGenerated("flange", 1, 7);
+  ASSERT_TRUE(staged.ok()) << staged.status();
+  const StagedPart& s = **staged;
+  ExpectOuterTypesAccepted(s);
+  for (const char* origin : {"tab edge", "tab underside"}) {
+    const std::vector<int> faces = stage_test::FacesWithOriginPrefix(s.labeled, origin);
+    ASSERT_FALSE(faces.empty()) << s.labeled.name << " has no " << origin;
+    for (int f : faces) {
+      ASSERT_TRUE(s.outer.type[f].has_value()) << s.Describe(f);
+      EXPECT_EQ(*s.outer.type[f], FaceType::kFlange) << s.Describe(f);
+    }
+  }
+  int walls = 0;
+  for (int f : stage_test::FacesLabelledOnly(s.labeled, FaceType::kOuterWall)) {
+    if (s.labeled.faces[f].fillet) continue;
+    ++walls;
+    ASSERT_TRUE(s.outer.type[f].has_value()) << s.Describe(f);
+    EXPECT_EQ(*s.outer.type[f], FaceType::kOuterWall) << s.Describe(f);
+  }
+  EXPECT_GE(walls, 4) << s.labeled.name;
+}
+
+// concave_bottom seed 7 variant 0: a shallow sunken outer bottom crossed by a rib. The
+// sunken bottom makes the outer bottom type CONCAVE (Fig. 3, 4.4.2), the rib across it
+// is an outer protrusion, and the sunken bottom itself is outer bottom.
+TEST(OuterFacesOnConcaveBottom, ShallowSunkenBottomCrossedByARib) {
+  auto staged = stage_test::RunGenerated("concave_bottom", 0, 7);
+  ASSERT_TRUE(staged.ok()) << staged.status();
+  const StagedPart& s = **staged;
+  ASSERT_EQ(s.labeled.outer_bottom, ConcavityType::kConcave);
+  ExpectOuterTypesAccepted(s);
+  EXPECT_EQ(s.outer.bottom_type, ConcavityType::kConcave);
+  const std::vector<int> rib = stage_test::FacesWithOriginPrefix(s.labeled, "recess rib");
+  ASSERT_FALSE(rib.empty()) << s.labeled.name << ": no rib across the recess";
+  for (int f : rib) {
+    ASSERT_TRUE(s.outer.type[f].has_value()) << s.Describe(f);
+    EXPECT_EQ(*s.outer.type[f], FaceType::kOuterProtrusion) << s.Describe(f);
+  }
+  int sunken = 0;
+  for (int f : stage_test::FacesLabelledOnly(s.labeled, FaceType::kOuterBottom)) {
+    if (s.labeled.faces[f].origin.find("sunken") == std::string::npos) continue;
+    ++sunken;
+    ASSERT_TRUE(s.outer.type[f].has_value()) << s.Describe(f);
+    EXPECT_EQ(*s.outer.type[f], FaceType::kOuterBottom) << s.Describe(f);
+  }
+  EXPECT_GT(sunken, 0) << s.labeled.name;
+}
+
+// The hand-built box shell: four outer walls and the outer bottom, exactly; a flat
+// bottom and straight walls are NON_CONCAVE; no step.
+TEST(OuterFacesOnBoxShell, WallsAndBottom) {
+  const stage_test::BoxShellDims dims;
+  auto staged = stage_test::RunStages(stage_test::BoxShell(dims));
+  ASSERT_TRUE(staged.ok()) << staged.status();
+  const StagedPart& s = **staged;
+  std::vector<int> counts(kFaceTypeCount, 0);
+  for (int f = 0; f < s.FaceCount(); ++f) {
+    const std::optional<FaceType> type = stage_test::BoxShellFaceType(*s.model, f, dims);
+    ASSERT_TRUE(type.has_value()) << "face " << f;
+    if (SideOf(*type) != Side::kOuter) {
+      EXPECT_FALSE(s.outer.type[f].has_value()) << "inner face " << f;
+      continue;
+    }
+    ASSERT_TRUE(s.outer.type[f].has_value()) << "face " << f;
+    EXPECT_EQ(*s.outer.type[f], *type) << "face " << f;
+    ++counts[static_cast<int>(*s.outer.type[f])];
+  }
+  EXPECT_EQ(counts[static_cast<int>(FaceType::kOuterWall)], 4);
+  EXPECT_EQ(counts[static_cast<int>(FaceType::kOuterBottom)], 1);
+  EXPECT_EQ(s.outer.bottom_type, ConcavityType::kNonConcave);
+  EXPECT_EQ(s.outer.wall_type, ConcavityType::kNonConcave);
+  EXPECT_FALSE(s.outer.step_transition);
+}
+
+// The box shell with a rectangular pocket sunk into its outer bottom (not through):
+// the pocket's floor faces down and lies above the bottom plane, the outer bottom type
+// is CONCAVE (Fig. 3b); the pocket's floor is outer bottom.
+TEST(OuterFacesOnBoxShell, PocketInTheBottomIsConcave) {
+  stage_test::BoxShellDims dims;
+  dims.thickness = 4;
+  const double depth = 2;  // half the bottom's thickness
+  const TopoDS_Shape pocket =
+      BRepPrimAPI_MakeBox(gp_Pnt(-25, -15, -1), gp_Pnt(25, 15, depth)).Shape();
+  auto staged = stage_test::RunStages(BRepAlgoAPI_Cut(stage_test::BoxShell(dims), pocket).Shape());
+  ASSERT_TRUE(staged.ok()) << staged.status();
+  const StagedPart& s = **staged;
+  EXPECT_EQ(s.outer.bottom_type, ConcavityType::kConcave);
+  int floors = 0;
+  for (int f = 0; f < s.FaceCount(); ++f) {
+    const FaceInfo& fi = s.model->face(f);
+    if (fi.primary.normal.z < -0.99 && std::abs(fi.centroid.z - depth) < 1e-6) {
+      ++floors;
+      ASSERT_TRUE(s.outer.type[f].has_value()) << "pocket floor " << f;
+      EXPECT_EQ(*s.outer.type[f], FaceType::kOuterBottom) << "pocket floor " << f;
+    }
+  }
+  EXPECT_EQ(floors, 1);
+}
+
+}  // namespace
+}  // namespace shellseg

@@ -1,0 +1,176 @@
+// Stage 4.1 on its own (core/separation.h): the side each face gets and the parting
+// line, against the generator's labels and on a hand-built box shell. Later stages can
+// move faces (4.4.3.1 turns outer faces into transition faces), so these are the
+// separation's own answers, read before any later stage runs.
+#include "core/separation.h"
+
+#include <set>
+#include <string>
+#include <vector>
+
+#include "gtest/gtest.h"
+#include "tests/recognition/stage_fixture.h"
+
+namespace shellseg {
+namespace {
+
+using stage_test::PartSpec;
+using stage_test::StagedPart;
+
+// Every edge of the parting line separates a face separated to the inner side from one
+// separated to the outer side (4.1.5: the parting line is a loop of transition edges).
+void ExpectPartingLineJoinsInnerAndOuter(const StagedPart& s) {
+  for (int e : s.sep.parting_line) {
+    const EdgeInfo& ei = s.model->edge(e);
+    ASSERT_GE(ei.face1, 0) << "parting-line edge " << e << " is a free edge";
+    const std::set<Side> sides = {s.sep.side[ei.face0], s.sep.side[ei.face1]};
+    EXPECT_EQ(sides, (std::set<Side>{Side::kInner, Side::kOuter}))
+        << "parting-line edge " << e << " between faces " << ei.face0 << " and " << ei.face1;
+  }
+  // The parting line is one of the loops, and its edges are transition edges.
+  ASSERT_GE(s.sep.parting_loop, 0);
+  ASSERT_LT(s.sep.parting_loop, static_cast<int>(s.sep.loops.size()));
+  EXPECT_EQ(s.sep.parting_line, s.sep.loops[s.sep.parting_loop]);
+  const std::set<int> transition_edges(s.sep.transition_edges.begin(),
+                                       s.sep.transition_edges.end());
+  for (int e : s.sep.parting_line) EXPECT_TRUE(transition_edges.count(e)) << "edge " << e;
+}
+
+// Against the labels: a face labelled THROUGH_HOLE is a through-hole face (side and
+// candidate, 4.1.2); every other face is on the side of its label's types. Returns the
+// number of faces labelled THROUGH_HOLE.
+int ExpectSidesMatchLabels(const StagedPart& s) {
+  int through = 0;
+  EXPECT_TRUE(s.HasLabels());
+  for (int f = 0; f < s.FaceCount(); ++f) {
+    const gen::FaceLabel& label = s.labeled.faces[f];
+    if (stage_test::Accepts(label, FaceType::kThroughHole)) {
+      ++through;
+      EXPECT_EQ(s.sep.side[f], Side::kThroughHole) << s.Describe(f);
+      EXPECT_EQ(s.sep.candidate[f], Candidate::kThroughHole) << s.Describe(f);
+      continue;
+    }
+    const std::set<Side> sides = stage_test::SidesOf(label);
+    EXPECT_TRUE(sides.count(s.sep.side[f]))
+        << s.Describe(f) << ": separated to " << SideName(s.sep.side[f]);
+    // No face outside a hole is taken for one.
+    EXPECT_NE(s.sep.candidate[f], Candidate::kThroughHole) << s.Describe(f);
+  }
+  return through;
+}
+
+struct SeparationCase {
+  PartSpec part;
+  bool has_through_holes = false;  // the generator cut holes through this part
+};
+void PrintTo(const SeparationCase& c, std::ostream* os) { *os << SpecName(c.part); }
+
+class SeparationOnGeneratedPart : public ::testing::TestWithParam<SeparationCase> {};
+
+TEST_P(SeparationOnGeneratedPart, SidesMatchLabelsAndPartingLineIsClosed) {
+  const PartSpec& spec = GetParam().part;
+  auto staged = stage_test::RunGenerated(spec.family, spec.variant, spec.seed);
+  ASSERT_TRUE(staged.ok()) << staged.status();
+  const StagedPart& s = **staged;
+  const int through = ExpectSidesMatchLabels(s);
+  if (GetParam().has_through_holes) {
+    EXPECT_GT(through, 0) << s.labeled.name << ": the part was meant to have through holes";
+  }
+  // Each of these parts has one rim all round its opening: one closed parting line.
+  EXPECT_FALSE(s.sep.parting_line.empty()) << s.labeled.name;
+  EXPECT_TRUE(s.sep.parting_line_closed) << s.labeled.name;
+  ExpectPartingLineJoinsInnerAndOuter(s);
+}
+
+// A plain drafted, filleted open box; screw holes through flange tabs (THROUGH_HOLE);
+// round holes through the bottom; a stepped rim (the step's faces are inner: TRANSITION);
+// cable notches through a wall, one down to the floor (the parting line dips along it);
+// a sunken bottom crossed by a rib; a shell with curved walls.
+INSTANTIATE_TEST_SUITE_P(
+    Parts, SeparationOnGeneratedPart,
+    ::testing::Values(SeparationCase{{"open_box", 0, 1}}, SeparationCase{{"flange", 1, 7}, true},
+                      SeparationCase{{"through_holes", 1, 1}, true},
+                      SeparationCase{{"rim_step", 0, 1}}, SeparationCase{{"rim_details", 1, 7}},
+                      SeparationCase{{"concave_bottom", 0, 7}}, SeparationCase{{"curved", 1, 1}}),
+    [](const ::testing::TestParamInfo<SeparationCase>& info) { return SpecName(info.param.part); });
+
+// The hand-built box shell: every face's side known from where it lies; the parting
+// line is the rim's outer edge loop, 4 edges, closed.
+TEST(SeparationOnBoxShell, SidesAndPartingLine) {
+  const stage_test::BoxShellDims dims;
+  auto staged = stage_test::RunStages(stage_test::BoxShell(dims));
+  ASSERT_TRUE(staged.ok()) << staged.status();
+  const StagedPart& s = **staged;
+  ASSERT_EQ(s.FaceCount(), 11);
+  int rim = -1;
+  for (int f = 0; f < s.FaceCount(); ++f) {
+    const std::optional<FaceType> type = stage_test::BoxShellFaceType(*s.model, f, dims);
+    ASSERT_TRUE(type.has_value()) << "face " << f << " is none of the box shell's faces";
+    EXPECT_EQ(s.sep.side[f], SideOf(*type)) << "face " << f << " (" << FaceTypeName(*type) << ")";
+    if (*type == FaceType::kTransition) rim = f;
+  }
+  ASSERT_GE(rim, 0);
+  ASSERT_EQ(s.sep.parting_line.size(), 4u);
+  EXPECT_TRUE(s.sep.parting_line_closed);
+  // The rim's outer edges: each joins the rim to an outer wall.
+  for (int e : s.sep.parting_line) {
+    const EdgeInfo& ei = s.model->edge(e);
+    ASSERT_TRUE(ei.face0 == rim || ei.face1 == rim) << "edge " << e << " is not on the rim";
+    EXPECT_EQ(stage_test::BoxShellFaceType(*s.model, ei.Other(rim), dims), FaceType::kOuterWall)
+        << "edge " << e;
+  }
+  ExpectPartingLineJoinsInnerAndOuter(s);
+}
+
+// The box shell with a round hole through its bottom: the hole's cylinder is a
+// through-hole face (4.1.2), the bottoms keep their sides around it.
+TEST(SeparationOnBoxShell, HoleThroughTheBottom) {
+  const stage_test::BoxShellDims dims;
+  const TopoDS_Shape part =
+      BRepAlgoAPI_Cut(stage_test::BoxShell(dims),
+                      stage_test::VerticalCylinder(10, 5, 4, -1, dims.thickness + 2))
+          .Shape();
+  auto staged = stage_test::RunStages(part);
+  ASSERT_TRUE(staged.ok()) << staged.status();
+  const StagedPart& s = **staged;
+  int holes = 0;
+  for (int f = 0; f < s.FaceCount(); ++f) {
+    if (s.model->face(f).surface == SurfaceKind::kCylinder) {
+      ++holes;
+      EXPECT_EQ(s.sep.side[f], Side::kThroughHole) << "hole face " << f;
+      EXPECT_EQ(s.sep.candidate[f], Candidate::kThroughHole) << "hole face " << f;
+      continue;
+    }
+    const std::optional<FaceType> type = stage_test::BoxShellFaceType(*s.model, f, dims);
+    ASSERT_TRUE(type.has_value()) << "face " << f;
+    EXPECT_EQ(s.sep.side[f], SideOf(*type)) << "face " << f << " (" << FaceTypeName(*type) << ")";
+  }
+  EXPECT_GE(holes, 1);
+  EXPECT_TRUE(s.sep.parting_line_closed);
+}
+
+// EdgeLoops on the box shell's rim: the rim's outer and inner edge loops are two
+// closed loops of 4 edges each (they share no vertex).
+TEST(SeparationOnBoxShell, EdgeLoopsOfTheRim) {
+  const stage_test::BoxShellDims dims;
+  auto staged = stage_test::RunStages(stage_test::BoxShell(dims));
+  ASSERT_TRUE(staged.ok()) << staged.status();
+  const StagedPart& s = **staged;
+  int rim = -1;
+  for (int f = 0; f < s.FaceCount(); ++f) {
+    if (stage_test::BoxShellFaceType(*s.model, f, dims) == FaceType::kTransition) rim = f;
+  }
+  ASSERT_GE(rim, 0);
+  std::vector<bool> closed;
+  const std::vector<std::vector<int>> loops =
+      EdgeLoops(*s.model, s.model->face(rim).edges, &closed);
+  ASSERT_EQ(loops.size(), 2u);
+  ASSERT_EQ(closed.size(), 2u);
+  for (size_t i = 0; i < loops.size(); ++i) {
+    EXPECT_EQ(loops[i].size(), 4u);
+    EXPECT_TRUE(closed[i]);
+  }
+}
+
+}  // namespace
+}  // namespace shellseg

@@ -1,0 +1,204 @@
+// Stage 4.2 on its own (core/transition.h): the transition type and the transition
+// faces, against the generator's labels (one part of each transition type, and the
+// cable notches of rim_details) and on a hand-built box shell.
+#include "core/transition.h"
+
+#include <ShapeUpgrade_UnifySameDomain.hxx>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "gtest/gtest.h"
+#include "tests/recognition/stage_fixture.h"
+
+namespace shellseg {
+namespace {
+
+using stage_test::PartSpec;
+using stage_test::StagedPart;
+
+// Whether the stages made f a transition face: 4.2 itself, or 4.4.3.1 (the step type is
+// settled in the outer stage, which turns outer faces of a step into transition faces).
+bool FlaggedTransition(const StagedPart& s, int f) {
+  if (s.sep.side[f] == Side::kInner && s.transition.is_transition[f]) return true;
+  return s.outer.type[f] == FaceType::kTransition;
+}
+
+// Every face labelled TRANSITION only is a transition face; no face whose label
+// excludes TRANSITION is one. Returns the number of TRANSITION-only faces.
+int ExpectTransitionFacesMatchLabels(const StagedPart& s) {
+  EXPECT_TRUE(s.HasLabels());
+  EXPECT_EQ(s.transition.is_transition.size(), static_cast<size_t>(s.FaceCount()));
+  int transition_only = 0;
+  for (int f = 0; f < s.FaceCount(); ++f) {
+    const gen::FaceLabel& label = s.labeled.faces[f];
+    if (stage_test::OnlyAccepts(label, FaceType::kTransition)) {
+      ++transition_only;
+      EXPECT_TRUE(FlaggedTransition(s, f)) << s.Describe(f) << " is not a transition face";
+    } else if (!stage_test::Accepts(label, FaceType::kTransition)) {
+      EXPECT_FALSE(FlaggedTransition(s, f)) << s.Describe(f) << " was made a transition face";
+    }
+  }
+  return transition_only;
+}
+
+struct TransitionCase {
+  PartSpec part;
+  TransitionType expected;  // what the generator built (checked against its label too)
+};
+void PrintTo(const TransitionCase& c, std::ostream* os) { *os << SpecName(c.part); }
+
+class TransitionOnGeneratedPart : public ::testing::TestWithParam<TransitionCase> {};
+
+TEST_P(TransitionOnGeneratedPart, TypeAndFacesMatchLabels) {
+  const PartSpec& spec = GetParam().part;
+  auto staged = stage_test::RunGenerated(spec.family, spec.variant, spec.seed);
+  ASSERT_TRUE(staged.ok()) << staged.status();
+  const StagedPart& s = **staged;
+  // The case list names the type each family is for; the label must agree, so a
+  // generator change cannot silently turn this into a test of another type.
+  ASSERT_EQ(s.labeled.transition, GetParam().expected) << s.labeled.name;
+  EXPECT_EQ(s.PartTransition(), s.labeled.transition)
+      << s.labeled.name << ": got " << TransitionTypeName(s.PartTransition()) << ", labelled "
+      << TransitionTypeName(s.labeled.transition);
+  // The ridge and open-step types come from 4.2 itself, never from 4.4.3.1.
+  if (GetParam().expected != TransitionType::kStep) {
+    EXPECT_EQ(s.transition.type, GetParam().expected) << s.labeled.name;
+  }
+  EXPECT_GT(ExpectTransitionFacesMatchLabels(s), 0) << s.labeled.name;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Parts, TransitionOnGeneratedPart,
+    ::testing::Values(TransitionCase{{"open_box", 0, 1}, TransitionType::kSimple},
+                      TransitionCase{{"rim_step", 0, 1}, TransitionType::kStep},
+                      TransitionCase{{"rim_open_step", 0, 1}, TransitionType::kOpenStep},
+                      TransitionCase{{"rim_extruded_ridge", 2, 7}, TransitionType::kExtrudedRidge},
+                      TransitionCase{{"rim_depressed_ridge", 3, 1},
+                                     TransitionType::kDepressedRidge}),
+    [](const ::testing::TestParamInfo<TransitionCase>& info) { return SpecName(info.param.part); });
+
+// rim_details: cable notches cut down through a wall from the rim. A notch is neither a
+// step (its sides are a wall thickness long, not a riser along the rim) nor a groove:
+// the rim stays SIMPLE, and the notch's sides and floor cross the wall from the inner
+// skin to the outer one, so they are transition faces (4.2). Variant 0: the notches end
+// above the floor (their floors are transition faces); variant 1: one notch runs down
+// to the floor, whose floor is the inner bottom and no transition face; variant 2:
+// notches on a chamfered rim (outer chamfer, rim top and inner chamfer are all the rim,
+// TRANSITION, as rim fillets are, 4.2.4).
+struct NotchCase {
+  PartSpec part;
+  bool notch_to_floor;  // one notch runs down to the floor (odd variants)
+  bool chamfered_rim;   // chamfers instead of rim fillets (variants 2, 3 mod 4)
+};
+void PrintTo(const NotchCase& c, std::ostream* os) { *os << SpecName(c.part); }
+
+class TransitionOnNotchedRim : public ::testing::TestWithParam<NotchCase> {};
+
+TEST_P(TransitionOnNotchedRim, SimpleWithNotchFacesAsTransition) {
+  const PartSpec& spec = GetParam().part;
+  auto staged = stage_test::RunGenerated(spec.family, spec.variant, spec.seed);
+  ASSERT_TRUE(staged.ok()) << staged.status();
+  const StagedPart& s = **staged;
+  ASSERT_EQ(s.labeled.transition, TransitionType::kSimple);
+  EXPECT_EQ(s.transition.type, TransitionType::kSimple) << s.labeled.name;
+  EXPECT_FALSE(s.outer.step_transition) << s.labeled.name << ": a notch was read as a step";
+  EXPECT_EQ(s.PartTransition(), TransitionType::kSimple);
+  ExpectTransitionFacesMatchLabels(s);
+  const std::vector<int> sides = stage_test::FacesWithOriginPrefix(s.labeled, "notch side");
+  ASSERT_FALSE(sides.empty()) << s.labeled.name << " has no notch";
+  for (int f : sides) EXPECT_TRUE(s.transition.is_transition[f]) << s.Describe(f);
+  const std::vector<int> floors = stage_test::FacesWithOriginPrefix(s.labeled, "notch floor");
+  const std::vector<int> to_floor =
+      stage_test::FacesWithOriginPrefix(s.labeled, "inner bottom (through the notch)");
+  // Even variants have only notches ending above the floor; odd ones one to the floor.
+  if (GetParam().notch_to_floor) {
+    EXPECT_FALSE(to_floor.empty()) << s.labeled.name;
+  } else {
+    EXPECT_FALSE(floors.empty()) << s.labeled.name;
+    EXPECT_TRUE(to_floor.empty()) << s.labeled.name;
+  }
+  for (int f : floors) EXPECT_TRUE(s.transition.is_transition[f]) << s.Describe(f);
+  const std::vector<int> chamfers = stage_test::FacesWithOriginPrefix(s.labeled, "rim chamfer");
+  EXPECT_EQ(!chamfers.empty(), GetParam().chamfered_rim) << s.labeled.name;
+  for (int f : chamfers) EXPECT_TRUE(s.transition.is_transition[f]) << s.Describe(f);
+  for (int f : to_floor) EXPECT_FALSE(s.transition.is_transition[f]) << s.Describe(f);
+}
+
+INSTANTIATE_TEST_SUITE_P(Parts, TransitionOnNotchedRim,
+                         ::testing::Values(NotchCase{{"rim_details", 0, 7}, false, false},
+                                           NotchCase{{"rim_details", 1, 7}, true, false},
+                                           NotchCase{{"rim_details", 2, 7}, false, true}),
+                         [](const ::testing::TestParamInfo<NotchCase>& info) {
+                           return SpecName(info.param.part);
+                         });
+
+// The hand-built box shell: a flat rim is a simple transition (4.2.4) and the rim is
+// its only transition face.
+TEST(TransitionOnBoxShell, FlatRimIsSimpleAndTheOnlyTransitionFace) {
+  const stage_test::BoxShellDims dims;
+  auto staged = stage_test::RunStages(stage_test::BoxShell(dims));
+  ASSERT_TRUE(staged.ok()) << staged.status();
+  const StagedPart& s = **staged;
+  EXPECT_EQ(s.transition.type, TransitionType::kSimple);
+  EXPECT_FALSE(s.outer.step_transition);
+  int transition_faces = 0;
+  for (int f = 0; f < s.FaceCount(); ++f) {
+    const std::optional<FaceType> type = stage_test::BoxShellFaceType(*s.model, f, dims);
+    ASSERT_TRUE(type.has_value()) << "face " << f;
+    EXPECT_EQ(s.transition.is_transition[f], *type == FaceType::kTransition)
+        << "face " << f << " (" << FaceTypeName(*type) << ")";
+    transition_faces += s.transition.is_transition[f] ? 1 : 0;
+  }
+  EXPECT_EQ(transition_faces, 1);
+}
+
+// A box shell whose rim is raised on the inner half of the wall all round: the rim has
+// two levels joined by a riser, the paper's step transition (Fig. 2b; the generator's
+// rim_step is built the same way). The lower level, the riser and the upper level are
+// all transition faces; the outer walls stay outer walls.
+TEST(TransitionOnBoxShell, RaisedInnerHalfOfTheRimIsAStep) {
+  stage_test::BoxShellDims dims;
+  dims.thickness = 4;
+  const double hx = dims.length / 2, hy = dims.width / 2, t = dims.thickness;
+  const double step = 2;
+  const TopoDS_Shape ring =
+      BRepAlgoAPI_Cut(BRepPrimAPI_MakeBox(gp_Pnt(-hx + t / 2, -hy + t / 2, dims.height),
+                                          gp_Pnt(hx - t / 2, hy - t / 2, dims.height + step))
+                          .Shape(),
+                      BRepPrimAPI_MakeBox(gp_Pnt(-hx + t, -hy + t, dims.height - 1),
+                                          gp_Pnt(hx - t, hy - t, dims.height + step + 1))
+                          .Shape())
+          .Shape();
+  // One face per plane: the ring's inner faces continue the inner walls.
+  ShapeUpgrade_UnifySameDomain unify(BRepAlgoAPI_Fuse(stage_test::BoxShell(dims), ring).Shape());
+  unify.Build();
+  auto staged = stage_test::RunStages(unify.Shape());
+  ASSERT_TRUE(staged.ok()) << staged.status();
+  const StagedPart& s = **staged;
+  EXPECT_EQ(s.PartTransition(), TransitionType::kStep)
+      << "got " << TransitionTypeName(s.PartTransition());
+  int levels = 0, risers = 0;
+  for (int f = 0; f < s.FaceCount(); ++f) {
+    const FaceInfo& fi = s.model->face(f);
+    const Vec3& n = fi.primary.normal;
+    if (n.z > 0.99 && fi.centroid.z > dims.height - 1e-6) {
+      ++levels;
+      EXPECT_TRUE(FlaggedTransition(s, f)) << "rim level face " << f << " z " << fi.centroid.z;
+    } else if (std::abs(n.z) < 1e-6 && fi.box.min.z > dims.height - 1e-6) {
+      // A vertical face wholly above the lower level: a riser (it faces away from the
+      // cavity, across the lower level).
+      ++risers;
+      EXPECT_TRUE(FlaggedTransition(s, f)) << "riser face " << f;
+    } else if (std::abs(n.z) < 1e-6 &&
+               stage_test::BoxShellFaceType(*s.model, f, dims) == FaceType::kOuterWall) {
+      EXPECT_FALSE(FlaggedTransition(s, f)) << "outer wall face " << f;
+    }
+  }
+  EXPECT_EQ(levels, 2);
+  EXPECT_EQ(risers, 4);
+}
+
+}  // namespace
+}  // namespace shellseg
