@@ -1,7 +1,8 @@
 // shellseg-bench-after-load: the issue-5 "recognition after load" figure of a few parts,
 // quickly and with CPU time per stage, for profiling work on one stage at a time.
 //
-//   shellseg-bench-after-load [--reps=N] [--rays] [--grid=FACES]... [FILE.step]...
+//   shellseg-bench-after-load [--reps=N] [--rays] [--grid=FACES]... [--results=OUT]
+//                             [FILE.step]...
 //
 // Each solid (>= 20 faces) is recognised once to mesh it, then N times more with its
 // triangulation kept (BRepMesh may still re-mesh; tessellation is not part of the
@@ -12,6 +13,11 @@
 // scene build, and the recognizer's kind of rays (every face sample along its normal,
 // +Z, -Z and its nearest axis) traced through it, minimum over the runs. Run it pinned to
 // one core (`taskset -c 1`) as run_benchmarks.sh does; the full suite is shellseg-bench.
+// --results=OUT writes every part's full answer (per-face type, side, fillet, hole and
+// group, the part's types, parting line, groups, holes, opening direction) to OUT, one
+// block per part, so that a speed-only change can be shown to leave results unchanged
+// with `diff` of two runs (the runs recognise each part N + 1 times; the last is written,
+// after checking that every run of the part gave the same answer).
 #include <time.h>
 
 #include <algorithm>
@@ -29,7 +35,10 @@
 #include "absl/strings/match.h"
 #include "absl/strings/numbers.h"
 #include "absl/strings/str_cat.h"
+#include "absl/strings/str_format.h"
+#include "absl/strings/str_join.h"
 #include "core/face_rays.h"
+#include "core/face_type.h"
 #include "core/model.h"
 #include "core/params.h"
 #include "core/ray_caster.h"
@@ -87,6 +96,34 @@ void TimeRays(const Part& part, const Params& params, int reps) {
               1e6 * best_trace / std::max<size_t>(1, rays.size()), hit_count);
 }
 
+// Everything a client gets back about the part's faces, as text (no timings).
+std::string ResultText(const std::string& name, const Recognition& r) {
+  std::string out = absl::StrFormat(
+      "%s faces=%d edges=%d transition=%s bottom=%d wall=%d opening=%.6f,%.6f,%.6f auto=%d "
+      "confidence=%.6f parting=%s closed=%d\n",
+      name, r.face_count, r.edge_count, TransitionTypeName(r.transition),
+      static_cast<int>(r.outer_bottom), static_cast<int>(r.outer_wall), r.opening_direction.x,
+      r.opening_direction.y, r.opening_direction.z, r.opening_direction_auto ? 1 : 0,
+      r.opening_direction_confidence, absl::StrJoin(r.parting_line, ","),
+      r.parting_line_closed ? 1 : 0);
+  for (const FaceResult& f : r.faces) {
+    absl::StrAppendFormat(&out, "  face %d %s side=%d fillet=%d hole=%d group=%d\n", f.index,
+                          FaceTypeName(f.type), static_cast<int>(f.side), f.is_fillet ? 1 : 0,
+                          f.hole_id, f.protrusion_group_id);
+  }
+  for (const ProtrusionGroup& g : r.protrusion_groups) {
+    absl::StrAppendFormat(&out, "  group %d side=%d faces=%s contour=%s\n", g.id,
+                          static_cast<int>(g.side), absl::StrJoin(g.faces, ","),
+                          absl::StrJoin(g.contour_edges, ","));
+  }
+  for (const HoleResult& h : r.holes) {
+    absl::StrAppendFormat(&out, "  hole %d through=%d faces=%s across=%d\n", h.id,
+                          h.through ? 1 : 0, absl::StrJoin(h.faces, ","), h.across_faces ? 1 : 0);
+  }
+  for (const std::string& w : r.warnings) absl::StrAppend(&out, "  warning ", w, "\n");
+  return out;
+}
+
 double ProcessCpuMs() {
   timespec ts{};
   clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
@@ -96,6 +133,7 @@ double ProcessCpuMs() {
 int Run(int argc, char** argv) {
   int reps = 10;
   bool rays = false;
+  std::string results_path;
   std::vector<int> grids;
   std::vector<std::string> paths;
   for (int i = 1; i < argc; ++i) {
@@ -106,6 +144,8 @@ int Run(int argc, char** argv) {
       reps = value;
     } else if (arg == "--rays") {
       rays = true;
+    } else if (absl::StartsWith(arg, "--results=") && arg.size() > 10) {
+      results_path = arg.substr(10);
     } else if (absl::StartsWith(arg, "--grid=") && absl::SimpleAtoi(arg.substr(7), &value) &&
                value >= 20) {
       grids.push_back(value);
@@ -113,7 +153,7 @@ int Run(int argc, char** argv) {
       paths.push_back(arg);
     } else {
       std::cerr << "usage: shellseg-bench-after-load [--reps=N] [--rays] [--grid=FACES]... "
-                   "[FILE.step]...\n";
+                   "[--results=OUT] [FILE.step]...\n";
       return 2;
     }
   }
@@ -136,6 +176,14 @@ int Run(int argc, char** argv) {
     bytes << in.rdbuf();
     files.push_back({path, "file", bytes.str()});
   }
+  std::ofstream results;
+  if (!results_path.empty()) {
+    results.open(results_path);
+    if (!results) {
+      std::cerr << "cannot write " << results_path << "\n";
+      return 1;
+    }
+  }
   const Params params;
   for (const BenchFile& file : files) {
     absl::StatusOr<LoadedStep> loaded = LoadStep(file.step);
@@ -145,10 +193,13 @@ int Run(int argc, char** argv) {
     }
     for (const Part& part : loaded->parts) {
       if (part.face_count < 20) continue;
-      if (absl::StatusOr<Recognition> first = Recognize(part, params); !first.ok()) {
+      const std::string part_name = absl::StrCat(file.name, "#", part.solid_index);
+      absl::StatusOr<Recognition> first = Recognize(part, params);
+      if (!first.ok()) {
         std::cerr << file.name << ": " << first.status() << "\n";
         return 1;
       }
+      const std::string first_text = ResultText(part_name, *first);
       std::vector<std::string> order;
       std::map<std::string, double> best_wall, best_scaled;
       double best_after_load_wall = std::numeric_limits<double>::max();
@@ -163,6 +214,10 @@ int Run(int argc, char** argv) {
                 .count();
         if (!result.ok()) {
           std::cerr << file.name << ": " << result.status() << "\n";
+          return 1;
+        }
+        if (results.is_open() && ResultText(part_name, *result) != first_text) {
+          std::cerr << part_name << ": run " << r + 2 << " answered differently from run 1\n";
           return 1;
         }
         const double share = wall > 0 ? std::min(1.0, cpu / wall) : 1.0;
@@ -188,6 +243,7 @@ int Run(int argc, char** argv) {
         std::printf("  %-18s %9.2f %11.2f\n", stage.c_str(), best_wall[stage],
                     best_scaled[stage]);
       }
+      if (results.is_open()) results << first_text;
       if (rays) TimeRays(part, params, reps);
     }
   }
