@@ -486,10 +486,17 @@ class ModelBuilder {
   }
 
   struct Candidate {
-    double u, v;   // parameters of a triangle's centroid
+    double u, v;   // parameters of a triangle's centroid (NaN: not known yet)
     Vec3 point;    // the triangle centroid (on the mesh)
     double area;
     Vec3 a, b, c;  // the triangle's corners
+    // Where the projection of `point` onto the surface starts (NaN: no guess): for a
+    // piece of a cut triangle, the parent's corner parameters interpolated at the
+    // piece's centroid.
+    double guess_u = std::nan(""), guess_v = std::nan("");
+    // Parameters of the corners a, b, c (meshed triangles with UV nodes).
+    double ua = 0, va = 0, ub = 0, vb = 0, uc = 0, vc = 0;
+    bool has_corner_uv = false;
   };
 
   // Whether p (in the triangle's plane, up to tol) lies inside the triangle.
@@ -540,6 +547,10 @@ class ModelBuilder {
         const gp_Pnt2d ua = tri->UVNode(a), ub = tri->UVNode(b), uc = tri->UVNode(c);
         cand.u = (ua.X() + ub.X() + uc.X()) / 3.0;
         cand.v = (ua.Y() + ub.Y() + uc.Y()) / 3.0;
+        cand.ua = ua.X(), cand.va = ua.Y();
+        cand.ub = ub.X(), cand.vb = ub.Y();
+        cand.uc = uc.X(), cand.vc = uc.Y();
+        cand.has_corner_uv = true;
       } else {
         cand.u = cand.v = std::nan("");
       }
@@ -557,8 +568,9 @@ class ModelBuilder {
   static std::vector<Candidate> Refined(const std::vector<Candidate>& cands, double max_area) {
     if (!(max_area > 0) || cands.size() >= 512) return cands;
     std::vector<Candidate> out;
+    // (s, t): the piece's centroid as t.a + s (t.b - t.a) + t (t.c - t.a).
     auto piece = [](const Candidate& t, const Vec3& a, const Vec3& b, const Vec3& c,
-                    double area) {
+                    double area, double s, double r) {
       Candidate p = t;
       p.a = a;
       p.b = b;
@@ -566,6 +578,11 @@ class ModelBuilder {
       p.point = (a + b + c) * (1.0 / 3.0);
       p.area = area;
       p.u = p.v = std::nan("");
+      p.has_corner_uv = false;
+      if (t.has_corner_uv) {
+        p.guess_u = t.ua + (t.ub - t.ua) * s + (t.uc - t.ua) * r;
+        p.guess_v = t.va + (t.vb - t.va) * s + (t.vc - t.va) * r;
+      }
       return p;
     };
     for (const Candidate& t : cands) {
@@ -582,8 +599,12 @@ class ModelBuilder {
       for (int i = 0; i < k; ++i) {
         for (int j = 0; i + j < k; ++j) {
           const Vec3 o = t.a + du * i + dv * j;
-          out.push_back(piece(t, o, o + du, o + dv, area));  // upright piece
-          if (i + j + 1 < k) out.push_back(piece(t, o + du, o + du + dv, o + dv, area));
+          // upright piece
+          out.push_back(piece(t, o, o + du, o + dv, area, (i + 1.0 / 3) / k, (j + 1.0 / 3) / k));
+          if (i + j + 1 < k) {
+            out.push_back(piece(t, o + du, o + du + dv, o + dv, area, (i + 2.0 / 3) / k,
+                                (j + 2.0 / 3) / k));
+          }
         }
       }
     }
@@ -599,17 +620,25 @@ class ModelBuilder {
     const double tol = 1e-7 * diag_ + BRep_Tool::Tolerance(face);
     Handle(ShapeAnalysis_Surface) sas;
     TopLoc_Location loc;
-    auto uv_of = [&](const Vec3& p) {
+    // Parameters of the surface point nearest to c.point.
+    auto uv_of = [&](const Candidate& c) {
       // The surface in the face's own frame (the two-argument BRep_Tool::Surface; the
       // one-argument form returns it already moved by the location), the point taken there.
       if (sas.IsNull()) sas = new ShapeAnalysis_Surface(BRep_Tool::Surface(face, loc));
-      gp_Pnt q(p.x, p.y, p.z);
+      gp_Pnt q(c.point.x, c.point.y, c.point.z);
       if (!loc.IsIdentity()) q.Transform(loc.Transformation().Inverted());
+      // From a start inside the piece's parent triangle, Newton's method finds the foot
+      // point directly (NextValueOfUV falls back to ValueOfUV where it fails, and analytic
+      // surfaces are inverted exactly either way); ValueOfUV alone first samples the
+      // whole surface on a grid, which was 85% of the face database on B-spline parts.
+      if (!std::isnan(c.guess_u) && !std::isnan(c.guess_v)) {
+        return sas->NextValueOfUV(gp_Pnt2d(c.guess_u, c.guess_v), q, tol);
+      }
       return sas->ValueOfUV(q, tol);
     };
     for (Candidate& c : cands) {
       if (std::isnan(c.u)) {
-        const gp_Pnt2d uv = uv_of(c.point);
+        const gp_Pnt2d uv = uv_of(c);
         c.u = uv.X();
         c.v = uv.Y();
       }
@@ -645,7 +674,7 @@ class ModelBuilder {
       Vec3 n;
       double u = c.u, v = c.v;
       if (std::isnan(u)) {
-        const gp_Pnt2d uv = uv_of(c.point);
+        const gp_Pnt2d uv = uv_of(c);
         u = uv.X();
         v = uv.Y();
       }
