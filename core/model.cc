@@ -88,6 +88,11 @@ bool OutwardNormal(const BRepAdaptor_Surface& surf, bool reversed, double u, dou
   return true;
 }
 
+double SquaredDistance(const Vec3& a, const Vec3& b) {
+  const Vec3 d = a - b;
+  return d.Dot(d);
+}
+
 FaceSample MakeSample(const gp_Pnt& p, const Vec3& n, double weight) {
   FaceSample s;
   s.point = ToVec(p);
@@ -688,7 +693,7 @@ class ModelBuilder {
       int best = -1;
       double best_d = std::numeric_limits<double>::max();
       for (int i = 0; i < static_cast<int>(cands.size()); ++i) {
-        const double d = (cands[i].point - info->centroid).Norm();
+        const double d = SquaredDistance(cands[i].point, info->centroid);
         if (cands[i].area > 0 && d < best_d) best_d = d, best = i;
       }
       if (best < 0) best = 0;
@@ -705,8 +710,11 @@ class ModelBuilder {
     // nearly all the area (votes resting on one point).
     const int want = std::max(1, params_.samples_per_face);
     const std::vector<Candidate> spread = Refined(cands, total_area / (8.0 * want));
+    // Squared distances throughout: the same nearest and farthest choices as distances
+    // (the square root is monotonic) without a square root per triangle and centre.
     std::vector<double> dist(spread.size());
-    for (size_t i = 0; i < spread.size(); ++i) dist[i] = (spread[i].point - seed_point).Norm();
+    for (size_t i = 0; i < spread.size(); ++i) dist[i] = SquaredDistance(spread[i].point, seed_point);
+    const double min_spread = 1e-6 * diag_;
     std::vector<Vec3> centres = {seed_point};
     while (static_cast<int>(centres.size()) < want) {
       int far = -1;
@@ -714,11 +722,11 @@ class ModelBuilder {
       for (size_t i = 0; i < spread.size(); ++i) {
         if (spread[i].area > 0 && dist[i] > far_d) far_d = dist[i], far = static_cast<int>(i);
       }
-      if (far < 0 || far_d < 1e-6 * diag_) break;
+      if (far < 0 || far_d < min_spread * min_spread) break;
       chosen.push_back(far);
       centres.push_back(spread[far].point);
       for (size_t i = 0; i < spread.size(); ++i) {
-        dist[i] = std::min(dist[i], (spread[i].point - spread[far].point).Norm());
+        dist[i] = std::min(dist[i], SquaredDistance(spread[i].point, spread[far].point));
       }
     }
     // Two Lloyd steps: each centre but the primary moves to the piece nearest to the area
@@ -728,7 +736,7 @@ class ModelBuilder {
       int best = 0;
       double best_d = std::numeric_limits<double>::max();
       for (size_t k = 0; k < centres.size(); ++k) {
-        const double d = (p - centres[k]).Norm();
+        const double d = SquaredDistance(p, centres[k]);
         if (d < best_d) best_d = d, best = static_cast<int>(k);
       }
       return best;
@@ -747,7 +755,7 @@ class ModelBuilder {
         int best = chosen[k - 1];
         double best_d = std::numeric_limits<double>::max();
         for (size_t i = 0; i < spread.size(); ++i) {
-          const double d = (spread[i].point - target).Norm();
+          const double d = SquaredDistance(spread[i].point, target);
           if (spread[i].area > 0 && d < best_d) best_d = d, best = static_cast<int>(i);
         }
         chosen[k - 1] = best;
@@ -760,7 +768,7 @@ class ModelBuilder {
       int best = 0;
       double best_d = std::numeric_limits<double>::max();
       for (size_t k = 0; k < centres.size(); ++k) {
-        const double d = (c.point - centres[k]).Norm();
+        const double d = SquaredDistance(c.point, centres[k]);
         if (d < best_d) best_d = d, best = static_cast<int>(k);
       }
       share[best] += c.area;
