@@ -54,15 +54,20 @@ constexpr double kStartOffsetUlps = 16.0;
 // BVH quality. A part is traced with only ~20 rays per face, so the build dominates:
 // on one build thread (embree_device.cc), 1000-face parts (40k-49k triangles, 17k-19k
 // rays), thread CPU ms build + trace: MEDIUM (binned SAH) 11.0 + 5.9 and 17.1 + 8.4,
-// LOW (Morton) 2.5 + 8.2 and 3.3 + 9.7. LOW is not used: after a LOW commit on the
-// calling thread, OCCT code run later on that thread misbehaves (BRepMesh_IncrementalMesh
-// of a fresh shape throws "initParameters : invalid parameter value"; recognition
-// results changed between runs of the same sources), which points at floating-point
-// control state left behind by Embree 3.13's Morton builder. HIGH (spatial splits)
-// built 1.5-5x slower than MEDIUM for no consistent query gain. 8-wide packets were no
-// faster than single rays for these incoherent rays, so the batch forms loop
+// LOW (Morton) 2.5 + 8.2 and 3.3 + 9.7, so LOW. A first try of LOW (48bef08) was
+// reverted when a benchmark run saw OCCT's BRepMesh throw "initParameters : invalid
+// parameter value" afterwards, suspected to be floating-point state left by Embree; it
+// is not: the Morton build and the queries leave MXCSR's control bits and the x87
+// control word as they were, BRepMesh meshes a fresh shape the same after them
+// (ray_caster_test: BuildAndQueriesLeaveFloatingPointStateAndMeshingIntact), and the
+// EndToEnd benchmarks (OCCT's read + mesh after ours on the same thread) all pass.
+// A few rays in a thousand answer differently at ties (grazing, shared edges); the
+// recognition results were identical to MEDIUM's on every face of the labelled
+// families and the real corpus when this was chosen. HIGH (spatial
+// splits) built 1.5-5x slower than MEDIUM for no consistent query gain. 8-wide packets
+// were no faster than single rays for these incoherent rays, so the batch forms loop
 // rtcIntersect1.
-constexpr RTCBuildQuality kBuildQuality = RTC_BUILD_QUALITY_MEDIUM;
+constexpr RTCBuildQuality kBuildQuality = RTC_BUILD_QUALITY_LOW;
 
 // An own-face crossing inside the self-skip window.
 struct WindowCrossing {

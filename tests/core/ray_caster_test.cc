@@ -14,7 +14,15 @@
 #include <thread>
 #include <vector>
 
+#if defined(__x86_64__) || defined(__i386__)
+#include <xmmintrin.h>
+#endif
+
 #include <BRepAlgoAPI_Cut.hxx>
+#include <BRepBndLib.hxx>
+#include <BRepMesh_IncrementalMesh.hxx>
+#include <Bnd_Box.hxx>
+#include <Poly_Triangulation.hxx>
 #include <BRepBuilderAPI_MakeFace.hxx>
 #include <BRepBuilderAPI_MakePolygon.hxx>
 #include <BRepBuilderAPI_MakeVertex.hxx>
@@ -598,6 +606,64 @@ TEST(RayCasterOcctAgreementTest, RealPartsAgreeWithIntCurvesFace) {
     Built b = BuildAll(loaded->parts[0].shape);
     ASSERT_NE(b.caster, nullptr) << file;
     ExpectAgreement(file, *b.model, *b.caster, 500);
+  }
+}
+
+// The scene is built with Embree's Morton builder (RTC_BUILD_QUALITY_LOW). An earlier
+// run with it once saw OCCT's BRepMesh throw "initParameters : invalid parameter
+// value" afterwards on the same thread, suspected to be floating-point control state
+// left by Embree: the rounding, flush-to-zero, denormals-are-zero and exception-mask
+// bits of MXCSR and the x87 control word must be what they were before the build and
+// the queries, and a fresh shape must mesh afterwards exactly as before any Embree call.
+TEST(RayCasterTest, BuildAndQueriesLeaveFloatingPointStateAndMeshingIntact) {
+  const std::string bytes = ReadCorpusFile("freya-sensor-endcap-bottom-freecad.step");
+  ASSERT_FALSE(bytes.empty()) << "corpus file missing";
+  absl::StatusOr<LoadedStep> loaded = LoadStep(bytes);
+  ASSERT_TRUE(loaded.ok()) << loaded.status();
+  ASSERT_FALSE(loaded->parts.empty());
+  // What OCCT's own read + mesh baseline does with a solid (tests/bench/occt_baseline.cc).
+  auto mesh_fresh_copy = [] {
+    const TopoDS_Shape fresh = MakeShelledBox();
+    Bnd_Box box;
+    BRepBndLib::Add(fresh, box, /*useTriangulation=*/false);
+    const Params params;
+    BRepMesh_IncrementalMesh mesher(fresh, params.linear_deflection_rel * std::sqrt(box.SquareExtent()),
+                                    /*isRelative=*/false,
+                                    params.angular_deflection_deg * M_PI / 180.0,
+                                    /*isInParallel=*/false);
+    int triangles = 0;
+    for (TopExp_Explorer ex(fresh, TopAbs_FACE); ex.More(); ex.Next()) {
+      TopLoc_Location location;
+      const Handle(Poly_Triangulation) t = BRep_Tool::Triangulation(TopoDS::Face(ex.Current()), location);
+      if (!t.IsNull()) triangles += t->NbTriangles();
+    }
+    return triangles;
+  };
+  int triangles_before = 0;
+  ASSERT_NO_THROW(triangles_before = mesh_fresh_copy());
+  ASSERT_GT(triangles_before, 0);
+#if defined(__x86_64__) || defined(__i386__)
+  constexpr unsigned kMxcsrControlBits = 0xFFC0;  // bits 0-5 are sticky status flags
+  const unsigned mxcsr_before = _mm_getcsr() & kMxcsrControlBits;
+  unsigned short x87_before = 0;
+  asm volatile("fnstcw %0" : "=m"(x87_before));
+#endif
+  for (int round = 0; round < 3; ++round) {
+    Built b = BuildAll(loaded->parts[0].shape);
+    ASSERT_NE(b.caster, nullptr);
+    const std::vector<Ray> rays = RandomRays(*b.model, 500, 11 + round);
+    std::vector<RayHit> hits(rays.size());
+    b.caster->FirstHits(rays, absl::MakeSpan(hits));
+    EXPECT_GT(std::count_if(hits.begin(), hits.end(), [](const RayHit& h) { return h.hit(); }), 0);
+#if defined(__x86_64__) || defined(__i386__)
+    EXPECT_EQ(_mm_getcsr() & kMxcsrControlBits, mxcsr_before) << "round " << round;
+    unsigned short x87_after = 0;
+    asm volatile("fnstcw %0" : "=m"(x87_after));
+    EXPECT_EQ(x87_after, x87_before) << "round " << round;
+#endif
+    int triangles_after = 0;
+    EXPECT_NO_THROW(triangles_after = mesh_fresh_copy()) << "round " << round;
+    EXPECT_EQ(triangles_after, triangles_before) << "round " << round;
   }
 }
 
