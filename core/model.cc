@@ -495,11 +495,8 @@ class ModelBuilder {
     Vec3 point;    // the triangle centroid (on the mesh)
     double area;
     Vec3 a, b, c;  // the triangle's corners
-    // Where the projection of `point` onto the surface starts (NaN: no guess): for a
-    // piece of a cut triangle, the parent's corner parameters interpolated at the
-    // piece's centroid.
-    double guess_u = std::nan(""), guess_v = std::nan("");
-    // Parameters of the corners a, b, c (meshed triangles with UV nodes).
+    // Parameters of the corners a, b, c (meshed triangles with UV nodes): where the
+    // projection of a piece of the triangle starts.
     double ua = 0, va = 0, ub = 0, vb = 0, uc = 0, vc = 0;
     bool has_corner_uv = false;
   };
@@ -567,48 +564,50 @@ class ModelBuilder {
     return out;
   }
 
+  // A point the sample spread may choose: a triangle's centroid, or the centroid of one
+  // of the similar pieces a large triangle is cut into.
+  struct SpreadPoint {
+    Vec3 point;
+    double area;
+    int parent;        // index of the triangle's candidate
+    bool piece;        // a piece of the parent (false: the parent itself)
+    double s = 0, r = 0;  // a piece's centroid: parent.a + s (b - a) + r (c - a)
+  };
+
   // The candidates with every triangle larger than max_area cut into k x k similar
   // pieces (their centroids; parameters are projected when a piece is chosen). At most
   // 8 x 8 pieces per triangle and about 512 candidates per face.
-  static std::vector<Candidate> Refined(const std::vector<Candidate>& cands, double max_area) {
-    if (!(max_area > 0) || cands.size() >= 512) return cands;
-    std::vector<Candidate> out;
-    // (s, t): the piece's centroid as t.a + s (t.b - t.a) + t (t.c - t.a).
-    auto piece = [](const Candidate& t, const Vec3& a, const Vec3& b, const Vec3& c,
-                    double area, double s, double r) {
-      Candidate p = t;
-      p.a = a;
-      p.b = b;
-      p.c = c;
-      p.point = (a + b + c) * (1.0 / 3.0);
-      p.area = area;
-      p.u = p.v = std::nan("");
-      p.has_corner_uv = false;
-      if (t.has_corner_uv) {
-        p.guess_u = t.ua + (t.ub - t.ua) * s + (t.uc - t.ua) * r;
-        p.guess_v = t.va + (t.vb - t.va) * s + (t.vc - t.va) * r;
-      }
-      return p;
+  static std::vector<SpreadPoint> Refined(const std::vector<Candidate>& cands, double max_area) {
+    std::vector<SpreadPoint> out;
+    auto whole = [&](int t) {
+      out.push_back(SpreadPoint{cands[t].point, cands[t].area, t, false});
     };
-    for (const Candidate& t : cands) {
+    if (!(max_area > 0) || cands.size() >= 512) {
+      out.reserve(cands.size());
+      for (int t = 0; t < static_cast<int>(cands.size()); ++t) whole(t);
+      return out;
+    }
+    for (int ti = 0; ti < static_cast<int>(cands.size()); ++ti) {
+      const Candidate& t = cands[ti];
       int k = 1;
       if (t.area > max_area) {
         k = std::min(8, static_cast<int>(std::ceil(std::sqrt(t.area / max_area))));
       }
       if (k == 1 || out.size() + cands.size() > 512) {
-        out.push_back(t);
+        whole(ti);
         continue;
       }
       const Vec3 du = (t.b - t.a) * (1.0 / k), dv = (t.c - t.a) * (1.0 / k);
       const double area = t.area / (k * k);
+      auto piece = [&](const Vec3& a, const Vec3& b, const Vec3& c, double s, double r) {
+        out.push_back(SpreadPoint{(a + b + c) * (1.0 / 3.0), area, ti, true, s, r});
+      };
       for (int i = 0; i < k; ++i) {
         for (int j = 0; i + j < k; ++j) {
           const Vec3 o = t.a + du * i + dv * j;
-          // upright piece
-          out.push_back(piece(t, o, o + du, o + dv, area, (i + 1.0 / 3) / k, (j + 1.0 / 3) / k));
+          piece(o, o + du, o + dv, (i + 1.0 / 3) / k, (j + 1.0 / 3) / k);  // upright piece
           if (i + j + 1 < k) {
-            out.push_back(piece(t, o + du, o + du + dv, o + dv, area, (i + 2.0 / 3) / k,
-                                (j + 2.0 / 3) / k));
+            piece(o + du, o + du + dv, o + dv, (i + 2.0 / 3) / k, (j + 2.0 / 3) / k);
           }
         }
       }
@@ -625,25 +624,24 @@ class ModelBuilder {
     const double tol = 1e-7 * diag_ + BRep_Tool::Tolerance(face);
     Handle(ShapeAnalysis_Surface) sas;
     TopLoc_Location loc;
-    // Parameters of the surface point nearest to c.point.
-    auto uv_of = [&](const Candidate& c) {
+    // Parameters of the surface point nearest to p; `guess` (if not null) is a start
+    // near the answer.
+    auto uv_of = [&](const Vec3& p, const gp_Pnt2d* guess) {
       // The surface in the face's own frame (the two-argument BRep_Tool::Surface; the
       // one-argument form returns it already moved by the location), the point taken there.
       if (sas.IsNull()) sas = new ShapeAnalysis_Surface(BRep_Tool::Surface(face, loc));
-      gp_Pnt q(c.point.x, c.point.y, c.point.z);
+      gp_Pnt q(p.x, p.y, p.z);
       if (!loc.IsIdentity()) q.Transform(loc.Transformation().Inverted());
       // From a start inside the piece's parent triangle, Newton's method finds the foot
       // point directly (NextValueOfUV falls back to ValueOfUV where it fails, and analytic
       // surfaces are inverted exactly either way); ValueOfUV alone first samples the
       // whole surface on a grid, which was 85% of the face database on B-spline parts.
-      if (!std::isnan(c.guess_u) && !std::isnan(c.guess_v)) {
-        return sas->NextValueOfUV(gp_Pnt2d(c.guess_u, c.guess_v), q, tol);
-      }
+      if (guess != nullptr) return sas->NextValueOfUV(*guess, q, tol);
       return sas->ValueOfUV(q, tol);
     };
     for (Candidate& c : cands) {
       if (std::isnan(c.u)) {
-        const gp_Pnt2d uv = uv_of(c);
+        const gp_Pnt2d uv = uv_of(c.point, nullptr);
         c.u = uv.X();
         c.v = uv.Y();
       }
@@ -674,20 +672,29 @@ class ModelBuilder {
     }
     double total_area = 0;
     for (const Candidate& c : cands) total_area += c.area;
-    auto sample_at = [&](const Candidate& c, double weight, FaceSample* s) {
+    auto sample_at = [&](double u, double v, double weight, FaceSample* s) {
       gp_Pnt p;
       Vec3 n;
-      double u = c.u, v = c.v;
-      if (std::isnan(u)) {
-        const gp_Pnt2d uv = uv_of(c);
-        u = uv.X();
-        v = uv.Y();
-      }
       if (!OutwardNormal(surf, reversed, u, v, &p, &n)) return false;
       *s = MakeSample(p, n, weight);
       return true;
     };
-    std::vector<int> chosen;  // candidate index of every centre after the first
+    // A chosen spread point: its parent's parameters, or a piece's projected from the
+    // parent's corner parameters interpolated at it.
+    auto sample_at_spread = [&](const SpreadPoint& sp, double weight, FaceSample* s) {
+      const Candidate& t = cands[sp.parent];
+      if (!sp.piece) return sample_at(t.u, t.v, weight, s);
+      gp_Pnt2d uv;
+      if (t.has_corner_uv) {
+        const gp_Pnt2d guess(t.ua + (t.ub - t.ua) * sp.s + (t.uc - t.ua) * sp.r,
+                             t.va + (t.vb - t.va) * sp.s + (t.vc - t.va) * sp.r);
+        uv = uv_of(sp.point, &guess);
+      } else {
+        uv = uv_of(sp.point, nullptr);
+      }
+      return sample_at(uv.X(), uv.Y(), weight, s);
+    };
+    std::vector<int> chosen;  // spread index of every centre after the first
     Vec3 seed_point = info->centroid;
     if (!have_primary) {
       int best = -1;
@@ -697,7 +704,7 @@ class ModelBuilder {
         if (cands[i].area > 0 && d < best_d) best_d = d, best = i;
       }
       if (best < 0) best = 0;
-      if (sample_at(cands[best], 1.0, &info->primary)) {
+      if (sample_at(cands[best].u, cands[best].v, 1.0, &info->primary)) {
         FillCurvature(surf, cands[best].u, cands[best].v, info);
         have_primary = true;
         seed_point = cands[best].point;
@@ -709,77 +716,87 @@ class ModelBuilder {
     // the spread would pick the slivers at the corners and the centre sample would carry
     // nearly all the area (votes resting on one point).
     const int want = std::max(1, params_.samples_per_face);
-    const std::vector<Candidate> spread = Refined(cands, total_area / (8.0 * want));
+    const std::vector<SpreadPoint> spread = Refined(cands, total_area / (8.0 * want));
+    const size_t n = spread.size();
     // Squared distances throughout: the same nearest and farthest choices as distances
     // (the square root is monotonic) without a square root per triangle and centre.
-    std::vector<double> dist(spread.size());
-    for (size_t i = 0; i < spread.size(); ++i) dist[i] = SquaredDistance(spread[i].point, seed_point);
+    // Each pass over the points also finds the farthest one for the next centre.
+    std::vector<double> dist(n);
+    int far = -1;
+    double far_d = 0;
+    for (size_t i = 0; i < n; ++i) {
+      dist[i] = SquaredDistance(spread[i].point, seed_point);
+      if (spread[i].area > 0 && dist[i] > far_d) far_d = dist[i], far = static_cast<int>(i);
+    }
     const double min_spread = 1e-6 * diag_;
     std::vector<Vec3> centres = {seed_point};
     while (static_cast<int>(centres.size()) < want) {
-      int far = -1;
-      double far_d = 0;
-      for (size_t i = 0; i < spread.size(); ++i) {
+      if (far < 0 || far_d < min_spread * min_spread) break;
+      const Vec3 centre = spread[far].point;
+      chosen.push_back(far);
+      centres.push_back(centre);
+      far = -1;
+      far_d = 0;
+      for (size_t i = 0; i < n; ++i) {
+        dist[i] = std::min(dist[i], SquaredDistance(spread[i].point, centre));
         if (spread[i].area > 0 && dist[i] > far_d) far_d = dist[i], far = static_cast<int>(i);
       }
-      if (far < 0 || far_d < min_spread * min_spread) break;
-      chosen.push_back(far);
-      centres.push_back(spread[far].point);
-      for (size_t i = 0; i < spread.size(); ++i) {
-        dist[i] = std::min(dist[i], SquaredDistance(spread[i].point, spread[far].point));
-      }
     }
-    // Two Lloyd steps: each centre but the primary moves to the piece nearest to the area
-    // centroid of the pieces it stands for, so samples sit inside their share of the face
-    // rather than at its rim (where rays graze the neighbours).
+    const size_t kc = centres.size();
     auto nearest_centre = [&](const Vec3& p) {
       int best = 0;
       double best_d = std::numeric_limits<double>::max();
-      for (size_t k = 0; k < centres.size(); ++k) {
+      for (size_t k = 0; k < kc; ++k) {
         const double d = SquaredDistance(p, centres[k]);
         if (d < best_d) best_d = d, best = static_cast<int>(k);
       }
       return best;
     };
-    for (int step = 0; step < 2 && centres.size() > 1; ++step) {
-      std::vector<Vec3> sum(centres.size());
-      std::vector<double> mass(centres.size(), 0.0);
-      for (const Candidate& c : spread) {
+    // Two Lloyd steps: each centre but the primary moves to the piece nearest to the area
+    // centroid of the pieces it stands for, so samples sit inside their share of the face
+    // rather than at its rim (where rays graze the neighbours). The targets are fixed
+    // within a step, so one pass finds the nearest piece to each of them.
+    std::vector<Vec3> sum(kc), target(kc);
+    std::vector<double> mass(kc), best_d(kc);
+    std::vector<int> best(kc);
+    std::vector<size_t> moving;
+    for (int step = 0; step < 2 && kc > 1; ++step) {
+      std::fill(sum.begin(), sum.end(), Vec3{});
+      std::fill(mass.begin(), mass.end(), 0.0);
+      for (const SpreadPoint& c : spread) {
         const int k = nearest_centre(c.point);
         sum[k] = sum[k] + c.point * c.area;
         mass[k] += c.area;
       }
-      for (size_t k = 1; k < centres.size(); ++k) {
+      moving.clear();
+      for (size_t k = 1; k < kc; ++k) {
         if (mass[k] <= 0) continue;
-        const Vec3 target = sum[k] * (1.0 / mass[k]);
-        int best = chosen[k - 1];
-        double best_d = std::numeric_limits<double>::max();
-        for (size_t i = 0; i < spread.size(); ++i) {
-          const double d = SquaredDistance(spread[i].point, target);
-          if (spread[i].area > 0 && d < best_d) best_d = d, best = static_cast<int>(i);
+        target[k] = sum[k] * (1.0 / mass[k]);
+        best[k] = chosen[k - 1];
+        best_d[k] = std::numeric_limits<double>::max();
+        moving.push_back(k);
+      }
+      for (size_t i = 0; i < n; ++i) {
+        if (!(spread[i].area > 0)) continue;
+        for (size_t k : moving) {
+          const double d = SquaredDistance(spread[i].point, target[k]);
+          if (d < best_d[k]) best_d[k] = d, best[k] = static_cast<int>(i);
         }
-        chosen[k - 1] = best;
-        centres[k] = spread[best].point;
+      }
+      for (size_t k : moving) {
+        chosen[k - 1] = best[k];
+        centres[k] = spread[best[k]].point;
       }
     }
     // Area share of each centre (nearest-centre assignment of triangles).
-    std::vector<double> share(centres.size(), 0.0);
-    for (const Candidate& c : spread) {
-      int best = 0;
-      double best_d = std::numeric_limits<double>::max();
-      for (size_t k = 0; k < centres.size(); ++k) {
-        const double d = SquaredDistance(c.point, centres[k]);
-        if (d < best_d) best_d = d, best = static_cast<int>(k);
-      }
-      share[best] += c.area;
-    }
+    std::vector<double> share(kc, 0.0);
+    for (const SpreadPoint& c : spread) share[nearest_centre(c.point)] += c.area;
     const double denom = total_area > 0 ? total_area : 1.0;
     info->primary.weight = share[0] / denom;
     info->samples.push_back(info->primary);
-    for (size_t k = 1; k < centres.size(); ++k) {
-      const int ci = chosen[k - 1];
+    for (size_t k = 1; k < kc; ++k) {
       FaceSample s;
-      if (sample_at(spread[ci], share[k] / denom, &s)) info->samples.push_back(s);
+      if (sample_at_spread(spread[chosen[k - 1]], share[k] / denom, &s)) info->samples.push_back(s);
     }
   }
 
