@@ -303,6 +303,13 @@ class HoleFinder {
       }
       const Vec3 own = fi.axis_dir.Normalized();
       if (std::abs(own.Dot(r.axis)) < std::cos(kCoaxialMaxAngleDeg * M_PI / 180)) continue;
+      // Standing in the region: on (about) its axis. The inner wall of an arc-shaped
+      // slot bulges towards the slot too, but round the part's centre, far off the
+      // slot's own axis.
+      if (DistanceToLine(fi.axis_origin, r.center, r.axis) >
+          kCoaxialOffsetShare * r.radius + 1e-6 * model_.Diagonal()) {
+        continue;
+      }
       double out = 0, total = 0;
       for (const FaceSample& smp : fi.samples) {
         const Vec3 d = smp.point - fi.axis_origin;
