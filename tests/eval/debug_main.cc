@@ -106,8 +106,9 @@ int main(int argc, char** argv) {
       for (FaceType t : part->faces[f].accepted) label += std::string(FaceTypeName(t)) + " ";
     }
     std::cout << absl::StrFormat(
-        "%3d %-8s r=%5.2f th=%6.1f z=%7.2f cand=%-5s%s side=%-4s %-3s got=%-16s want=%-18s %s\n", f,
-        SurfaceKindName(fi.surface), fi.radius, fi.primary.theta_deg, fi.centroid.z,
+        "%3d %-8s r=%5.2f th=%6.1f z=%7.2f a=%8.1f cand=%-5s%s side=%-4s %-3s got=%-16s want=%-18s "
+        "%s\n",
+        f, SurfaceKindName(fi.surface), fi.radius, fi.primary.theta_deg, fi.centroid.z, fi.area,
         cand[static_cast<int>(sep.candidate[f])], sep.marked[f] ? "*" : " ",
         side[static_cast<int>(sep.side[f])], fillets.IsFillet(f) ? "F" : "",
         type, label,
