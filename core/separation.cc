@@ -279,8 +279,11 @@ std::vector<bool> CandidateTransitionEdges(const StageContext& ctx,
       } else if (cand[g] == Candidate::kWall) {
         if (convex) {
           te[e] = true;  // (2)
-        } else if (ctx.IsFillet(f) || ctx.IsFillet(g)) {
-          te[e] = true;  // (3)
+        } else if (ctx.IsFillet(f) || ctx.IsFillet(g) ||
+                   ei.convexity == EdgeConvexity::kSmooth) {
+          // (3) fillets, and tangent joins without one: a blend too large for a
+          // fillet (r > r_max), or a face running on into the wall tangentially.
+          te[e] = true;
         } else if (ei.convexity == EdgeConvexity::kConcave) {
           // (4) Flood the candidate walls behind g up to convex edges; the boundary
           // of that region is where inner meets outer.

@@ -17,6 +17,11 @@ std::set<int> SimpleTransitionFaces(const StageContext& ctx, const SeparationRes
                                     const std::vector<int>& g_dtr,
                                     const std::vector<bool>& on_parting_line) {
   std::set<int> t(g_dtr.begin(), g_dtr.end());
+  // The rim behind an outer rim fillet lies at the rim's height: a floor deep below the
+  // parting line's top that a floor fillet running out at an open side touches is not it.
+  double pl_top = -std::numeric_limits<double>::infinity();
+  for (int e : sep.parting_line) pl_top = std::max(pl_top, ctx.edge(e).midpoint.z);
+  const double deep_below = pl_top - 0.25 * ctx.model.box().Size().z;
   bool grown = true;
   while (grown) {
     grown = false;
@@ -34,7 +39,7 @@ std::set<int> SimpleTransitionFaces(const StageContext& ctx, const SeparationRes
         } else if (ctx.IsFillet(f) && on_parting_line[f] &&
                    ctx.Theta(g) <= ctx.params.inclined_angle_deg &&
                    AnyEdgeBetween(ctx.model, f, g, EdgeConvexity::kSmooth)) {
-          add = true;  // rim face behind the outer rim fillet
+          add = ctx.face(g).box.max.z > deep_below;  // rim face behind the outer rim fillet
         }
         if (add) {
           t.insert(g);
@@ -212,7 +217,7 @@ bool DetectOpenStep(const StageContext& ctx, const SeparationResult& sep,
 // within d_w of the parting line's height. The inner walls (tall) bound it. The ridge
 // and step types are read off the cross-section this zone describes (4.2.2, 4.2.3).
 std::set<int> RimZone(const StageContext& ctx, const SeparationResult& sep,
-                      const std::vector<int>& g_dtr) {
+                      const std::vector<int>& g_dtr, const std::vector<bool>& exposed_floor) {
   // d_w bounds the rim's features in millimetres; on a shallow part (a knob, a lid)
   // that reaches down to the floor, so the zone is also held to a quarter of the part's
   // height, never less than one and a half wall thicknesses (a rim riser or ridge is
@@ -267,15 +272,23 @@ std::set<int> RimZone(const StageContext& ctx, const SeparationResult& sep,
   const double across = ctx.params.ridge_max_width_mm;
   // Memoised: a face is met from each zone face next to it.
   std::vector<signed char> near(ctx.FaceCount(), -1);
+  // A rim feature lies along the parting line as a whole: most of its samples within a
+  // ridge width of it, none far off. A tray's floor reaches the parting line only at its
+  // edges.
   auto near_parting_line = [&](int f) {
     if (near[f] < 0) {
-      near[f] = 0;
-      for (const FaceSample& smp : ctx.face(f).samples) {
-        if (plan_distance(smp.point) <= across) {
-          near[f] = 1;
-          break;
-        }
+      int close = 0;
+      double farthest = 0;
+      const std::vector<FaceSample>& samples = ctx.face(f).samples;
+      for (const FaceSample& smp : samples) {
+        const double d = plan_distance(smp.point);
+        close += d <= across ? 1 : 0;
+        farthest = std::max(farthest, d);
       }
+      near[f] = (2 * close >= static_cast<int>(samples.size()) && close > 0 &&
+                 farthest <= 3 * across)
+                    ? 1
+                    : 0;
     }
     return near[f] == 1;
   };
@@ -285,7 +298,7 @@ std::set<int> RimZone(const StageContext& ctx, const SeparationResult& sep,
     const int f = stack.back();
     stack.pop_back();
     for (int n : ctx.face(f).adjacent) {
-      if (zone.count(n) || !IsInner(sep, n) || ctx.IsThroughHole(n)) continue;
+      if (zone.count(n) || !IsInner(sep, n) || ctx.IsThroughHole(n) || exposed_floor[n]) continue;
       const Box3& b = ctx.face(n).box;
       if (b.min.z < z_lo - d_w || b.max.z > z_hi + d_w) continue;
       if (!near_parting_line(n)) continue;
@@ -442,6 +455,7 @@ TransitionResult ClassifyTransition(const StageContext& ctx, const SeparationRes
   // be a transition face. A face deep below the rim that touches the parting line over a
   // small part of its boundary, or that reaches far from it, is the floor (or wall) the
   // opening exposes, not the rim.
+  std::vector<bool> exposed_floor(n, false);
   {
     double pl_top = -std::numeric_limits<double>::infinity();
     std::vector<double> pl_length(n, 0.0);
@@ -457,9 +471,20 @@ TransitionResult ClassifyTransition(const StageContext& ctx, const SeparationRes
     const double deep = 0.25 * ctx.model.box().Size().z;
     const std::vector<bool> was_on_pl = on_pl;
     for (int f = 0; f < n; ++f) {
-      if (!on_pl[f] || ctx.face(f).box.max.z > pl_top - deep) continue;
+      if (!on_pl[f]) continue;
       double perimeter = 0;
       for (int e : ctx.face(f).edges) perimeter += ctx.edge(e).length;
+      const bool reaches_far =
+          pl_length[f] > 0 && ctx.face(f).area / pl_length[f] > ctx.params.ridge_max_width_mm;
+      // The same holds for an inner wall at an open side: it meets the parting line only
+      // along its end (the end face of the wall is the transition), and reaches far.
+      if (ctx.face(f).box.max.z > pl_top - deep) {
+        if (reaches_far && pl_length[f] < 0.1 * perimeter &&
+            std::abs(ctx.Theta(f) - 90.0) <= ctx.params.inclined_angle_deg) {
+          on_pl[f] = false;
+        }
+        continue;
+      }
       bool floor_piece = false;
       for (int g : ctx.same_surface[f]) {
         const auto& adj = ctx.face(f).adjacent;
@@ -470,9 +495,10 @@ TransitionResult ClassifyTransition(const StageContext& ctx, const SeparationRes
       // sides, a card tray), the floor meets the outer skin along that whole side: the
       // floor reaches far from its parting-line edges (area over their length, a wall
       // thickness for a notch's floor, the floor's depth here).
-      const bool reaches_far =
-          pl_length[f] > 0 && ctx.face(f).area / pl_length[f] > ctx.params.ridge_max_width_mm;
-      if (pl_length[f] < 0.1 * perimeter || floor_piece || reaches_far) on_pl[f] = false;
+      if (pl_length[f] < 0.1 * perimeter || floor_piece || reaches_far) {
+        on_pl[f] = false;
+        exposed_floor[f] = true;  // nor part of the rim zone (a tray's floor at its open side)
+      }
     }
   }
   for (int f = 0; f < n; ++f) {
@@ -485,7 +511,7 @@ TransitionResult ClassifyTransition(const StageContext& ctx, const SeparationRes
   // that a rim whose outer fillet alone touches the parting line still shows its rim face.
   const std::set<int> simple = SimpleTransitionFaces(ctx, sep, r.g_dtr, on_pl);
   const std::vector<int> dtr(simple.begin(), simple.end());
-  const std::set<int> zone = RimZone(ctx, sep, dtr);
+  const std::set<int> zone = RimZone(ctx, sep, dtr, exposed_floor);
   r.notes.push_back(absl::StrCat("rim zone: ", zone.size(), " faces from ", dtr.size(),
                                  " on the parting line"));
   const RimSides sides = PairSides(ctx, zone, 3.0 * EstimateShellThickness(ctx, sep.side));

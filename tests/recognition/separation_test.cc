@@ -4,6 +4,12 @@
 // separation's own answers, read before any later stage runs.
 #include "core/separation.h"
 
+#include <BRepBndLib.hxx>
+#include <BRepFilletAPI_MakeFillet.hxx>
+#include <Bnd_Box.hxx>
+#include <TopExp_Explorer.hxx>
+#include <TopoDS.hxx>
+
 #include <set>
 #include <string>
 #include <vector>
@@ -120,6 +126,50 @@ TEST(SeparationOnBoxShell, SidesAndPartingLine) {
         << "edge " << e;
   }
   ExpectPartingLineJoinsInnerAndOuter(s);
+}
+
+// The box shell with its rim's outer edges rounded by a blend larger than r_max (here
+// r_max is set below the blend's radius, so no fillet is recognized): the rim meets the
+// round tangentially, and that join without a fillet must still bound the inner side
+// (4.1.3 (3)); otherwise the outer skin and the inner side make one group.
+TEST(SeparationOnBoxShell, RimRoundAboveRmaxStillSplitsInnerFromOuter) {
+  stage_test::BoxShellDims dims;
+  dims.thickness = 4;
+  const TopoDS_Shape box = stage_test::BoxShell(dims);
+  BRepFilletAPI_MakeFillet round(box);
+  for (TopExp_Explorer ex(box, TopAbs_EDGE); ex.More(); ex.Next()) {
+    // The rim's outer loop: edges at the top, on the outer skin's planes.
+    const TopoDS_Edge& e = TopoDS::Edge(ex.Current());
+    Bnd_Box b;
+    BRepBndLib::Add(e, b);
+    double x0, y0, z0, x1, y1, z1;
+    b.Get(x0, y0, z0, x1, y1, z1);
+    const bool top = z0 > dims.height - 1e-6;
+    const bool outer = std::max({std::abs(x0), std::abs(x1)}) > dims.length / 2 - 1e-6 &&
+                           std::abs(x1 - x0) < 1e-6 ||
+                       std::max({std::abs(y0), std::abs(y1)}) > dims.width / 2 - 1e-6 &&
+                           std::abs(y1 - y0) < 1e-6;
+    if (top && outer) round.Add(1.5, e);
+  }
+  const TopoDS_Shape part = round.Shape();
+  Params params;
+  params.fillet_max_radius_mm = 1.0;
+  auto staged = stage_test::RunStages(part, params);
+  ASSERT_TRUE(staged.ok()) << staged.status();
+  const StagedPart& s = **staged;
+  int rounds = 0;
+  for (int f = 0; f < s.FaceCount(); ++f) {
+    const std::optional<FaceType> type = stage_test::BoxShellFaceType(*s.model, f, dims);
+    if (!type.has_value()) {
+      ++rounds;  // the rim round's pieces (cylinders and corner patches): either side
+      EXPECT_FALSE(s.fillets.IsFillet(f)) << "face " << f << " is no fillet under r_max = 1";
+      continue;
+    }
+    EXPECT_EQ(s.sep.side[f], SideOf(*type)) << "face " << f << " (" << FaceTypeName(*type) << ")";
+  }
+  EXPECT_GE(rounds, 4);
+  EXPECT_FALSE(s.sep.parting_line.empty());
+  EXPECT_TRUE(s.sep.parting_line_closed);
 }
 
 // The box shell with a round hole through its bottom: the hole's cylinder is a

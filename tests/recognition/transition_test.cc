@@ -3,6 +3,8 @@
 // cable notches of rim_details) and on a hand-built box shell.
 #include "core/transition.h"
 
+#include <BRepAlgoAPI_Cut.hxx>
+#include <BRepPrimAPI_MakeBox.hxx>
 #include <ShapeUpgrade_UnifySameDomain.hxx>
 
 #include <cmath>
@@ -152,6 +154,54 @@ TEST(TransitionOnBoxShell, FlatRimIsSimpleAndTheOnlyTransitionFace) {
     transition_faces += s.transition.is_transition[f] ? 1 : 0;
   }
   EXPECT_EQ(transition_faces, 1);
+}
+
+// A shallow tray with no wall on its -X side (the corpus' trackpad base): there the floor
+// runs out to the outer skin, so by 4.2's adjacency it would be a transition face and the
+// rim zone would sweep it in. It is the floor: INNER_BOTTOM, and the inner walls it
+// meets stay INNER_WALL; the rim tops of the three walls are the transition.
+TEST(TransitionOnBoxShell, TrayOpenOnOneSideKeepsItsFloor) {
+  stage_test::BoxShellDims dims;
+  dims.height = 12;
+  const TopoDS_Shape open_side =
+      BRepPrimAPI_MakeBox(gp_Pnt(-dims.length, -dims.width, dims.thickness),
+                          gp_Pnt(-dims.length / 2 + dims.thickness + 1, dims.width,
+                                 dims.height + 1))
+          .Shape();
+  // As a CAD system leaves it: the floor one face out to the open edge.
+  ShapeUpgrade_UnifySameDomain unify(
+      BRepAlgoAPI_Cut(stage_test::BoxShell(dims), open_side).Shape(), true, true, true);
+  unify.Build();
+  const TopoDS_Shape part = unify.Shape();
+  // Read along +Z (this test is about 4.2, not about choosing the direction).
+  Params params;
+  params.auto_opening_direction = false;
+  auto staged = stage_test::RunStages(part, params);
+  ASSERT_TRUE(staged.ok()) << staged.status();
+  const StagedPart& s = **staged;
+  const std::vector<FaceType> types = s.CombinedTypes();
+  int floors = 0, rims = 0;
+  for (int f = 0; f < s.FaceCount(); ++f) {
+    const FaceInfo& fi = s.model->face(f);
+    if (fi.surface != SurfaceKind::kPlane || fi.primary.normal.z < 0.99) continue;
+    if (std::abs(fi.centroid.z - dims.thickness) < 1e-3) {
+      ++floors;
+      EXPECT_EQ(types[f], FaceType::kInnerBottom) << "floor face " << f;
+      EXPECT_FALSE(s.transition.is_transition[f]) << "floor face " << f;
+    } else if (std::abs(fi.centroid.z - dims.height) < 1e-3) {
+      ++rims;
+      EXPECT_EQ(types[f], FaceType::kTransition) << "rim face " << f;
+    }
+  }
+  EXPECT_EQ(floors, 1);
+  EXPECT_GE(rims, 1);
+  for (int f = 0; f < s.FaceCount(); ++f) {
+    const FaceInfo& fi = s.model->face(f);
+    const bool inner_wall = fi.surface == SurfaceKind::kPlane && std::abs(fi.primary.normal.z) < 1e-6 &&
+                            fi.box.Size().z > dims.height - dims.thickness - 1e-3 &&
+                            std::abs(std::abs(fi.centroid.y) - (dims.width / 2 - dims.thickness)) < 1e-3;
+    if (inner_wall) EXPECT_EQ(types[f], FaceType::kInnerWall) << "inner wall " << f;
+  }
 }
 
 // A box shell whose rim is raised on the inner half of the wall all round: the rim has
