@@ -137,6 +137,9 @@ void RecognizeBottoms(InnerState& s) {
       // meets it) continue it across the edge.
       const auto& same = ctx.same_surface[f];
       if (std::find(same.begin(), same.end(), ei.Other(f)) != same.end()) continue;
+      // A crease flatter than θ_t (a pocket's gently sloped side) is no wall's foot
+      // and no ledge's drop: it neither makes nor breaks a bottom.
+      if (ei.normal_angle_deg <= ctx.params.inclined_angle_deg) continue;
       if (!ConnectedConcavely(ctx, f, ei.Other(f))) {
         all_concave = false;
         break;
@@ -149,6 +152,7 @@ void RecognizeBottoms(InnerState& s) {
       for (int e : loop) {
         const EdgeInfo& ei = m.edge(e);
         if (ei.is_seam || ei.face1 < 0 || AdjacentToHole(ctx, e)) continue;
+        if (ei.normal_angle_deg <= ctx.params.inclined_angle_deg) continue;  // as above
         if (ConnectedConvexly(ctx, f, ei.Other(f))) all_concave = false;
       }
     }
