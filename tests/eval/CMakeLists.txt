@@ -1,5 +1,5 @@
 # Accuracy evaluation against the generator's labels (docs/ACCURACY.md).
-add_library(shellseg_eval STATIC accuracy.cc)
+add_library(shellseg_eval STATIC accuracy.cc part_source.cc)
 target_include_directories(shellseg_eval PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(shellseg_eval PUBLIC shellseg_core shellseg_gen absl::strings
                       absl::str_format PRIVATE shellseg_warnings)

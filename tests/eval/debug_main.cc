@@ -16,6 +16,7 @@
 #include "core/model.h"
 #include "core/opening_direction.h"
 #include "core/step_loader.h"
+#include "tests/eval/part_source.h"
 #include "core/outer_faces.h"
 #include "core/ray_caster.h"
 #include "core/separation.h"
@@ -38,24 +39,14 @@ int main(int argc, char** argv) {
   gen::LabeledPart labeled;
   std::unique_ptr<Model> owned_model;
   std::unique_ptr<RayCaster> owned_rays;
-  if (!absl::GetFlag(FLAGS_step).empty()) {
-    std::ifstream in(absl::GetFlag(FLAGS_step), std::ios::binary);
-    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    auto parts = LoadStep(bytes);
-    if (!parts.ok() || absl::GetFlag(FLAGS_solid) >= static_cast<int>(parts->parts.size())) {
-      std::cerr << (parts.ok() ? "no such solid" : parts.status().ToString()) << "\n";
-      return 1;
-    }
-    labeled.part = parts->parts[absl::GetFlag(FLAGS_solid)];
-  } else {
-    auto part = gen::Generate(absl::GetFlag(FLAGS_family), absl::GetFlag(FLAGS_variant),
-                              absl::GetFlag(FLAGS_seed));
-    if (!part.ok()) {
-      std::cerr << part.status() << "\n";
-      return 1;
-    }
-    labeled = std::move(*part);
+  auto loaded = eval::LoadToolPart(absl::GetFlag(FLAGS_step), absl::GetFlag(FLAGS_solid),
+                                   absl::GetFlag(FLAGS_family), absl::GetFlag(FLAGS_variant),
+                                   absl::GetFlag(FLAGS_seed));
+  if (!loaded.ok()) {
+    std::cerr << loaded.status() << "\n";
+    return 1;
   }
+  labeled = std::move(*loaded);
   auto oriented = BuildOrientedModel(labeled.part.shape, params);
   if (!oriented.ok()) {
     std::cerr << oriented.status() << "\n";

@@ -23,6 +23,7 @@
 #include "core/opening_direction.h"
 #include "core/recognition.h"
 #include "core/step_loader.h"
+#include "tests/eval/part_source.h"
 #include "tests/gen/generator.h"
 
 ABSL_FLAG(std::string, family, "open_box", "generator family");
@@ -215,24 +216,14 @@ int main(int argc, char** argv) {
   Params params;
   gen::LabeledPart labeled;
   const bool from_step = !absl::GetFlag(FLAGS_step).empty();
-  if (from_step) {
-    std::ifstream in(absl::GetFlag(FLAGS_step), std::ios::binary);
-    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    auto parts = LoadStep(bytes);
-    if (!parts.ok() || absl::GetFlag(FLAGS_solid) >= static_cast<int>(parts->parts.size())) {
-      std::cerr << (parts.ok() ? "no such solid" : parts.status().ToString()) << "\n";
-      return 1;
-    }
-    labeled.part = parts->parts[absl::GetFlag(FLAGS_solid)];
-  } else {
-    auto part = gen::Generate(absl::GetFlag(FLAGS_family), absl::GetFlag(FLAGS_variant),
-                              absl::GetFlag(FLAGS_seed));
-    if (!part.ok()) {
-      std::cerr << part.status() << "\n";
-      return 1;
-    }
-    labeled = std::move(*part);
+  auto loaded = eval::LoadToolPart(absl::GetFlag(FLAGS_step), absl::GetFlag(FLAGS_solid),
+                                   absl::GetFlag(FLAGS_family), absl::GetFlag(FLAGS_variant),
+                                   absl::GetFlag(FLAGS_seed));
+  if (!loaded.ok()) {
+    std::cerr << loaded.status() << "\n";
+    return 1;
   }
+  labeled = std::move(*loaded);
   if ((absl::GetFlag(FLAGS_labels) || absl::GetFlag(FLAGS_wrong)) && from_step) {
     std::cerr << "--labels / --wrong need a generated part\n";
     return 1;

@@ -44,12 +44,12 @@ void ExpectGroupInvariants(const Model& m, const std::vector<FaceType>& types,
     }
     // Connected: every face reached from the first across edges inside the group.
     std::set<int> members(g.faces.begin(), g.faces.end()), reached = {g.faces[0]};
-    std::vector<int> todo = {g.faces[0]};
-    while (!todo.empty()) {
-      const int f = todo.back();
-      todo.pop_back();
+    std::vector<int> stack = {g.faces[0]};
+    while (!stack.empty()) {
+      const int f = stack.back();
+      stack.pop_back();
       for (int a : m.face(f).adjacent) {
-        if (members.count(a) && reached.insert(a).second) todo.push_back(a);
+        if (members.count(a) && reached.insert(a).second) stack.push_back(a);
       }
     }
     EXPECT_EQ(reached, members) << "group " << g.id << " is not connected";
