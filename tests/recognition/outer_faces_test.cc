@@ -161,6 +161,38 @@ TEST(OuterFacesOnBoxShell, WallsAndBottom) {
   EXPECT_FALSE(s.outer.step_transition);
 }
 
+// The box shell with one end thickened into a solid block up to half its height, flush
+// with the bottom and the side walls (the corpus' 9 V battery case, whose end block rises
+// clear of the rim). Fused, the block's outer faces are pieces of the bottom's and the
+// side walls' planes, below the rim, and their rays run through the block's length to
+// the opposite piece, as a rib's sides see each other (4.4.5.2 (B)): they are the skin
+// all the same, walls and bottom, and nothing is a protrusion.
+TEST(OuterFacesOnBoxShell, ThickEndWallFlushWithTheSkinIsNoProtrusion) {
+  const stage_test::BoxShellDims dims;
+  const double hx = dims.length / 2, hy = dims.width / 2;
+  const double block = 5 * dims.thickness;
+  const TopoDS_Shape end_block =
+      BRepPrimAPI_MakeBox(gp_Pnt(hx - block, -hy, 0), gp_Pnt(hx, hy, dims.height / 2)).Shape();
+  auto staged =
+      stage_test::RunStages(BRepAlgoAPI_Fuse(stage_test::BoxShell(dims), end_block).Shape());
+  ASSERT_TRUE(staged.ok()) << staged.status();
+  const StagedPart& s = **staged;
+  int bottoms = 0, walls = 0;
+  for (int f = 0; f < s.FaceCount(); ++f) {
+    const std::optional<FaceType> type = stage_test::BoxShellFaceType(*s.model, f, dims);
+    if (s.outer.type[f].has_value()) {
+      EXPECT_NE(*s.outer.type[f], FaceType::kOuterProtrusion) << "face " << f;
+    }
+    if (!type.has_value() || SideOf(*type) != Side::kOuter) continue;
+    ASSERT_TRUE(s.outer.type[f].has_value()) << "face " << f;
+    EXPECT_EQ(*s.outer.type[f], *type) << "face " << f;
+    (*type == FaceType::kOuterBottom ? bottoms : walls) += 1;
+  }
+  // The block splits the bottom, both side walls and the end wall it backs.
+  EXPECT_EQ(bottoms, 2);
+  EXPECT_EQ(walls, 7);
+}
+
 // The box shell with a rectangular pocket sunk into its outer bottom (not through):
 // the pocket's floor faces down and lies above the bottom plane, the outer bottom type
 // is CONCAVE (Fig. 3b); the pocket's floor is outer bottom.
