@@ -119,7 +119,8 @@ void RecognizeBottoms(InnerState& s) {
   // A bottom is the shell's floor: the outer skin lies about one wall thickness under
   // it. The floor of a blind hole in a solid boss passes the edge test too, with the
   // boss's whole height of material under it.
-  const double shell_depth = 3.0 * EstimateShellThickness(ctx, s.sep.side);
+  const double thickness = EstimateShellThickness(ctx, s.sep.side);
+  const double shell_depth = 3.0 * thickness;
   // (1) initial bottoms: not fillets, nearly horizontal (θ_f <= θ_t; the paper's
   // "θ_f > θ_t" contradicts "most bottom faces are horizontal"), and every edge of
   // the outer loop concave, except those onto hole faces.
@@ -140,6 +141,12 @@ void RecognizeBottoms(InnerState& s) {
       // A crease flatter than θ_t (a pocket's gently sloped side) is no wall's foot
       // and no ledge's drop: it neither makes nor breaks a bottom.
       if (ei.normal_angle_deg <= ctx.params.inclined_angle_deg) continue;
+      // Nor does a drop of a tenth of the wall thickness or less (a tenth of a millimetre left
+      // where a tray's floor meets its open end's edge strip): no wall, no ledge.
+      if (ctx.face(ei.Other(f)).box.Size().z < 0.1 * thickness &&
+          std::abs(ctx.Theta(ei.Other(f)) - 90.0) <= ctx.params.inclined_angle_deg) {
+        continue;
+      }
       if (!ConnectedConcavely(ctx, f, ei.Other(f))) {
         all_concave = false;
         break;

@@ -649,29 +649,17 @@ void SpreadProtrusionAcrossFlatEdges(OuterState& s) {
   }
 }
 
-// A protrusion stands out of the skin; a piece of the main bottom's surface or of a
-// parting-line wall's surface, meeting it flat, is that skin (a thickened end wall flush
-// with the bottom and side walls sees through its own length, as a rib's sides see
-// each other, 4.4.5.2 (B)). Such pieces get the skin face's type back, before the spread
-// below could carry the protrusion into the skin instead.
-void KeepSkinFlushFaces(OuterState& s, const std::set<int>& max_gb) {
-  const StageContext& ctx = s.ctx;
-  std::vector<int> stack;
-  for (int f = 0; f < ctx.FaceCount(); ++f) {
-    if (IsShellOuterType(s, f) && !ctx.IsFillet(f) && (max_gb.count(f) || s.on_parting_line[f])) {
-      stack.push_back(f);
-    }
-  }
-  while (!stack.empty()) {
-    const int k = stack.back();
-    stack.pop_back();
-    for (int g : ctx.same_surface[k]) {
-      if (!s.Outer(g) || ctx.IsFillet(g) || !s.Is(g, FaceType::kOuterProtrusion)) continue;
-      if (ctx.model.EdgesBetween(k, g).empty()) continue;
-      s.type[g] = s.type[k];
-      stack.push_back(g);
-    }
-  }
+// A ray from face f that meets the part's far side `distance` away, across the part's
+// whole extent along f's normal (an end face of a wall seeing the wall's other end along
+// its length, a thick bottom slab's edge strips seeing each other), passes through the
+// shell itself seen edge-on, not through something standing out of it: no witness of a
+// protrusion in 4.4.5 (a protrusion is thinner than the part it stands on).
+bool AcrossWholePart(const StageContext& ctx, int f, double distance) {
+  const Vec3& nrm = ctx.face(f).primary.normal;
+  const Vec3 size = ctx.model.box().Size();
+  const double extent =
+      std::abs(nrm.x) * size.x + std::abs(nrm.y) * size.y + std::abs(nrm.z) * size.z;
+  return distance >= 0.9 * extent;
 }
 
 // 4.4.5.1 Step 9-1 (concave wall type).
@@ -680,8 +668,11 @@ void ProtrusionsConcaveWall(OuterState& s) {
   // (1) the face behind is another outer face: a protrusion.
   for (int f = 0; f < ctx.FaceCount(); ++f) {
     if (!IsShellOuterType(s, f)) continue;
-    const int fc = ctx.rays.ClosestFace(f, RayDir::kAntiNormal);
-    if (fc >= 0 && s.Outer(fc) && !s.SkirtPair(f, fc)) s.type[f] = FaceType::kOuterProtrusion;
+    double distance = 0;
+    const int fc = ctx.rays.ClosestFace(f, RayDir::kAntiNormal, &distance);
+    if (fc >= 0 && s.Outer(fc) && !s.SkirtPair(f, fc) && !AcrossWholePart(ctx, f, distance)) {
+      s.type[f] = FaceType::kOuterProtrusion;
+    }
   }
   // (2) an outer wall on top of a protrusion: more convex than concave edges to it.
   // Fillets are settled by (5) from the faces they blend (a wall's rounded corner
@@ -718,7 +709,6 @@ void ProtrusionsConcaveWall(OuterState& s) {
 // 4.4.5.2 Step 9-2 (non-concave wall type).
 void ProtrusionsNonConcaveWall(OuterState& s, const std::set<int>& max_gb) {
   const StageContext& ctx = s.ctx;
-  const std::vector<std::optional<FaceType>> shell_type = s.type;
   std::set<int> g1, g2;
   for (int f = 0; f < ctx.FaceCount(); ++f) {
     const bool outer_hole = s.Outer(f) && ctx.holes.IsHoleFace(f);
@@ -737,8 +727,11 @@ void ProtrusionsNonConcaveWall(OuterState& s, const std::set<int>& max_gb) {
   std::set<int> protrusion;
   for (const std::set<int>* stack : {&g1, &g2}) {
     for (int f : *stack) {
-      const int fc = ctx.rays.ClosestFace(f, RayDir::kAntiNormal);
-      if (fc >= 0 && (g1.count(fc) || g2.count(fc))) protrusion.insert(f);
+      double distance = 0;
+      const int fc = ctx.rays.ClosestFace(f, RayDir::kAntiNormal, &distance);
+      if (fc >= 0 && (g1.count(fc) || g2.count(fc)) && !AcrossWholePart(ctx, f, distance)) {
+        protrusion.insert(f);
+      }
     }
   }
   for (int f : protrusion) s.type[f] = FaceType::kOuterProtrusion;
@@ -755,7 +748,6 @@ void ProtrusionsNonConcaveWall(OuterState& s, const std::set<int>& max_gb) {
       stack.push_back(a);
     }
   }
-  KeepSkinFlushFaces(s, max_gb);
   SpreadProtrusionAcrossFlatEdges(s);
   // A bottom face ringed by protrusion faces only is the end of one (a boss on the
   // bottom whose drafted side was first taken for bottom, the floor of its blind
@@ -770,20 +762,6 @@ void ProtrusionsNonConcaveWall(OuterState& s, const std::set<int>& max_gb) {
         s.type[f] = FaceType::kOuterProtrusion;
         changed = true;
       }
-    }
-  }
-  // As 9-1 (11)-(13): a protrusion sees itself through its material. A group none of
-  // whose faces sees a face of the same group behind it (left when its witnesses were
-  // skin, above) keeps the shell types it had.
-  for (const auto& g : GroupsOf(s, FaceType::kOuterProtrusion)) {
-    const std::set<int> members(g.begin(), g.end());
-    bool sees_itself = false;
-    for (int f : g) {
-      const int fc = ctx.rays.ClosestFace(f, RayDir::kAntiNormal);
-      sees_itself |= fc >= 0 && members.count(fc) > 0;
-    }
-    if (!sees_itself) {
-      for (int f : g) s.type[f] = shell_type[f];
     }
   }
   ReassignOuterFillets(s);

@@ -423,12 +423,16 @@ bool DetectInwardStep(const StageContext& ctx, const SeparationResult& sep,
   // A step's riser runs along the rim. The side of a notch cut down through the wall
   // (a cable slot) has the same up-facing faces above and below it but crosses the
   // wall: it is about a wall thickness long in plan, a riser many times that.
-  const double min_run = 3.0 * EstimateShellThickness(ctx, sep.side);
+  // Nor is a riser a tenth of the wall thickness or less a step (a tenth of a millimetre
+  // left between a tray's floor and its open end's edge strip): a step's two rim faces
+  // differ by about a wall thickness.
+  const double t = EstimateShellThickness(ctx, sep.side);
+  const double min_run = 3.0 * t;
   for (int f : zone) {
     if (ctx.IsFillet(f) || std::abs(ctx.Theta(f) - 90.0) > ctx.params.inclined_angle_deg) {
       continue;
     }
-    if (HorizontalRun(ctx.face(f)) < min_run) continue;
+    if (HorizontalRun(ctx.face(f)) < min_run || ctx.face(f).box.Size().z < 0.1 * t) continue;
     if (HasUpFacingNeighbour(ctx, zone, f, /*below=*/false, /*concave=*/false) &&
         HasUpFacingNeighbour(ctx, zone, f, /*below=*/true, /*concave=*/true)) {
       return true;

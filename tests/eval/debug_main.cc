@@ -87,6 +87,14 @@ int main(int argc, char** argv) {
                                std::string(ConcavityTypeName(outer.wall_type)),
                                outer.step_transition);
   for (const std::string& note : tr.notes) std::cout << "note: " << note << "\n";
+  std::cout << "parting line edges (face0/face1 z):";
+  for (int e : sep.parting_line) {
+    const EdgeInfo& ei = m.edge(e);
+    std::cout << absl::StrFormat(" %d/%d@%.2f", ei.face0, ei.face1, ei.midpoint.z);
+  }
+  std::cout << "\ng_dtr:";
+  for (int f : tr.g_dtr) std::cout << " " << f;
+  std::cout << "\n";
   for (int f = 0; f < m.FaceCount(); ++f) {
     const FaceInfo& fi = m.face(f);
     std::string type = "-";

@@ -153,5 +153,41 @@ TEST(InnerFacesOnBoxShell, RibOnTheFloorIsAProtrusion) {
   EXPECT_EQ(rib_faces, 5);
 }
 
+// A tray open at one end (the corpus' 9 V battery cover slides on over it): the end
+// wall is cut away down to the floor, and the floor's last millimetre at the open end is
+// left a twentieth of the wall thickness lower (0.1 mm), as CAD models often keep such a
+// clearance. That drop is no step of the rim (4.2) and no ledge ending a bottom (4.3.2):
+// the rim stays SIMPLE and the floor is the inner bottom.
+TEST(InnerFacesOnBoxShell, FloorOfATrayOpenAtOneEndWithAHairlineDrop) {
+  stage_test::BoxShellDims dims;  // the cover's proportions: a narrow slide-on tray
+  dims.length = 60;
+  dims.width = 34;
+  dims.height = 20;
+  const double hx = dims.length / 2, hy = dims.width / 2, t = dims.thickness;
+  const double drop = 0.05 * t;
+  const TopoDS_Shape open_end =
+      BRepPrimAPI_MakeBox(gp_Pnt(hx - t - 1, -hy + t, t - drop), gp_Pnt(hx + 1, hy - t, dims.height + 1))
+          .Shape();
+  // The rules under test, not the choice of direction (open at the top and one end, the
+  // part opens both ways): the mold opens along +Z.
+  Params params;
+  params.auto_opening_direction = false;
+  auto staged =
+      stage_test::RunStages(BRepAlgoAPI_Cut(stage_test::BoxShell(dims), open_end).Shape(), params);
+  ASSERT_TRUE(staged.ok()) << staged.status();
+  const StagedPart& s = **staged;
+  EXPECT_EQ(s.transition.type, TransitionType::kSimple);
+  int floors = 0;
+  for (int f = 0; f < s.FaceCount(); ++f) {
+    const FaceInfo& fi = s.model->face(f);
+    if (fi.primary.normal.z > 0.99 && std::abs(fi.centroid.z - t) < 1e-6) {
+      ++floors;
+      ASSERT_TRUE(s.inner.type[f].has_value()) << "floor " << f;
+      EXPECT_EQ(*s.inner.type[f], FaceType::kInnerBottom) << "floor " << f;
+    }
+  }
+  EXPECT_EQ(floors, 1);
+}
+
 }  // namespace
 }  // namespace shellseg

@@ -193,6 +193,33 @@ TEST(OuterFacesOnBoxShell, ThickEndWallFlushWithTheSkinIsNoProtrusion) {
   EXPECT_EQ(walls, 7);
 }
 
+// The box shell standing on a base plate wider than it (a thick foot all round). The
+// plate's edge faces see each other across the whole part through the plate, as a rib's
+// sides see each other through the rib: the shell seen edge-on, no witness of a
+// protrusion (4.4.5). The plate's underside is the outer bottom; nothing is a protrusion.
+TEST(OuterFacesOnBoxShell, BasePlateEdgesAreNoProtrusion) {
+  const stage_test::BoxShellDims dims;
+  const double hx = dims.length / 2 + 5, hy = dims.width / 2 + 5, t = dims.thickness;
+  const TopoDS_Shape plate =
+      BRepPrimAPI_MakeBox(gp_Pnt(-hx, -hy, -2 * t), gp_Pnt(hx, hy, 0.5 * t)).Shape();
+  auto staged = stage_test::RunStages(BRepAlgoAPI_Fuse(stage_test::BoxShell(dims), plate).Shape());
+  ASSERT_TRUE(staged.ok()) << staged.status();
+  const StagedPart& s = **staged;
+  int edges = 0, bottoms = 0;
+  for (int f = 0; f < s.FaceCount(); ++f) {
+    if (!s.outer.type[f].has_value()) continue;
+    EXPECT_NE(*s.outer.type[f], FaceType::kOuterProtrusion) << "face " << f;
+    const FaceInfo& fi = s.model->face(f);
+    if (std::abs(fi.primary.normal.z) < 1e-6 && fi.box.max.z < t) ++edges;
+    if (fi.primary.normal.z < -0.99) {
+      ++bottoms;
+      EXPECT_EQ(*s.outer.type[f], FaceType::kOuterBottom) << "face " << f;
+    }
+  }
+  EXPECT_EQ(edges, 4);
+  EXPECT_EQ(bottoms, 1);
+}
+
 // The box shell with a rectangular pocket sunk into its outer bottom (not through):
 // the pocket's floor faces down and lies above the bottom plane, the outer bottom type
 // is CONCAVE (Fig. 3b); the pocket's floor is outer bottom.
