@@ -774,11 +774,23 @@ OuterResult RecognizeOuterFaces(const StageContext& ctx, const SeparationResult&
   const int n = ctx.FaceCount();
   OuterState s{ctx, sep, transition, std::vector<std::optional<FaceType>>(n),
                std::vector<bool>(n, false)};
+  std::vector<double> pl_length(n, 0.0);
   for (int e : sep.parting_line) {
     const EdgeInfo& ei = ctx.edge(e);
     for (int f : {ei.face0, ei.face1}) {
-      if (f >= 0 && s.Outer(f)) s.on_parting_line[f] = true;
+      if (f >= 0 && s.Outer(f)) pl_length[f] += ei.length;
     }
+  }
+  // A face that faces down (the bottom) and meets the parting line over a small share
+  // of its boundary only (where an inner face runs down to it through a notch in the
+  // outline, as the inner floor reaches the outer wall through a slot in 4.2) is not on
+  // it: it keeps its Region II type instead of becoming a wall by step 1 (4.4.1 (1)).
+  for (int f = 0; f < n; ++f) {
+    if (pl_length[f] <= 0) continue;
+    double perimeter = 0;
+    for (int e : ctx.face(f).edges) perimeter += ctx.edge(e).length;
+    const bool faces_down = ctx.Theta(f) >= ctx.params.facing_down_angle_deg;
+    s.on_parting_line[f] = !faces_down || pl_length[f] >= 0.1 * perimeter;
   }
   OuterResult r;
   InitialWallBottom(s);

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include <BRepPrimAPI_MakeCone.hxx>
+
 #include "gtest/gtest.h"
 #include "tests/recognition/stage_fixture.h"
 
@@ -186,6 +188,42 @@ TEST(InnerFacesOnBoxShell, FloorOfATrayOpenAtOneEndWithAHairlineDrop) {
       EXPECT_EQ(*s.inner.type[f], FaceType::kInnerBottom) << "floor " << f;
     }
   }
+  EXPECT_EQ(floors, 1);
+}
+
+// Through holes in the floor with their top edge chamfered (countersunk screw holes,
+// the corpus' trackball base): the chamfer is part of the hole, an opening's edge, and
+// the floor round it is still the inner bottom (4.3.2 (1) skips edges onto holes).
+TEST(InnerFacesOnBoxShell, FloorWithCountersunkHolesIsInnerBottom) {
+  stage_test::BoxShellDims dims;
+  dims.thickness = 3;
+  TopoDS_Shape part = stage_test::BoxShell(dims);
+  const double r = 1.6, sink = 1.0;  // hole radius, chamfer depth (45 degrees)
+  for (double x : {-30.0, 0.0, 30.0}) {
+    const TopoDS_Shape bore = stage_test::VerticalCylinder(x, 0, r, -1, dims.thickness + 2);
+    const TopoDS_Shape cone =
+        BRepPrimAPI_MakeCone(gp_Ax2(gp_Pnt(x, 0, dims.thickness - sink), gp::DZ()), r, r + sink + 0.5,
+                             sink + 0.5)
+            .Shape();
+    part = BRepAlgoAPI_Cut(BRepAlgoAPI_Cut(part, bore).Shape(), cone).Shape();
+  }
+  auto staged = stage_test::RunStages(part);
+  ASSERT_TRUE(staged.ok()) << staged.status();
+  const StagedPart& s = **staged;
+  int floors = 0, chamfers = 0;
+  for (int f = 0; f < s.FaceCount(); ++f) {
+    const FaceInfo& fi = s.model->face(f);
+    if (fi.surface == SurfaceKind::kCone) {
+      ++chamfers;
+      EXPECT_TRUE(s.holes.IsHoleFace(f)) << "chamfer " << f;
+    }
+    if (fi.primary.normal.z > 0.99 && std::abs(fi.centroid.z - dims.thickness) < 1e-6) {
+      ++floors;
+      ASSERT_TRUE(s.inner.type[f].has_value()) << "floor " << f;
+      EXPECT_EQ(*s.inner.type[f], FaceType::kInnerBottom) << "floor " << f;
+    }
+  }
+  EXPECT_EQ(chamfers, 3);
   EXPECT_EQ(floors, 1);
 }
 

@@ -220,6 +220,44 @@ TEST(OuterFacesOnBoxShell, BasePlateEdgesAreNoProtrusion) {
   EXPECT_EQ(bottoms, 1);
 }
 
+// The box shell with a solid post in one corner and a slot cut into the post from the
+// outside, full height (the corpus' Framework 13 case: a notch in the outline). The
+// slot's faces see each other across it, read as inner faces, and so meet the outer
+// bottom on the parting line over the slot's width only: the bottom stays the outer
+// bottom (not a wall by 4.4.1 (1), and then no flange), the walls stay walls.
+TEST(OuterFacesOnBoxShell, SlotInTheOutlineLeavesTheBottomABottom) {
+  const stage_test::BoxShellDims dims;
+  const double hx = dims.length / 2, hy = dims.width / 2, t = dims.thickness;
+  // Built as outer box minus (cavity minus post), so that the bottom and the walls stay
+  // one face each as a CAD system leaves them.
+  const TopoDS_Shape outer =
+      BRepPrimAPI_MakeBox(gp_Pnt(-hx, -hy, 0), gp_Pnt(hx, hy, dims.height)).Shape();
+  const TopoDS_Shape cavity =
+      BRepPrimAPI_MakeBox(gp_Pnt(-hx + t, -hy + t, t), gp_Pnt(hx - t, hy - t, dims.height + 1))
+          .Shape();
+  const TopoDS_Shape post =
+      BRepPrimAPI_MakeBox(gp_Pnt(hx - 12, -hy, 0), gp_Pnt(hx, -hy + 12, dims.height + 2)).Shape();
+  const TopoDS_Shape slot =
+      BRepPrimAPI_MakeBox(gp_Pnt(hx - 8, -hy - 1, -1), gp_Pnt(hx - 4, -hy + 8, dims.height + 1))
+          .Shape();
+  const TopoDS_Shape part =
+      BRepAlgoAPI_Cut(BRepAlgoAPI_Cut(outer, BRepAlgoAPI_Cut(cavity, post).Shape()).Shape(), slot)
+          .Shape();
+  auto staged = stage_test::RunStages(part);
+  ASSERT_TRUE(staged.ok()) << staged.status();
+  const StagedPart& s = **staged;
+  int bottoms = 0, walls = 0;
+  for (int f = 0; f < s.FaceCount(); ++f) {
+    const std::optional<FaceType> type = stage_test::BoxShellFaceType(*s.model, f, dims);
+    if (!type.has_value() || SideOf(*type) != Side::kOuter) continue;
+    ASSERT_TRUE(s.outer.type[f].has_value()) << "face " << f;
+    EXPECT_EQ(*s.outer.type[f], *type) << "face " << f;
+    (*type == FaceType::kOuterBottom ? bottoms : walls) += 1;
+  }
+  EXPECT_EQ(bottoms, 1);
+  EXPECT_GE(walls, 4);
+}
+
 // The box shell with a rectangular pocket sunk into its outer bottom (not through):
 // the pocket's floor faces down and lies above the bottom plane, the outer bottom type
 // is CONCAVE (Fig. 3b); the pocket's floor is outer bottom.
