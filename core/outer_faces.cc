@@ -351,15 +351,46 @@ bool ExitsThroughBottom(const Box3& box, const Vec3& p, const Vec3& d) {
   return true;
 }
 
+// Max(GB) of 4.4.3.2 (1): the bottom group of largest area. Outer ribs wrapping under
+// the bottom cut it into pieces of one plane, each a group of its own; those pieces are
+// one bottom to the designer, so groups holding pieces of one surface are counted
+// together (else a girdle rib's underside, one face round the part, outweighs them).
 std::vector<int> MaxBottomGroupByArea(const OuterState& s) {
-  std::vector<int> best;
-  double best_area = -1;
-  for (auto& g : GroupsOf(s, FaceType::kOuterBottom)) {
-    double a = 0;
-    for (int f : g) a += s.ctx.face(f).area;
-    if (a > best_area) best_area = a, best = g;
+  const std::vector<std::vector<int>> groups = GroupsOf(s, FaceType::kOuterBottom);
+  std::vector<int> group_of(s.ctx.FaceCount(), -1);
+  for (size_t g = 0; g < groups.size(); ++g) {
+    for (int f : groups[g]) group_of[f] = static_cast<int>(g);
   }
-  return best;
+  // Union of groups sharing a surface.
+  std::vector<int> root(groups.size());
+  for (size_t g = 0; g < groups.size(); ++g) root[g] = static_cast<int>(g);
+  auto find = [&](int g) {
+    while (root[g] != g) g = root[g] = root[root[g]];
+    return g;
+  };
+  for (size_t g = 0; g < groups.size(); ++g) {
+    for (int f : groups[g]) {
+      if (s.ctx.IsFillet(f)) continue;
+      for (int o : s.ctx.same_surface[f]) {
+        if (group_of[o] >= 0 && !s.ctx.IsFillet(o)) root[find(group_of[o])] = find(static_cast<int>(g));
+      }
+    }
+  }
+  std::vector<double> area(groups.size(), 0.0);
+  for (size_t g = 0; g < groups.size(); ++g) {
+    for (int f : groups[g]) area[find(static_cast<int>(g))] += s.ctx.face(f).area;
+  }
+  int best = -1;
+  for (size_t g = 0; g < groups.size(); ++g) {
+    if (best < 0 || area[g] > area[best]) best = static_cast<int>(g);
+  }
+  std::vector<int> faces;
+  for (size_t g = 0; g < groups.size(); ++g) {
+    if (best >= 0 && find(static_cast<int>(g)) == best) {
+      faces.insert(faces.end(), groups[g].begin(), groups[g].end());
+    }
+  }
+  return faces;
 }
 
 // 4.4.3.2 (B) Step 4: correct bottoms by neighbourhood, walls that look at -Z.

@@ -74,11 +74,15 @@ constexpr ConcavityType kNon = ConcavityType::kNonConcave;
 constexpr ConcavityType kConcave = ConcavityType::kConcave;
 
 // A lip all round the rim (FLANGE, Fig. 1c); ribs on the outer walls (OUTER_PROTRUSION,
-// a CONCAVE wall, 4.4.3.5); sparse outer features (feet, bosses).
+// a CONCAVE wall, 4.4.3.5); sparse outer features (feet, bosses). outer_ribs 3 of seed
+// 21 and 2 of seed 22 have vertical ribs wrapping under the bottom, which cut it into
+// pieces each smaller than the girdle rib's underside: Max(GB) must still be the bottom.
 INSTANTIATE_TEST_SUITE_P(
     Parts, OuterFacesOnGeneratedPart,
     ::testing::Values(OuterCase{{"flange", 0, 1}, FaceType::kFlange, kNon, kNon},
                       OuterCase{{"outer_ribs", 0, 1}, FaceType::kOuterProtrusion, kNon, kConcave},
+                      OuterCase{{"outer_ribs", 3, 21}, FaceType::kOuterProtrusion, kNon, kConcave},
+                      OuterCase{{"outer_ribs", 2, 22}, FaceType::kOuterProtrusion, kNon, kConcave},
                       OuterCase{{"outer_sparse", 0, 1}, FaceType::kOuterProtrusion, kNon, kNon}),
     [](const ::testing::TestParamInfo<OuterCase>& info) { return SpecName(info.param.part); });
 
