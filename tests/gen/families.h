@@ -23,6 +23,9 @@ absl::StatusOr<LabeledPart> BuildLarge(int variant, uint32_t seed);
 absl::StatusOr<LabeledPart> BuildRimDetails(int variant, uint32_t seed);
 // families_freeform.cc (B-spline walls and domed bottom; plan in families_freeform.h)
 absl::StatusOr<LabeledPart> BuildFreeform(int variant, uint32_t seed);
+// families_wall_features.cc (corner screw bosses, gussets, snap hooks, wall-to-wall rib;
+// plan in families_wall_features.h)
+absl::StatusOr<LabeledPart> BuildWallFeatures(int variant, uint32_t seed);
 
 // GEN-B (families_outer.cc: compiled when it exists, SHELLSEG_GEN_HAS_OUTER)
 absl::StatusOr<LabeledPart> BuildOuterSparse(int variant, uint32_t seed);

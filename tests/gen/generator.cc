@@ -44,6 +44,7 @@ const std::vector<Family>& Families() {
       {"rim_depressed_ridge", &BuildRimDepressedRidge},
 #endif
       {"rim_details", &BuildRimDetails},
+      {"wall_features", &BuildWallFeatures},
   };
   return *kFamilies;
 }
