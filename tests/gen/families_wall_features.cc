@@ -160,6 +160,10 @@ Footprint FootprintOf(const WallFrame& w, double s0, double s1, double a0, doubl
   return w.side.x_wall ? Footprint{lo, hi, a0, a1} : Footprint{a0, a1, lo, hi};
 }
 
+// Clearance between the footprints of two features: more than two foot fillets
+// (<= 0.45 t each) need, so features never touch and each stays its own group.
+constexpr double kApart = 3.0;
+
 WallSide RandomWall(Rng& rng) { return WallSide{rng.Chance(0.5), rng.Chance(0.5) ? 1 : -1}; }
 
 }  // namespace
@@ -204,7 +208,7 @@ WallFeaturesPlan PlanWallFeatures(int variant, uint32_t seed) {
   std::vector<Footprint> taken;
   auto clear = [&](const Footprint& f) {
     for (const Footprint& o : taken) {
-      if (f.Overlaps(o, 2.0)) return false;
+      if (f.Overlaps(o, kApart)) return false;
     }
     return true;
   };
@@ -368,7 +372,7 @@ absl::StatusOr<LabeledPart> BuildWallFeatures(int variant, uint32_t seed) {
     if (!rib.ok()) return Named(rib.status(), variant);
     features.push_back(*std::move(rib));
   }
-  // The plan keeps the features 2 mm apart: one boolean fuses them all.
+  // The plan keeps the features kApart apart: one boolean fuses them all.
   part = Fuse(*part, MakeCompound(features));
   if (!part.ok()) return Named(part.status(), variant);
 
