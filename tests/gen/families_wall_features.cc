@@ -5,12 +5,17 @@
 #include <cmath>
 #include <utility>
 
+#include <BRepBuilderAPI_MakeEdge.hxx>
 #include <BRepBuilderAPI_MakeFace.hxx>
+#include <BRepBuilderAPI_MakeWire.hxx>
+#include <BRepPrimAPI_MakeCylinder.hxx>
 #include <BRepBuilderAPI_MakePolygon.hxx>
 #include <BRepPrimAPI_MakePrism.hxx>
 #include <Standard_Failure.hxx>
 #include <TopExp.hxx>
 #include <TopTools_IndexedDataMapOfShapeListOfShape.hxx>
+#include <gp_Ax2.hxx>
+#include <gp_Circ.hxx>
 #include <gp_Pnt.hxx>
 #include <gp_Vec.hxx>
 
@@ -103,6 +108,55 @@ absl::StatusOr<LabeledShape> MakeGusset(const BoxShellParams& p, const TopoDS_Sh
       w, {{deep, 0}, {deep, g.top_z}, {top_s, g.top_z}, {s_at_0, 0}}, g.along, g.thickness);
   if (!prism.ok()) return prism.status();
   return ClippedFeature(*prism, GussetName(g), mid_solid);
+}
+
+// A corner boss flush with the rim: a cylinder from the floor to the rim plane, clipped
+// to `tall_mid_solid` (the mid-surface solid of a blank taller than the part, so the clip
+// leaves the top at the rim plane). Its top lies in the rim plane and joins the rim face
+// (Unify after the fuse), so it is TRANSITION by 4.2.4's rim; its side and blind hole are
+// INNER_PROTRUSION (4.3.1 (3) takes the side out of the walls: the face behind it is the
+// hole, an inner face; 4.3.4 (1)). The hole opens in the rim, not in a boss top, so it
+// is a protrusion group of its own.
+absl::StatusOr<LabeledShape> MakeFlushCornerBoss(const BoxShellParams& p,
+                                                 const TopoDS_Shape& tall_mid_solid,
+                                                 const BossSpec& b) {
+  const std::string name = CornerBossName(b);
+  TopoDS_Shape prism_shape;
+  TopoDS_Shape top;
+  try {
+    const gp_Circ circle(gp_Ax2(gp_Pnt(b.x, b.y, 0), gp_Dir(0, 0, 1)), b.radius);
+    BRepBuilderAPI_MakeWire wire(BRepBuilderAPI_MakeEdge(circle).Edge());
+    BRepBuilderAPI_MakeFace disk(wire.Wire(), /*OnlyPlane=*/true);
+    BRepPrimAPI_MakePrism prism(disk.Face(), gp_Vec(0, 0, p.height));
+    if (!prism.IsDone()) return absl::InternalError("flush boss: prism failed");
+    prism_shape = prism.Shape();
+    top = prism.LastShape();
+  } catch (const Standard_Failure& e) {
+    return absl::InternalError(absl::StrCat("flush boss: ", e.GetMessageString()));
+  }
+  absl::StatusOr<LabeledShape> body =
+      LabelShape(prism_shape, [&](const TopoDS_Face& f) -> std::optional<FaceRole> {
+        if (f.IsSame(top)) return Role(FaceType::kTransition, name + " top, flush with the rim");
+        return Role(FaceType::kInnerProtrusion, name);
+      });
+  if (!body.ok()) return body.status();
+  absl::StatusOr<LabeledShape> mid = LabelAll(
+      tall_mid_solid, Role(FaceType::kInnerProtrusion, name + " (buried in the wall)"));
+  if (!mid.ok()) return mid.status();
+  body = Common(*body, *mid);
+  if (!body.ok()) return body.status();
+  const double floor_z = p.height - b.hole_depth;
+  absl::StatusOr<LabeledShape> hole;
+  try {
+    hole = LabelAll(BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(b.x, b.y, floor_z), gp_Dir(0, 0, 1)),
+                                             b.hole_radius, b.hole_depth + 1.0)
+                        .Shape(),
+                    Role(FaceType::kInnerProtrusion, name + ", blind hole"));
+  } catch (const Standard_Failure& e) {
+    return absl::InternalError(absl::StrCat("flush boss hole: ", e.GetMessageString()));
+  }
+  if (!hole.ok()) return hole.status();
+  return Cut(*body, *hole);
 }
 
 absl::StatusOr<LabeledShape> MakeSnapHook(const BoxShellParams& p, const TopoDS_Shape& mid_solid,
@@ -200,9 +254,13 @@ WallFeaturesPlan PlanWallFeatures(int variant, uint32_t seed) {
   const double t = p.thickness;
   const double r_iv = InnerVerticalRadius(p), r_ib = InnerBottomRadius(p);
   const double tan_draft = std::tan(p.draft_deg * M_PI / 180);
-  // Every feature top stays this far below the rim and its inner fillet.
-  const double below_rim = p.height - p.rim_inner_fillet - 1.0;
   const int kind = variant % 4;
+  // Variant 2 (mod 4): the corner bosses rise to the rim (a lid screwed onto flush
+  // corners), with no inner rim fillet (it would have to run around the boss tops).
+  plan.flush_bosses = kind == 2;
+  if (plan.flush_bosses) p.rim_inner_fillet = 0;
+  // Every other feature top stays this far below the rim and its inner fillet.
+  const double below_rim = p.height - p.rim_inner_fillet - 1.0;
   const bool bosses = kind != 1, gussets = kind != 1, hooks = kind != 0, rib = kind != 0;
 
   std::vector<Footprint> taken;
@@ -219,7 +277,9 @@ WallFeaturesPlan PlanWallFeatures(int variant, uint32_t seed) {
     // every height and to cut into both walls, so the boss merges into the corner.
     const int count = rng.UniformInt(2, 4);
     const int first = rng.UniformInt(0, 3);
-    const double top = rng.Uniform(std::max(t + 8, 0.55 * p.height), below_rim);
+    const double top = plan.flush_bosses
+                           ? p.height
+                           : rng.Uniform(std::max(t + 8, 0.55 * p.height), below_rim);
     for (int i = 0; i < count; ++i) {
       const int corner = (first + i) % 4;
       const int sx = corner & 1 ? 1 : -1, sy = corner & 2 ? 1 : -1;
@@ -351,9 +411,19 @@ absl::StatusOr<LabeledPart> BuildWallFeatures(int variant, uint32_t seed) {
   absl::StatusOr<TopoDS_Shape> mid = MakeMidSolid(p);
   if (!mid.ok()) return Named(mid.status(), variant);
 
+  absl::StatusOr<TopoDS_Shape> tall_mid;
+  if (plan.flush_bosses) {
+    // The blank's sides are drafted about z = 0, so a taller blank has the same sides
+    // up to the rim: its mid solid clips a flush boss at the mid-surface only.
+    BoxShellParams tall = p;
+    tall.height = p.height + 2 * p.thickness;
+    tall_mid = MakeMidSolid(tall);
+    if (!tall_mid.ok()) return Named(tall_mid.status(), variant);
+  }
   std::vector<LabeledShape> features;
   for (const BossSpec& b : plan.corner_bosses) {
-    absl::StatusOr<LabeledShape> boss = MakeBoss(p, *mid, b);
+    absl::StatusOr<LabeledShape> boss =
+        plan.flush_bosses ? MakeFlushCornerBoss(p, *tall_mid, b) : MakeBoss(p, *mid, b);
     if (!boss.ok()) return Named(boss.status(), variant);
     features.push_back(*std::move(boss));
   }
@@ -375,6 +445,11 @@ absl::StatusOr<LabeledPart> BuildWallFeatures(int variant, uint32_t seed) {
   // The plan keeps the features kApart apart: one boolean fuses them all.
   part = Fuse(*part, MakeCompound(features));
   if (!part.ok()) return Named(part.status(), variant);
+  if (plan.flush_bosses) {
+    // The flush boss tops and the rim are one planar face, as a CAD system leaves them.
+    part = Unify(*part);
+    if (!part.ok()) return Named(part.status(), variant);
+  }
 
   if (plan.foot_fillet > 0) {
     // Feet on the floor: edges between a feature face and an INNER_BOTTOM face (the floor

@@ -2,7 +2,7 @@
 // inner walls of a box shell (box_shell.h), which ribs_bosses (free-standing ribs and
 // bosses) does not have:
 //  - screw bosses merged into the inner vertical corners (a cylinder fused into both
-//    walls of a corner, from the floor to below the rim, with a blind hole from the top);
+//    walls of a corner, from the floor to below or up to the rim, with a blind hole);
 //  - gussets: triangular ribs joining an inner wall and the floor, several along a wall;
 //  - snap-fit hooks: a cantilever tongue with a barb (a wedge) at its tip, either standing
 //    on the floor in front of a wall or hanging from a pad on the wall;
@@ -12,12 +12,14 @@
 // (4.3 intro: protrusion > bottom > wall, via BlendRoles); the inner walls stay
 // INNER_WALL (also behind a hook, and the corner fillets above a boss), the floor
 // INNER_BOTTOM, the outer skin OUTER_WALL / OUTER_BOTTOM, the rim TRANSITION. Every
-// feature stays at least 1 mm below the rim and its fillets: a feature flush with the
-// rim would merge its top into the transition face (4.2), which is a different part
-// (a thickened rim), not a wall feature.
+// feature but the flush corner bosses of variant 2 stays at least 1 mm below the rim and
+// its fillets (clear of the transition). A flush boss's top lies in the rim plane and is
+// one face with the rim, so it is TRANSITION (the rim, 4.2.4); its side and its hole
+// (which now opens in the rim) stay INNER_PROTRUSION.
 //
 // Variants (mod 4): 0 corner bosses + gussets (boss feet filleted by chance), 1 snap hooks
-// + wall rib, 2 all of them, 3 all of them with fillets at every foot on the floor.
+// + wall rib, 2 all of them with the bosses flush with the rim, 3 all of them (bosses
+// below the rim) with fillets at every foot on the floor.
 #ifndef SHELLSEG_TESTS_GEN_FAMILIES_WALL_FEATURES_H_
 #define SHELLSEG_TESTS_GEN_FAMILIES_WALL_FEATURES_H_
 
@@ -72,14 +74,19 @@ struct SnapHookSpec {
 struct WallFeaturesPlan {
   BoxShellParams box;
   std::vector<BossSpec> corner_bosses;  // hole_radius > 0 always (screw bosses)
+  // The bosses rise to the rim: their tops join the rim face (TRANSITION), their blind
+  // holes open in the rim and are protrusion groups of their own.
+  bool flush_bosses = false;
   std::vector<GussetSpec> gussets;
   std::vector<SnapHookSpec> hooks;
   std::optional<RibSpec> wall_rib;      // along Y (along_x false), wall to wall
   bool full_height_rib = false;         // the rib rises to just below the rim
   double foot_fillet = 0;               // radius of the feet on the floor (0 = none)
   bool fillet_boss_feet_only = false;   // foot fillets only where bosses meet the floor
-  int FeatureCount() const {
-    return static_cast<int>(corner_bosses.size() + gussets.size() + hooks.size()) +
+  // Protrusion groups: one per feature, plus one per blind hole opening in the rim.
+  int ExpectedGroups() const {
+    return static_cast<int>(corner_bosses.size() * (flush_bosses ? 2 : 1) + gussets.size() +
+                            hooks.size()) +
            (wall_rib.has_value() ? 1 : 0);
   }
 };

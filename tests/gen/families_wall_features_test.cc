@@ -124,6 +124,33 @@ void ExpectOneBuriedGroup(const Neighbourhood& n, const WallFeaturesPlan& plan,
   }
 }
 
+// A boss flush with the rim: its top is part of the rim face (the part keeps exactly the
+// open box's TRANSITION faces, checked elsewhere), so its side and its blind hole are
+// two INNER_PROTRUSION groups, both touching the rim.
+void ExpectFlushBoss(const Neighbourhood& n, const std::string& name, const FeatureFaces& f) {
+  SCOPED_TRACE(name + " (flush with the rim)");
+  std::set<int> side_groups, hole_groups;
+  bool side_at_rim = false, hole_at_rim = false;
+  for (int i : f.faces) {
+    const FaceLabel& l = n.part.faces[i];
+    ASSERT_TRUE(IsExactly(l, T::kInnerProtrusion)) << "face " << i << " " << l.origin;
+    const bool hole = l.origin == name + ", blind hole";
+    (hole ? hole_groups : side_groups).insert(GroupOf(n.part, i));
+    for (int j : n.Of(i)) {
+      const bool rim = IsExactly(n.part.faces[j], T::kTransition);
+      (hole ? hole_at_rim : side_at_rim) |= rim;
+      EXPECT_EQ(SideOf(n.part.faces[j].accepted[0]), Side::kInner) << "face " << i;
+    }
+  }
+  ASSERT_EQ(side_groups.size(), 1u);
+  ASSERT_EQ(hole_groups.size(), 1u);
+  EXPECT_GE(*side_groups.begin(), 0);
+  EXPECT_GE(*hole_groups.begin(), 0);
+  EXPECT_NE(*side_groups.begin(), *hole_groups.begin());
+  EXPECT_TRUE(side_at_rim);
+  EXPECT_TRUE(hole_at_rim);
+}
+
 TEST(WallFeaturesTest, VariantsMixTheFeatureKinds) {
   for (uint32_t seed : kSeeds) {
     for (int v = 0; v < kVariants; ++v) {
@@ -139,9 +166,17 @@ TEST(WallFeaturesTest, VariantsMixTheFeatureKinds) {
       } else if (v != 0) {
         EXPECT_EQ(plan.foot_fillet, 0);
       }
+      EXPECT_EQ(plan.flush_bosses, v == 2);
+      if (plan.flush_bosses) {
+        EXPECT_EQ(plan.box.rim_inner_fillet, 0);
+      }
       for (const BossSpec& b : plan.corner_bosses) {
         EXPECT_GT(b.hole_radius, 0) << "screw bosses have a pilot hole";
-        EXPECT_LT(b.top_z, plan.box.height - 1.0);
+        if (plan.flush_bosses) {
+          EXPECT_EQ(b.top_z, plan.box.height);
+        } else {
+          EXPECT_LT(b.top_z, plan.box.height - 1.0);
+        }
       }
     }
   }
@@ -159,9 +194,9 @@ TEST(WallFeaturesTest, PartsAreWellFormedWithTheShellLabelsKept) {
       EXPECT_EQ(part->transition, TransitionType::kSimple);
       // Features stay below the rim: the transition is the open box's.
       EXPECT_EQ(CountAccepting(*part, T::kTransition), ExpectedTransitionFaces(p));
-      // One group per feature (a blind hole is in its boss's group, a foot fillet in its
-      // feature's).
-      EXPECT_EQ(static_cast<int>(part->protrusion_groups.size()), plan.FeatureCount());
+      // One group per feature (a blind hole is in its boss's group unless it opens in the
+      // rim, a foot fillet in its feature's).
+      EXPECT_EQ(static_cast<int>(part->protrusion_groups.size()), plan.ExpectedGroups());
       for (const GroupLabel& g : part->protrusion_groups) EXPECT_EQ(g.side, Side::kInner);
 
       const Neighbourhood n(*part);
@@ -209,8 +244,12 @@ TEST(WallFeaturesTest, CornerBossesMergeIntoBothWallsWithTheirBlindHole) {
         const std::string name = CornerBossName(b);
         SCOPED_TRACE(part->name + " seed " + std::to_string(seed) + " " + name);
         const FeatureFaces f = Collect(n, name);
-        ExpectOneBuriedGroup(n, plan, name, f);
         ++bosses;
+        if (plan.flush_bosses) {
+          ExpectFlushBoss(n, name, f);
+        } else {
+          ExpectOneBuriedGroup(n, plan, name, f);
+        }
         // Merged into the corner: it meets the flat walls on both sides of its corner.
         const std::string x_wall = b.x > 0 ? "+X" : "-X", y_wall = b.y > 0 ? "+Y" : "-Y";
         EXPECT_EQ(f.wall_neighbours, (std::set<std::string>{x_wall, y_wall}));
