@@ -286,14 +286,21 @@ WallFeaturesPlan PlanWallFeatures(int variant, uint32_t seed) {
       BossSpec b;
       b.hole_radius = rng.Uniform(0.9, 1.5);
       const double r = 1.02 * r_iv + 0.1;  // horizontal section of the drafted corner fillet
-      // The hole lies in the cavity: 0.8 mm clear of both walls and of the fillet.
-      const double d0 = std::max(b.hole_radius + 0.8, r - (r - b.hole_radius - 0.8) / std::sqrt(2.0)) +
-                        rng.Uniform(0.3, 1.5);
+      // In the corner's frame (distances from the two wall planes) the boss centre is at
+      // (d, d) and the fillet arc runs from (0, r) to (r, 0) about (r, r). The hole lies in
+      // the cavity, 0.8 mm clear of both walls and of the arc.
+      const double clear_walls = b.hole_radius + 0.8;
+      const double clear_arc = r - (r - b.hole_radius - 0.8) / std::sqrt(2.0);
+      const double d0 = std::max(clear_walls, clear_arc) + rng.Uniform(0.3, 1.5);
       b.top_z = top;
+      // The boss reaches into both walls and over the whole arc (its farthest point from
+      // the centre: an end of the arc, or its middle once d > r) at the floor and at the
+      // top, where the drafted walls have moved out by (top - t) tan(draft).
       double need = b.hole_radius + 1.5;
       for (double d : {d0, d0 + (b.top_z - t) * tan_draft}) {
-        need = std::max(need, d + 0.6);
-        need = std::max(need, d < r ? std::hypot(r - d, d) + 0.5 : std::sqrt(2.0) * (d - r) + r + 0.5);
+        const double farthest_arc_point =
+            d < r ? std::hypot(r - d, d) : std::sqrt(2.0) * (d - r) + r;
+        need = std::max({need, d + 0.6, farthest_arc_point + 0.5});
       }
       b.radius = need * rng.Uniform(1.0, 1.15);
       const WallFrame wx{{true, sx}, &p}, wy{{false, sy}, &p};
