@@ -338,6 +338,10 @@ FilletSet RecognizeFillets(const Model& model, const Params& params) {
   for (int e = 0; e < ne; ++e) {
     const EdgeInfo& ei = model.edge(e);
     if (!IsTangentEdge(ei) || !candidate[ei.face0] || !candidate[ei.face1]) continue;
+    // One blend rounds one edge, all convex or all concave: a convex surface running on
+    // tangentially into concave blends (a corner boss's cylinder and its root fillets
+    // to the walls, an S-shaped cross-section) is no single blend.
+    if (probe[ei.face0].convex != probe[ei.face1].convex) continue;
     if (is_side(e, ei.face0) && is_side(e, ei.face1)) chains.Union(ei.face0, ei.face1);
   }
   // Terminals of a chain: faces met along members' sides that are not members.
@@ -371,6 +375,14 @@ FilletSet RecognizeFillets(const Model& model, const Params& params) {
         SpansMoreThan(&terminal_normals[root], kSlotEndSpanDeg)) {
       continue;
     }
+    // A convex chain met along its sides by concave blends only rounds no edge of two
+    // faces: it is a feature's own surface (the boss's cylinder above) standing between
+    // its root fillets.
+    const bool all_terminals_concave_blends =
+        concave_members[root] == 0 &&
+        std::all_of(terminals[root].begin(), terminals[root].end(),
+                    [&](int g) { return candidate[g] && !probe[g].convex; });
+    if (all_terminals_concave_blends) continue;
     chain_ok[root] = 1;
   }
   for (int f = 0; f < nf; ++f) edge_blend[f] = candidate[f] && chain_ok[chains.Find(f)];

@@ -201,9 +201,19 @@ void RecognizeBottoms(InnerState& s) {
     }
     return false;
   };
+  // A wall-to-bottom blend rounds an internal corner: where the surface has an axis
+  // (a cylinder), its normal points towards it. A convex cylinder there is a feature
+  // standing in the corner (a screw boss merged into the walls, with root fillets).
+  auto bulges = [&](int f) {
+    const FaceInfo& fi = ctx.face(f);
+    if (!fi.has_axis || fi.surface != SurfaceKind::kCylinder) return false;
+    const Vec3 rel = fi.primary.point - fi.axis_origin;
+    const Vec3 radial = rel - fi.axis_dir * rel.Dot(fi.axis_dir);
+    return radial.Dot(fi.primary.normal) > 0;
+  };
   for (int f = 0; f < n; ++f) {
     if (!s.Undetermined(f) || ctx.IsFillet(f) || g_rb.count(f) ||
-        ctx.face(f).surface == SurfaceKind::kPlane) {
+        ctx.face(f).surface == SurfaceKind::kPlane || bulges(f)) {
       continue;
     }
     if (smooth_to(f, [&](int a) { return g_rb.count(a) > 0; }) &&
@@ -242,9 +252,11 @@ void RecognizeStepWalls(InnerState& s) {
   const int n = ctx.FaceCount();
   // (1) reference faces: next to a wall (across its fillet); fillets themselves are
   // settled by the priority rule.
+  // A blind hole's faces are never a wall layer: they join their protrusion (4.3.4),
+  // although the skin lies right behind the bore of a screw boss merged into a corner.
   std::set<int> refs;
   for (int f = 0; f < n; ++f) {
-    if (!s.Undetermined(f) || ctx.IsFillet(f)) continue;
+    if (!s.Undetermined(f) || ctx.IsFillet(f) || ctx.holes.IsHoleFace(f)) continue;
     for (int a : ctx.across_fillets[f]) {
       if (s.Is(a, FaceType::kInnerWall)) refs.insert(f);
     }
@@ -256,7 +268,10 @@ void RecognizeStepWalls(InnerState& s) {
   std::vector<std::vector<int>> groups;
   std::vector<int> group_of(n, -1);
   for (int seed = 0; seed < n; ++seed) {
-    if (!s.Undetermined(seed) || refs.count(seed) || group_of[seed] >= 0) continue;
+    if (!s.Undetermined(seed) || refs.count(seed) || group_of[seed] >= 0 ||
+        ctx.holes.IsHoleFace(seed)) {
+      continue;
+    }
     const int g = static_cast<int>(groups.size());
     groups.push_back({});
     std::vector<int> stack = {seed};
@@ -266,7 +281,9 @@ void RecognizeStepWalls(InnerState& s) {
       stack.pop_back();
       groups[g].push_back(f);
       for (int a : ctx.face(f).adjacent) {
-        if (group_of[a] >= 0 || !s.Undetermined(a) || refs.count(a)) continue;
+        if (group_of[a] >= 0 || !s.Undetermined(a) || refs.count(a) || ctx.holes.IsHoleFace(a)) {
+          continue;
+        }
         if (!ConnectedConvexly(ctx, f, a)) continue;
         group_of[a] = g;
         stack.push_back(a);

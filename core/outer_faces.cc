@@ -90,11 +90,14 @@ void InitialWallBottom(OuterState& s) {
   // 4.4.5 (5)): a rounded vertical corner of two outer walls is wall, although its
   // ±X/±Y lines run inside the walls and meet no inner face (C4 = 0).
   // A blend above r_max (no fillet, so it gets no joins) is read the same way from the
-  // faces it meets tangentially: a large rounded corner of two outer walls is wall.
+  // faces it meets tangentially: a large rounded corner of two outer walls is wall. A
+  // face that faces down is no such corner: a domed bottom meets the walls
+  // tangentially all round and is the bottom.
   std::vector<std::pair<int, FaceType>> settled;
   for (int f = 0; f < ctx.FaceCount(); ++f) {
     if (!s.Outer(f) || ctx.IsFillet(f) || s.on_parting_line[f] ||
-        ctx.face(f).surface == SurfaceKind::kPlane) {
+        ctx.face(f).surface == SurfaceKind::kPlane ||
+        ctx.Theta(f) >= ctx.params.facing_down_angle_deg) {
       continue;
     }
     std::optional<FaceType> common;

@@ -428,6 +428,13 @@ bool DetectInwardStep(const StageContext& ctx, const SeparationResult& sep,
   // differ by about a wall thickness.
   const double t = EstimateShellThickness(ctx, sep.side);
   const double min_run = 3.0 * t;
+  // And the step runs along the rim (Fig. 2b): its risers together follow a tenth of
+  // the parting line at least. Ledges in the corners a few millimetres below the rim
+  // (the tops of screw bosses merged into the walls, under the fillet strip left above
+  // them) are protrusions' tops, not a step.
+  double pl_length = 0;
+  for (int e : sep.parting_line) pl_length += ctx.edge(e).length;
+  double riser_run = 0;
   for (int f : zone) {
     if (ctx.IsFillet(f) || std::abs(ctx.Theta(f) - 90.0) > ctx.params.inclined_angle_deg) {
       continue;
@@ -435,10 +442,10 @@ bool DetectInwardStep(const StageContext& ctx, const SeparationResult& sep,
     if (HorizontalRun(ctx.face(f)) < min_run || ctx.face(f).box.Size().z < 0.1 * t) continue;
     if (HasUpFacingNeighbour(ctx, zone, f, /*below=*/false, /*concave=*/false) &&
         HasUpFacingNeighbour(ctx, zone, f, /*below=*/true, /*concave=*/true)) {
-      return true;
+      riser_run += HorizontalRun(ctx.face(f));
     }
   }
-  return false;
+  return riser_run > 0 && riser_run >= 0.1 * pl_length;
 }
 
 }  // namespace

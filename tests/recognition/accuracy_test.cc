@@ -17,11 +17,7 @@ constexpr double kDefaultFloor = 0.98;
 const std::map<std::string, double>& Floors() {
   // A family that cannot reach the default is listed here with the reason and the floor
   // just under what it reaches.
-  static const auto* floors = new std::map<std::string, double>{
-      // Corner screw bosses: their top (meeting both walls) and blind hole read as a
-      // step-wall ledge (4.3.3) and a bottom; wall_features-0 at seed 7 reaches 62/65.
-      {"wall_features", 0.97},
-  };
+  static const auto* floors = new std::map<std::string, double>{};
   return *floors;
 }
 

@@ -65,10 +65,18 @@ TEST_P(InnerFacesOnGeneratedPart, TypesInAcceptedSets) {
 
 // Ribs and bosses on the floor (4.3.4; their root fillets: protrusion > bottom > wall,
 // 4.3), a multi-layer inner wall (4.3.3), and B-spline walls over a domed bottom.
+// Screw bosses merged into the inner corners (wall_features): 0/s7, the bore behind the
+// boss top has the skin right behind it yet is no wall layer (4.3.3); 0/s1, the boss
+// cylinder with root fillets to both walls is no blend of the walls (fillets); 3/s7,
+// the boss tops a few millimetres below the rim are no rim step (4.2) and a convex
+// cylinder is no wall-to-bottom blend (4.3.2 (2')).
 INSTANTIATE_TEST_SUITE_P(
     Parts, InnerFacesOnGeneratedPart,
     ::testing::Values(InnerCase{{"ribs_bosses", 0, 1}, FaceType::kInnerProtrusion},
                       InnerCase{{"ribs_bosses", 3, 7}, FaceType::kInnerProtrusion},
+                      InnerCase{{"wall_features", 0, 7}, FaceType::kInnerProtrusion},
+                      InnerCase{{"wall_features", 0, 1}, FaceType::kInnerProtrusion},
+                      InnerCase{{"wall_features", 3, 7}, FaceType::kInnerProtrusion},
                       InnerCase{{"step_wall", 2, 1}, FaceType::kInnerStepWall},
                       InnerCase{{"freeform", 1, 7}, FaceType::kInnerBottom}),
     [](const ::testing::TestParamInfo<InnerCase>& info) { return SpecName(info.param.part); });

@@ -83,6 +83,9 @@ INSTANTIATE_TEST_SUITE_P(
                       OuterCase{{"outer_ribs", 0, 1}, FaceType::kOuterProtrusion, kNon, kConcave},
                       OuterCase{{"outer_ribs", 3, 21}, FaceType::kOuterProtrusion, kNon, kConcave},
                       OuterCase{{"outer_ribs", 2, 22}, FaceType::kOuterProtrusion, kNon, kConcave},
+                      // A domed outer bottom meeting the walls tangentially all round is
+                      // the bottom, not a large blend of the walls (4.4.1).
+                      OuterCase{{"freeform", 0, 21}, FaceType::kOuterBottom, kNon, kNon},
                       OuterCase{{"outer_sparse", 0, 1}, FaceType::kOuterProtrusion, kNon, kNon}),
     [](const ::testing::TestParamInfo<OuterCase>& info) { return SpecName(info.param.part); });
 
