@@ -292,6 +292,46 @@ class HoleFinder {
            !HasIsland(r);
   }
 
+  // A blind "hole" whose floor lies in the plane of a face just beyond its rim (three
+  // faces away: over a rib's top and down its other side) is the part's floor divided by
+  // ribs standing on it, a rib cell, however small (here with vents through it, so its
+  // boundary has several loops): floor and rib sides, no hole. A blind hole's floor lies
+  // inside the feature it is sunk into, below that feature's top and above the floor
+  // round it.
+  bool FloorIsAPieceOfALargerPlane(const std::vector<int>& faces, const Vec3& axis) const {
+    const double tol = 1e-5 * model_.Diagonal();
+    std::vector<int> depth(model_.FaceCount(), -1);
+    std::vector<int> frontier = faces;
+    for (int f : faces) depth[f] = 0;
+    std::vector<int> near;  // faces one to three steps outside the hole
+    for (int step = 1; step <= 3; ++step) {
+      std::vector<int> next;
+      for (int f : frontier) {
+        for (int a : model_.face(f).adjacent) {
+          if (depth[a] >= 0) continue;
+          depth[a] = step;
+          next.push_back(a);
+          near.push_back(a);
+        }
+      }
+      frontier = std::move(next);
+    }
+    for (int f : faces) {
+      const FaceInfo& fi = model_.face(f);
+      if (fi.surface != SurfaceKind::kPlane ||
+          std::abs(fi.primary.normal.Dot(axis)) < kFloorNormalCos) {
+        continue;
+      }
+      for (int g : near) {
+        const FaceInfo& gi = model_.face(g);
+        if (gi.surface != SurfaceKind::kPlane) continue;
+        if (gi.primary.normal.Dot(fi.primary.normal) < 0.9999) continue;
+        if (std::abs((gi.primary.point - fi.primary.point).Dot(fi.primary.normal)) <= tol) return true;
+      }
+    }
+    return false;
+  }
+
   // A round wall along the region's axis that bulges out of its own axis (a boss or a pin
   // standing in the region) makes the region a moat round it: a rib cell around a
   // screw boss on a floor, whose rib sides do face the axis. Holes have no islands.
@@ -541,6 +581,7 @@ class HoleFinder {
         }
       }
       for (int k : mouths) hole.across_faces |= loops[k].outside_faces.size() >= 2;
+      if (!hole.through && FloorIsAPieceOfALargerPlane(hole.faces, hole.axis)) continue;
       const int index = static_cast<int>(result->holes.size());
       for (int f : hole.faces) result->hole_of_face[f] = index;
       result->holes.push_back(std::move(hole));

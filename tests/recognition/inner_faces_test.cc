@@ -77,6 +77,9 @@ INSTANTIATE_TEST_SUITE_P(
                       InnerCase{{"wall_features", 0, 7}, FaceType::kInnerProtrusion},
                       InnerCase{{"wall_features", 0, 1}, FaceType::kInnerProtrusion},
                       InnerCase{{"wall_features", 3, 7}, FaceType::kInnerProtrusion},
+                      // A small rib cell with vents through its floor is floor, not a
+                      // blind hole (holes: its floor lies in the plane of the next cell's).
+                      InnerCase{{"large", 2, 21}, FaceType::kInnerBottom},
                       InnerCase{{"step_wall", 2, 1}, FaceType::kInnerStepWall},
                       InnerCase{{"freeform", 1, 7}, FaceType::kInnerBottom}),
     [](const ::testing::TestParamInfo<InnerCase>& info) { return SpecName(info.param.part); });
