@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
 #include <numeric>
 
 #include <BRepAdaptor_Curve.hxx>
@@ -91,6 +94,176 @@ bool OutwardNormal(const BRepAdaptor_Surface& surf, bool reversed, double u, dou
 double SquaredDistance(const Vec3& a, const Vec3& b) {
   const Vec3 d = a - b;
   return d.Dot(d);
+}
+
+// The points a face's sample spread chooses from (triangle centroids, or centroids of the
+// pieces a large triangle is cut into), as structure of arrays so that the distance
+// passes over them run kLanes points at a time. Coordinates and areas are padded to a
+// multiple of kLanes with points of zero area, which no pass may choose; parent, piece
+// and (s, r) hold the n real points only.
+constexpr size_t kLanes = 2;
+// GCC's generic vectors: the compiler maps them to SSE2/AVX registers (or to scalar code
+// on a target without them) with the same IEEE operations in the same order as the
+// scalar SquaredDistance, so every distance is bit for bit the scalar one.
+typedef double DoubleLanes __attribute__((vector_size(kLanes * sizeof(double))));
+typedef int64_t IndexLanes __attribute__((vector_size(kLanes * sizeof(int64_t))));
+
+struct SpreadSet {
+  std::vector<double> x, y, z, area;
+  std::vector<int> parent;   // index of the triangle's candidate
+  std::vector<char> piece;   // a piece of the parent (0: the parent itself)
+  std::vector<double> s, r;  // a piece's centroid: parent.a + s (b - a) + r (c - a)
+  size_t n = 0;
+
+  void Clear() {
+    for (std::vector<double>* v : {&x, &y, &z, &area, &s, &r}) v->clear();
+    parent.clear();
+    piece.clear();
+    n = 0;
+  }
+  void Add(const Vec3& p, double a, int parent_index, bool is_piece, double ps, double pr) {
+    x.push_back(p.x);
+    y.push_back(p.y);
+    z.push_back(p.z);
+    area.push_back(a);
+    parent.push_back(parent_index);
+    piece.push_back(is_piece ? 1 : 0);
+    s.push_back(ps);
+    r.push_back(pr);
+    ++n;
+  }
+  void Pad() {
+    while (x.size() % kLanes != 0) {
+      x.push_back(0);
+      y.push_back(0);
+      z.push_back(0);
+      area.push_back(0);
+    }
+  }
+  size_t Padded() const { return x.size(); }
+  Vec3 Point(size_t i) const { return {x[i], y[i], z[i]}; }
+};
+
+DoubleLanes LoadLanes(const double* p) {
+  DoubleLanes v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+IndexLanes LoadLanes(const int64_t* p) {
+  IndexLanes v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+void StoreLanes(const DoubleLanes& v, double* p) { std::memcpy(p, &v, sizeof v); }
+void StoreLanes(const IndexLanes& v, int64_t* p) { std::memcpy(p, &v, sizeof v); }
+DoubleLanes Broadcast(double v) {
+  DoubleLanes out;
+  for (size_t l = 0; l < kLanes; ++l) out[l] = v;
+  return out;
+}
+IndexLanes BroadcastIndex(int64_t v) {
+  IndexLanes out;
+  for (size_t l = 0; l < kLanes; ++l) out[l] = v;
+  return out;
+}
+IndexLanes FirstIndices(size_t i) {
+  IndexLanes out;
+  for (size_t l = 0; l < kLanes; ++l) out[l] = static_cast<int64_t>(i + l);
+  return out;
+}
+
+// Squared distances of points i .. i + kLanes - 1 to c: SquaredDistance(p_i, c).
+DoubleLanes SquaredDistances(const SpreadSet& set, size_t i, const DoubleLanes& cx,
+                             const DoubleLanes& cy, const DoubleLanes& cz) {
+  const DoubleLanes dx = LoadLanes(&set.x[i]) - cx;
+  const DoubleLanes dy = LoadLanes(&set.y[i]) - cy;
+  const DoubleLanes dz = LoadLanes(&set.z[i]) - cz;
+  return dx * dx + dy * dy + dz * dz;
+}
+
+// Among lanes holding (value, first index of it in that lane; -1 for none), the
+// smallest index of the value `better` prefers: the first such point of the whole pass,
+// since each lane kept the first of its own points.
+template <typename Better>
+int MergeLanes(const DoubleLanes& value, const IndexLanes& index, Better better) {
+  int best = -1;
+  double best_value = 0;
+  for (size_t l = 0; l < kLanes; ++l) {
+    if (index[l] < 0) continue;
+    if (best < 0 || better(value[l], best_value) ||
+        (value[l] == best_value && index[l] < best)) {
+      best = static_cast<int>(index[l]);
+      best_value = value[l];
+    }
+  }
+  return best;
+}
+
+// One step of the farthest-point spread: dist[i] becomes min(dist[i], |p_i - c|^2) and
+// label[i] becomes `centre` where that is a strict decrease (`first`: every point
+// takes the distance to c and label `centre`), so that label[i] is the first of the
+// centres so far nearest to p_i. Returns the first point of positive area farthest from
+// every centre (dist > 0; -1 if none) and its squared distance in *far_d.
+int SpreadStep(const SpreadSet& set, const Vec3& c, int64_t centre, bool first,
+               std::vector<double>* dist, std::vector<int64_t>* label, double* far_d) {
+  const DoubleLanes cx = Broadcast(c.x), cy = Broadcast(c.y), cz = Broadcast(c.z);
+  const DoubleLanes zero = Broadcast(0.0);
+  const IndexLanes centre_lanes = BroadcastIndex(centre);
+  DoubleLanes far_value = zero;
+  IndexLanes far_index = BroadcastIndex(-1);
+  for (size_t i = 0; i < set.Padded(); i += kLanes) {
+    const DoubleLanes d = SquaredDistances(set, i, cx, cy, cz);
+    DoubleLanes nearest = d;
+    IndexLanes nearest_label = centre_lanes;
+    if (!first) {
+      const DoubleLanes old = LoadLanes(&(*dist)[i]);
+      const IndexLanes closer = d < old;
+      nearest = closer ? d : old;
+      nearest_label = closer ? centre_lanes : LoadLanes(&(*label)[i]);
+    }
+    StoreLanes(nearest, &(*dist)[i]);
+    StoreLanes(nearest_label, &(*label)[i]);
+    const IndexLanes farther = (LoadLanes(&set.area[i]) > zero) & (nearest > far_value);
+    far_value = farther ? nearest : far_value;
+    far_index = farther ? FirstIndices(i) : far_index;
+  }
+  const int far = MergeLanes(far_value, far_index, [](double a, double b) { return a > b; });
+  *far_d = far < 0 ? 0 : (*dist)[far];
+  return far;
+}
+
+// label[i]: the first of the centres nearest to p_i (every point, whatever its area).
+void NearestCentres(const SpreadSet& set, const std::vector<Vec3>& centres,
+                    std::vector<int64_t>* label) {
+  const DoubleLanes none = Broadcast(std::numeric_limits<double>::max());
+  for (size_t i = 0; i < set.Padded(); i += kLanes) {
+    DoubleLanes best = none;
+    IndexLanes best_label = BroadcastIndex(0);
+    for (size_t k = 0; k < centres.size(); ++k) {
+      const DoubleLanes d = SquaredDistances(set, i, Broadcast(centres[k].x),
+                                             Broadcast(centres[k].y), Broadcast(centres[k].z));
+      const IndexLanes closer = d < best;
+      best = closer ? d : best;
+      best_label = closer ? BroadcastIndex(static_cast<int64_t>(k)) : best_label;
+    }
+    StoreLanes(best_label, &(*label)[i]);
+  }
+}
+
+// The first point of positive area nearest to t (-1 if none is nearer than the largest
+// double).
+int NearestPoint(const SpreadSet& set, const Vec3& t) {
+  const DoubleLanes tx = Broadcast(t.x), ty = Broadcast(t.y), tz = Broadcast(t.z);
+  const DoubleLanes zero = Broadcast(0.0);
+  DoubleLanes best = Broadcast(std::numeric_limits<double>::max());
+  IndexLanes best_index = BroadcastIndex(-1);
+  for (size_t i = 0; i < set.Padded(); i += kLanes) {
+    const DoubleLanes d = SquaredDistances(set, i, tx, ty, tz);
+    const IndexLanes nearer = (LoadLanes(&set.area[i]) > zero) & (d < best);
+    best = nearer ? d : best;
+    best_index = nearer ? FirstIndices(i) : best_index;
+  }
+  return MergeLanes(best, best_index, [](double a, double b) { return a < b; });
 }
 
 FaceSample MakeSample(const gp_Pnt& p, const Vec3& n, double weight) {
@@ -568,28 +741,16 @@ class ModelBuilder {
     return out;
   }
 
-  // A point the sample spread may choose: a triangle's centroid, or the centroid of one
-  // of the similar pieces a large triangle is cut into.
-  struct SpreadPoint {
-    Vec3 point;
-    double area;
-    int parent;        // index of the triangle's candidate
-    bool piece;        // a piece of the parent (false: the parent itself)
-    double s = 0, r = 0;  // a piece's centroid: parent.a + s (b - a) + r (c - a)
-  };
-
   // The candidates with every triangle larger than max_area cut into k x k similar
-  // pieces (their centroids; parameters are projected when a piece is chosen). At most
-  // 8 x 8 pieces per triangle and about 512 candidates per face.
-  static std::vector<SpreadPoint> Refined(const std::vector<Candidate>& cands, double max_area) {
-    std::vector<SpreadPoint> out;
-    auto whole = [&](int t) {
-      out.push_back(SpreadPoint{cands[t].point, cands[t].area, t, false});
-    };
+  // pieces (their centroids; parameters are projected when a piece is chosen), into
+  // *out. At most 8 x 8 pieces per triangle and about 512 candidates per face.
+  static void Refined(const std::vector<Candidate>& cands, double max_area, SpreadSet* out) {
+    out->Clear();
+    auto whole = [&](int t) { out->Add(cands[t].point, cands[t].area, t, false, 0, 0); };
     if (!(max_area > 0) || cands.size() >= 512) {
-      out.reserve(cands.size());
       for (int t = 0; t < static_cast<int>(cands.size()); ++t) whole(t);
-      return out;
+      out->Pad();
+      return;
     }
     for (int ti = 0; ti < static_cast<int>(cands.size()); ++ti) {
       const Candidate& t = cands[ti];
@@ -597,14 +758,14 @@ class ModelBuilder {
       if (t.area > max_area) {
         k = std::min(8, static_cast<int>(std::ceil(std::sqrt(t.area / max_area))));
       }
-      if (k == 1 || out.size() + cands.size() > 512) {
+      if (k == 1 || out->n + cands.size() > 512) {
         whole(ti);
         continue;
       }
       const Vec3 du = (t.b - t.a) * (1.0 / k), dv = (t.c - t.a) * (1.0 / k);
       const double area = t.area / (k * k);
       auto piece = [&](const Vec3& a, const Vec3& b, const Vec3& c, double s, double r) {
-        out.push_back(SpreadPoint{(a + b + c) * (1.0 / 3.0), area, ti, true, s, r});
+        out->Add((a + b + c) * (1.0 / 3.0), area, ti, true, s, r);
       };
       for (int i = 0; i < k; ++i) {
         for (int j = 0; i + j < k; ++j) {
@@ -616,7 +777,7 @@ class ModelBuilder {
         }
       }
     }
-    return out;
+    out->Pad();
   }
 
   // Primary sample: the area centroid when it projects inside the face, else the
@@ -685,16 +846,18 @@ class ModelBuilder {
     };
     // A chosen spread point: its parent's parameters, or a piece's projected from the
     // parent's corner parameters interpolated at it.
-    auto sample_at_spread = [&](const SpreadPoint& sp, double weight, FaceSample* s) {
-      const Candidate& t = cands[sp.parent];
-      if (!sp.piece) return sample_at(t.u, t.v, weight, s);
+    const SpreadSet& spread = spread_;
+    auto sample_at_spread = [&](size_t i, double weight, FaceSample* s) {
+      const Candidate& t = cands[spread.parent[i]];
+      if (!spread.piece[i]) return sample_at(t.u, t.v, weight, s);
       gp_Pnt2d uv;
       if (t.has_corner_uv) {
-        const gp_Pnt2d guess(t.ua + (t.ub - t.ua) * sp.s + (t.uc - t.ua) * sp.r,
-                             t.va + (t.vb - t.va) * sp.s + (t.vc - t.va) * sp.r);
-        uv = uv_of(sp.point, &guess);
+        const double ps = spread.s[i], pr = spread.r[i];
+        const gp_Pnt2d guess(t.ua + (t.ub - t.ua) * ps + (t.uc - t.ua) * pr,
+                             t.va + (t.vb - t.va) * ps + (t.vc - t.va) * pr);
+        uv = uv_of(spread.Point(i), &guess);
       } else {
-        uv = uv_of(sp.point, nullptr);
+        uv = uv_of(spread.Point(i), nullptr);
       }
       return sample_at(uv.X(), uv.Y(), weight, s);
     };
@@ -720,87 +883,65 @@ class ModelBuilder {
     // the spread would pick the slivers at the corners and the centre sample would carry
     // nearly all the area (votes resting on one point).
     const int want = std::max(1, params_.samples_per_face);
-    const std::vector<SpreadPoint> spread = Refined(cands, total_area / (8.0 * want));
-    const size_t n = spread.size();
+    Refined(cands, total_area / (8.0 * want), &spread_);
+    const size_t n = spread.n;
     // Squared distances throughout: the same nearest and farthest choices as distances
     // (the square root is monotonic) without a square root per triangle and centre.
-    // Each pass over the points also finds the farthest one for the next centre.
-    std::vector<double> dist(n);
-    int far = -1;
+    // Each pass over the points also finds the farthest one for the next centre, and
+    // keeps each point's nearest centre (the first of equally near ones) for the first
+    // Lloyd step.
+    std::vector<double>& dist = spread_dist_;
+    std::vector<int64_t>& label = spread_label_;
+    dist.resize(spread.Padded());
+    label.resize(spread.Padded());
     double far_d = 0;
-    for (size_t i = 0; i < n; ++i) {
-      dist[i] = SquaredDistance(spread[i].point, seed_point);
-      if (spread[i].area > 0 && dist[i] > far_d) far_d = dist[i], far = static_cast<int>(i);
-    }
+    int far = SpreadStep(spread, seed_point, 0, /*first=*/true, &dist, &label, &far_d);
     const double min_spread = 1e-6 * diag_;
     std::vector<Vec3> centres = {seed_point};
     while (static_cast<int>(centres.size()) < want) {
       if (far < 0 || far_d < min_spread * min_spread) break;
-      const Vec3 centre = spread[far].point;
+      const Vec3 centre = spread.Point(far);
       chosen.push_back(far);
       centres.push_back(centre);
-      far = -1;
-      far_d = 0;
-      for (size_t i = 0; i < n; ++i) {
-        dist[i] = std::min(dist[i], SquaredDistance(spread[i].point, centre));
-        if (spread[i].area > 0 && dist[i] > far_d) far_d = dist[i], far = static_cast<int>(i);
-      }
+      far = SpreadStep(spread, centre, static_cast<int64_t>(centres.size() - 1),
+                       /*first=*/false, &dist, &label, &far_d);
     }
     const size_t kc = centres.size();
-    auto nearest_centre = [&](const Vec3& p) {
-      int best = 0;
-      double best_d = std::numeric_limits<double>::max();
-      for (size_t k = 0; k < kc; ++k) {
-        const double d = SquaredDistance(p, centres[k]);
-        if (d < best_d) best_d = d, best = static_cast<int>(k);
-      }
-      return best;
-    };
     // Two Lloyd steps: each centre but the primary moves to the piece nearest to the area
     // centroid of the pieces it stands for, so samples sit inside their share of the face
-    // rather than at its rim (where rays graze the neighbours). The targets are fixed
-    // within a step, so one pass finds the nearest piece to each of them.
-    std::vector<Vec3> sum(kc), target(kc);
-    std::vector<double> mass(kc), best_d(kc);
-    std::vector<int> best(kc);
-    std::vector<size_t> moving;
+    // rather than at its rim (where rays graze the neighbours).
+    std::vector<Vec3> sum(kc);
+    std::vector<double> mass(kc);
     for (int step = 0; step < 2 && kc > 1; ++step) {
+      if (step > 0) NearestCentres(spread, centres, &label);
       std::fill(sum.begin(), sum.end(), Vec3{});
       std::fill(mass.begin(), mass.end(), 0.0);
-      for (const SpreadPoint& c : spread) {
-        const int k = nearest_centre(c.point);
-        sum[k] = sum[k] + c.point * c.area;
-        mass[k] += c.area;
+      for (size_t i = 0; i < n; ++i) {
+        const int64_t k = label[i];
+        sum[k] = sum[k] + spread.Point(i) * spread.area[i];
+        mass[k] += spread.area[i];
       }
-      moving.clear();
+      std::vector<int> moved(kc, -1);
       for (size_t k = 1; k < kc; ++k) {
         if (mass[k] <= 0) continue;
-        target[k] = sum[k] * (1.0 / mass[k]);
-        best[k] = chosen[k - 1];
-        best_d[k] = std::numeric_limits<double>::max();
-        moving.push_back(k);
+        moved[k] = NearestPoint(spread, sum[k] * (1.0 / mass[k]));
       }
-      for (size_t i = 0; i < n; ++i) {
-        if (!(spread[i].area > 0)) continue;
-        for (size_t k : moving) {
-          const double d = SquaredDistance(spread[i].point, target[k]);
-          if (d < best_d[k]) best_d[k] = d, best[k] = static_cast<int>(i);
-        }
-      }
-      for (size_t k : moving) {
-        chosen[k - 1] = best[k];
-        centres[k] = spread[best[k]].point;
+      for (size_t k = 1; k < kc; ++k) {
+        if (moved[k] < 0) continue;
+        chosen[k - 1] = moved[k];
+        centres[k] = spread.Point(moved[k]);
       }
     }
     // Area share of each centre (nearest-centre assignment of triangles).
+    if (kc > 1) NearestCentres(spread, centres, &label);
     std::vector<double> share(kc, 0.0);
-    for (const SpreadPoint& c : spread) share[nearest_centre(c.point)] += c.area;
+    for (size_t i = 0; i < n; ++i) share[kc > 1 ? label[i] : 0] += spread.area[i];
     const double denom = total_area > 0 ? total_area : 1.0;
     info->primary.weight = share[0] / denom;
     info->samples.push_back(info->primary);
     for (size_t k = 1; k < kc; ++k) {
       FaceSample s;
-      if (sample_at_spread(spread[chosen[k - 1]], share[k] / denom, &s)) info->samples.push_back(s);
+      if (sample_at_spread(chosen[k - 1], share[k] / denom, &s)) info->samples.push_back(s);
     }
   }
 
@@ -837,6 +978,10 @@ class ModelBuilder {
   std::vector<std::vector<std::pair<int, TopAbs_Orientation>>> edge_orientation_;
   std::vector<TopAbs_Orientation> orientation_in_face0_;  // per edge, see BuildEdges
   std::vector<std::unique_ptr<BRepAdaptor_Surface>> adaptors_;
+  // Scratch of ChooseSamples, kept between faces for its capacity.
+  SpreadSet spread_;
+  std::vector<double> spread_dist_;
+  std::vector<int64_t> spread_label_;
   TopTools_IndexedMapOfShape face_map_, edge_map_, vertex_map_;
   double diag_ = 1;
   int bad_edges_ = 0, bad_faces_ = 0, unmeshed_faces_ = 0;
