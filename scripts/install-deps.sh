@@ -17,6 +17,7 @@ PACKAGES=(
   python3 python3-grpcio python3-protobuf python3-grpc-tools
   gnuplot-nox curl libpng-dev  # libpng: shellseg-render (tests/eval)
   openssl util-linux  # CLI TLS test certificates; setpriv --pdeathsig in integration tests
+  libgoogle-perftools-dev  # tcmalloc for shellseg-server and the benchmarks (issue 5)
 )
 
 missing=()

@@ -37,3 +37,12 @@ set_tests_properties(bench_smoke PROPERTIES LABELS "bench;smoke" TIMEOUT 120)
 add_executable(shellseg-bench-after-load after_load.cc)
 target_link_libraries(shellseg-bench-after-load PRIVATE shellseg_bench_parts shellseg_core
                       shellseg_warnings)
+
+# The benchmarks run with the server's malloc (tcmalloc when found, see
+# server/CMakeLists.txt), so that their figures are those of a worker's job.
+find_library(SHELLSEG_TCMALLOC_LIB tcmalloc_minimal)
+if(SHELLSEG_TCMALLOC_LIB)
+  foreach(_bench shellseg-bench shellseg-bench-job shellseg-bench-after-load)
+    target_link_libraries(${_bench} PRIVATE ${SHELLSEG_TCMALLOC_LIB})
+  endforeach()
+endif()
