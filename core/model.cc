@@ -98,15 +98,10 @@ double SquaredDistance(const Vec3& a, const Vec3& b) {
 
 // The points a face's sample spread chooses from (triangle centroids, or centroids of the
 // pieces a large triangle is cut into), as structure of arrays so that the distance
-// passes over them run kLanes points at a time. Coordinates and areas are padded to a
-// multiple of kLanes with points of zero area, which no pass may choose; parent, piece
-// and (s, r) hold the n real points only.
-constexpr size_t kLanes = 2;
-// GCC's generic vectors: the compiler maps them to SSE2/AVX registers (or to scalar code
-// on a target without them) with the same IEEE operations in the same order as the
-// scalar SquaredDistance, so every distance is bit for bit the scalar one.
-typedef double DoubleLanes __attribute__((vector_size(kLanes * sizeof(double))));
-typedef int64_t IndexLanes __attribute__((vector_size(kLanes * sizeof(int64_t))));
+// passes over them run several points at a time. Coordinates and areas are padded to a
+// multiple of kPadLanes with points of zero area, which no pass may choose; parent,
+// piece and (s, r) hold the n real points only.
+constexpr size_t kPadLanes = 4;
 
 struct SpreadSet {
   std::vector<double> x, y, z, area;
@@ -133,7 +128,7 @@ struct SpreadSet {
     ++n;
   }
   void Pad() {
-    while (x.size() % kLanes != 0) {
+    while (x.size() % kPadLanes != 0) {
       x.push_back(0);
       y.push_back(0);
       z.push_back(0);
@@ -144,126 +139,209 @@ struct SpreadSet {
   Vec3 Point(size_t i) const { return {x[i], y[i], z[i]}; }
 };
 
-DoubleLanes LoadLanes(const double* p) {
-  DoubleLanes v;
-  std::memcpy(&v, p, sizeof v);
-  return v;
-}
-IndexLanes LoadLanes(const int64_t* p) {
-  IndexLanes v;
-  std::memcpy(&v, p, sizeof v);
-  return v;
-}
-void StoreLanes(const DoubleLanes& v, double* p) { std::memcpy(p, &v, sizeof v); }
-void StoreLanes(const IndexLanes& v, int64_t* p) { std::memcpy(p, &v, sizeof v); }
-DoubleLanes Broadcast(double v) {
-  DoubleLanes out;
-  for (size_t l = 0; l < kLanes; ++l) out[l] = v;
-  return out;
-}
-IndexLanes BroadcastIndex(int64_t v) {
-  IndexLanes out;
-  for (size_t l = 0; l < kLanes; ++l) out[l] = v;
-  return out;
-}
-IndexLanes FirstIndices(size_t i) {
-  IndexLanes out;
-  for (size_t l = 0; l < kLanes; ++l) out[l] = static_cast<int64_t>(i + l);
-  return out;
-}
+// The distance passes, written once over N lanes of GCC's generic vectors: the compiler
+// maps them to SSE2 or AVX registers with the same IEEE operations in the same order as
+// the scalar SquaredDistance, so every distance, comparison and choice is bit for bit
+// the scalar one. They are instantiated twice: two lanes for any x86-64 (one SSE2
+// register) and four lanes inside functions compiled for AVX2 (one register; AVX2
+// brings no fused multiply-add, which is the separate FMA target, so both round alike),
+// chosen once by the CPU (SpreadKernels below).
+// Vectors wider than the baseline registers only ever live inside the AVX2 functions
+// and the helpers inlined into them, so GCC's note that their ABI differs without AVX
+// does not concern any call.
+#pragma GCC diagnostic ignored "-Wpsabi"
+#define SHELLSEG_LANES_INLINE inline __attribute__((always_inline))
 
-// Squared distances of points i .. i + kLanes - 1 to c: SquaredDistance(p_i, c).
-DoubleLanes SquaredDistances(const SpreadSet& set, size_t i, const DoubleLanes& cx,
-                             const DoubleLanes& cy, const DoubleLanes& cz) {
-  const DoubleLanes dx = LoadLanes(&set.x[i]) - cx;
-  const DoubleLanes dy = LoadLanes(&set.y[i]) - cy;
-  const DoubleLanes dz = LoadLanes(&set.z[i]) - cz;
-  return dx * dx + dy * dy + dz * dz;
-}
+typedef double Double2 __attribute__((vector_size(2 * sizeof(double))));
+typedef int64_t Index2 __attribute__((vector_size(2 * sizeof(int64_t))));
+typedef double Double4 __attribute__((vector_size(4 * sizeof(double))));
+typedef int64_t Index4 __attribute__((vector_size(4 * sizeof(int64_t))));
 
-// Among lanes holding (value, first index of it in that lane; -1 for none), the
-// smallest index of the value `better` prefers: the first such point of the whole pass,
-// since each lane kept the first of its own points.
-template <typename Better>
-int MergeLanes(const DoubleLanes& value, const IndexLanes& index, Better better) {
-  int best = -1;
-  double best_value = 0;
-  for (size_t l = 0; l < kLanes; ++l) {
-    if (index[l] < 0) continue;
-    if (best < 0 || better(value[l], best_value) ||
-        (value[l] == best_value && index[l] < best)) {
-      best = static_cast<int>(index[l]);
-      best_value = value[l];
+// D: N doubles, I: N 64-bit integers (comparison masks and point indices).
+template <typename D, typename I, size_t N>
+struct Lanes {
+  static_assert(sizeof(D) == N * sizeof(double) && sizeof(I) == N * sizeof(int64_t),
+                "lane types and count disagree");
+
+  static SHELLSEG_LANES_INLINE D Load(const double* p) {
+    D v;
+    std::memcpy(&v, p, sizeof v);
+    return v;
+  }
+  static SHELLSEG_LANES_INLINE I Load(const int64_t* p) {
+    I v;
+    std::memcpy(&v, p, sizeof v);
+    return v;
+  }
+  static SHELLSEG_LANES_INLINE void Store(const D& v, double* p) { std::memcpy(p, &v, sizeof v); }
+  static SHELLSEG_LANES_INLINE void Store(const I& v, int64_t* p) { std::memcpy(p, &v, sizeof v); }
+  static SHELLSEG_LANES_INLINE D All(double v) {
+    D out;
+    for (size_t l = 0; l < N; ++l) out[l] = v;
+    return out;
+  }
+  static SHELLSEG_LANES_INLINE I AllIndex(int64_t v) {
+    I out;
+    for (size_t l = 0; l < N; ++l) out[l] = v;
+    return out;
+  }
+  static SHELLSEG_LANES_INLINE I Indices(size_t i) {
+    I out;
+    for (size_t l = 0; l < N; ++l) out[l] = static_cast<int64_t>(i + l);
+    return out;
+  }
+  // mask ? a : b per lane (mask lanes all ones or all zeros, as comparisons give), with
+  // bitwise operations, which GCC lowers well at any width.
+  static SHELLSEG_LANES_INLINE I Select(const I& mask, const I& a, const I& b) {
+    return (mask & a) | (~mask & b);
+  }
+  static SHELLSEG_LANES_INLINE D Select(const I& mask, const D& a, const D& b) {
+    I ia, ib;
+    std::memcpy(&ia, &a, sizeof ia);
+    std::memcpy(&ib, &b, sizeof ib);
+    const I r = Select(mask, ia, ib);
+    D out;
+    std::memcpy(&out, &r, sizeof out);
+    return out;
+  }
+  // Squared distances of points i .. i + N - 1 to c: SquaredDistance(p_i, c).
+  static SHELLSEG_LANES_INLINE D SquaredDistances(const SpreadSet& set, size_t i, const D& cx,
+                                                  const D& cy, const D& cz) {
+    const D dx = Load(&set.x[i]) - cx;
+    const D dy = Load(&set.y[i]) - cy;
+    const D dz = Load(&set.z[i]) - cz;
+    return dx * dx + dy * dy + dz * dz;
+  }
+  // Among lanes holding (value, first index of it in that lane; -1 for none), the
+  // smallest index of the value `better` prefers: the first such point of the whole
+  // pass, since each lane kept the first of its own points.
+  template <typename Better>
+  static SHELLSEG_LANES_INLINE int Merge(const D& value, const I& index, Better better) {
+    int best = -1;
+    double best_value = 0;
+    for (size_t l = 0; l < N; ++l) {
+      if (index[l] < 0) continue;
+      if (best < 0 || better(value[l], best_value) ||
+          (value[l] == best_value && index[l] < best)) {
+        best = static_cast<int>(index[l]);
+        best_value = value[l];
+      }
+    }
+    return best;
+  }
+
+  // One step of the farthest-point spread: dist[i] becomes min(dist[i], |p_i - c|^2)
+  // and label[i] becomes `centre` where that is a strict decrease (`first`: every point
+  // takes the distance to c and label `centre`), so that label[i] is the first of the
+  // centres so far nearest to p_i. Returns the first point of positive area farthest
+  // from every centre (dist > 0; -1 if none) and its squared distance in *far_d.
+  static SHELLSEG_LANES_INLINE int SpreadStep(const SpreadSet& set, const Vec3& c,
+                                              int64_t centre, bool first, double* dist,
+                                              int64_t* label, double* far_d) {
+    const D cx = All(c.x), cy = All(c.y), cz = All(c.z);
+    const D zero = All(0.0);
+    const I centre_lanes = AllIndex(centre);
+    D far_value = zero;
+    I far_index = AllIndex(-1);
+    for (size_t i = 0; i < set.Padded(); i += N) {
+      const D d = SquaredDistances(set, i, cx, cy, cz);
+      D nearest = d;
+      I nearest_label = centre_lanes;
+      if (!first) {
+        const D old = Load(&dist[i]);
+        const I closer = d < old;
+        nearest = Select(closer, d, old);
+        nearest_label = Select(closer, centre_lanes, Load(&label[i]));
+      }
+      Store(nearest, &dist[i]);
+      Store(nearest_label, &label[i]);
+      const I farther = (Load(&set.area[i]) > zero) & (nearest > far_value);
+      far_value = Select(farther, nearest, far_value);
+      far_index = Select(farther, Indices(i), far_index);
+    }
+    const int far = Merge(far_value, far_index, [](double a, double b) { return a > b; });
+    *far_d = far < 0 ? 0 : dist[far];
+    return far;
+  }
+
+  // label[i]: the first of the centres nearest to p_i (every point, whatever its area).
+  static SHELLSEG_LANES_INLINE void NearestCentres(const SpreadSet& set, const Vec3* centres,
+                                                   size_t count, int64_t* label) {
+    const D none = All(std::numeric_limits<double>::max());
+    for (size_t i = 0; i < set.Padded(); i += N) {
+      D best = none;
+      I best_label = AllIndex(0);
+      for (size_t k = 0; k < count; ++k) {
+        const D d =
+            SquaredDistances(set, i, All(centres[k].x), All(centres[k].y), All(centres[k].z));
+        const I closer = d < best;
+        best = Select(closer, d, best);
+        best_label = Select(closer, AllIndex(static_cast<int64_t>(k)), best_label);
+      }
+      Store(best_label, &label[i]);
     }
   }
-  return best;
-}
 
-// One step of the farthest-point spread: dist[i] becomes min(dist[i], |p_i - c|^2) and
-// label[i] becomes `centre` where that is a strict decrease (`first`: every point
-// takes the distance to c and label `centre`), so that label[i] is the first of the
-// centres so far nearest to p_i. Returns the first point of positive area farthest from
-// every centre (dist > 0; -1 if none) and its squared distance in *far_d.
-int SpreadStep(const SpreadSet& set, const Vec3& c, int64_t centre, bool first,
-               std::vector<double>* dist, std::vector<int64_t>* label, double* far_d) {
-  const DoubleLanes cx = Broadcast(c.x), cy = Broadcast(c.y), cz = Broadcast(c.z);
-  const DoubleLanes zero = Broadcast(0.0);
-  const IndexLanes centre_lanes = BroadcastIndex(centre);
-  DoubleLanes far_value = zero;
-  IndexLanes far_index = BroadcastIndex(-1);
-  for (size_t i = 0; i < set.Padded(); i += kLanes) {
-    const DoubleLanes d = SquaredDistances(set, i, cx, cy, cz);
-    DoubleLanes nearest = d;
-    IndexLanes nearest_label = centre_lanes;
-    if (!first) {
-      const DoubleLanes old = LoadLanes(&(*dist)[i]);
-      const IndexLanes closer = d < old;
-      nearest = closer ? d : old;
-      nearest_label = closer ? centre_lanes : LoadLanes(&(*label)[i]);
+  // The first point of positive area nearest to t (-1 if none is nearer than the
+  // largest double).
+  static SHELLSEG_LANES_INLINE int NearestPoint(const SpreadSet& set, const Vec3& t) {
+    const D tx = All(t.x), ty = All(t.y), tz = All(t.z);
+    const D zero = All(0.0);
+    D best = All(std::numeric_limits<double>::max());
+    I best_index = AllIndex(-1);
+    for (size_t i = 0; i < set.Padded(); i += N) {
+      const D d = SquaredDistances(set, i, tx, ty, tz);
+      const I nearer = (Load(&set.area[i]) > zero) & (d < best);
+      best = Select(nearer, d, best);
+      best_index = Select(nearer, Indices(i), best_index);
     }
-    StoreLanes(nearest, &(*dist)[i]);
-    StoreLanes(nearest_label, &(*label)[i]);
-    const IndexLanes farther = (LoadLanes(&set.area[i]) > zero) & (nearest > far_value);
-    far_value = farther ? nearest : far_value;
-    far_index = farther ? FirstIndices(i) : far_index;
+    return Merge(best, best_index, [](double a, double b) { return a < b; });
   }
-  const int far = MergeLanes(far_value, far_index, [](double a, double b) { return a > b; });
-  *far_d = far < 0 ? 0 : (*dist)[far];
-  return far;
-}
+};
+static_assert(kPadLanes % 2 == 0 && kPadLanes % 4 == 0, "padding must fit every lane count");
 
-// label[i]: the first of the centres nearest to p_i (every point, whatever its area).
-void NearestCentres(const SpreadSet& set, const std::vector<Vec3>& centres,
-                    std::vector<int64_t>* label) {
-  const DoubleLanes none = Broadcast(std::numeric_limits<double>::max());
-  for (size_t i = 0; i < set.Padded(); i += kLanes) {
-    DoubleLanes best = none;
-    IndexLanes best_label = BroadcastIndex(0);
-    for (size_t k = 0; k < centres.size(); ++k) {
-      const DoubleLanes d = SquaredDistances(set, i, Broadcast(centres[k].x),
-                                             Broadcast(centres[k].y), Broadcast(centres[k].z));
-      const IndexLanes closer = d < best;
-      best = closer ? d : best;
-      best_label = closer ? BroadcastIndex(static_cast<int64_t>(k)) : best_label;
+// The kernels of one instruction set, as plain function pointers.
+struct SpreadKernels {
+  int (*spread_step)(const SpreadSet&, const Vec3&, int64_t, bool, double*, int64_t*, double*);
+  void (*nearest_centres)(const SpreadSet&, const Vec3*, size_t, int64_t*);
+  int (*nearest_point)(const SpreadSet&, const Vec3&);
+};
+
+int SpreadStep2(const SpreadSet& set, const Vec3& c, int64_t centre, bool first, double* dist,
+                int64_t* label, double* far_d) {
+  return Lanes<Double2, Index2, 2>::SpreadStep(set, c, centre, first, dist, label, far_d);
+}
+void NearestCentres2(const SpreadSet& set, const Vec3* centres, size_t count, int64_t* label) {
+  Lanes<Double2, Index2, 2>::NearestCentres(set, centres, count, label);
+}
+int NearestPoint2(const SpreadSet& set, const Vec3& t) { return Lanes<Double2, Index2, 2>::NearestPoint(set, t); }
+
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define SHELLSEG_HAVE_AVX2_KERNELS 1
+__attribute__((target("avx2"))) int SpreadStep4(const SpreadSet& set, const Vec3& c,
+                                                int64_t centre, bool first, double* dist,
+                                                int64_t* label, double* far_d) {
+  return Lanes<Double4, Index4, 4>::SpreadStep(set, c, centre, first, dist, label, far_d);
+}
+__attribute__((target("avx2"))) void NearestCentres4(const SpreadSet& set, const Vec3* centres,
+                                                     size_t count, int64_t* label) {
+  Lanes<Double4, Index4, 4>::NearestCentres(set, centres, count, label);
+}
+__attribute__((target("avx2"))) int NearestPoint4(const SpreadSet& set, const Vec3& t) {
+  return Lanes<Double4, Index4, 4>::NearestPoint(set, t);
+}
+#endif
+
+const SpreadKernels& ChosenSpreadKernels() {
+  static const SpreadKernels kernels = [] {
+#ifdef SHELLSEG_HAVE_AVX2_KERNELS
+    if (__builtin_cpu_supports("avx2")) {
+      return SpreadKernels{SpreadStep4, NearestCentres4, NearestPoint4};
     }
-    StoreLanes(best_label, &(*label)[i]);
-  }
-}
-
-// The first point of positive area nearest to t (-1 if none is nearer than the largest
-// double).
-int NearestPoint(const SpreadSet& set, const Vec3& t) {
-  const DoubleLanes tx = Broadcast(t.x), ty = Broadcast(t.y), tz = Broadcast(t.z);
-  const DoubleLanes zero = Broadcast(0.0);
-  DoubleLanes best = Broadcast(std::numeric_limits<double>::max());
-  IndexLanes best_index = BroadcastIndex(-1);
-  for (size_t i = 0; i < set.Padded(); i += kLanes) {
-    const DoubleLanes d = SquaredDistances(set, i, tx, ty, tz);
-    const IndexLanes nearer = (LoadLanes(&set.area[i]) > zero) & (d < best);
-    best = nearer ? d : best;
-    best_index = nearer ? FirstIndices(i) : best_index;
-  }
-  return MergeLanes(best, best_index, [](double a, double b) { return a < b; });
+#endif
+    return SpreadKernels{SpreadStep2, NearestCentres2, NearestPoint2};
+  }();
+  return kernels;
 }
 
 FaceSample MakeSample(const gp_Pnt& p, const Vec3& n, double weight) {
@@ -895,7 +973,9 @@ class ModelBuilder {
     dist.resize(spread.Padded());
     label.resize(spread.Padded());
     double far_d = 0;
-    int far = SpreadStep(spread, seed_point, 0, /*first=*/true, &dist, &label, &far_d);
+    const SpreadKernels& kernels = ChosenSpreadKernels();
+    int far = kernels.spread_step(spread, seed_point, 0, /*first=*/true, dist.data(),
+                                  label.data(), &far_d);
     const double min_spread = 1e-6 * diag_;
     std::vector<Vec3> centres = {seed_point};
     while (static_cast<int>(centres.size()) < want) {
@@ -903,8 +983,8 @@ class ModelBuilder {
       const Vec3 centre = spread.Point(far);
       chosen.push_back(far);
       centres.push_back(centre);
-      far = SpreadStep(spread, centre, static_cast<int64_t>(centres.size() - 1),
-                       /*first=*/false, &dist, &label, &far_d);
+      far = kernels.spread_step(spread, centre, static_cast<int64_t>(centres.size() - 1),
+                                /*first=*/false, dist.data(), label.data(), &far_d);
     }
     const size_t kc = centres.size();
     // Two Lloyd steps: each centre but the primary moves to the piece nearest to the area
@@ -913,7 +993,7 @@ class ModelBuilder {
     std::vector<Vec3> sum(kc);
     std::vector<double> mass(kc);
     for (int step = 0; step < 2 && kc > 1; ++step) {
-      if (step > 0) NearestCentres(spread, centres, &label);
+      if (step > 0) kernels.nearest_centres(spread, centres.data(), kc, label.data());
       std::fill(sum.begin(), sum.end(), Vec3{});
       std::fill(mass.begin(), mass.end(), 0.0);
       for (size_t i = 0; i < n; ++i) {
@@ -924,7 +1004,7 @@ class ModelBuilder {
       std::vector<int> moved(kc, -1);
       for (size_t k = 1; k < kc; ++k) {
         if (mass[k] <= 0) continue;
-        moved[k] = NearestPoint(spread, sum[k] * (1.0 / mass[k]));
+        moved[k] = kernels.nearest_point(spread, sum[k] * (1.0 / mass[k]));
       }
       for (size_t k = 1; k < kc; ++k) {
         if (moved[k] < 0) continue;
@@ -933,7 +1013,7 @@ class ModelBuilder {
       }
     }
     // Area share of each centre (nearest-centre assignment of triangles).
-    if (kc > 1) NearestCentres(spread, centres, &label);
+    if (kc > 1) kernels.nearest_centres(spread, centres.data(), kc, label.data());
     std::vector<double> share(kc, 0.0);
     for (size_t i = 0; i < n; ++i) share[kc > 1 ? label[i] : 0] += spread.area[i];
     const double denom = total_area > 0 ? total_area : 1.0;
