@@ -158,14 +158,7 @@ std::vector<int> Neighbours(const LabeledPart& part, int i) {
   const TopTools_IndexedMapOfShape faces = FaceMapOf(part);
   TopTools_IndexedDataMapOfShapeListOfShape edge_faces;
   TopExp::MapShapesAndAncestors(part.part.shape, TopAbs_EDGE, TopAbs_FACE, edge_faces);
-  std::vector<int> out;
-  for (TopExp_Explorer ex(faces(i + 1), TopAbs_EDGE); ex.More(); ex.Next()) {
-    for (const TopoDS_Shape& n : edge_faces.FindFromKey(ex.Current())) {
-      const int ni = faces.FindIndex(n) - 1;
-      if (ni != i && std::find(out.begin(), out.end(), ni) == out.end()) out.push_back(ni);
-    }
-  }
-  return out;
+  return testing::AdjacentFaceIndices(faces, edge_faces, i);
 }
 
 int GroupOf(const LabeledPart& part, int face) {

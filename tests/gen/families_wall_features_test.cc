@@ -33,16 +33,7 @@ struct Neighbourhood {
   explicit Neighbourhood(const LabeledPart& p) : part(p), faces(FaceMapOf(p)) {
     TopExp::MapShapesAndAncestors(p.part.shape, TopAbs_EDGE, TopAbs_FACE, edge_faces);
   }
-  std::vector<int> Of(int i) const {
-    std::vector<int> out;
-    for (TopExp_Explorer ex(faces(i + 1), TopAbs_EDGE); ex.More(); ex.Next()) {
-      for (const TopoDS_Shape& n : edge_faces.FindFromKey(ex.Current())) {
-        const int ni = faces.FindIndex(n) - 1;
-        if (ni != i && std::find(out.begin(), out.end(), ni) == out.end()) out.push_back(ni);
-      }
-    }
-    return out;
-  }
+  std::vector<int> Of(int i) const { return testing::AdjacentFaceIndices(faces, edge_faces, i); }
   testing::FaceGeometry Geometry(int i) const { return GeometryOf(TopoDS::Face(faces(i + 1))); }
 };
 

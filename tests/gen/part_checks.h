@@ -39,6 +39,21 @@ inline TopTools_IndexedMapOfShape FaceMapOf(const LabeledPart& p) {
   return m;
 }
 
+// Read-back indices of the faces sharing an edge with face i, given the part's face map
+// (FaceMapOf) and its edge-to-faces map (TopExp::MapShapesAndAncestors, EDGE to FACE).
+inline std::vector<int> AdjacentFaceIndices(
+    const TopTools_IndexedMapOfShape& faces,
+    const TopTools_IndexedDataMapOfShapeListOfShape& edge_faces, int i) {
+  std::vector<int> out;
+  for (TopExp_Explorer ex(faces(i + 1), TopAbs_EDGE); ex.More(); ex.Next()) {
+    for (const TopoDS_Shape& n : edge_faces.FindFromKey(ex.Current())) {
+      const int ni = faces.FindIndex(n) - 1;
+      if (ni != i && std::find(out.begin(), out.end(), ni) == out.end()) out.push_back(ni);
+    }
+  }
+  return out;
+}
+
 inline bool Accepts(const FaceLabel& l, FaceType t) {
   return std::find(l.accepted.begin(), l.accepted.end(), t) != l.accepted.end();
 }
