@@ -20,6 +20,8 @@
 #include <gp_Pnt2d.hxx>
 #include <gp_Vec2d.hxx>
 
+#include "core/union_find.h"
+
 namespace shellseg {
 namespace {
 
@@ -203,16 +205,6 @@ EdgeOnBlend ClassifyEdge(const TopoDS_Edge& edge, const TopoDS_Face& face,
   }
   return out;
 }
-
-struct UnionFind {
-  std::vector<int> parent;
-  explicit UnionFind(int n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
-  int Find(int x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  }
-  void Union(int a, int b) { parent[Find(a)] = Find(b); }
-};
 
 void SortUnique(std::vector<int>* v) {
   std::sort(v->begin(), v->end());

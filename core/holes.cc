@@ -7,6 +7,7 @@
 #include <numeric>
 
 #include "core/loops.h"
+#include "core/union_find.h"
 
 namespace shellseg {
 namespace {
@@ -44,16 +45,6 @@ constexpr double kCoaxialMaxAngleDeg = 15.0;
 // A "hole" whose mouth spans this share of the part's extent in both directions across
 // its axis is the inside of the part itself (an open box's inner side), not a hole.
 constexpr double kMaxPartExtentShare = 0.5;
-
-struct UnionFind {
-  std::vector<int> parent;
-  explicit UnionFind(int n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
-  int Find(int x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  }
-  void Union(int a, int b) { parent[Find(a)] = Find(b); }
-};
 
 // Whether a fillet face rounds a convex edge.
 bool IsConvexFillet(const FilletSet& fillets, int f) {

@@ -6,6 +6,8 @@
 #include <map>
 #include <set>
 
+#include "core/union_find.h"
+
 namespace shellseg {
 namespace {
 
@@ -364,34 +366,27 @@ std::vector<int> MaxBottomGroupByArea(const OuterState& s) {
   for (size_t g = 0; g < groups.size(); ++g) {
     for (int f : groups[g]) group_of[f] = static_cast<int>(g);
   }
-  // Union of groups sharing a surface.
-  std::vector<int> root(groups.size());
-  for (size_t g = 0; g < groups.size(); ++g) root[g] = static_cast<int>(g);
-  auto find = [&](int g) {
-    while (root[g] != g) g = root[g] = root[root[g]];
-    return g;
-  };
-  for (size_t g = 0; g < groups.size(); ++g) {
+  const int n = static_cast<int>(groups.size());
+  UnionFind sharing(n);  // groups holding pieces of one surface
+  for (int g = 0; g < n; ++g) {
     for (int f : groups[g]) {
       if (s.ctx.IsFillet(f)) continue;
       for (int o : s.ctx.same_surface[f]) {
-        if (group_of[o] >= 0 && !s.ctx.IsFillet(o)) root[find(group_of[o])] = find(static_cast<int>(g));
+        if (group_of[o] >= 0 && !s.ctx.IsFillet(o)) sharing.Union(group_of[o], g);
       }
     }
   }
-  std::vector<double> area(groups.size(), 0.0);
-  for (size_t g = 0; g < groups.size(); ++g) {
-    for (int f : groups[g]) area[find(static_cast<int>(g))] += s.ctx.face(f).area;
+  std::vector<double> area(n, 0.0);
+  for (int g = 0; g < n; ++g) {
+    for (int f : groups[g]) area[sharing.Find(g)] += s.ctx.face(f).area;
   }
   int best = -1;
-  for (size_t g = 0; g < groups.size(); ++g) {
-    if (best < 0 || area[g] > area[best]) best = static_cast<int>(g);
+  for (int g = 0; g < n; ++g) {
+    if (best < 0 || area[g] > area[best]) best = g;
   }
   std::vector<int> faces;
-  for (size_t g = 0; g < groups.size(); ++g) {
-    if (best >= 0 && find(static_cast<int>(g)) == best) {
-      faces.insert(faces.end(), groups[g].begin(), groups[g].end());
-    }
+  for (int g = 0; g < n; ++g) {
+    if (sharing.Find(g) == best) faces.insert(faces.end(), groups[g].begin(), groups[g].end());
   }
   return faces;
 }
@@ -807,7 +802,7 @@ OuterResult RecognizeOuterFaces(const StageContext& ctx, const SeparationResult&
                                 const TransitionResult& transition) {
   const int n = ctx.FaceCount();
   OuterState s{ctx, sep, transition, std::vector<std::optional<FaceType>>(n),
-               std::vector<bool>(n, false)};
+               std::vector<bool>(n, false), {}};
   std::vector<double> pl_length(n, 0.0);
   for (int e : sep.parting_line) {
     const EdgeInfo& ei = ctx.edge(e);

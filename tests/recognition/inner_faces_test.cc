@@ -21,23 +21,12 @@ using stage_test::StagedPart;
 // set; faces on the other sides get none from this stage. Returns, per face type, how
 // many faces got it.
 std::vector<int> ExpectInnerTypesAccepted(const StagedPart& s) {
-  std::vector<int> counts(kFaceTypeCount, 0);
-  EXPECT_TRUE(s.HasLabels());
-  EXPECT_EQ(s.inner.type.size(), static_cast<size_t>(s.FaceCount()));
+  const std::vector<int> counts =
+      stage_test::ExpectStageTypesAccepted(s, Side::kInner, s.inner.type, "inner");
   for (int f = 0; f < s.FaceCount(); ++f) {
-    if (s.sep.side[f] != Side::kInner) {
-      EXPECT_FALSE(s.inner.type[f].has_value()) << s.Describe(f) << " is not an inner face";
-      continue;
+    if (s.sep.side[f] == Side::kInner && s.inner.type[f].has_value()) {
+      EXPECT_EQ(SideOf(*s.inner.type[f]), Side::kInner) << s.Describe(f);
     }
-    if (!s.inner.type[f].has_value()) {
-      ADD_FAILURE() << s.Describe(f) << ": inner face left untyped";
-      continue;
-    }
-    const FaceType got = *s.inner.type[f];
-    EXPECT_EQ(SideOf(got), Side::kInner) << s.Describe(f);
-    EXPECT_TRUE(stage_test::Accepts(s.labeled.faces[f], got))
-        << s.Describe(f) << ": got " << FaceTypeName(got);
-    ++counts[static_cast<int>(got)];
   }
   return counts;
 }

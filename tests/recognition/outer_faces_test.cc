@@ -20,23 +20,8 @@ using stage_test::StagedPart;
 // the inner side or into a hole get none from this stage. The part's bottom and wall
 // types equal the labels. Returns, per face type, how many faces got it.
 std::vector<int> ExpectOuterTypesAccepted(const StagedPart& s) {
-  std::vector<int> counts(kFaceTypeCount, 0);
-  EXPECT_TRUE(s.HasLabels());
-  EXPECT_EQ(s.outer.type.size(), static_cast<size_t>(s.FaceCount()));
-  for (int f = 0; f < s.FaceCount(); ++f) {
-    if (s.sep.side[f] != Side::kOuter) {
-      EXPECT_FALSE(s.outer.type[f].has_value()) << s.Describe(f) << " is not an outer face";
-      continue;
-    }
-    if (!s.outer.type[f].has_value()) {
-      ADD_FAILURE() << s.Describe(f) << ": outer face left untyped";
-      continue;
-    }
-    const FaceType got = *s.outer.type[f];
-    EXPECT_TRUE(stage_test::Accepts(s.labeled.faces[f], got))
-        << s.Describe(f) << ": got " << FaceTypeName(got);
-    ++counts[static_cast<int>(got)];
-  }
+  const std::vector<int> counts =
+      stage_test::ExpectStageTypesAccepted(s, Side::kOuter, s.outer.type, "outer");
   EXPECT_EQ(s.outer.bottom_type, s.labeled.outer_bottom)
       << s.labeled.name << ": outer bottom " << ConcavityTypeName(s.outer.bottom_type)
       << ", labelled " << ConcavityTypeName(s.labeled.outer_bottom);
@@ -234,14 +219,11 @@ TEST(OuterFacesOnBoxShell, BasePlateEdgesAreNoProtrusion) {
 // bottom (not a wall by 4.4.1 (1), and then no flange), the walls stay walls.
 TEST(OuterFacesOnBoxShell, SlotInTheOutlineLeavesTheBottomABottom) {
   const stage_test::BoxShellDims dims;
-  const double hx = dims.length / 2, hy = dims.width / 2, t = dims.thickness;
+  const double hx = dims.length / 2, hy = dims.width / 2;
   // Built as outer box minus (cavity minus post), so that the bottom and the walls stay
   // one face each as a CAD system leaves them.
-  const TopoDS_Shape outer =
-      BRepPrimAPI_MakeBox(gp_Pnt(-hx, -hy, 0), gp_Pnt(hx, hy, dims.height)).Shape();
-  const TopoDS_Shape cavity =
-      BRepPrimAPI_MakeBox(gp_Pnt(-hx + t, -hy + t, t), gp_Pnt(hx - t, hy - t, dims.height + 1))
-          .Shape();
+  const TopoDS_Shape outer = stage_test::BoxShellOuter(dims);
+  const TopoDS_Shape cavity = stage_test::BoxShellCavity(dims);
   const TopoDS_Shape post =
       BRepPrimAPI_MakeBox(gp_Pnt(hx - 12, -hy, 0), gp_Pnt(hx, -hy + 12, dims.height + 2)).Shape();
   const TopoDS_Shape slot =

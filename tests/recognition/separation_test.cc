@@ -145,10 +145,10 @@ TEST(SeparationOnBoxShell, RimRoundAboveRmaxStillSplitsInnerFromOuter) {
     double x0, y0, z0, x1, y1, z1;
     b.Get(x0, y0, z0, x1, y1, z1);
     const bool top = z0 > dims.height - 1e-6;
-    const bool outer = std::max({std::abs(x0), std::abs(x1)}) > dims.length / 2 - 1e-6 &&
-                           std::abs(x1 - x0) < 1e-6 ||
-                       std::max({std::abs(y0), std::abs(y1)}) > dims.width / 2 - 1e-6 &&
-                           std::abs(y1 - y0) < 1e-6;
+    const bool outer = (std::max({std::abs(x0), std::abs(x1)}) > dims.length / 2 - 1e-6 &&
+                        std::abs(x1 - x0) < 1e-6) ||
+                       (std::max({std::abs(y0), std::abs(y1)}) > dims.width / 2 - 1e-6 &&
+                        std::abs(y1 - y0) < 1e-6);
     if (top && outer) round.Add(1.5, e);
   }
   const TopoDS_Shape part = round.Shape();

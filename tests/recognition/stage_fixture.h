@@ -205,6 +205,31 @@ inline std::vector<int> FacesLabelledOnly(const gen::LabeledPart& part, FaceType
   return faces;
 }
 
+// Every face separated to `side` got a type from its label's accepted set in `types` (one
+// stage's result), every other face none from that stage. Returns, per face type, how
+// many faces got it. `stage` names the stage in failure messages ("inner", "outer").
+inline std::vector<int> ExpectStageTypesAccepted(const StagedPart& s, Side side,
+                                                 const std::vector<std::optional<FaceType>>& types,
+                                                 const std::string& stage) {
+  std::vector<int> counts(kFaceTypeCount, 0);
+  EXPECT_TRUE(s.HasLabels());
+  EXPECT_EQ(types.size(), static_cast<size_t>(s.FaceCount()));
+  for (int f = 0; f < s.FaceCount() && f < static_cast<int>(types.size()); ++f) {
+    if (s.sep.side[f] != side) {
+      EXPECT_FALSE(types[f].has_value()) << s.Describe(f) << " is not an " << stage << " face";
+      continue;
+    }
+    if (!types[f].has_value()) {
+      ADD_FAILURE() << s.Describe(f) << ": " << stage << " face left untyped";
+      continue;
+    }
+    EXPECT_TRUE(Accepts(s.labeled.faces[f], *types[f]))
+        << s.Describe(f) << ": got " << FaceTypeName(*types[f]);
+    ++counts[static_cast<int>(*types[f])];
+  }
+  return counts;
+}
+
 // ---- Hand-built parts (no generator): answers known from the construction ----------
 
 // The simplest open thin shell: a box of outer size length x width x height (x, y centred
@@ -214,14 +239,18 @@ inline std::vector<int> FacesLabelledOnly(const gen::LabeledPart& part, FaceType
 struct BoxShellDims {
   double length = 100, width = 60, height = 40, thickness = 2;
 };
-inline TopoDS_Shape BoxShell(const BoxShellDims& d) {
+// Its two tools: the outer box and the cavity (open through the top).
+inline TopoDS_Shape BoxShellOuter(const BoxShellDims& d) {
+  const double hx = d.length / 2, hy = d.width / 2;
+  return BRepPrimAPI_MakeBox(gp_Pnt(-hx, -hy, 0), gp_Pnt(hx, hy, d.height)).Shape();
+}
+inline TopoDS_Shape BoxShellCavity(const BoxShellDims& d) {
   const double hx = d.length / 2, hy = d.width / 2, t = d.thickness;
-  const TopoDS_Shape outer =
-      BRepPrimAPI_MakeBox(gp_Pnt(-hx, -hy, 0), gp_Pnt(hx, hy, d.height)).Shape();
-  const TopoDS_Shape cavity =
-      BRepPrimAPI_MakeBox(gp_Pnt(-hx + t, -hy + t, t), gp_Pnt(hx - t, hy - t, d.height + 1))
-          .Shape();
-  return BRepAlgoAPI_Cut(outer, cavity).Shape();
+  return BRepPrimAPI_MakeBox(gp_Pnt(-hx + t, -hy + t, t), gp_Pnt(hx - t, hy - t, d.height + 1))
+      .Shape();
+}
+inline TopoDS_Shape BoxShell(const BoxShellDims& d) {
+  return BRepAlgoAPI_Cut(BoxShellOuter(d), BoxShellCavity(d)).Shape();
 }
 
 // The type of a face of BoxShell(d) (or of a part built on it) from where it lies:

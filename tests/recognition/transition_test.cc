@@ -200,7 +200,9 @@ TEST(TransitionOnBoxShell, TrayOpenOnOneSideKeepsItsFloor) {
     const bool inner_wall = fi.surface == SurfaceKind::kPlane && std::abs(fi.primary.normal.z) < 1e-6 &&
                             fi.box.Size().z > dims.height - dims.thickness - 1e-3 &&
                             std::abs(std::abs(fi.centroid.y) - (dims.width / 2 - dims.thickness)) < 1e-3;
-    if (inner_wall) EXPECT_EQ(types[f], FaceType::kInnerWall) << "inner wall " << f;
+    if (inner_wall) {
+      EXPECT_EQ(types[f], FaceType::kInnerWall) << "inner wall " << f;
+    }
   }
 }
 
