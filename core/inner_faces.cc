@@ -13,6 +13,7 @@ using Types = std::vector<std::optional<FaceType>>;
 struct InnerState {
   const StageContext& ctx;
   const SeparationResult& sep;
+  const std::vector<bool>& opening;  // faces lining a large opening (typed TRANSITION)
   Types type;
 
   bool Inner(int f) const { return sep.side[f] == Side::kInner; }
@@ -39,7 +40,8 @@ void RecognizeWalls(InnerState& s) {
   for (int f = 0; f < n; ++f) {
     if (!s.Undetermined(f)) continue;
     for (int a : ctx.face(f).adjacent) {
-      if (s.Is(a, FaceType::kTransition) && ConnectedConvexly(ctx, a, f) &&
+      // Only the rim's transition faces: walls hang from the rim, not from an opening.
+      if (s.Is(a, FaceType::kTransition) && !s.opening[a] && ConnectedConvexly(ctx, a, f) &&
           ctx.Theta(f) > ctx.params.inclined_angle_deg && along_top(f, a)) {
         g_rw.push_back(f);
         break;
@@ -131,6 +133,8 @@ void RecognizeBottoms(InnerState& s) {
     for (int e : ctx.face(f).outer_loop) {
       const EdgeInfo& ei = m.edge(e);
       if (ei.is_seam || ei.face1 < 0 || AdjacentToHole(ctx, e)) continue;
+      // A large opening's edge is an opening's edge too, like a hole's (4.1.5 (c)).
+      if (s.opening[ei.Other(f)]) continue;
       // Where a slot cut through the side wall reaches the floor, the floor runs out
       // to the outer wall over the slot's width: an opening, like a hole's edge.
       if (s.Outer(ei.Other(f))) continue;
@@ -159,6 +163,7 @@ void RecognizeBottoms(InnerState& s) {
       for (int e : loop) {
         const EdgeInfo& ei = m.edge(e);
         if (ei.is_seam || ei.face1 < 0 || AdjacentToHole(ctx, e)) continue;
+        if (s.opening[ei.Other(f)]) continue;  // a large opening's edge, as above
         if (ei.normal_angle_deg <= ctx.params.inclined_angle_deg) continue;  // as above
         if (ConnectedConvexly(ctx, f, ei.Other(f))) all_concave = false;
       }
@@ -446,9 +451,11 @@ void ApplyFilletPriority(InnerState& s) {
 
 InnerResult RecognizeInnerFaces(const StageContext& ctx, const SeparationResult& sep,
                                 const TransitionResult& transition) {
-  InnerState s{ctx, sep, Types(ctx.FaceCount())};
+  std::vector<bool> opening = transition.is_opening;
+  opening.resize(ctx.FaceCount(), false);
+  InnerState s{ctx, sep, opening, Types(ctx.FaceCount())};
   for (int f = 0; f < ctx.FaceCount(); ++f) {
-    if (transition.is_transition[f]) s.type[f] = FaceType::kTransition;
+    if (transition.is_transition[f] || opening[f]) s.type[f] = FaceType::kTransition;
   }
   RecognizeWalls(s);
   if (ctx.Cancelled()) return {std::move(s.type)};

@@ -5,6 +5,7 @@
 #include <set>
 
 #include "absl/strings/str_cat.h"
+#include "absl/strings/str_join.h"
 
 namespace shellseg {
 namespace {
@@ -448,7 +449,160 @@ bool DetectInwardStep(const StageContext& ctx, const SeparationResult& sep,
   return riser_run > 0 && riser_run >= 0.1 * pl_length;
 }
 
+
+// The sample of f nearest p (its normal stands for the face's normal there).
+const FaceSample& NearestSample(const FaceInfo& f, const Vec3& p) {
+  const FaceSample* best = &f.primary;
+  double best_d = (f.primary.point - p).Norm();
+  for (const FaceSample& s : f.samples) {
+    const double d = (s.point - p).Norm();
+    if (d < best_d) {
+      best_d = d;
+      best = &s;
+    }
+  }
+  return *best;
+}
+
 }  // namespace
+
+std::vector<bool> LargeOpeningFaces(const StageContext& ctx, const SeparationResult& sep,
+                                    std::vector<std::string>* notes) {
+  const int n = ctx.FaceCount();
+  std::vector<bool> opening(n, false);
+  if (sep.loops.size() < 2) return opening;
+  const double shell_t = EstimateShellThickness(ctx, sep.side);
+  const double tol = 1e-4 * ctx.model.Diagonal();
+  const double parallel_cos = std::cos(ctx.params.inclined_angle_deg * M_PI / 180.0);
+  for (size_t li = 0; li < sep.loops.size(); ++li) {
+    if (static_cast<int>(li) == sep.parting_loop) continue;
+    // The outer skin at the opening: its normal where it meets the loop, and a point on
+    // the loop; depth below is measured from that skin into the material.
+    Vec3 normal{0, 0, 0}, origin{0, 0, 0};
+    double length = 0;
+    std::set<int> seeds, loop_outer;
+    for (int e : sep.loops[li]) {
+      const EdgeInfo& ei = ctx.edge(e);
+      for (int f : {ei.face0, ei.face1}) {
+        if (f < 0) continue;
+        if (IsInner(sep, f)) {
+          seeds.insert(f);
+        } else if (sep.side[f] == Side::kOuter) {
+          loop_outer.insert(f);
+          normal = normal + NearestSample(ctx.face(f), ei.midpoint).normal * ei.length;
+        }
+      }
+      origin = origin + ei.midpoint * ei.length;
+      length += ei.length;
+    }
+    if (length <= 0 || normal.Norm() < 1e-9) continue;
+    normal = normal.Normalized();
+    origin = origin * (1.0 / length);
+    // The shell's thickness at this opening: how far the outer skin on the loop sees the
+    // inner side straight behind it (the part-wide estimate mixes in ribs and bosses,
+    // which only ever add to it: the least distance).
+    double t = shell_t;
+    for (int f : loop_outer) {
+      for (const RayHit& h : ctx.rays.SampleHits(f, RayDir::kAntiNormal)) {
+        if (h.hit() && h.distance > tol && IsInner(sep, h.face)) t = std::min(t, h.distance);
+      }
+    }
+    auto depth = [&](const Vec3& p) { return (origin - p).Dot(normal); };
+    // A through opening is a closed loop lying in its skin: across it the loop's depth
+    // varies by a shell thickness at most, or by the sag of a curved skin over the loop's
+    // width. A loop round a notch that runs from the bottom up a wall, or round tabs
+    // along a lip, climbs far more.
+    if (!sep.loop_closed[li]) continue;
+    Box3 span;
+    double shallowest = std::numeric_limits<double>::infinity(), deepest = -shallowest;
+    for (int e : sep.loops[li]) {
+      const Vec3& m = ctx.edge(e).midpoint;
+      span.Add(m);
+      shallowest = std::min(shallowest, depth(m));
+      deepest = std::max(deepest, depth(m));
+    }
+    if (deepest - shallowest > std::max(t, 0.15 * span.Diagonal())) continue;
+    // Its sides stand across the skin (a drafted or chamfered opening's inner face at the
+    // loop is within 30° of square to it) along nearly all of the loop. A loop round the
+    // corner of a bottom and a wall averages their normals, and the floor it passes then
+    // meets that average at 45°.
+    double square_length = 0;
+    for (int e : sep.loops[li]) {
+      const EdgeInfo& ei = ctx.edge(e);
+      for (int f : {ei.face0, ei.face1}) {
+        if (f >= 0 && IsInner(sep, f) &&
+            std::abs(NearestSample(ctx.face(f), ei.midpoint).normal.Dot(normal)) <= 0.5) {
+          square_length += ei.length;
+        }
+      }
+    }
+    if (square_length < 0.9 * length) continue;
+    // And they run from the skin into the material, not out of it: a loop round tabs or
+    // bosses standing out of the skin has them on the other side.
+    bool outside = false;
+    for (int f : seeds) {
+      for (const FaceSample& q : ctx.face(f).samples) outside |= depth(q.point) < -0.5 * t - tol;
+    }
+    if (outside) continue;
+    // Within the shell's thickness from the outer skin: every sample and edge midpoint.
+    auto in_band = [&](int f) {
+      double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+      auto take = [&](const Vec3& p) {
+        lo = std::min(lo, depth(p));
+        hi = std::max(hi, depth(p));
+      };
+      for (const FaceSample& s : ctx.face(f).samples) take(s.point);
+      for (int e : ctx.face(f).edges) take(ctx.edge(e).midpoint);
+      return lo >= -0.5 * t - tol && hi <= 1.5 * t + tol;
+    };
+    // The inner skin runs parallel to the outer one: a face facing away from it (the floor
+    // round the opening) is where the opening ends. A loop that runs between the floor and
+    // an outer side face has no inner side to type here.
+    auto skin_parallel = [&](int f) {
+      return ctx.face(f).primary.normal.Dot(normal) <= -parallel_cos;
+    };
+    std::set<int> zone;
+    for (int f : seeds) {
+      if (!skin_parallel(f) && !ctx.IsThroughHole(f)) zone.insert(f);
+    }
+    std::vector<int> stack(zone.begin(), zone.end());
+    while (!stack.empty()) {
+      const int f = stack.back();
+      stack.pop_back();
+      for (int g : ctx.face(f).adjacent) {
+        if (zone.count(g) || !IsInner(sep, g) || ctx.IsThroughHole(g) || skin_parallel(g)) {
+          continue;
+        }
+        // The opening's edge goes on through the chamfers and rounds between its sides and
+        // the floor: joined smoothly or convexly to both, within the shell's thickness.
+        // Nothing joined concavely (a rib standing at the edge), nothing off the floor.
+        auto joined = [&](int a, int b) {
+          return AnyEdgeBetween(ctx.model, a, b, EdgeConvexity::kConvex) ||
+                 AnyEdgeBetween(ctx.model, a, b, EdgeConvexity::kSmooth);
+        };
+        if (!joined(f, g) || !in_band(g)) continue;
+        bool meets_floor = false;
+        for (int a : ctx.face(g).adjacent) {
+          meets_floor |= IsInner(sep, a) && skin_parallel(a) && joined(g, a);
+        }
+        if (!meets_floor) continue;
+        zone.insert(g);
+        stack.push_back(g);
+      }
+    }
+    for (int f : zone) opening[f] = true;
+    if (notes != nullptr) {
+      std::vector<int> outer(loop_outer.begin(), loop_outer.end());
+      notes->push_back(absl::StrCat("opening loop ", li, ": ", sep.loops[li].size(),
+                                    " edges, skin normal (", absl::SixDigits(normal.x), " ",
+                                    absl::SixDigits(normal.y), " ", absl::SixDigits(normal.z),
+                                    "), t ", absl::SixDigits(t), ", outer faces ",
+                                    absl::StrJoin(outer, " "), ", faces ",
+                                    absl::StrJoin(zone, " ")));
+    }
+  }
+  return opening;
+}
 
 TransitionResult ClassifyTransition(const StageContext& ctx, const SeparationResult& sep) {
   const int n = ctx.FaceCount();
@@ -515,6 +669,7 @@ TransitionResult ClassifyTransition(const StageContext& ctx, const SeparationRes
   for (int f = 0; f < n; ++f) {
     if (on_pl[f]) r.g_dtr.push_back(f);
   }
+  r.is_opening = LargeOpeningFaces(ctx, sep, &r.notes);
   if (r.g_dtr.empty()) return r;
 
   std::set<int> faces;
@@ -597,6 +752,10 @@ TransitionResult ClassifyTransition(const StageContext& ctx, const SeparationRes
   }
   for (int f : faces) {
     if (IsInner(sep, f)) r.is_transition[f] = true;
+  }
+  // A face both on the rim and on an opening (an opening cut up to the rim) is the rim's.
+  for (int f = 0; f < n; ++f) {
+    if (r.is_transition[f]) r.is_opening[f] = false;
   }
   return r;
 }

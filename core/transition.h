@@ -15,12 +15,23 @@ struct TransitionResult {
   TransitionType type = TransitionType::kSimple;
   std::vector<bool> is_transition;  // per face
   std::vector<int> g_dtr;           // inner faces on the parting line (G_dtr)
+  // Inner faces lining a large through opening (a loop of transition edges kept besides
+  // the parting line, 4.1.5 (c)): TRANSITION faces of that opening, not of the rim, so
+  // the rim rules (walls hanging from it, flanges parallel to it) never start from them.
+  std::vector<bool> is_opening;     // per face
   std::vector<std::string> notes;   // why each type was rejected (for debugging)
 };
 
 // Open step (4.2.1), extruded ridge (4.2.2), depressed ridge (4.2.3) in that order,
 // otherwise simple (4.2.4). The step type is settled in the outer stage (4.4.3.1).
 TransitionResult ClassifyTransition(const StageContext& ctx, const SeparationResult& sep);
+
+// 4.1.5 (c) extension: the inner faces lining each large opening (larger than l_max, so
+// no hole): those on its loop, with the chamfers and rounds of its inner edge, that span
+// the shell's thickness without running parallel to the skin. Part of ClassifyTransition.
+// Notes one line per opening when `notes` is given.
+std::vector<bool> LargeOpeningFaces(const StageContext& ctx, const SeparationResult& sep,
+                                    std::vector<std::string>* notes = nullptr);
 
 }  // namespace shellseg
 

@@ -4,7 +4,13 @@
 #include "core/transition.h"
 
 #include <BRepAlgoAPI_Cut.hxx>
+#include <BRepAlgoAPI_Fuse.hxx>
+#include <BRepBndLib.hxx>
+#include <BRepFilletAPI_MakeChamfer.hxx>
 #include <BRepPrimAPI_MakeBox.hxx>
+#include <Bnd_Box.hxx>
+#include <TopExp_Explorer.hxx>
+#include <TopoDS.hxx>
 #include <ShapeUpgrade_UnifySameDomain.hxx>
 
 #include <cmath>
@@ -250,6 +256,176 @@ TEST(TransitionOnBoxShell, RaisedInnerHalfOfTheRimIsAStep) {
   }
   EXPECT_EQ(levels, 2);
   EXPECT_EQ(risers, 4);
+}
+
+
+// Large through openings (perimeter above l_max, so no hole; 4.1.5 (c) keeps their loop
+// of transition edges): the faces lining them join the inner skin to the outer one at a
+// free edge of the shell, as the rim does, and are TRANSITION; the floor round them is
+// still the inner bottom and the outer skin the outer bottom.
+namespace opening_test {
+
+TopoDS_Shape Box(double x0, double y0, double z0, double x1, double y1, double z1) {
+  return BRepPrimAPI_MakeBox(gp_Pnt(x0, y0, z0), gp_Pnt(x1, y1, z1)).Shape();
+}
+
+// Faces of the part lying inside the plan rectangle [x0,x1]x[y0,y1] through the bottom
+// (z below `z_top`) and standing up (the opening's sides and chamfers).
+std::vector<int> SidesWithin(const Model& m, double x0, double y0, double x1, double y1,
+                             double z_top) {
+  std::vector<int> out;
+  for (int f = 0; f < m.FaceCount(); ++f) {
+    const Box3& b = m.face(f).box;
+    if (b.min.x >= x0 - 1e-6 && b.max.x <= x1 + 1e-6 && b.min.y >= y0 - 1e-6 &&
+        b.max.y <= y1 + 1e-6 && b.max.z <= z_top + 1e-6 &&
+        m.face(f).primary.theta_deg > 10.0) {
+      out.push_back(f);
+    }
+  }
+  return out;
+}
+
+void ExpectFloorAndSkin(const StagedPart& s, const stage_test::BoxShellDims& d) {
+  int floors = 0, skins = 0;
+  for (int f = 0; f < s.FaceCount(); ++f) {
+    const FaceInfo& fi = s.model->face(f);
+    if (fi.primary.normal.z > 0.99 && std::abs(fi.centroid.z - d.thickness) < 1e-6) {
+      ++floors;
+      EXPECT_EQ(s.CombinedTypes()[f], FaceType::kInnerBottom) << "floor " << f;
+    }
+    if (fi.primary.normal.z < -0.99 && std::abs(fi.box.max.z) < 1e-6) {
+      ++skins;
+      EXPECT_EQ(s.CombinedTypes()[f], FaceType::kOuterBottom) << "outer bottom " << f;
+    }
+  }
+  EXPECT_GE(floors, 1);
+  EXPECT_GE(skins, 1);
+}
+
+}  // namespace opening_test
+
+TEST(TransitionOnBoxShell, LargeWindowInTheBottomIsLinedWithTransitionFaces) {
+  const stage_test::BoxShellDims dims;  // 100 x 60 x 40, 2 mm
+  // 40 x 30 mm: perimeter 140 mm, above l_max.
+  const TopoDS_Shape part =
+      BRepAlgoAPI_Cut(stage_test::BoxShell(dims), opening_test::Box(-20, -15, -1, 20, 15, 5))
+          .Shape();
+  auto staged = stage_test::RunStages(part);
+  ASSERT_TRUE(staged.ok()) << staged.status();
+  const StagedPart& s = **staged;
+  EXPECT_TRUE(s.holes.holes.empty());
+  const std::vector<int> sides =
+      opening_test::SidesWithin(*s.model, -20, -15, 20, 15, dims.thickness);
+  ASSERT_EQ(sides.size(), 4u);
+  for (int f : sides) {
+    EXPECT_TRUE(s.transition.is_opening[f]) << "window side " << f;
+    EXPECT_FALSE(s.transition.is_transition[f]) << "window side " << f << " is no rim face";
+    EXPECT_EQ(s.CombinedTypes()[f], FaceType::kTransition) << "window side " << f;
+  }
+  opening_test::ExpectFloorAndSkin(s, dims);
+  EXPECT_EQ(s.transition.type, TransitionType::kSimple);
+  // Only the window's sides: the rim and the walls are not on that loop.
+  int openings = 0;
+  for (int f = 0; f < s.FaceCount(); ++f) openings += s.transition.is_opening[f] ? 1 : 0;
+  EXPECT_EQ(openings, 4);
+}
+
+// A cantilever button: a U-shaped slot (1.5 mm wide) round a tongue of the floor. Both
+// sides of the slot and its ends line the opening; the tongue is floor.
+TEST(TransitionOnBoxShell, USlotRoundAButtonTongueIsLinedWithTransitionFaces) {
+  const stage_test::BoxShellDims dims;
+  const TopoDS_Shape u = BRepAlgoAPI_Cut(opening_test::Box(-16.5, -11.5, -1, 15, 11.5, 5),
+                                         opening_test::Box(-15, -10, -2, 15, 10, 6))
+                             .Shape();
+  const TopoDS_Shape part = BRepAlgoAPI_Cut(stage_test::BoxShell(dims), u).Shape();
+  auto staged = stage_test::RunStages(part);
+  ASSERT_TRUE(staged.ok()) << staged.status();
+  const StagedPart& s = **staged;
+  const std::vector<int> sides =
+      opening_test::SidesWithin(*s.model, -16.5, -11.5, 15, 11.5, dims.thickness);
+  ASSERT_EQ(sides.size(), 8u);  // 3 outside, 3 on the tongue, 2 ends
+  for (int f : sides) {
+    EXPECT_EQ(s.CombinedTypes()[f], FaceType::kTransition) << "slot side " << f;
+  }
+  opening_test::ExpectFloorAndSkin(s, dims);
+}
+
+// The same window with its inner edge chamfered (45°, 1 mm): the chamfers belong to the
+// opening (they span the thickness between its sides and the floor).
+TEST(TransitionOnBoxShell, ChamferedInnerEdgeOfALargeWindowIsPartOfIt) {
+  stage_test::BoxShellDims dims;
+  dims.thickness = 3;
+  TopoDS_Shape part =
+      BRepAlgoAPI_Cut(stage_test::BoxShell(dims), opening_test::Box(-20, -15, -1, 20, 15, 5))
+          .Shape();
+  BRepFilletAPI_MakeChamfer chamfer(part);
+  for (TopExp_Explorer ex(part, TopAbs_EDGE); ex.More(); ex.Next()) {
+    Bnd_Box b;
+    BRepBndLib::Add(ex.Current(), b);
+    double x0, y0, z0, x1, y1, z1;
+    b.Get(x0, y0, z0, x1, y1, z1);
+    // The window's top edges: on the floor, inside the window's plan.
+    if (std::abs(z0 - dims.thickness) < 1e-3 && std::abs(z1 - dims.thickness) < 1e-3 &&
+        x0 > -21 && x1 < 21 && y0 > -16 && y1 < 16) {
+      chamfer.Add(1.0, TopoDS::Edge(ex.Current()));
+    }
+  }
+  chamfer.Build();
+  ASSERT_TRUE(chamfer.IsDone());
+  auto staged = stage_test::RunStages(chamfer.Shape());
+  ASSERT_TRUE(staged.ok()) << staged.status();
+  const StagedPart& s = **staged;
+  int chamfers = 0;
+  for (int f = 0; f < s.FaceCount(); ++f) {
+    const double theta = s.model->face(f).primary.theta_deg;
+    if (std::abs(theta - 45.0) < 1.0) {
+      ++chamfers;
+      EXPECT_TRUE(s.transition.is_opening[f]) << "chamfer " << f;
+      EXPECT_EQ(s.CombinedTypes()[f], FaceType::kTransition) << "chamfer " << f;
+    }
+  }
+  EXPECT_EQ(chamfers, 4);
+  // The chamfers reach 1 mm beyond the window's plan.
+  const std::vector<int> sides =
+      opening_test::SidesWithin(*s.model, -21, -16, 21, 16, dims.thickness);
+  EXPECT_EQ(sides.size(), 8u);  // 4 sides + 4 chamfers
+  for (int f : sides) EXPECT_EQ(s.CombinedTypes()[f], FaceType::kTransition) << f;
+  opening_test::ExpectFloorAndSkin(s, dims);
+}
+
+// A ball hole (40 mm across) with a collar tube standing round it: the bore runs from the
+// outer skin up through the collar and lines the opening; the collar's outside and top
+// are a protrusion on the floor. A small screw hole beside it stays a hole.
+TEST(TransitionOnBoxShell, BallHoleWithACollarAndASmallHoleBesideIt) {
+  const stage_test::BoxShellDims dims;
+  TopoDS_Shape part = BRepAlgoAPI_Fuse(stage_test::BoxShell(dims),
+                                       stage_test::VerticalCylinder(-10, 0, 22, 1, 8))
+                          .Shape();
+  part = BRepAlgoAPI_Cut(part, stage_test::VerticalCylinder(-10, 0, 20, -1, 12)).Shape();
+  part = BRepAlgoAPI_Cut(part, stage_test::VerticalCylinder(30, 0, 1.5, -1, 5)).Shape();
+  auto staged = stage_test::RunStages(part);
+  ASSERT_TRUE(staged.ok()) << staged.status();
+  const StagedPart& s = **staged;
+  const std::vector<FaceType> types = s.CombinedTypes();
+  int bores = 0, collars = 0, screw = 0;
+  for (int f = 0; f < s.FaceCount(); ++f) {
+    const FaceInfo& fi = s.model->face(f);
+    if (fi.surface != SurfaceKind::kCylinder) continue;
+    if (std::abs(fi.radius - 20) < 1e-6) {
+      ++bores;
+      EXPECT_EQ(types[f], FaceType::kTransition) << "bore " << f;
+    } else if (std::abs(fi.radius - 22) < 1e-6) {
+      ++collars;
+      EXPECT_EQ(types[f], FaceType::kInnerProtrusion) << "collar " << f;
+    } else if (std::abs(fi.radius - 1.5) < 1e-6) {
+      ++screw;
+      EXPECT_EQ(types[f], FaceType::kThroughHole) << "screw hole " << f;
+    }
+  }
+  EXPECT_GE(bores, 1);
+  EXPECT_GE(collars, 1);
+  EXPECT_GE(screw, 1);
+  opening_test::ExpectFloorAndSkin(s, dims);
 }
 
 }  // namespace
