@@ -112,6 +112,17 @@ bool AdjacentToHole(const StageContext& ctx, int e) {
   return false;
 }
 
+// A face sunk into the floor f no deeper than the shell (a recess, countersink or
+// chamfered pocket: the skin is still under it): the floor's convex edge onto it is no
+// ledge's drop (a step between wall layers drops by more than a wall thickness, Fig. 1b)
+// and neither makes nor breaks the bottom (4.3.2 (1)).
+bool SunkInTheFloor(const StageContext& ctx, int f, int g, double thickness) {
+  const Box3& floor = ctx.face(f).box;
+  const Box3& sunk = ctx.face(g).box;
+  const double tol = 1e-4 * ctx.model.Diagonal();
+  return sunk.max.z <= floor.max.z + tol && sunk.min.z >= floor.min.z - 0.9 * thickness;
+}
+
 // 4.3.2 Bottom faces.
 void RecognizeBottoms(InnerState& s) {
   const StageContext& ctx = s.ctx;
@@ -130,6 +141,11 @@ void RecognizeBottoms(InnerState& s) {
     if (!s.Undetermined(f) || ctx.IsFillet(f) || ctx.holes.IsHoleFace(f)) continue;
     if (ctx.Theta(f) > ctx.params.inclined_angle_deg) continue;
     bool all_concave = !ctx.face(f).outer_loop.empty();
+    // A feature cut through the floor at a slant (a latch, a slot's end) leaves a short
+    // convex edge in its outline; a rib top or a ledge drops away along much of its
+    // outline. Convex edges over at most a tenth of the outline are let pass.
+    double outline = 0, breaking = 0;
+    for (int e : ctx.face(f).outer_loop) outline += m.edge(e).length;
     for (int e : ctx.face(f).outer_loop) {
       const EdgeInfo& ei = m.edge(e);
       if (ei.is_seam || ei.face1 < 0 || AdjacentToHole(ctx, e)) continue;
@@ -151,22 +167,31 @@ void RecognizeBottoms(InnerState& s) {
           std::abs(ctx.Theta(ei.Other(f)) - 90.0) <= ctx.params.inclined_angle_deg) {
         continue;
       }
-      if (!ConnectedConcavely(ctx, f, ei.Other(f))) {
-        all_concave = false;
-        break;
-      }
+      // Where the floor runs out to the free edge of a plate (a base plate walled on few
+      // sides, its edge chamfered), it meets the rim's transition faces: an edge of the
+      // shell, like an opening's.
+      if (s.Is(ei.Other(f), FaceType::kTransition)) continue;
+      if (SunkInTheFloor(ctx, f, ei.Other(f), thickness)) continue;
+      if (!ConnectedConcavely(ctx, f, ei.Other(f))) breaking += ei.length;
     }
+    if (breaking > 0.1 * outline) all_concave = false;
     // An inner loop that drops away convexly marks a ledge between wall layers (its
     // inner boundary is the top of a step wall, Fig. 1b), not a bottom; the paper
-    // checks only the outer loop, which a ledge's annulus passes too.
+    // checks only the outer loop, which a ledge's annulus passes too. A ledge drops
+    // along its whole inner boundary; a feature passing through the floor at a slant
+    // (a latch) only along part of its outline.
     for (const auto& loop : ctx.face(f).inner_loops) {
+      double loop_length = 0, drop = 0;
       for (int e : loop) {
         const EdgeInfo& ei = m.edge(e);
+        loop_length += ei.length;
         if (ei.is_seam || ei.face1 < 0 || AdjacentToHole(ctx, e)) continue;
         if (s.opening[ei.Other(f)]) continue;  // a large opening's edge, as above
         if (ei.normal_angle_deg <= ctx.params.inclined_angle_deg) continue;  // as above
-        if (ConnectedConvexly(ctx, f, ei.Other(f))) all_concave = false;
+        if (SunkInTheFloor(ctx, f, ei.Other(f), thickness)) continue;        // as above
+        if (ConnectedConvexly(ctx, f, ei.Other(f))) drop += ei.length;
       }
+      if (drop > 0.5 * loop_length) all_concave = false;
     }
     if (all_concave && ShellBehind(s, f, shell_depth)) g_rb.insert(f);
   }
@@ -244,7 +269,7 @@ void RecognizeBottoms(InnerState& s) {
     for (int a : ctx.face(f).adjacent) {
       if (!g_rb.count(a) || !AnyEdgeBetween(m, f, a, EdgeConvexity::kConcave)) continue;
       const int higher = ctx.face(f).centroid.z > ctx.face(a).centroid.z ? f : a;
-      g_rb.erase(higher);
+        g_rb.erase(higher);
       s.type[higher] = FaceType::kInnerProtrusion;
     }
   }

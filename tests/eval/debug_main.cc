@@ -29,6 +29,8 @@ ABSL_FLAG(uint32_t, seed, 1, "seed");
 ABSL_FLAG(std::string, step, "",
           "a STEP file to read instead of a generated part (no labels; oriented as Recognize does)");
 ABSL_FLAG(int, solid, 0, "with --step: which solid");
+ABSL_FLAG(bool, auto_opening, true,
+          "choose the mold opening direction (Params::auto_opening_direction); false keeps +Z");
 ABSL_FLAG(std::vector<std::string>, rays, {},
           "face indices whose per-sample ray hits (all 8 directions) are printed");
 
@@ -36,6 +38,7 @@ int main(int argc, char** argv) {
   using namespace shellseg;
   absl::ParseCommandLine(argc, argv);
   Params params;
+  params.auto_opening_direction = absl::GetFlag(FLAGS_auto_opening);
   gen::LabeledPart labeled;
   std::unique_ptr<Model> owned_model;
   std::unique_ptr<RayCaster> owned_rays;

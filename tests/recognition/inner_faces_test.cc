@@ -6,7 +6,14 @@
 #include <string>
 #include <vector>
 
+#include <BRepAlgoAPI_Fuse.hxx>
+#include <BRepBndLib.hxx>
+#include <BRepFilletAPI_MakeChamfer.hxx>
 #include <BRepPrimAPI_MakeCone.hxx>
+#include <Bnd_Box.hxx>
+#include <ShapeUpgrade_UnifySameDomain.hxx>
+#include <TopExp_Explorer.hxx>
+#include <TopoDS.hxx>
 
 #include "gtest/gtest.h"
 #include "tests/recognition/stage_fixture.h"
@@ -189,6 +196,117 @@ TEST(InnerFacesOnBoxShell, FloorOfATrayOpenAtOneEndWithAHairlineDrop) {
     }
   }
   EXPECT_EQ(floors, 1);
+}
+
+// The floor's type, by the plane it lies in: every face facing up at height z.
+std::vector<FaceType> FloorTypesAt(const StagedPart& s, double z) {
+  std::vector<FaceType> out;
+  for (int f = 0; f < s.FaceCount(); ++f) {
+    const FaceInfo& fi = s.model->face(f);
+    if (fi.primary.normal.z > 0.99 && std::abs(fi.box.max.z - z) < 1e-6 &&
+        std::abs(fi.box.min.z - z) < 1e-6) {
+      out.push_back(s.inner.type[f].value_or(FaceType::kOuterProtrusion));
+    }
+  }
+  return out;
+}
+
+// Recesses sunk into the floor less deep than the shell (a label pocket in the middle, a
+// pocket run up to a wall; the corpus' trackball base has chamfered ones): the floor
+// drops convexly into them, yet the skin is still under them, so no ledge between wall
+// layers ends there (4.3.2 (1); a step drops by more than a wall thickness, Fig. 1b).
+TEST(InnerFacesOnBoxShell, FloorWithRecessesSunkIntoItIsInnerBottom) {
+  stage_test::BoxShellDims dims;
+  dims.thickness = 3;
+  const double t = dims.thickness, depth = 1.2;
+  TopoDS_Shape part = stage_test::BoxShell(dims);
+  // In the middle (the floor's inner loop) and against the -Y wall (its outer loop).
+  part = BRepAlgoAPI_Cut(part, BRepPrimAPI_MakeBox(gp_Pnt(-30, -5, t - depth), gp_Pnt(-10, 5, t + 1))
+                                   .Shape())
+             .Shape();
+  part = BRepAlgoAPI_Cut(part, BRepPrimAPI_MakeBox(gp_Pnt(10, -dims.width / 2 + t, t - depth),
+                                                   gp_Pnt(30, -10, t + 1))
+                                   .Shape())
+             .Shape();
+  auto staged = stage_test::RunStages(part);
+  ASSERT_TRUE(staged.ok()) << staged.status();
+  const StagedPart& s = **staged;
+  const std::vector<FaceType> floor = FloorTypesAt(s, t);
+  ASSERT_EQ(floor.size(), 1u);
+  EXPECT_EQ(floor[0], FaceType::kInnerBottom);
+  for (FaceType type : FloorTypesAt(s, t - depth)) EXPECT_EQ(type, FaceType::kInnerBottom);
+}
+
+// A step down of more than a wall thickness still ends a bottom: the upper level is a
+// ledge between wall layers (4.3.3), not a floor.
+TEST(InnerFacesOnBoxShell, DeepStepDownStillMakesALedge) {
+  stage_test::BoxShellDims dims;
+  dims.thickness = 2;
+  const double t = dims.thickness, hx = dims.length / 2, hy = dims.width / 2;
+  // A solid block filling the cavity's -X half up to z = 10, with a sunk floor beside it.
+  TopoDS_Shape part = BRepAlgoAPI_Fuse(stage_test::BoxShell(dims),
+                                       BRepPrimAPI_MakeBox(gp_Pnt(-hx + t, -hy + t, t),
+                                                           gp_Pnt(0, hy - t, 10))
+                                           .Shape())
+                          .Shape();
+  ShapeUpgrade_UnifySameDomain unify(part);
+  unify.Build();
+  auto staged = stage_test::RunStages(unify.Shape());
+  ASSERT_TRUE(staged.ok()) << staged.status();
+  const StagedPart& s = **staged;
+  const std::vector<FaceType> ledge = FloorTypesAt(s, 10);
+  ASSERT_EQ(ledge.size(), 1u);
+  EXPECT_NE(ledge[0], FaceType::kInnerBottom);
+  const std::vector<FaceType> floor = FloorTypesAt(s, t);
+  ASSERT_EQ(floor.size(), 1u);
+  EXPECT_EQ(floor[0], FaceType::kInnerBottom);
+}
+
+// A tray open at one end, the floor's free edge there chamfered (the corpus' trackball
+// base runs out to its chamfered plate edge along much of its outline): the floor meets
+// the rim's transition faces there; that is an edge of the shell, not a drop ending the
+// floor (4.3.2 (1)).
+TEST(InnerFacesOnBoxShell, FloorRunningOutToAChamferedPlateEdgeIsInnerBottom) {
+  stage_test::BoxShellDims dims;
+  dims.height = 15;
+  const double t = dims.thickness, hx = dims.length / 2, hy = dims.width / 2;
+  // Take the +X wall off down to the floor.
+  TopoDS_Shape part = BRepAlgoAPI_Cut(stage_test::BoxShell(dims),
+                                      BRepPrimAPI_MakeBox(gp_Pnt(-hx + t, -hy + t, t),
+                                                          gp_Pnt(hx + 1, hy - t, dims.height + 1))
+                                          .Shape())
+                          .Shape();
+  // A rib standing on the floor: the floor cannot fall back to a bottom as a lone group
+  // (4.3.4 (l)); it has to pass 4.3.2 itself.
+  part = BRepAlgoAPI_Fuse(part, BRepPrimAPI_MakeBox(gp_Pnt(-20, -1, t), gp_Pnt(20, 1, t + 6)).Shape())
+             .Shape();
+  ShapeUpgrade_UnifySameDomain unify(part);
+  unify.Build();
+  part = unify.Shape();
+  BRepFilletAPI_MakeChamfer chamfer(part);
+  for (TopExp_Explorer ex(part, TopAbs_EDGE); ex.More(); ex.Next()) {
+    Bnd_Box b;
+    BRepBndLib::Add(ex.Current(), b);
+    double x0, y0, z0, x1, y1, z1;
+    b.Get(x0, y0, z0, x1, y1, z1);
+    const bool at_floor = std::abs(z0 - t) < 1e-3 && std::abs(z1 - t) < 1e-3;
+    if (at_floor && std::abs(x0 - hx) < 1e-3 && std::abs(x1 - hx) < 1e-3) {
+      chamfer.Add(0.6, TopoDS::Edge(ex.Current()));
+    }
+  }
+  chamfer.Build();
+  ASSERT_TRUE(chamfer.IsDone());
+  Params params;
+  params.auto_opening_direction = false;  // the rules under test, not the direction
+  auto staged = stage_test::RunStages(chamfer.Shape(), params);
+  ASSERT_TRUE(staged.ok()) << staged.status();
+  const StagedPart& s = **staged;
+  const std::vector<FaceType> floor = FloorTypesAt(s, t);
+  ASSERT_EQ(floor.size(), 1u);
+  EXPECT_EQ(floor[0], FaceType::kInnerBottom);
+  const std::vector<FaceType> rib_top = FloorTypesAt(s, t + 6);
+  ASSERT_EQ(rib_top.size(), 1u);
+  EXPECT_EQ(rib_top[0], FaceType::kInnerProtrusion);
 }
 
 // Through holes in the floor with their top edge chamfered (countersunk screw holes,
