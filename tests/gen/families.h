@@ -26,6 +26,9 @@ absl::StatusOr<LabeledPart> BuildFreeform(int variant, uint32_t seed);
 // families_wall_features.cc (corner screw bosses, gussets, snap hooks, wall-to-wall rib;
 // plan in families_wall_features.h)
 absl::StatusOr<LabeledPart> BuildWallFeatures(int variant, uint32_t seed);
+// families_openings.cc (through openings larger than l_max: ball holes with or without a
+// collar, U-slot buttons, bottom and wall windows; plan and labels in families_openings.h)
+absl::StatusOr<LabeledPart> BuildLargeOpenings(int variant, uint32_t seed);
 
 // GEN-B (families_outer.cc: compiled when it exists, SHELLSEG_GEN_HAS_OUTER)
 absl::StatusOr<LabeledPart> BuildOuterSparse(int variant, uint32_t seed);

@@ -45,6 +45,7 @@ const std::vector<Family>& Families() {
 #endif
       {"rim_details", &BuildRimDetails},
       {"wall_features", &BuildWallFeatures},
+      {"large_openings", &BuildLargeOpenings},
   };
   return *kFamilies;
 }

@@ -120,10 +120,17 @@ inline void ExpectWellFormed(const LabeledPart& p) {
     EXPECT_TRUE(std::is_sorted(l.accepted.begin(), l.accepted.end())) << "face " << i;
     EXPECT_TRUE(std::adjacent_find(l.accepted.begin(), l.accepted.end()) == l.accepted.end());
     EXPECT_FALSE(l.origin.empty()) << "face " << i;
-    // A set never mixes inner and outer: the side of a face is never in doubt.
+    // A set never mixes inner and outer: the side of a face is never in doubt. The one
+    // exception is TRANSITION with a single outer skin type: the outer-edge finish of a
+    // through opening larger than l_max blends the transition into the outer skin
+    // (families_openings.h).
     std::set<Side> sides;
     for (FaceType t : l.accepted) sides.insert(SideOf(t));
-    EXPECT_EQ(sides.size(), 1u) << "face " << i << " (" << l.origin << ")";
+    const bool transition_into_outer_skin =
+        l.accepted.size() == 2 && l.accepted[0] == FaceType::kTransition &&
+        (l.accepted[1] == FaceType::kOuterWall || l.accepted[1] == FaceType::kOuterBottom);
+    EXPECT_TRUE(sides.size() == 1u || transition_into_outer_skin)
+        << "face " << i << " (" << l.origin << ")";
   }
 
   // Protrusion groups: disjoint, connected, exactly the definite protrusion faces.
