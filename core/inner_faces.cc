@@ -276,10 +276,34 @@ void RecognizeBottoms(InnerState& s) {
   for (int f : g_rb) s.type[f] = FaceType::kInnerBottom;
 }
 
+// Whether f is the end face of a rib (or any wall thinner than `max_width`): it meets,
+// convexly, two faces standing back to back, parallel and opposite, closer than that.
+// Looking along -n_f it sees through the rib's length into the wall it runs from, and
+// the outer skin behind: no layer of a stepped wall (4.3.3 (2)).
+bool IsEndOfAThinWall(const StageContext& ctx, int f, double max_width) {
+  std::vector<int> sides;
+  for (int a : ctx.face(f).adjacent) {
+    if (ctx.face(a).surface == SurfaceKind::kPlane && ConnectedConvexly(ctx, f, a)) {
+      sides.push_back(a);
+    }
+  }
+  for (size_t i = 0; i < sides.size(); ++i) {
+    for (size_t j = i + 1; j < sides.size(); ++j) {
+      const FaceSample& a = ctx.face(sides[i]).primary;
+      const FaceSample& b = ctx.face(sides[j]).primary;
+      if (a.normal.Dot(b.normal) > -0.98) continue;
+      const double gap = std::abs((b.point - a.point).Dot(a.normal));
+      if (gap > 0 && gap <= max_width) return true;
+    }
+  }
+  return false;
+}
+
 // 4.3.3 Step-wall faces.
 void RecognizeStepWalls(InnerState& s) {
   const StageContext& ctx = s.ctx;
   const int n = ctx.FaceCount();
+  const double thickness = EstimateShellThickness(ctx, s.sep.side);
   // (1) reference faces: next to a wall (across its fillet); fillets themselves are
   // settled by the priority rule.
   // A blind hole's faces are never a wall layer: they join their protrusion (4.3.4),
@@ -326,6 +350,7 @@ void RecognizeStepWalls(InnerState& s) {
     if (ctx.IsFillet(f) || std::abs(ctx.Theta(f) - 90.0) > ctx.params.inclined_angle_deg) {
       return false;
     }
+    if (IsEndOfAThinWall(ctx, f, 3.0 * thickness)) return false;
     return s.Outer(ctx.rays.ClosestFace(f, RayDir::kAntiNormal));
   };
   // Groups qualify outward from the reference faces: the first layer below the wall

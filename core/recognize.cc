@@ -104,6 +104,10 @@ absl::StatusOr<Recognition> RunStages(const Part& part, const Params& params,
   for (int f = 0; f < n; ++f) {
     if (sep.side[f] == Side::kThroughHole) {
       types[f] = FaceType::kThroughHole;
+    } else if (f < static_cast<int>(transition.is_opening.size()) && transition.is_opening[f]) {
+      // A large opening's lining is one transition zone, also where separation left part
+      // of it outside (a wall window's top faces down; 4.1.5 (c), core/transition.h).
+      types[f] = FaceType::kTransition;
     } else if (sep.side[f] == Side::kInner) {
       if (inner.type[f]) {
         types[f] = *inner.type[f];

@@ -450,6 +450,17 @@ bool DetectInwardStep(const StageContext& ctx, const SeparationResult& sep,
 }
 
 
+// How far a face reaches along a depth measure, over its samples.
+template <typename Depth>
+double DepthExtent(const FaceInfo& f, const Depth& depth) {
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (const FaceSample& q : f.samples) {
+    lo = std::min(lo, depth(q.point));
+    hi = std::max(hi, depth(q.point));
+  }
+  return hi >= lo ? hi - lo : 0.0;
+}
+
 // The sample of f nearest p (its normal stands for the face's normal there).
 const FaceSample& NearestSample(const FaceInfo& f, const Vec3& p) {
   const FaceSample* best = &f.primary;
@@ -464,6 +475,53 @@ const FaceSample& NearestSample(const FaceInfo& f, const Vec3& p) {
   return *best;
 }
 
+// The direction least along the normals of the faces on `loop` that stand within 30° of
+// square to `guess` all over: the smallest eigenvector of their normals' second moment, found by
+// power iteration on (trace - M) from `guess` (so a lining of one flat side keeps the
+// guess's part across it). Returns `guess` when no face qualifies.
+Vec3 AxisAcross(const StageContext& ctx, const std::vector<int>& loop, const Vec3& guess) {
+  std::set<int> sides;
+  for (int e : loop) {
+    for (int f : {ctx.edge(e).face0, ctx.edge(e).face1}) {
+      // Not a blend: a round of the edge leans into the skin, unevenly sampled round a ring.
+      if (f < 0 || ctx.IsFillet(f)) continue;
+      // The whole face stands across.
+      bool across = true;
+      for (const FaceSample& q : ctx.face(f).samples) across &= std::abs(q.normal.Dot(guess)) <= 0.5;
+      if (across) sides.insert(f);
+    }
+  }
+  // Twice: the samples standing straight across the first estimate (within about 15°;
+  // drafted sides pass, a round's samples lean towards the skin, unevenly round a ring),
+  // then within about 6° of the second.
+  Vec3 v = guess;
+  for (double across : {0.25, 0.1}) {
+    double m[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+    double trace = 0;
+    for (int f : sides) {
+      for (const FaceSample& q : ctx.face(f).samples) {
+        if (std::abs(q.normal.Dot(v)) > across) continue;
+        const double w = q.weight * ctx.face(f).area;
+        for (int i = 0; i < 3; ++i) {
+          for (int j = 0; j < 3; ++j) m[i][j] += w * q.normal[i] * q.normal[j];
+        }
+        trace += w;
+      }
+    }
+    if (trace <= 0) break;
+    Vec3 u = v;
+    for (int it = 0; it < 30; ++it) {
+      const Vec3 next{trace * u.x - (m[0][0] * u.x + m[0][1] * u.y + m[0][2] * u.z),
+                      trace * u.y - (m[1][0] * u.x + m[1][1] * u.y + m[1][2] * u.z),
+                      trace * u.z - (m[2][0] * u.x + m[2][1] * u.y + m[2][2] * u.z)};
+      if (next.Norm() < 1e-12) break;
+      u = next.Normalized();
+    }
+    v = u.Dot(guess) >= 0 ? u : -u;
+  }
+  return v;
+}
+
 }  // namespace
 
 std::vector<bool> LargeOpeningFaces(const StageContext& ctx, const SeparationResult& sep,
@@ -474,35 +532,88 @@ std::vector<bool> LargeOpeningFaces(const StageContext& ctx, const SeparationRes
   const double shell_t = EstimateShellThickness(ctx, sep.side);
   const double tol = 1e-4 * ctx.model.Diagonal();
   const double parallel_cos = std::cos(ctx.params.inclined_angle_deg * M_PI / 180.0);
+  // A face's mean normal: one loop edge may be a whole circle (a ball hole's lining in
+  // one face), whose one midpoint sees one side of a chamfer ring.
+  auto mean_normal = [&](int f) {
+    Vec3 mean{0, 0, 0};
+    for (const FaceSample& q : ctx.face(f).samples) mean = mean + q.normal * q.weight;
+    return mean;
+  };
+  auto rejected = [&](size_t li, const char* why) {
+    if (notes != nullptr) notes->push_back(absl::StrCat("loop ", li, " is no opening: ", why));
+  };
   for (size_t li = 0; li < sep.loops.size(); ++li) {
     if (static_cast<int>(li) == sep.parting_loop) continue;
-    // The outer skin at the opening: its normal where it meets the loop, and a point on
-    // the loop; depth below is measured from that skin into the material.
-    Vec3 normal{0, 0, 0}, origin{0, 0, 0};
+    if (!sep.loop_closed[li]) {
+      rejected(li, "not closed");
+      continue;
+    }
+    const std::vector<int>& loop = sep.loops[li];
+    // The outer skin at the opening: its normal along the loop, and a point on the loop;
+    // depth is measured from that skin into the material. Separation may leave part of
+    // the lining outside (a wall window's top faces down): the skin outweighs it by area,
+    // and outer faces far from the first estimate's direction (beyond 53°: not the skin,
+    // nor a 45° chamfer ring round it) are left out of the second.
+    std::set<int> loop_outer;
+    Vec3 origin{0, 0, 0};
     double length = 0;
-    std::set<int> seeds, loop_outer;
-    for (int e : sep.loops[li]) {
+    for (int e : loop) {
       const EdgeInfo& ei = ctx.edge(e);
       for (int f : {ei.face0, ei.face1}) {
-        if (f < 0) continue;
-        if (IsInner(sep, f)) {
-          seeds.insert(f);
-        } else if (sep.side[f] == Side::kOuter) {
-          loop_outer.insert(f);
-          normal = normal + NearestSample(ctx.face(f), ei.midpoint).normal * ei.length;
-        }
+        if (f >= 0 && sep.side[f] == Side::kOuter) loop_outer.insert(f);
       }
       origin = origin + ei.midpoint * ei.length;
       length += ei.length;
     }
-    if (length <= 0 || normal.Norm() < 1e-9) continue;
-    normal = normal.Normalized();
+    if (length <= 0) continue;
     origin = origin * (1.0 / length);
+    Vec3 normal{0, 0, 0};
+    for (int pass = 0; pass < 2; ++pass) {
+      Vec3 sum{0, 0, 0};
+      for (int e : loop) {
+        const EdgeInfo& ei = ctx.edge(e);
+        for (int f : {ei.face0, ei.face1}) {
+          if (f < 0 || sep.side[f] != Side::kOuter) continue;
+          const Vec3 m = mean_normal(f);
+          if (pass == 1 && m.Normalized().Dot(normal) < 0.6) continue;
+          sum = sum + m * (ei.length * ctx.face(f).area);
+        }
+      }
+      if (sum.Norm() < 1e-9) break;
+      normal = sum.Normalized();
+    }
+    if (normal.Norm() < 0.5) {
+      rejected(li, "no outer skin on it");
+      continue;
+    }
+    // The skin's own faces give that direction only roughly (a chamfer ring's few
+    // samples do not quite cancel). The opening's sides are square to it: take the
+    // direction least along their normals (the axis of a bore or slot) near the first.
+    normal = AxisAcross(ctx, loop, normal);
+    // Depth counts from the outer skin: the loop's edges on it (a wall window's loop
+    // also runs round the inner edge where separation left the window's top outside).
+    {
+      Vec3 on_skin{0, 0, 0};
+      double skin_length = 0;
+      for (int e : loop) {
+        const EdgeInfo& ei = ctx.edge(e);
+        for (int f : {ei.face0, ei.face1}) {
+          if (f >= 0 && sep.side[f] == Side::kOuter &&
+              mean_normal(f).Normalized().Dot(normal) >= 0.6) {
+            on_skin = on_skin + ei.midpoint * ei.length;
+            skin_length += ei.length;
+            break;
+          }
+        }
+      }
+      if (skin_length > 0) origin = on_skin * (1.0 / skin_length);
+    }
     // The shell's thickness at this opening: how far the outer skin on the loop sees the
     // inner side straight behind it (the part-wide estimate mixes in ribs and bosses,
     // which only ever add to it: the least distance).
     double t = shell_t;
     for (int f : loop_outer) {
+      if (mean_normal(f).Normalized().Dot(normal) < 0.6) continue;
       for (const RayHit& h : ctx.rays.SampleHits(f, RayDir::kAntiNormal)) {
         if (h.hit() && h.distance > tol && IsInner(sep, h.face)) t = std::min(t, h.distance);
       }
@@ -512,38 +623,56 @@ std::vector<bool> LargeOpeningFaces(const StageContext& ctx, const SeparationRes
     // varies by a shell thickness at most, or by the sag of a curved skin over the loop's
     // width. A loop round a notch that runs from the bottom up a wall, or round tabs
     // along a lip, climbs far more.
-    if (!sep.loop_closed[li]) continue;
     Box3 span;
     double shallowest = std::numeric_limits<double>::infinity(), deepest = -shallowest;
-    for (int e : sep.loops[li]) {
+    for (int e : loop) {
       const Vec3& m = ctx.edge(e).midpoint;
       span.Add(m);
       shallowest = std::min(shallowest, depth(m));
       deepest = std::max(deepest, depth(m));
     }
-    if (deepest - shallowest > std::max(t, 0.15 * span.Diagonal())) continue;
-    // Its sides stand across the skin (a drafted or chamfered opening's inner face at the
-    // loop is within 30° of square to it) along nearly all of the loop. A loop round the
-    // corner of a bottom and a wall averages their normals, and the floor it passes then
-    // meets that average at 45°.
-    double square_length = 0;
-    for (int e : sep.loops[li]) {
+    if (deepest - shallowest > std::max(t, 0.15 * span.Diagonal())) {
+      rejected(li, "not flat in the skin");
+      continue;
+    }
+    // The lining: the faces on the loop standing across the skin (within 30° of square to
+    // it where they meet the loop), on whichever side separation put them. It must run
+    // along nearly all of the loop: a loop round the corner of a bottom and a wall
+    // averages their normals, and the floor it passes meets that average at 45°.
+    std::set<int> lining;
+    double lined = 0;
+    for (int e : loop) {
       const EdgeInfo& ei = ctx.edge(e);
+      bool square = false;
       for (int f : {ei.face0, ei.face1}) {
-        if (f >= 0 && IsInner(sep, f) &&
-            std::abs(NearestSample(ctx.face(f), ei.midpoint).normal.Dot(normal)) <= 0.5) {
-          square_length += ei.length;
+        if (f < 0 || ctx.IsThroughHole(f)) continue;
+        // A round of the opening's edge meets the skin tangentially, a chamfer at 45°:
+        // square to it only at their other side. A chamfer is a strip no deeper than the
+        // shell (the floor a loop round a bottom-and-wall corner meets at 45° is wide).
+        const double slope = std::abs(NearestSample(ctx.face(f), ei.midpoint).normal.Dot(normal));
+        const bool edge_round = ei.convexity == EdgeConvexity::kSmooth && ctx.IsFillet(f);
+        const bool edge_chamfer = slope <= 0.8 && DepthExtent(ctx.face(f), depth) <= t + tol;
+        if (edge_round || edge_chamfer || slope <= 0.5) {
+          lining.insert(f);
+          square = true;
         }
       }
+      if (square) lined += ei.length;
     }
-    if (square_length < 0.9 * length) continue;
-    // And they run from the skin into the material, not out of it: a loop round tabs or
+    if (lined < 0.9 * length) {
+      rejected(li, "no lining square to the skin along it");
+      continue;
+    }
+    // And it runs from the skin into the material, not out of it: a loop round tabs or
     // bosses standing out of the skin has them on the other side.
     bool outside = false;
-    for (int f : seeds) {
+    for (int f : lining) {
       for (const FaceSample& q : ctx.face(f).samples) outside |= depth(q.point) < -0.5 * t - tol;
     }
-    if (outside) continue;
+    if (outside) {
+      rejected(li, "its lining stands out of the skin");
+      continue;
+    }
     // Within the shell's thickness from the outer skin: every sample and edge midpoint.
     auto in_band = [&](int f) {
       double lo = std::numeric_limits<double>::infinity(), hi = -lo;
@@ -551,20 +680,16 @@ std::vector<bool> LargeOpeningFaces(const StageContext& ctx, const SeparationRes
         lo = std::min(lo, depth(p));
         hi = std::max(hi, depth(p));
       };
-      for (const FaceSample& s : ctx.face(f).samples) take(s.point);
+      for (const FaceSample& q : ctx.face(f).samples) take(q.point);
       for (int e : ctx.face(f).edges) take(ctx.edge(e).midpoint);
       return lo >= -0.5 * t - tol && hi <= 1.5 * t + tol;
     };
     // The inner skin runs parallel to the outer one: a face facing away from it (the floor
-    // round the opening) is where the opening ends. A loop that runs between the floor and
-    // an outer side face has no inner side to type here.
+    // round the opening) is where the opening ends.
     auto skin_parallel = [&](int f) {
       return ctx.face(f).primary.normal.Dot(normal) <= -parallel_cos;
     };
-    std::set<int> zone;
-    for (int f : seeds) {
-      if (!skin_parallel(f) && !ctx.IsThroughHole(f)) zone.insert(f);
-    }
+    std::set<int> zone = lining;
     std::vector<int> stack(zone.begin(), zone.end());
     while (!stack.empty()) {
       const int f = stack.back();
@@ -581,11 +706,17 @@ std::vector<bool> LargeOpeningFaces(const StageContext& ctx, const SeparationRes
                  AnyEdgeBetween(ctx.model, a, b, EdgeConvexity::kSmooth);
         };
         if (!joined(f, g) || !in_band(g)) continue;
+        // Or a piece of lining between the opening's outer and inner edge finishes
+        // (square to the skin, joined to two faces of the opening).
         bool meets_floor = false;
+        int zone_neighbours = 0;
         for (int a : ctx.face(g).adjacent) {
           meets_floor |= IsInner(sep, a) && skin_parallel(a) && joined(g, a);
+          zone_neighbours += zone.count(a) && joined(g, a) ? 1 : 0;
         }
-        if (!meets_floor) continue;
+        const bool lining_piece = zone_neighbours >= 2 &&
+                                  std::abs(ctx.face(g).primary.normal.Dot(normal)) <= 0.5;
+        if (!meets_floor && !lining_piece) continue;
         zone.insert(g);
         stack.push_back(g);
       }
@@ -593,7 +724,7 @@ std::vector<bool> LargeOpeningFaces(const StageContext& ctx, const SeparationRes
     for (int f : zone) opening[f] = true;
     if (notes != nullptr) {
       std::vector<int> outer(loop_outer.begin(), loop_outer.end());
-      notes->push_back(absl::StrCat("opening loop ", li, ": ", sep.loops[li].size(),
+      notes->push_back(absl::StrCat("opening loop ", li, ": ", loop.size(),
                                     " edges, skin normal (", absl::SixDigits(normal.x), " ",
                                     absl::SixDigits(normal.y), " ", absl::SixDigits(normal.z),
                                     "), t ", absl::SixDigits(t), ", outer faces ",

@@ -103,6 +103,8 @@ int main(int argc, char** argv) {
     std::string type = "-";
     if (inner.type[f]) type = std::string(FaceTypeName(*inner.type[f]));
     if (outer.type[f]) type = std::string(FaceTypeName(*outer.type[f]));
+    // As Recognize merges them: a large opening's lining is TRANSITION on either side.
+    if (f < static_cast<int>(tr.is_opening.size()) && tr.is_opening[f]) type = "TRANSITION";
     std::string label;
     if (f < static_cast<int>(part->faces.size())) {
       for (FaceType t : part->faces[f].accepted) label += std::string(FaceTypeName(t)) + " ";

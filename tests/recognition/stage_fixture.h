@@ -79,13 +79,16 @@ struct StagedPart {
   bool HasLabels() const { return !labeled.faces.empty(); }
 
   // Per face, the type Recognize() reports (core/recognize.cc: through-hole side first,
-  // then the inner or outer stage's type; a face no rule typed is a protrusion of its
-  // side).
+  // then a large opening's lining, then the inner or outer stage's type; a face no rule
+  // typed is a protrusion of its side).
   std::vector<FaceType> CombinedTypes() const {
     std::vector<FaceType> types(FaceCount(), FaceType::kInnerProtrusion);
     for (int f = 0; f < FaceCount(); ++f) {
       if (sep.side[f] == Side::kThroughHole) {
         types[f] = FaceType::kThroughHole;
+      } else if (f < static_cast<int>(transition.is_opening.size()) &&
+                 transition.is_opening[f]) {
+        types[f] = FaceType::kTransition;
       } else if (sep.side[f] == Side::kInner) {
         if (inner.type[f]) types[f] = *inner.type[f];
       } else {

@@ -428,5 +428,32 @@ TEST(TransitionOnBoxShell, BallHoleWithACollarAndASmallHoleBesideIt) {
   opening_test::ExpectFloorAndSkin(s, dims);
 }
 
+// A window 45 x 12 mm (perimeter 114 mm) through a side wall: all four faces of its lining
+// are TRANSITION, also its top, which faces down and which separation leaves outside.
+TEST(TransitionOnBoxShell, LargeWindowInASideWallIsLinedWithTransitionFaces) {
+  const stage_test::BoxShellDims dims;  // 100 x 60 x 40, 2 mm
+  const double hy = dims.width / 2;
+  const TopoDS_Shape part =
+      BRepAlgoAPI_Cut(stage_test::BoxShell(dims),
+                      opening_test::Box(-22.5, hy - 5, 14, 22.5, hy + 1, 26))
+          .Shape();
+  auto staged = stage_test::RunStages(part);
+  ASSERT_TRUE(staged.ok()) << staged.status();
+  const StagedPart& s = **staged;
+  const std::vector<FaceType> types = s.CombinedTypes();
+  int lining = 0;
+  for (int f = 0; f < s.FaceCount(); ++f) {
+    const Box3& b = s.model->face(f).box;
+    // The lining lies within the wall's thickness, inside the window's outline.
+    if (b.min.y >= hy - dims.thickness - 1e-6 && b.min.x >= -22.5 - 1e-6 &&
+        b.max.x <= 22.5 + 1e-6 && b.min.z >= 14 - 1e-6 && b.max.z <= 26 + 1e-6) {
+      ++lining;
+      EXPECT_EQ(types[f], FaceType::kTransition) << "window lining " << f;
+    }
+  }
+  EXPECT_EQ(lining, 4);
+  EXPECT_EQ(s.PartTransition(), TransitionType::kSimple);
+}
+
 }  // namespace
 }  // namespace shellseg
