@@ -113,14 +113,23 @@ bool AdjacentToHole(const StageContext& ctx, int e) {
 }
 
 // A face sunk into the floor f no deeper than the shell (a recess, countersink or
-// chamfered pocket: the skin is still under it): the floor's convex edge onto it is no
+// chamfered pocket in it: the skin is still under it): the floor's convex edge onto it is no
 // ledge's drop (a step between wall layers drops by more than a wall thickness, Fig. 1b)
 // and neither makes nor breaks the bottom (4.3.2 (1)).
 bool SunkInTheFloor(const StageContext& ctx, int f, int g, double thickness) {
   const Box3& floor = ctx.face(f).box;
   const Box3& sunk = ctx.face(g).box;
   const double tol = 1e-4 * ctx.model.Diagonal();
-  return sunk.max.z <= floor.max.z + tol && sunk.min.z >= floor.min.z - 0.9 * thickness;
+  if (sunk.max.z > floor.max.z + tol || sunk.min.z < floor.min.z - 0.9 * thickness) return false;
+  // A recess is sunk into a larger floor; a low rib's side drops from its narrow top to
+  // the larger floor round it (the top is no floor with a recess round it).
+  for (int a : ctx.face(g).adjacent) {
+    if (a == f || ctx.Theta(a) > ctx.params.inclined_angle_deg) continue;
+    if (ctx.face(a).box.max.z < floor.min.z - tol && ctx.face(a).area >= ctx.face(f).area) {
+      return false;
+    }
+  }
+  return true;
 }
 
 // 4.3.2 Bottom faces.

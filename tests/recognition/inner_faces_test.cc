@@ -237,6 +237,30 @@ TEST(InnerFacesOnBoxShell, FloorWithRecessesSunkIntoItIsInnerBottom) {
   for (FaceType type : FloorTypesAt(s, t - depth)) EXPECT_EQ(type, FaceType::kInnerBottom);
 }
 
+// A rib lower than the shell is thick (a stiffening bead): its sides drop from its narrow
+// top no deeper than the shell, as a recess's do, but into the larger floor round it.
+// The top is the protrusion, the floor the bottom.
+TEST(InnerFacesOnBoxShell, LowRibTopIsNoFloor) {
+  stage_test::BoxShellDims dims;
+  dims.thickness = 3;
+  const double t = dims.thickness;
+  const TopoDS_Shape part =
+      BRepAlgoAPI_Fuse(stage_test::BoxShell(dims),
+                       BRepPrimAPI_MakeBox(gp_Pnt(-20, -1, t), gp_Pnt(20, 1, t + 0.5 * t)).Shape())
+          .Shape();
+  ShapeUpgrade_UnifySameDomain unify(part);
+  unify.Build();
+  auto staged = stage_test::RunStages(unify.Shape());
+  ASSERT_TRUE(staged.ok()) << staged.status();
+  const StagedPart& s = **staged;
+  const std::vector<FaceType> top = FloorTypesAt(s, 1.5 * t);
+  ASSERT_EQ(top.size(), 1u);
+  EXPECT_EQ(top[0], FaceType::kInnerProtrusion);
+  const std::vector<FaceType> floor = FloorTypesAt(s, t);
+  ASSERT_EQ(floor.size(), 1u);
+  EXPECT_EQ(floor[0], FaceType::kInnerBottom);
+}
+
 // A step down of more than a wall thickness still ends a bottom: the upper level is a
 // ledge between wall layers (4.3.3), not a floor.
 TEST(InnerFacesOnBoxShell, DeepStepDownStillMakesALedge) {
