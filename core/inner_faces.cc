@@ -120,16 +120,7 @@ bool SunkInTheFloor(const StageContext& ctx, int f, int g, double thickness) {
   const Box3& floor = ctx.face(f).box;
   const Box3& sunk = ctx.face(g).box;
   const double tol = 1e-4 * ctx.model.Diagonal();
-  if (sunk.max.z > floor.max.z + tol || sunk.min.z < floor.min.z - 0.9 * thickness) return false;
-  // A recess is sunk into a larger floor; a low rib's side drops from its narrow top to
-  // the larger floor round it (the top is no floor with a recess round it).
-  for (int a : ctx.face(g).adjacent) {
-    if (a == f || ctx.Theta(a) > ctx.params.inclined_angle_deg) continue;
-    if (ctx.face(a).box.max.z < floor.min.z - tol && ctx.face(a).area >= ctx.face(f).area) {
-      return false;
-    }
-  }
-  return true;
+  return sunk.max.z <= floor.max.z + tol && sunk.min.z >= floor.min.z - 0.9 * thickness;
 }
 
 // 4.3.2 Bottom faces.
@@ -153,7 +144,7 @@ void RecognizeBottoms(InnerState& s) {
     // A feature cut through the floor at a slant (a latch, a slot's end) leaves a short
     // convex edge in its outline; a rib top or a ledge drops away along much of its
     // outline. Convex edges over at most a tenth of the outline are let pass.
-    double outline = 0, breaking = 0;
+    double outline = 0, breaking = 0, sunk = 0;
     for (int e : ctx.face(f).outer_loop) outline += m.edge(e).length;
     for (int e : ctx.face(f).outer_loop) {
       const EdgeInfo& ei = m.edge(e);
@@ -180,10 +171,15 @@ void RecognizeBottoms(InnerState& s) {
       // sides, its edge chamfered), it meets the rim's transition faces: an edge of the
       // shell, like an opening's.
       if (s.Is(ei.Other(f), FaceType::kTransition)) continue;
-      if (SunkInTheFloor(ctx, f, ei.Other(f), thickness)) continue;
+      if (SunkInTheFloor(ctx, f, ei.Other(f), thickness)) {
+        sunk += ei.length;
+        continue;
+      }
       if (!ConnectedConcavely(ctx, f, ei.Other(f))) breaking += ei.length;
     }
-    if (breaking > 0.1 * outline) all_concave = false;
+    // A low rib's top (lower than the shell is thick) drops all round, as into a recess:
+    // a floor's outline mostly meets walls and features standing on it.
+    if (breaking > 0.1 * outline || breaking + sunk > 0.5 * outline) all_concave = false;
     // An inner loop that drops away convexly marks a ledge between wall layers (its
     // inner boundary is the top of a step wall, Fig. 1b), not a bottom; the paper
     // checks only the outer loop, which a ledge's annulus passes too. A ledge drops

@@ -237,9 +237,9 @@ TEST(InnerFacesOnBoxShell, FloorWithRecessesSunkIntoItIsInnerBottom) {
   for (FaceType type : FloorTypesAt(s, t - depth)) EXPECT_EQ(type, FaceType::kInnerBottom);
 }
 
-// A rib lower than the shell is thick (a stiffening bead): its sides drop from its narrow
-// top no deeper than the shell, as a recess's do, but into the larger floor round it.
-// The top is the protrusion, the floor the bottom.
+// A rib lower than the shell is thick (a stiffening bead): its sides drop from its top no
+// deeper than the shell, as a recess's do, but all round it, where a floor's outline mostly
+// meets walls and features standing on it. The top is the protrusion, the floor the bottom.
 TEST(InnerFacesOnBoxShell, LowRibTopIsNoFloor) {
   stage_test::BoxShellDims dims;
   dims.thickness = 3;
