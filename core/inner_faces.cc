@@ -510,7 +510,10 @@ InnerResult RecognizeInnerFaces(const StageContext& ctx, const SeparationResult&
   opening.resize(ctx.FaceCount(), false);
   InnerState s{ctx, sep, opening, Types(ctx.FaceCount())};
   for (int f = 0; f < ctx.FaceCount(); ++f) {
-    if (transition.is_transition[f] || opening[f]) s.type[f] = FaceType::kTransition;
+    // (Lining faces separation left outside are typed by Recognize, not by this stage.)
+    if (transition.is_transition[f] || (opening[f] && s.Inner(f))) {
+      s.type[f] = FaceType::kTransition;
+    }
   }
   RecognizeWalls(s);
   if (ctx.Cancelled()) return {std::move(s.type)};

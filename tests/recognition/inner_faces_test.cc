@@ -77,7 +77,11 @@ INSTANTIATE_TEST_SUITE_P(
                       // blind hole (holes: its floor lies in the plane of the next cell's).
                       InnerCase{{"large", 2, 21}, FaceType::kInnerBottom},
                       InnerCase{{"step_wall", 2, 1}, FaceType::kInnerStepWall},
-                      InnerCase{{"freeform", 1, 7}, FaceType::kInnerBottom}),
+                      InnerCase{{"freeform", 1, 7}, FaceType::kInnerBottom},
+                      // The floor round a ball hole and round U-slot buttons (its edges
+                      // onto the openings' linings are an opening's edge, 4.3.2 (1)).
+                      InnerCase{{"large_openings", 0, 21}, FaceType::kInnerBottom},
+                      InnerCase{{"large_openings", 2, 7}, FaceType::kInnerBottom}),
     [](const ::testing::TestParamInfo<InnerCase>& info) { return SpecName(info.param.part); });
 
 // rim_details variant 1: one notch cut down to the floor. The floor then runs out

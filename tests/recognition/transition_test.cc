@@ -26,10 +26,12 @@ namespace {
 using stage_test::PartSpec;
 using stage_test::StagedPart;
 
-// Whether the stages made f a transition face: 4.2 itself, or 4.4.3.1 (the step type is
-// settled in the outer stage, which turns outer faces of a step into transition faces).
+// Whether the stages made f a transition face: 4.2 itself (the rim, or a large opening's
+// lining), or 4.4.3.1 (the step type is settled in the outer stage, which turns outer
+// faces of a step into transition faces).
 bool FlaggedTransition(const StagedPart& s, int f) {
   if (s.sep.side[f] == Side::kInner && s.transition.is_transition[f]) return true;
+  if (s.transition.is_opening[f]) return true;  // a large opening's lining, either side
   return s.outer.type[f] == FaceType::kTransition;
 }
 
@@ -84,7 +86,12 @@ INSTANTIATE_TEST_SUITE_P(
                       TransitionCase{{"rim_open_step", 0, 1}, TransitionType::kOpenStep},
                       TransitionCase{{"rim_extruded_ridge", 2, 7}, TransitionType::kExtrudedRidge},
                       TransitionCase{{"rim_depressed_ridge", 3, 1},
-                                     TransitionType::kDepressedRidge}),
+                                     TransitionType::kDepressedRidge},
+                      // Linings of openings above l_max (4.1.5 (c)): a ball hole with a
+                      // collar and U-slot buttons; windows in the bottom and side walls.
+                      TransitionCase{{"large_openings", 1, 7}, TransitionType::kSimple},
+                      TransitionCase{{"large_openings", 3, 1}, TransitionType::kSimple},
+                      TransitionCase{{"large_openings", 0, 21}, TransitionType::kSimple}),
     [](const ::testing::TestParamInfo<TransitionCase>& info) { return SpecName(info.param.part); });
 
 // rim_details: cable notches cut down through a wall from the rim. A notch is neither a
