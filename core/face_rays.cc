@@ -1,6 +1,7 @@
 #include "core/face_rays.h"
 
 #include <cmath>
+#include <cstring>
 #include <map>
 
 namespace shellseg {
@@ -33,30 +34,87 @@ FaceRays::FaceRays(const Model& model, const RayCaster& rays, double lift)
   for (auto& c : cached_) c.fill(false);
 }
 
+Ray FaceRays::SampleRay(int f, RayDir d, size_t i) const {
+  const FaceSample& sample = model_.face(f).samples[i];
+  Ray ray;
+  ray.origin = sample.point;
+  ray.from_face = f;
+  if (d == RayDir::kNormal) {
+    ray.direction = sample.normal;
+  } else if (d == RayDir::kAntiNormal) {
+    ray.direction = -sample.normal;
+  } else {
+    ray.direction = AxisVector(d);
+    // Grazing rays start lifted off the face (see Params::grazing_ray_lift_rel).
+    if (std::abs(ray.direction.Dot(sample.normal)) < 0.2) {
+      ray.origin = sample.point + sample.normal * lift_;
+    }
+  }
+  return ray;
+}
+
+namespace {
+
+bool SameBits(const Vec3& a, const Vec3& b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+// The axis direction whose AxisVector is bit for bit v (+0.0 components), if any.
+bool ExactAxis(const Vec3& v, RayDir* axis) {
+  for (RayDir d : {RayDir::kPosX, RayDir::kNegX, RayDir::kPosY, RayDir::kNegY, RayDir::kPosZ,
+                   RayDir::kNegZ}) {
+    if (SameBits(v, AxisVector(d))) {
+      *axis = d;
+      return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+const RayHit* FaceRays::CachedTwin(int f, RayDir d, size_t i, const Ray& ray) const {
+  // Only a sample's own normal (or its reverse) can coincide with an axis ray: two axis
+  // directions never agree, nor do a normal and its reverse.
+  RayDir twin[2];
+  int twins = 0;
+  if (d == RayDir::kNormal || d == RayDir::kAntiNormal) {
+    if (ExactAxis(ray.direction, &twin[0])) twins = 1;
+  } else {
+    twin[twins++] = RayDir::kNormal;
+    twin[twins++] = RayDir::kAntiNormal;
+  }
+  for (int k = 0; k < twins; ++k) {
+    const int t = static_cast<int>(twin[k]);
+    if (!cached_[f][t]) continue;
+    const Ray other = SampleRay(f, twin[k], i);
+    // The same origin, direction and face give the same Embree query, so its answer.
+    if (SameBits(other.origin, ray.origin) && SameBits(other.direction, ray.direction)) {
+      return &cache_[f][t][i];
+    }
+  }
+  return nullptr;
+}
+
 const std::vector<RayHit>& FaceRays::SampleHits(int f, RayDir d) const {
   const int di = static_cast<int>(d);
   std::vector<RayHit>& out = cache_[f][di];
   if (cached_[f][di]) return out;
-  const std::vector<FaceSample>& samples = model_.face(f).samples;
-  std::vector<Ray> batch(samples.size());
-  for (size_t i = 0; i < samples.size(); ++i) {
-    batch[i].origin = samples[i].point;
-    batch[i].from_face = f;
-    if (d == RayDir::kNormal) {
-      batch[i].direction = samples[i].normal;
-    } else if (d == RayDir::kAntiNormal) {
-      batch[i].direction = -samples[i].normal;
+  const size_t n = model_.face(f).samples.size();
+  out.assign(n, RayHit{});
+  batch_.clear();
+  batch_samples_.clear();
+  for (size_t i = 0; i < n; ++i) {
+    const Ray ray = SampleRay(f, d, i);
+    if (const RayHit* twin = CachedTwin(f, d, i, ray)) {
+      out[i] = *twin;
     } else {
-      batch[i].direction = AxisVector(d);
-      // Grazing rays start lifted off the face (see Params::grazing_ray_lift_rel).
-      if (std::abs(batch[i].direction.Dot(samples[i].normal)) < 0.2) {
-        batch[i].origin = samples[i].point + samples[i].normal * lift_;
-      }
+      batch_.push_back(ray);
+      batch_samples_.push_back(i);
     }
   }
-  out.resize(samples.size());
-  rays_.FirstHits(batch, absl::MakeSpan(out));
-  rays_cast_ += samples.size();
+  batch_hits_.resize(batch_.size());
+  rays_.FirstHits(batch_, absl::MakeSpan(batch_hits_));
+  for (size_t k = 0; k < batch_.size(); ++k) out[batch_samples_[k]] = batch_hits_[k];
+  rays_cast_ += batch_.size();
   cached_[f][di] = true;
   return out;
 }

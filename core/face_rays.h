@@ -62,9 +62,20 @@ class FaceRays {
   size_t rays_cast() const { return rays_cast_; }
 
  private:
+  // The ray of sample i of face f along d, exactly as SampleHits casts it.
+  Ray SampleRay(int f, RayDir d, size_t i) const;
+  // A hit already cast for face f along another direction with a ray identical bit for
+  // bit to `ray` (a sample normal that is exactly an axis: kNormal and kPosZ of a flat
+  // floor are the same rays), or null.
+  const RayHit* CachedTwin(int f, RayDir d, size_t i, const Ray& ray) const;
+
   const Model& model_;
   const RayCaster& rays_;
   mutable std::vector<std::array<std::vector<RayHit>, kRayDirCount>> cache_;
+  // Scratch of SampleHits: the rays still to cast and their sample indices.
+  mutable std::vector<Ray> batch_;
+  mutable std::vector<size_t> batch_samples_;
+  mutable std::vector<RayHit> batch_hits_;
   mutable std::vector<std::array<bool, kRayDirCount>> cached_;
   mutable size_t rays_cast_ = 0;
   double lift_ = 0;
