@@ -13,6 +13,7 @@
 #include <gp_Trsf.hxx>
 #include <TopoDS_Face.hxx>
 #include <TopoDS_Shape.hxx>
+#include <TopoDS_Wire.hxx>
 
 #include "absl/status/statusor.h"
 #include "core/geom.h"
@@ -85,6 +86,14 @@ struct Mesh {
   std::vector<int> triangle_face;     // face index per triangle
   size_t TriangleCount() const { return triangle_face.size(); }
 };
+
+// The face's outer wire, the one BRepTools::OuterWire returns (the last wire, in the
+// face's order, whose UV box contains the boxes of those before it). On a plane whose
+// wires are lines and circles without stored pcurves, a wire whose UV box provably
+// contains every other wire's strictly is that wire, found from the edges' 3D curves;
+// anything else asks BRepTools::OuterWire, which projects every edge onto the plane.
+// `from_edges` (optional) tells whether a multi-wire face was settled the first way.
+TopoDS_Wire OuterWireOf(const TopoDS_Face& face, bool* from_edges = nullptr);
 
 class Model {
  public:

@@ -7,6 +7,19 @@
 #include <BRepPrimAPI_MakeBox.hxx>
 #include <Bnd_Box.hxx>
 #include <BRepPrimAPI_MakeCylinder.hxx>
+#include <BRepPrimAPI_MakePrism.hxx>
+#include <BRepBuilderAPI_MakeEdge.hxx>
+#include <BRepBuilderAPI_MakeFace.hxx>
+#include <BRepBuilderAPI_MakeWire.hxx>
+#include <BRepTools.hxx>
+#include <BRep_Tool.hxx>
+#include <ElSLib.hxx>
+#include <Geom_BSplineCurve.hxx>
+#include <GeomAPI_PointsToBSpline.hxx>
+#include <TColgp_Array1OfPnt.hxx>
+#include <gp_Circ.hxx>
+#include <gp_Elips.hxx>
+#include <gp_Pln.hxx>
 #include <TopExp_Explorer.hxx>
 #include <TopTools_ListOfShape.hxx>
 #include <TopoDS.hxx>
@@ -15,6 +28,7 @@
 
 #include "core/step_loader.h"
 #include "gtest/gtest.h"
+#include "tests/core/corpus.h"
 
 namespace shellseg {
 namespace {
@@ -251,6 +265,106 @@ TEST(ModelTest, RotatedMatchesABuildOfTheTurnedShape) {
   EXPECT_LT((rotated->box().min - rebuilt->box().min).Norm(), 2 * tol);
   EXPECT_LT((rotated->box().max - rebuilt->box().max).Norm(), 2 * tol);
   EXPECT_EQ(rotated->mesh().TriangleCount(), base->mesh().TriangleCount());
+}
+
+// Faces with several wires: OuterWireOf answers what BRepTools::OuterWire does.
+int CheckOuterWires(const TopoDS_Shape& shape, const std::string& name, int* from_edges) {
+  int checked = 0;
+  for (TopExp_Explorer ex(shape, TopAbs_FACE); ex.More(); ex.Next()) {
+    const TopoDS_Face& face = TopoDS::Face(ex.Current());
+    int wires = 0;
+    for (TopExp_Explorer w(face, TopAbs_WIRE); w.More(); w.Next()) ++wires;
+    if (wires < 2) continue;
+    bool shortcut = false;
+    EXPECT_TRUE(OuterWireOf(face, &shortcut).IsSame(BRepTools::OuterWire(face)))
+        << name << ": face " << checked << " (" << wires << " wires)";
+    *from_edges += shortcut ? 1 : 0;
+    ++checked;
+  }
+  return checked;
+}
+
+// A plate in a tilted plane (not through the origin) whose holes are a circle, an
+// ellipse in two arcs, a B-spline loop, a square and, if `grazing`, a circle reaching
+// past the outer edge's extent; extruded and read back from STEP, which leaves planar
+// faces without stored pcurves.
+TopoDS_Shape TiltedPlateWithHoles(bool grazing) {
+  const gp_Ax3 frame(gp_Pnt(12, -7, 30), gp_Dir(0.3, -0.2, 0.93), gp_Dir(0.95, 0, -0.3065));
+  const gp_Pln plane(frame);
+  auto at = [&](double u, double v) { return ElSLib::Value(u, v, plane); };
+  BRepBuilderAPI_MakeWire outer;
+  const gp_Pnt corners[4] = {at(0, 0), at(100, 0), at(100, 60), at(0, 60)};
+  for (int i = 0; i < 4; ++i) outer.Add(BRepBuilderAPI_MakeEdge(corners[i], corners[(i + 1) % 4]));
+  BRepBuilderAPI_MakeFace plate(plane, outer.Wire());
+  gp_Ax2 circle_axes(at(20, 20), frame.Direction(), frame.XDirection());
+  plate.Add(TopoDS::Wire(BRepBuilderAPI_MakeWire(
+      BRepBuilderAPI_MakeEdge(gp_Circ(circle_axes, 6))).Wire().Reversed()));
+  gp_Ax2 ellipse_axes(at(50, 40), frame.Direction(), frame.XDirection());
+  const gp_Elips ellipse(ellipse_axes, 9, 4);
+  BRepBuilderAPI_MakeWire ellipse_wire(BRepBuilderAPI_MakeEdge(ellipse, 0, M_PI),
+                                       BRepBuilderAPI_MakeEdge(ellipse, M_PI, 2 * M_PI));
+  plate.Add(TopoDS::Wire(ellipse_wire.Wire().Reversed()));
+  TColgp_Array1OfPnt through(1, 5);
+  through(1) = at(72, 26);
+  through(2) = at(80, 27);
+  through(3) = at(79, 34);
+  through(4) = at(71, 33);
+  through(5) = at(72, 26);
+  const Handle(Geom_BSplineCurve) spline = GeomAPI_PointsToBSpline(through).Curve();
+  plate.Add(TopoDS::Wire(
+      BRepBuilderAPI_MakeWire(BRepBuilderAPI_MakeEdge(spline)).Wire().Reversed()));
+  BRepBuilderAPI_MakeWire square;
+  const gp_Pnt s[4] = {at(30, 45), at(36, 45), at(36, 51), at(30, 51)};
+  for (int i = 3; i >= 0; --i) square.Add(BRepBuilderAPI_MakeEdge(s[i], s[(i + 3) % 4]));
+  plate.Add(square.Wire());
+  if (grazing) {
+    // Inside the plate, but its box is within a hair of the outer boundary's.
+    gp_Ax2 grazing_axes(at(94, 40), frame.Direction(), frame.XDirection());
+    plate.Add(TopoDS::Wire(BRepBuilderAPI_MakeWire(
+        BRepBuilderAPI_MakeEdge(gp_Circ(grazing_axes, 6 - 1e-9))).Wire().Reversed()));
+  }
+  EXPECT_TRUE(plate.IsDone());
+  const gp_Vec thickness = gp_Vec(frame.Direction()) * 3.0;
+  auto step = WriteStep(BRepPrimAPI_MakePrism(plate.Face(), thickness).Shape());
+  EXPECT_TRUE(step.ok());
+  if (!step.ok()) return TopoDS_Shape();
+  auto loaded = LoadStep(*step);
+  EXPECT_TRUE(loaded.ok()) << loaded.status();
+  if (!loaded.ok() || loaded->parts.empty()) return TopoDS_Shape();
+  return loaded->parts[0].shape;
+}
+
+TEST(ModelTest, OuterWireOfAPlateWithHolesMatchesOcct) {
+  // Top and bottom of the plate have six wires each.
+  const TopoDS_Shape plate = TiltedPlateWithHoles(/*grazing=*/false);
+  ASSERT_FALSE(plate.IsNull());
+  int from_edges = 0;
+  EXPECT_EQ(CheckOuterWires(plate, "plate", &from_edges), 2);
+  EXPECT_EQ(from_edges, 2);
+  // The grazing circle leaves no wire holding all the others with room to spare:
+  // OCCT decides, and the answer is the same.
+  const TopoDS_Shape grazed = TiltedPlateWithHoles(/*grazing=*/true);
+  ASSERT_FALSE(grazed.IsNull());
+  from_edges = 0;
+  EXPECT_EQ(CheckOuterWires(grazed, "plate with a grazing hole", &from_edges), 2);
+  EXPECT_EQ(from_edges, 0);
+}
+
+// Every face with several wires of the real corpus; most are planar and settled from
+// their edges.
+TEST(ModelTest, OuterWireMatchesOcctOnTheCorpus) {
+  const std::vector<std::filesystem::path> files = corpus::CorpusFiles();
+  ASSERT_FALSE(files.empty()) << "no corpus at " << corpus::CorpusDir();
+  int checked = 0, from_edges = 0;
+  for (const auto& file : files) {
+    auto loaded = LoadStep(corpus::ReadBytes(file));
+    ASSERT_TRUE(loaded.ok()) << file << ": " << loaded.status();
+    for (const Part& part : loaded->parts) {
+      checked += CheckOuterWires(part.shape, file.filename().string(), &from_edges);
+    }
+  }
+  EXPECT_GT(checked, 300);
+  EXPECT_GT(from_edges, checked / 2);
 }
 
 }  // namespace
