@@ -120,30 +120,28 @@ struct SpreadSet {
   std::vector<double> s, r;  // a piece's centroid: parent.a + s (b - a) + r (c - a)
   size_t n = 0;
 
-  void Clear() {
-    for (std::vector<double>* v : {&x, &y, &z, &area, &s, &r}) v->clear();
-    parent.clear();
-    piece.clear();
-    n = 0;
-  }
-  void Add(const Vec3& p, double a, int parent_index, bool is_piece, double ps, double pr) {
-    x.push_back(p.x);
-    y.push_back(p.y);
-    z.push_back(p.z);
-    area.push_back(a);
-    parent.push_back(parent_index);
-    piece.push_back(is_piece ? 1 : 0);
-    s.push_back(ps);
-    r.push_back(pr);
-    ++n;
-  }
-  void Pad() {
-    while (x.size() % kPadLanes != 0) {
-      x.push_back(0);
-      y.push_back(0);
-      z.push_back(0);
-      area.push_back(0);
+  // `count` points, their coordinates and areas padded with zeros; Set fills them.
+  void Reset(size_t count) {
+    const size_t padded = (count + kPadLanes - 1) / kPadLanes * kPadLanes;
+    for (std::vector<double>* v : {&x, &y, &z, &area}) {
+      v->resize(padded);
+      std::fill(v->begin() + count, v->end(), 0.0);
     }
+    for (std::vector<double>* v : {&s, &r}) v->resize(count);
+    parent.resize(count);
+    piece.resize(count);
+    n = count;
+  }
+  void Set(size_t i, const Vec3& p, double a, int parent_index, bool is_piece, double ps,
+           double pr) {
+    x[i] = p.x;
+    y[i] = p.y;
+    z[i] = p.z;
+    area[i] = a;
+    parent[i] = parent_index;
+    piece[i] = is_piece ? 1 : 0;
+    s[i] = ps;
+    r[i] = pr;
   }
   size_t Padded() const { return x.size(); }
   Vec3 Point(size_t i) const { return {x[i], y[i], z[i]}; }
@@ -672,6 +670,18 @@ class ModelBuilder {
   // tessellation copied out of OCCT's per-face triangulations.
   void BuildFaceGeometryAndMesh() {
     Mesh& mesh = model_->mesh_;
+    // The whole tessellation's size first, so the mesh arrays grow once.
+    size_t node_total = 0, triangle_total = 0;
+    for (const TopoDS_Face& face : model_->occ_faces_) {
+      TopLoc_Location loc;
+      const Handle(Poly_Triangulation)& tri = BRep_Tool::Triangulation(face, loc);
+      if (tri.IsNull()) continue;
+      node_total += tri->NbNodes();
+      triangle_total += tri->NbTriangles();
+    }
+    mesh.positions.reserve(3 * node_total);
+    mesh.indices.reserve(3 * triangle_total);
+    mesh.triangle_face.reserve(triangle_total);
     for (int fi = 0; fi < static_cast<int>(model_->faces_.size()); ++fi) {
       const TopoDS_Face& face = model_->occ_faces_[fi];
       FaceInfo& info = model_->faces_[fi];
@@ -679,7 +689,8 @@ class ModelBuilder {
         const BRepAdaptor_Surface& surf = SurfaceOf(fi);
         info.surface = KindOf(surf.GetType());
         FillAnalytic(surf, &info);
-        std::vector<Candidate> candidates = AppendTriangles(fi, &mesh, &info.box);
+        std::vector<Candidate>& candidates = candidates_;
+        AppendTriangles(fi, &mesh, &info.box, &candidates);
         // Area and centroid from the tessellation: within the deflection of the exact
         // values, and a hundred times cheaper than Gauss integration on B-splines.
         double area = 0;
@@ -777,37 +788,51 @@ class ModelBuilder {
     return w0 >= 0 && w1 >= 0 && w0 + w1 <= 1;
   }
 
-  std::vector<Candidate> AppendTriangles(int fi, Mesh* mesh, Box3* box) {
-    std::vector<Candidate> out;
+  // The face's triangles appended to the mesh (positions in single precision, indices,
+  // face of each triangle) and, per triangle, its spread candidate into *out; the
+  // face's box grows by its nodes. Arrays are sized once per face and written in place.
+  void AppendTriangles(int fi, Mesh* mesh, Box3* box, std::vector<Candidate>* out) {
     const TopoDS_Face& face = model_->occ_faces_[fi];
     TopLoc_Location loc;
     Handle(Poly_Triangulation) tri = BRep_Tool::Triangulation(face, loc);
     if (tri.IsNull() || tri->NbTriangles() == 0) {
+      out->clear();
       ++unmeshed_faces_;
-      return out;
+      return;
     }
     const gp_Trsf trsf = loc.Transformation();
-    const uint32_t base = static_cast<uint32_t>(mesh->positions.size() / 3);
-    std::vector<gp_Pnt> nodes(tri->NbNodes());
-    for (int i = 1; i <= tri->NbNodes(); ++i) {
-      gp_Pnt p = tri->Node(i).Transformed(trsf);
-      nodes[i - 1] = p;
+    const int node_count = tri->NbNodes(), triangle_count = tri->NbTriangles();
+    const size_t first_position = mesh->positions.size();
+    const uint32_t base = static_cast<uint32_t>(first_position / 3);
+    nodes_.resize(node_count);
+    mesh->positions.resize(first_position + 3 * static_cast<size_t>(node_count));
+    float* position = mesh->positions.data() + first_position;
+    for (int i = 1; i <= node_count; ++i) {
+      const gp_Pnt p = tri->Node(i).Transformed(trsf);
+      nodes_[i - 1] = p.XYZ();
       box->Add(ToVec(p));
-      mesh->positions.push_back(static_cast<float>(p.X()));
-      mesh->positions.push_back(static_cast<float>(p.Y()));
-      mesh->positions.push_back(static_cast<float>(p.Z()));
+      *position++ = static_cast<float>(p.X());
+      *position++ = static_cast<float>(p.Y());
+      *position++ = static_cast<float>(p.Z());
     }
     const bool has_uv = tri->HasUVNodes();
-    out.reserve(tri->NbTriangles());
-    for (int t = 1; t <= tri->NbTriangles(); ++t) {
+    const size_t first_index = mesh->indices.size();
+    mesh->indices.resize(first_index + 3 * static_cast<size_t>(triangle_count));
+    uint32_t* index = mesh->indices.data() + first_index;
+    mesh->triangle_face.resize(mesh->triangle_face.size() + triangle_count, fi);
+    // Every field of every candidate is written below: resizing a vector kept from the
+    // previous faces constructs only the elements it never had.
+    out->resize(triangle_count);
+    for (int t = 1; t <= triangle_count; ++t) {
       int a, b, c;
       tri->Triangle(t).Get(a, b, c);
-      mesh->indices.push_back(base + a - 1);
-      mesh->indices.push_back(base + b - 1);
-      mesh->indices.push_back(base + c - 1);
-      mesh->triangle_face.push_back(fi);
-      const gp_XYZ pa = nodes[a - 1].XYZ(), pb = nodes[b - 1].XYZ(), pc = nodes[c - 1].XYZ();
-      Candidate cand;
+      *index++ = base + a - 1;
+      *index++ = base + b - 1;
+      *index++ = base + c - 1;
+      const gp_XYZ& pa = nodes_[a - 1];
+      const gp_XYZ& pb = nodes_[b - 1];
+      const gp_XYZ& pc = nodes_[c - 1];
+      Candidate& cand = (*out)[t - 1];
       cand.area = 0.5 * (pb - pa).Crossed(pc - pa).Modulus();
       cand.point = ToVec((pa + pb + pc) / 3.0);
       if (has_uv) {
@@ -819,41 +844,48 @@ class ModelBuilder {
         cand.uc = uc.X(), cand.vc = uc.Y();
         cand.has_corner_uv = true;
       } else {
-        cand.u = cand.v = std::nan("");
+        cand.u = cand.v = std::numeric_limits<double>::quiet_NaN();
+        cand.ua = cand.va = cand.ub = cand.vb = cand.uc = cand.vc = 0;
+        cand.has_corner_uv = false;
       }
       cand.a = ToVec(pa);
       cand.b = ToVec(pb);
       cand.c = ToVec(pc);
-      out.push_back(cand);
     }
-    return out;
   }
 
   // The candidates with every triangle larger than max_area cut into k x k similar
   // pieces (their centroids; parameters are projected when a piece is chosen), into
   // *out. At most 8 x 8 pieces per triangle and about 512 candidates per face.
-  static void Refined(const std::vector<Candidate>& cands, double max_area, SpreadSet* out) {
-    out->Clear();
-    auto whole = [&](int t) { out->Add(cands[t].point, cands[t].area, t, false, 0, 0); };
-    if (!(max_area > 0) || cands.size() >= 512) {
-      for (int t = 0; t < static_cast<int>(cands.size()); ++t) whole(t);
-      out->Pad();
-      return;
+  static void Refined(const std::vector<Candidate>& cands, double max_area, SpreadSet* out,
+                      std::vector<int>* cuts) {
+    // Each triangle's cut first (1: kept whole; k: k x k pieces), so that the set is
+    // sized once and filled in place.
+    const bool refine = max_area > 0 && cands.size() < 512;
+    cuts->assign(cands.size(), 1);
+    size_t count = 0;
+    for (size_t ti = 0; ti < cands.size(); ++ti) {
+      int k = 1;
+      if (refine && cands[ti].area > max_area) {
+        k = std::min(8, static_cast<int>(std::ceil(std::sqrt(cands[ti].area / max_area))));
+      }
+      if (count + cands.size() > 512) k = 1;
+      (*cuts)[ti] = k;
+      count += static_cast<size_t>(k) * k;
     }
+    out->Reset(count);
+    size_t next = 0;
     for (int ti = 0; ti < static_cast<int>(cands.size()); ++ti) {
       const Candidate& t = cands[ti];
-      int k = 1;
-      if (t.area > max_area) {
-        k = std::min(8, static_cast<int>(std::ceil(std::sqrt(t.area / max_area))));
-      }
-      if (k == 1 || out->n + cands.size() > 512) {
-        whole(ti);
+      const int k = (*cuts)[ti];
+      if (k == 1) {
+        out->Set(next++, t.point, t.area, ti, false, 0, 0);
         continue;
       }
       const Vec3 du = (t.b - t.a) * (1.0 / k), dv = (t.c - t.a) * (1.0 / k);
       const double area = t.area / (k * k);
       auto piece = [&](const Vec3& a, const Vec3& b, const Vec3& c, double s, double r) {
-        out->Add((a + b + c) * (1.0 / 3.0), area, ti, true, s, r);
+        out->Set(next++, (a + b + c) * (1.0 / 3.0), area, ti, true, s, r);
       };
       for (int i = 0; i < k; ++i) {
         for (int j = 0; i + j < k; ++j) {
@@ -865,7 +897,6 @@ class ModelBuilder {
         }
       }
     }
-    out->Pad();
   }
 
   // Primary sample: the area centroid when it projects inside the face, else the
@@ -971,7 +1002,7 @@ class ModelBuilder {
     // the spread would pick the slivers at the corners and the centre sample would carry
     // nearly all the area (votes resting on one point).
     const int want = std::max(1, params_.samples_per_face);
-    Refined(cands, total_area / (8.0 * want), &spread_);
+    Refined(cands, total_area / (8.0 * want), &spread_, &spread_cuts_);
     const size_t n = spread.n;
     // Squared distances throughout: the same nearest and farthest choices as distances
     // (the square root is monotonic) without a square root per triangle and centre.
@@ -1072,6 +1103,10 @@ class ModelBuilder {
   SpreadSet spread_;
   std::vector<double> spread_dist_;
   std::vector<int64_t> spread_label_;
+  std::vector<int> spread_cuts_;
+  // Scratch of AppendTriangles and ChooseSamples, kept between faces for its capacity.
+  std::vector<Candidate> candidates_;
+  std::vector<gp_XYZ> nodes_;
   TopTools_IndexedMapOfShape face_map_, edge_map_, vertex_map_;
   double diag_ = 1;
   int bad_edges_ = 0, bad_faces_ = 0, unmeshed_faces_ = 0;
