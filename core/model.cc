@@ -49,6 +49,7 @@
 #include <gp_Torus.hxx>
 
 #include "absl/strings/str_cat.h"
+#include "absl/types/span.h"
 
 namespace shellseg {
 namespace {
@@ -689,8 +690,7 @@ class ModelBuilder {
         const BRepAdaptor_Surface& surf = SurfaceOf(fi);
         info.surface = KindOf(surf.GetType());
         FillAnalytic(surf, &info);
-        std::vector<Candidate>& candidates = candidates_;
-        AppendTriangles(fi, &mesh, &info.box, &candidates);
+        const absl::Span<Candidate> candidates = AppendTriangles(fi, &mesh, &info.box);
         // Area and centroid from the tessellation: within the deflection of the exact
         // values, and a hundred times cheaper than Gauss integration on B-splines.
         double area = 0;
@@ -791,14 +791,13 @@ class ModelBuilder {
   // The face's triangles appended to the mesh (positions in single precision, indices,
   // face of each triangle) and, per triangle, its spread candidate into *out; the
   // face's box grows by its nodes. Arrays are sized once per face and written in place.
-  void AppendTriangles(int fi, Mesh* mesh, Box3* box, std::vector<Candidate>* out) {
+  absl::Span<Candidate> AppendTriangles(int fi, Mesh* mesh, Box3* box) {
     const TopoDS_Face& face = model_->occ_faces_[fi];
     TopLoc_Location loc;
     Handle(Poly_Triangulation) tri = BRep_Tool::Triangulation(face, loc);
     if (tri.IsNull() || tri->NbTriangles() == 0) {
-      out->clear();
       ++unmeshed_faces_;
-      return;
+      return {};
     }
     const gp_Trsf trsf = loc.Transformation();
     const int node_count = tri->NbNodes(), triangle_count = tri->NbTriangles();
@@ -820,9 +819,12 @@ class ModelBuilder {
     mesh->indices.resize(first_index + 3 * static_cast<size_t>(triangle_count));
     uint32_t* index = mesh->indices.data() + first_index;
     mesh->triangle_face.resize(mesh->triangle_face.size() + triangle_count, fi);
-    // Every field of every candidate is written below: resizing a vector kept from the
-    // previous faces constructs only the elements it never had.
-    out->resize(triangle_count);
+    // Every field of every candidate is written below, into scratch that only grows
+    // (constructing candidates anew per face was a third of this function).
+    if (candidates_.size() < static_cast<size_t>(triangle_count)) {
+      candidates_.resize(triangle_count);
+    }
+    const absl::Span<Candidate> out(candidates_.data(), triangle_count);
     for (int t = 1; t <= triangle_count; ++t) {
       int a, b, c;
       tri->Triangle(t).Get(a, b, c);
@@ -832,7 +834,7 @@ class ModelBuilder {
       const gp_XYZ& pa = nodes_[a - 1];
       const gp_XYZ& pb = nodes_[b - 1];
       const gp_XYZ& pc = nodes_[c - 1];
-      Candidate& cand = (*out)[t - 1];
+      Candidate& cand = out[t - 1];
       cand.area = 0.5 * (pb - pa).Crossed(pc - pa).Modulus();
       cand.point = ToVec((pa + pb + pc) / 3.0);
       if (has_uv) {
@@ -852,12 +854,13 @@ class ModelBuilder {
       cand.b = ToVec(pb);
       cand.c = ToVec(pc);
     }
+    return out;
   }
 
   // The candidates with every triangle larger than max_area cut into k x k similar
   // pieces (their centroids; parameters are projected when a piece is chosen), into
   // *out. At most 8 x 8 pieces per triangle and about 512 candidates per face.
-  static void Refined(const std::vector<Candidate>& cands, double max_area, SpreadSet* out,
+  static void Refined(absl::Span<const Candidate> cands, double max_area, SpreadSet* out,
                       std::vector<int>* cuts) {
     // Each triangle's cut first (1: kept whole; k: k x k pieces), so that the set is
     // sized once and filled in place.
@@ -903,7 +906,7 @@ class ModelBuilder {
   // triangle centroid nearest to it. Further samples: farthest-point spread over the
   // triangles, each weighted by the area of the triangles nearest to it.
   void ChooseSamples(const TopoDS_Face& face, const BRepAdaptor_Surface& surf,
-                     std::vector<Candidate>& cands, FaceInfo* info) {
+                     absl::Span<Candidate> cands, FaceInfo* info) {
     const bool reversed = face.Orientation() == TopAbs_REVERSED;
     const double tol = 1e-7 * diag_ + BRep_Tool::Tolerance(face);
     Handle(ShapeAnalysis_Surface) sas;
@@ -1104,7 +1107,7 @@ class ModelBuilder {
   std::vector<double> spread_dist_;
   std::vector<int64_t> spread_label_;
   std::vector<int> spread_cuts_;
-  // Scratch of AppendTriangles and ChooseSamples, kept between faces for its capacity.
+  // Scratch of AppendTriangles and ChooseSamples, kept between faces; it only grows.
   std::vector<Candidate> candidates_;
   std::vector<gp_XYZ> nodes_;
   TopTools_IndexedMapOfShape face_map_, edge_map_, vertex_map_;
