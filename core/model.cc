@@ -607,7 +607,12 @@ class ModelBuilder {
       plane_ok1 = OutwardNormal(s1, rev1, 0, 0, &unused, &plane_normal1);
     }
     const bool edge_rev0 = orientation_in_face0_[ei] == TopAbs_REVERSED;
-    const int n = std::max(1, params_.edge_samples);
+    // A straight edge between two planes has the same normals and tangent at every
+    // point (a line's D1 is its direction wherever it is evaluated), so every sample
+    // below would measure the same angle and vote the same way: one stands for all
+    // (the angle, the winning side and hence the verdicts are the same).
+    const bool uniform = plane0 && plane1 && curve.GetType() == GeomAbs_Line;
+    const int n = uniform ? 1 : std::max(1, params_.edge_samples);
     double max_angle = 0, convex_votes = 0, concave_votes = 0;
     const double first = curve.FirstParameter(), last = curve.LastParameter();
     for (int k = 0; k < n; ++k) {

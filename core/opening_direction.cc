@@ -162,20 +162,41 @@ std::vector<OpeningCandidate> CandidateAxes(const Model& model, double merge_deg
 // (±u, ±v) from the middle of the air segment, the share that hit the part. The cavity
 // of a shell is walled in all round; the air under a flange or outer rib and under a
 // dome's outer skin is open to the outside.
-void ScoreCandidate(const Model& model, const RayCaster& rays, const Params& params,
-                    OpeningCandidate* candidate) {
-  const Vec3 d = candidate->axis;
-  const Vec3 u = Perpendicular(d), v = d.Cross(u).Normalized();
-  const std::vector<float>& pos = model.mesh().positions;
+// The frame (u, v, d) a candidate axis d is scored in.
+struct CandidateFrame {
+  Vec3 u, v, d;
   double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+};
+
+// Every candidate's frame and the mesh's extent along its axes, in one pass over the
+// vertices (each vertex converted once, not once per candidate).
+std::vector<CandidateFrame> CandidateFrames(const Mesh& mesh,
+                                            const std::vector<OpeningCandidate>& candidates) {
+  std::vector<CandidateFrame> frames(candidates.size());
+  for (size_t c = 0; c < candidates.size(); ++c) {
+    frames[c].d = candidates[c].axis;
+    frames[c].u = Perpendicular(frames[c].d);
+    frames[c].v = frames[c].d.Cross(frames[c].u).Normalized();
+  }
+  const std::vector<float>& pos = mesh.positions;
   for (size_t i = 0; i + 2 < pos.size(); i += 3) {
     const Vec3 p{pos[i], pos[i + 1], pos[i + 2]};
-    const double c[3] = {p.Dot(u), p.Dot(v), p.Dot(d)};
-    for (int k = 0; k < 3; ++k) {
-      lo[k] = std::min(lo[k], c[k]);
-      hi[k] = std::max(hi[k], c[k]);
+    for (CandidateFrame& f : frames) {
+      const double c[3] = {p.Dot(f.u), p.Dot(f.v), p.Dot(f.d)};
+      for (int k = 0; k < 3; ++k) {
+        f.lo[k] = std::min(f.lo[k], c[k]);
+        f.hi[k] = std::max(f.hi[k], c[k]);
+      }
     }
   }
+  return frames;
+}
+
+void ScoreCandidate(const Model& model, const RayCaster& rays, const Params& params,
+                    const CandidateFrame& frame, OpeningCandidate* candidate) {
+  const Vec3 d = frame.d, u = frame.u, v = frame.v;
+  const double* lo = frame.lo;
+  const double* hi = frame.hi;
   const double diag = std::max(model.Diagonal(), 1e-9);
   const double lu = hi[0] - lo[0], lv = hi[1] - lo[1], extent = hi[2] - lo[2];
   if (!(extent > 1e-6 * diag) || !(lu > 0) || !(lv > 0)) return;
@@ -325,7 +346,10 @@ OpeningChoice ChooseOpeningDirection(const Model& model, const RayCaster& rays,
     return choice;
   }
   choice.candidates = CandidateAxes(model, params.opening_merge_angle_deg);
-  for (OpeningCandidate& c : choice.candidates) ScoreCandidate(model, rays, params, &c);
+  const std::vector<CandidateFrame> frames = CandidateFrames(model.mesh(), choice.candidates);
+  for (size_t c = 0; c < choice.candidates.size(); ++c) {
+    ScoreCandidate(model, rays, params, frames[c], &choice.candidates[c]);
+  }
   // The default is candidate 0 (+Z of the model frame); remember its score before sorting.
   const double default_score = choice.candidates[0].score;
   std::stable_sort(choice.candidates.begin(), choice.candidates.end(),
