@@ -27,7 +27,6 @@
 #include <Geom_BSplineCurve.hxx>
 #include <Geom_BezierCurve.hxx>
 #include <Geom_Plane.hxx>
-#include <TColgp_Array1OfPnt.hxx>
 #include <gp_Elips.hxx>
 #include <GProp_GProps.hxx>
 #include <Geom2d_Curve.hxx>
@@ -794,8 +793,9 @@ class ModelBuilder {
   }
 
   // The face's triangles appended to the mesh (positions in single precision, indices,
-  // face of each triangle) and, per triangle, its spread candidate into *out; the
-  // face's box grows by its nodes. Arrays are sized once per face and written in place.
+  // face of each triangle) and, per triangle, its spread candidate, returned over
+  // scratch that the next call overwrites; the face's box grows by its nodes. Arrays
+  // are sized once per face and written in place.
   absl::Span<Candidate> AppendTriangles(int fi, Mesh* mesh, Box3* box) {
     const TopoDS_Face& face = model_->occ_faces_[fi];
     TopLoc_Location loc;
