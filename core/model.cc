@@ -16,9 +16,18 @@
 #include <BRepLProp_SLProps.hxx>
 #include <BRepMesh_IncrementalMesh.hxx>
 #include <BRepTools.hxx>
+#include <BRep_CurveRepresentation.hxx>
+#include <BRep_ListIteratorOfListOfCurveRepresentation.hxx>
+#include <BRep_TEdge.hxx>
 #include <BRep_Tool.hxx>
 #include <Bnd_Box.hxx>
 #include <ElSLib.hxx>
+#include <GeomAdaptor_Curve.hxx>
+#include <Geom_Curve.hxx>
+#include <Geom_BSplineCurve.hxx>
+#include <Geom_BezierCurve.hxx>
+#include <Geom_Plane.hxx>
+#include <gp_Elips.hxx>
 #include <GProp_GProps.hxx>
 #include <Geom2d_Curve.hxx>
 #include <Poly_Triangulation.hxx>
@@ -39,6 +48,7 @@
 #include <gp_Torus.hxx>
 
 #include "absl/strings/str_cat.h"
+#include "absl/types/span.h"
 
 namespace shellseg {
 namespace {
@@ -110,30 +120,28 @@ struct SpreadSet {
   std::vector<double> s, r;  // a piece's centroid: parent.a + s (b - a) + r (c - a)
   size_t n = 0;
 
-  void Clear() {
-    for (std::vector<double>* v : {&x, &y, &z, &area, &s, &r}) v->clear();
-    parent.clear();
-    piece.clear();
-    n = 0;
-  }
-  void Add(const Vec3& p, double a, int parent_index, bool is_piece, double ps, double pr) {
-    x.push_back(p.x);
-    y.push_back(p.y);
-    z.push_back(p.z);
-    area.push_back(a);
-    parent.push_back(parent_index);
-    piece.push_back(is_piece ? 1 : 0);
-    s.push_back(ps);
-    r.push_back(pr);
-    ++n;
-  }
-  void Pad() {
-    while (x.size() % kPadLanes != 0) {
-      x.push_back(0);
-      y.push_back(0);
-      z.push_back(0);
-      area.push_back(0);
+  // `count` points, their coordinates and areas padded with zeros; Set fills them.
+  void Reset(size_t count) {
+    const size_t padded = (count + kPadLanes - 1) / kPadLanes * kPadLanes;
+    for (std::vector<double>* v : {&x, &y, &z, &area}) {
+      v->resize(padded);
+      std::fill(v->begin() + count, v->end(), 0.0);
     }
+    for (std::vector<double>* v : {&s, &r}) v->resize(count);
+    parent.resize(count);
+    piece.resize(count);
+    n = count;
+  }
+  void Set(size_t i, const Vec3& p, double a, int parent_index, bool is_piece, double ps,
+           double pr) {
+    x[i] = p.x;
+    y[i] = p.y;
+    z[i] = p.z;
+    area[i] = a;
+    parent[i] = parent_index;
+    piece[i] = is_piece ? 1 : 0;
+    s[i] = ps;
+    r[i] = pr;
   }
   size_t Padded() const { return x.size(); }
   Vec3 Point(size_t i) const { return {x[i], y[i], z[i]}; }
@@ -463,7 +471,7 @@ class ModelBuilder {
     for (int fi = 0; fi < nf; ++fi) {
       const TopoDS_Face& face = model_->occ_faces_[fi];
       FaceInfo& info = model_->faces_[fi];
-      const TopoDS_Wire outer = BRepTools::OuterWire(face);
+      const TopoDS_Wire outer = OuterWireOf(face);
       for (TopoDS_Iterator wit(face); wit.More(); wit.Next()) {
         if (wit.Value().ShapeType() != TopAbs_WIRE) continue;
         std::vector<int> loop;
@@ -598,7 +606,12 @@ class ModelBuilder {
       plane_ok1 = OutwardNormal(s1, rev1, 0, 0, &unused, &plane_normal1);
     }
     const bool edge_rev0 = orientation_in_face0_[ei] == TopAbs_REVERSED;
-    const int n = std::max(1, params_.edge_samples);
+    // A straight edge between two planes has the same normals and tangent at every
+    // point (a line's D1 is its direction wherever it is evaluated), so every sample
+    // below would measure the same angle and vote the same way: one stands for all
+    // (the angle, the winning side and hence the verdicts are the same).
+    const bool uniform = plane0 && plane1 && curve.GetType() == GeomAbs_Line;
+    const int n = uniform ? 1 : std::max(1, params_.edge_samples);
     double max_angle = 0, convex_votes = 0, concave_votes = 0;
     const double first = curve.FirstParameter(), last = curve.LastParameter();
     for (int k = 0; k < n; ++k) {
@@ -662,6 +675,18 @@ class ModelBuilder {
   // tessellation copied out of OCCT's per-face triangulations.
   void BuildFaceGeometryAndMesh() {
     Mesh& mesh = model_->mesh_;
+    // The whole tessellation's size first, so the mesh arrays grow once.
+    size_t node_total = 0, triangle_total = 0;
+    for (const TopoDS_Face& face : model_->occ_faces_) {
+      TopLoc_Location loc;
+      const Handle(Poly_Triangulation)& tri = BRep_Tool::Triangulation(face, loc);
+      if (tri.IsNull()) continue;
+      node_total += tri->NbNodes();
+      triangle_total += tri->NbTriangles();
+    }
+    mesh.positions.reserve(3 * node_total);
+    mesh.indices.reserve(3 * triangle_total);
+    mesh.triangle_face.reserve(triangle_total);
     for (int fi = 0; fi < static_cast<int>(model_->faces_.size()); ++fi) {
       const TopoDS_Face& face = model_->occ_faces_[fi];
       FaceInfo& info = model_->faces_[fi];
@@ -669,7 +694,7 @@ class ModelBuilder {
         const BRepAdaptor_Surface& surf = SurfaceOf(fi);
         info.surface = KindOf(surf.GetType());
         FillAnalytic(surf, &info);
-        std::vector<Candidate> candidates = AppendTriangles(fi, &mesh, &info.box);
+        const absl::Span<Candidate> candidates = AppendTriangles(fi, &mesh, &info.box);
         // Area and centroid from the tessellation: within the deflection of the exact
         // values, and a hundred times cheaper than Gauss integration on B-splines.
         double area = 0;
@@ -767,37 +792,54 @@ class ModelBuilder {
     return w0 >= 0 && w1 >= 0 && w0 + w1 <= 1;
   }
 
-  std::vector<Candidate> AppendTriangles(int fi, Mesh* mesh, Box3* box) {
-    std::vector<Candidate> out;
+  // The face's triangles appended to the mesh (positions in single precision, indices,
+  // face of each triangle) and, per triangle, its spread candidate, returned over
+  // scratch that the next call overwrites; the face's box grows by its nodes. Arrays
+  // are sized once per face and written in place.
+  absl::Span<Candidate> AppendTriangles(int fi, Mesh* mesh, Box3* box) {
     const TopoDS_Face& face = model_->occ_faces_[fi];
     TopLoc_Location loc;
     Handle(Poly_Triangulation) tri = BRep_Tool::Triangulation(face, loc);
     if (tri.IsNull() || tri->NbTriangles() == 0) {
       ++unmeshed_faces_;
-      return out;
+      return {};
     }
     const gp_Trsf trsf = loc.Transformation();
-    const uint32_t base = static_cast<uint32_t>(mesh->positions.size() / 3);
-    std::vector<gp_Pnt> nodes(tri->NbNodes());
-    for (int i = 1; i <= tri->NbNodes(); ++i) {
-      gp_Pnt p = tri->Node(i).Transformed(trsf);
-      nodes[i - 1] = p;
+    const int node_count = tri->NbNodes(), triangle_count = tri->NbTriangles();
+    const size_t first_position = mesh->positions.size();
+    const uint32_t base = static_cast<uint32_t>(first_position / 3);
+    nodes_.resize(node_count);
+    mesh->positions.resize(first_position + 3 * static_cast<size_t>(node_count));
+    float* position = mesh->positions.data() + first_position;
+    for (int i = 1; i <= node_count; ++i) {
+      const gp_Pnt p = tri->Node(i).Transformed(trsf);
+      nodes_[i - 1] = p.XYZ();
       box->Add(ToVec(p));
-      mesh->positions.push_back(static_cast<float>(p.X()));
-      mesh->positions.push_back(static_cast<float>(p.Y()));
-      mesh->positions.push_back(static_cast<float>(p.Z()));
+      *position++ = static_cast<float>(p.X());
+      *position++ = static_cast<float>(p.Y());
+      *position++ = static_cast<float>(p.Z());
     }
     const bool has_uv = tri->HasUVNodes();
-    out.reserve(tri->NbTriangles());
-    for (int t = 1; t <= tri->NbTriangles(); ++t) {
+    const size_t first_index = mesh->indices.size();
+    mesh->indices.resize(first_index + 3 * static_cast<size_t>(triangle_count));
+    uint32_t* index = mesh->indices.data() + first_index;
+    mesh->triangle_face.resize(mesh->triangle_face.size() + triangle_count, fi);
+    // Every field of every candidate is written below, into scratch that only grows
+    // (constructing candidates anew per face was a third of this function).
+    if (candidates_.size() < static_cast<size_t>(triangle_count)) {
+      candidates_.resize(triangle_count);
+    }
+    const absl::Span<Candidate> out(candidates_.data(), triangle_count);
+    for (int t = 1; t <= triangle_count; ++t) {
       int a, b, c;
       tri->Triangle(t).Get(a, b, c);
-      mesh->indices.push_back(base + a - 1);
-      mesh->indices.push_back(base + b - 1);
-      mesh->indices.push_back(base + c - 1);
-      mesh->triangle_face.push_back(fi);
-      const gp_XYZ pa = nodes[a - 1].XYZ(), pb = nodes[b - 1].XYZ(), pc = nodes[c - 1].XYZ();
-      Candidate cand;
+      *index++ = base + a - 1;
+      *index++ = base + b - 1;
+      *index++ = base + c - 1;
+      const gp_XYZ& pa = nodes_[a - 1];
+      const gp_XYZ& pb = nodes_[b - 1];
+      const gp_XYZ& pc = nodes_[c - 1];
+      Candidate& cand = out[t - 1];
       cand.area = 0.5 * (pb - pa).Crossed(pc - pa).Modulus();
       cand.point = ToVec((pa + pb + pc) / 3.0);
       if (has_uv) {
@@ -809,12 +851,13 @@ class ModelBuilder {
         cand.uc = uc.X(), cand.vc = uc.Y();
         cand.has_corner_uv = true;
       } else {
-        cand.u = cand.v = std::nan("");
+        cand.u = cand.v = std::numeric_limits<double>::quiet_NaN();
+        cand.ua = cand.va = cand.ub = cand.vb = cand.uc = cand.vc = 0;
+        cand.has_corner_uv = false;
       }
       cand.a = ToVec(pa);
       cand.b = ToVec(pb);
       cand.c = ToVec(pc);
-      out.push_back(cand);
     }
     return out;
   }
@@ -822,28 +865,35 @@ class ModelBuilder {
   // The candidates with every triangle larger than max_area cut into k x k similar
   // pieces (their centroids; parameters are projected when a piece is chosen), into
   // *out. At most 8 x 8 pieces per triangle and about 512 candidates per face.
-  static void Refined(const std::vector<Candidate>& cands, double max_area, SpreadSet* out) {
-    out->Clear();
-    auto whole = [&](int t) { out->Add(cands[t].point, cands[t].area, t, false, 0, 0); };
-    if (!(max_area > 0) || cands.size() >= 512) {
-      for (int t = 0; t < static_cast<int>(cands.size()); ++t) whole(t);
-      out->Pad();
-      return;
+  static void Refined(absl::Span<const Candidate> cands, double max_area, SpreadSet* out,
+                      std::vector<int>* cuts) {
+    // Each triangle's cut first (1: kept whole; k: k x k pieces), so that the set is
+    // sized once and filled in place.
+    const bool refine = max_area > 0 && cands.size() < 512;
+    cuts->assign(cands.size(), 1);
+    size_t count = 0;
+    for (size_t ti = 0; ti < cands.size(); ++ti) {
+      int k = 1;
+      if (refine && cands[ti].area > max_area) {
+        k = std::min(8, static_cast<int>(std::ceil(std::sqrt(cands[ti].area / max_area))));
+      }
+      if (count + cands.size() > 512) k = 1;
+      (*cuts)[ti] = k;
+      count += static_cast<size_t>(k) * k;
     }
+    out->Reset(count);
+    size_t next = 0;
     for (int ti = 0; ti < static_cast<int>(cands.size()); ++ti) {
       const Candidate& t = cands[ti];
-      int k = 1;
-      if (t.area > max_area) {
-        k = std::min(8, static_cast<int>(std::ceil(std::sqrt(t.area / max_area))));
-      }
-      if (k == 1 || out->n + cands.size() > 512) {
-        whole(ti);
+      const int k = (*cuts)[ti];
+      if (k == 1) {
+        out->Set(next++, t.point, t.area, ti, false, 0, 0);
         continue;
       }
       const Vec3 du = (t.b - t.a) * (1.0 / k), dv = (t.c - t.a) * (1.0 / k);
       const double area = t.area / (k * k);
       auto piece = [&](const Vec3& a, const Vec3& b, const Vec3& c, double s, double r) {
-        out->Add((a + b + c) * (1.0 / 3.0), area, ti, true, s, r);
+        out->Set(next++, (a + b + c) * (1.0 / 3.0), area, ti, true, s, r);
       };
       for (int i = 0; i < k; ++i) {
         for (int j = 0; i + j < k; ++j) {
@@ -855,14 +905,13 @@ class ModelBuilder {
         }
       }
     }
-    out->Pad();
   }
 
   // Primary sample: the area centroid when it projects inside the face, else the
   // triangle centroid nearest to it. Further samples: farthest-point spread over the
   // triangles, each weighted by the area of the triangles nearest to it.
   void ChooseSamples(const TopoDS_Face& face, const BRepAdaptor_Surface& surf,
-                     std::vector<Candidate>& cands, FaceInfo* info) {
+                     absl::Span<Candidate> cands, FaceInfo* info) {
     const bool reversed = face.Orientation() == TopAbs_REVERSED;
     const double tol = 1e-7 * diag_ + BRep_Tool::Tolerance(face);
     Handle(ShapeAnalysis_Surface) sas;
@@ -961,7 +1010,7 @@ class ModelBuilder {
     // the spread would pick the slivers at the corners and the centre sample would carry
     // nearly all the area (votes resting on one point).
     const int want = std::max(1, params_.samples_per_face);
-    Refined(cands, total_area / (8.0 * want), &spread_);
+    Refined(cands, total_area / (8.0 * want), &spread_, &spread_cuts_);
     const size_t n = spread.n;
     // Squared distances throughout: the same nearest and farthest choices as distances
     // (the square root is monotonic) without a square root per triangle and centre.
@@ -1062,6 +1111,10 @@ class ModelBuilder {
   SpreadSet spread_;
   std::vector<double> spread_dist_;
   std::vector<int64_t> spread_label_;
+  std::vector<int> spread_cuts_;
+  // Scratch of AppendTriangles and ChooseSamples, kept between faces; it only grows.
+  std::vector<Candidate> candidates_;
+  std::vector<gp_XYZ> nodes_;
   TopTools_IndexedMapOfShape face_map_, edge_map_, vertex_map_;
   double diag_ = 1;
   int bad_edges_ = 0, bad_faces_ = 0, unmeshed_faces_ = 0;
@@ -1076,6 +1129,227 @@ absl::StatusOr<std::unique_ptr<Model>> Model::Build(const TopoDS_Shape& shape,
     return absl::InternalError(
         absl::StrCat("building the face/edge database failed: ", e.GetMessageString()));
   }
+}
+
+namespace {
+
+// An axis-aligned box in a plane's (u, v) coordinates.
+struct UVBox {
+  double u0 = std::numeric_limits<double>::max(), v0 = std::numeric_limits<double>::max();
+  double u1 = std::numeric_limits<double>::lowest(), v1 = std::numeric_limits<double>::lowest();
+  void Add(double u, double v, double r = 0) {
+    u0 = std::min(u0, u - r);
+    v0 = std::min(v0, v - r);
+    u1 = std::max(u1, u + r);
+    v1 = std::max(v1, v + r);
+  }
+  // Holds `inner` with more than `margin` to spare on all four sides.
+  bool StrictlyHolds(const UVBox& inner, double margin) const {
+    return u0 < inner.u0 - margin && v0 < inner.v0 - margin && u1 > inner.u1 + margin &&
+           v1 > inner.v1 + margin;
+  }
+};
+
+// The (u, v) extents on `plane` of the conic arc c + cos t X + sin t Y, t in
+// [first, last] (X, Y the axes scaled by the radii): the ends and each coordinate's
+// stationary points inside the range. ElSLib's plane parameters are the dot products
+// with the plane's axes, so this is the arc's orthogonal projection exactly.
+UVBox ConicArcExtents(const gp_Pnt& centre, const gp_Vec& x, const gp_Vec& y, double first,
+                      double last, const gp_Pln& plane) {
+  const gp_Vec du(plane.XAxis().Direction()), dv(plane.YAxis().Direction());
+  double cu = 0, cv = 0;
+  ElSLib::Parameters(plane, centre, cu, cv);
+  const double xu = x.Dot(du), yu = y.Dot(du), xv = x.Dot(dv), yv = y.Dot(dv);
+  UVBox box;
+  auto add = [&](double t) {
+    box.Add(cu + std::cos(t) * xu + std::sin(t) * yu, cv + std::cos(t) * xv + std::sin(t) * yv);
+  };
+  add(first);
+  add(last);
+  for (double stationary : {std::atan2(yu, xu), std::atan2(yv, xv)}) {
+    for (double t0 : {stationary, stationary + M_PI}) {
+      // Every t0 + 2 pi k inside the arc.
+      for (double t = t0 + 2 * M_PI * std::ceil((first - t0) / (2 * M_PI)); t <= last;
+           t += 2 * M_PI) {
+        add(t);
+      }
+    }
+  }
+  return box;
+}
+
+// Bounds of the UV box BRepTools::UVBounds gives wire `wire` of a planar face whose
+// surface is `plane` (global frame): `inside` lies within it, `outside` contains it,
+// both up to the rounding of the projections. That box is the union of the edges'
+// pcurve boxes (BndLib_Add2dCurve, no tolerance: a line's or conic's extents, a
+// B-spline's segment poles; a plane is neither periodic nor bounded, so nothing is
+// clipped), and on a plane without a stored pcurve the pcurve is the 3D curve projected
+// along the normal (BRep_Tool::CurveOnPlane). False when an edge is anything this does
+// not bound (a stored pcurve, another curve type, no 3D curve, a scaled location): the
+// caller then asks OCCT.
+bool PlanarWireBounds(const TopoDS_Wire& wire, const Handle(Geom_Surface)& surface,
+                      const TopLoc_Location& surface_location, const gp_Pln& plane,
+                      UVBox* inside, UVBox* outside, double* extent) {
+  const gp_Dir& normal = plane.Axis().Direction();
+  for (TopExp_Explorer ex(wire, TopAbs_EDGE); ex.More(); ex.Next()) {
+    const TopoDS_Edge& edge = TopoDS::Edge(ex.Current());
+    if (BRep_Tool::Degenerated(edge)) return false;
+    // A stored pcurve on this face (what BRep_Tool::CurveOnSurface looks up first) may
+    // be any 2D curve: only the projected ones are known here.
+    const auto* tedge = dynamic_cast<const BRep_TEdge*>(edge.TShape().get());
+    if (tedge == nullptr) return false;
+    const TopLoc_Location pcurve_location = surface_location.Predivided(edge.Location());
+    for (BRep_ListIteratorOfListOfCurveRepresentation it(tedge->Curves()); it.More();
+         it.Next()) {
+      if (it.Value()->IsCurveOnSurface(surface, pcurve_location)) return false;
+    }
+    TopLoc_Location curve_location;
+    double first = 0, last = 0;
+    const Handle(Geom_Curve) curve = BRep_Tool::Curve(edge, curve_location, first, last);
+    if (curve.IsNull() || !(first <= last)) return false;
+    const gp_Trsf& to_global = curve_location.Transformation();
+    if (std::abs(to_global.ScaleFactor() - 1.0) > 1e-12) return false;
+    const GeomAdaptor_Curve adaptor(curve, first, last);
+    auto add_point = [&](gp_Pnt p, UVBox* box, double grow) {
+      p.Transform(to_global);
+      double u = 0, v = 0;
+      ElSLib::Parameters(plane, p, u, v);
+      box->Add(u, v, grow);
+      *extent = std::max({*extent, std::abs(p.X()), std::abs(p.Y()), std::abs(p.Z())});
+    };
+    switch (adaptor.GetType()) {
+      case GeomAbs_Line:
+        // Any form of a projected segment (a line, a degree-1 B-spline) is bounded by
+        // its ends.
+        for (double t : {first, last}) {
+          add_point(adaptor.Value(t), inside, 0);
+          add_point(adaptor.Value(t), outside, 0);
+        }
+        break;
+      case GeomAbs_Circle:
+      case GeomAbs_Ellipse: {
+        gp_Ax2 axes;
+        double a = 0, b = 0;
+        if (adaptor.GetType() == GeomAbs_Circle) {
+          const gp_Circ c = adaptor.Circle().Transformed(to_global);
+          axes = c.Position();
+          a = b = c.Radius();
+        } else {
+          const gp_Elips e = adaptor.Ellipse().Transformed(to_global);
+          axes = e.Position();
+          a = e.MajorRadius();
+          b = e.MinorRadius();
+        }
+        if (last - first > 2 * M_PI + 1e-9) return false;
+        const UVBox arc = ConicArcExtents(axes.Location(), gp_Vec(axes.XDirection()) * a,
+                                          gp_Vec(axes.YDirection()) * b, first, last, plane);
+        *extent = std::max({*extent, std::abs(axes.Location().X()) + a,
+                            std::abs(axes.Location().Y()) + a,
+                            std::abs(axes.Location().Z()) + a});
+        inside->Add(arc.u0, arc.v0);
+        inside->Add(arc.u1, arc.v1);
+        // Square to the plane's normal, ProjLib keeps the conic (a 2D circle or ellipse
+        // of the same parameter) and BndLib bounds its arc by these extents. Tilted, the
+        // projection may come as a B-spline whose poles lie on polygons about the
+        // conic: within twice the major radius for spans of up to 120 degrees.
+        const bool square =
+            gp_Vec(axes.Direction()).Crossed(gp_Vec(normal)).Magnitude() <= 1e-14;
+        if (square) {
+          outside->Add(arc.u0, arc.v0);
+          outside->Add(arc.u1, arc.v1);
+        } else {
+          add_point(axes.Location(), outside, 2.0 * a);
+        }
+        break;
+      }
+      case GeomAbs_BSplineCurve:
+      case GeomAbs_BezierCurve: {
+        // Points of the curve are points of its projection.
+        constexpr int kSamples = 8;
+        for (int k = 0; k <= kSamples; ++k) {
+          add_point(adaptor.Value(first + (last - first) * k / kSamples), inside, 0);
+        }
+        // The projection of a B-spline onto a plane is the B-spline of its projected
+        // poles, and BndLib bounds a piece of a 2D B-spline by its segment's poles,
+        // which lie in the hull of the poles whose spans the piece covers: inside their
+        // box, grown by a thousandth of it and the edge's tolerance against any
+        // approximation on the way.
+        UVBox pole_box;
+        if (adaptor.GetType() == GeomAbs_BezierCurve) {
+          const Handle(Geom_BezierCurve) bezier = adaptor.Bezier();
+          for (int i = 1; i <= bezier->NbPoles(); ++i) add_point(bezier->Pole(i), &pole_box, 0);
+        } else {
+          const Handle(Geom_BSplineCurve) spline = adaptor.BSpline();
+          int lo = 1, hi = spline->NbPoles();
+          if (!spline->IsPeriodic()) {
+            // Flat knot span k carries poles k - degree .. k; the piece covers the
+            // spans from first's to last's.
+            int i1 = 0, i2 = 0, j1 = 0, j2 = 0;
+            spline->LocateU(first, 0.0, i1, i2, /*WithKnotRepetition=*/true);
+            spline->LocateU(last, 0.0, j1, j2, /*WithKnotRepetition=*/true);
+            // One pole more on either side covers a parameter on a knot.
+            lo = std::max(1, std::min(i1, i2) - spline->Degree() - 1);
+            hi = std::min(spline->NbPoles(), std::max(j1, j2) + 1);
+            if (lo > hi) lo = 1, hi = spline->NbPoles();
+          }
+          for (int i = lo; i <= hi; ++i) add_point(spline->Pole(i), &pole_box, 0);
+        }
+        const double slack =
+            1e-3 * std::max(pole_box.u1 - pole_box.u0, pole_box.v1 - pole_box.v0) +
+            BRep_Tool::Tolerance(edge);
+        outside->Add(pole_box.u0, pole_box.v0, slack);
+        outside->Add(pole_box.u1, pole_box.v1, slack);
+        break;
+      }
+      default:
+        return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+TopoDS_Wire OuterWireOf(const TopoDS_Face& face, bool* from_edges) {
+  if (from_edges != nullptr) *from_edges = false;
+  std::vector<TopoDS_Wire> wires;
+  for (TopExp_Explorer ex(face, TopAbs_WIRE); ex.More(); ex.Next()) {
+    wires.push_back(TopoDS::Wire(ex.Current()));
+  }
+  if (wires.size() < 2) return wires.empty() ? TopoDS_Wire() : wires[0];
+  TopLoc_Location surface_location;
+  const Handle(Geom_Surface)& surface = BRep_Tool::Surface(face, surface_location);
+  const Handle(Geom_Plane) geom_plane = Handle(Geom_Plane)::DownCast(surface);
+  if (geom_plane.IsNull() ||
+      std::abs(surface_location.Transformation().ScaleFactor() - 1.0) > 1e-12) {
+    return BRepTools::OuterWire(face);
+  }
+  const gp_Pln plane = geom_plane->Pln().Transformed(surface_location.Transformation());
+  std::vector<UVBox> inside(wires.size()), outside(wires.size());
+  double extent = 0;
+  for (size_t w = 0; w < wires.size(); ++w) {
+    if (!PlanarWireBounds(wires[w], surface, surface_location, plane, &inside[w],
+                          &outside[w], &extent)) {
+      return BRepTools::OuterWire(face);
+    }
+  }
+  // OuterWire keeps the last wire whose box contains the kept one's (within
+  // Precision::PConfusion()), so a wire whose box holds every other strictly, by more
+  // than that and the rounding of the projections here and in OCCT, is what it returns
+  // wherever that wire stands in the list. Otherwise (a hole touching the outer
+  // boundary's extent, boxes too close to call) OCCT decides.
+  const double margin = 1e-7 + 1e-9 * extent;
+  for (size_t c = 0; c < wires.size(); ++c) {
+    bool holds_all = true;
+    for (size_t w = 0; w < wires.size() && holds_all; ++w) {
+      holds_all = w == c || inside[c].StrictlyHolds(outside[w], margin);
+    }
+    if (holds_all) {
+      if (from_edges != nullptr) *from_edges = true;
+      return wires[c];
+    }
+  }
+  return BRepTools::OuterWire(face);
 }
 
 std::vector<int> Model::EdgesBetween(int a, int b) const {
