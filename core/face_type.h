@@ -8,7 +8,8 @@
 namespace shellseg {
 
 enum class FaceType {
-  kTransition,        // inner face joining inner and outer shell (Fig. 1a, Fig. 2)
+  kTransition,        // inner face joining inner and outer shell (Fig. 1a, Fig. 2), at the
+                      // rim or lining an opening above l_max (core/transition.h)
   kInnerWall,         // upper layer of the inner side wall
   kInnerStepWall,     // lower layers of a multi-layer inner wall (Fig. 1b)
   kInnerBottom,       // bottom of the inner region

@@ -274,7 +274,7 @@ void RecognizeBottoms(InnerState& s) {
     for (int a : ctx.face(f).adjacent) {
       if (!g_rb.count(a) || !AnyEdgeBetween(m, f, a, EdgeConvexity::kConcave)) continue;
       const int higher = ctx.face(f).centroid.z > ctx.face(a).centroid.z ? f : a;
-        g_rb.erase(higher);
+      g_rb.erase(higher);
       s.type[higher] = FaceType::kInnerProtrusion;
     }
   }

@@ -9,6 +9,8 @@
 #ifndef SHELLSEG_TESTS_GEN_BOX_SHELL_H_
 #define SHELLSEG_TESTS_GEN_BOX_SHELL_H_
 
+#include <algorithm>
+
 #include "absl/status/statusor.h"
 #include "tests/gen/labeled_shape.h"
 
@@ -53,6 +55,28 @@ absl::StatusOr<LabeledShape> FilletRim(const LabeledShape& shell, double outer_r
 
 // z of the inner bottom face of the shell built from `p`.
 inline double InnerBottomZ(const BoxShellParams& p) { return p.thickness; }
+
+// Radii of the shell's inner edge loops: the offsets of the outer ones, or the radii the
+// shell was filleted with.
+inline double InnerVerticalRadius(const BoxShellParams& p) {
+  return p.fillet_before_shell ? std::max(0.0, p.vertical_fillet - p.thickness)
+                               : p.inner_vertical_fillet;
+}
+inline double InnerBottomRadius(const BoxShellParams& p) {
+  return p.fillet_before_shell ? std::max(0.0, p.bottom_fillet - p.thickness)
+                               : p.inner_bottom_fillet;
+}
+
+// Faces of the rim of a box shell: the rim face plus 4 straight fillets and one arc per
+// rounded vertical corner on each filleted side (the rim fillet chains follow its loops).
+inline int RimTransitionFaceCount(const BoxShellParams& p) {
+  const bool inner_corners =
+      p.fillet_before_shell ? p.vertical_fillet > 0 : p.inner_vertical_fillet > 0;
+  int n = 1;
+  if (p.rim_outer_fillet > 0) n += p.vertical_fillet > 0 ? 8 : 4;
+  if (p.rim_inner_fillet > 0) n += inner_corners ? 8 : 4;
+  return n;
+}
 
 }  // namespace shellseg::gen
 

@@ -37,15 +37,6 @@ absl::Status Named(const absl::Status& s, int variant) {
                                              std::string(s.message())));
 }
 
-double InnerVerticalRadius(const BoxShellParams& p) {
-  return p.fillet_before_shell ? std::max(0.0, p.vertical_fillet - p.thickness)
-                               : p.inner_vertical_fillet;
-}
-double InnerBottomRadius(const BoxShellParams& p) {
-  return p.fillet_before_shell ? std::max(0.0, p.bottom_fillet - p.thickness)
-                               : p.inner_bottom_fillet;
-}
-
 // The part of the floor plan where both skins of the bottom are flat, shrunk by `margin`:
 // |x| <= hx, |y| <= hy with corners rounded by `corner` (the vertical corner fillets).
 struct FloorRegion {

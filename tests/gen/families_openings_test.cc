@@ -42,22 +42,6 @@ int GroupOf(const LabeledPart& part, int face) {
   return -1;
 }
 
-// Rim faces of the box shell (as in families_wall_features_test.cc): the rim face plus 4
-// straight fillets and one arc per rounded corner on each filleted side.
-int RimTransitionFaces(const BoxShellParams& p) {
-  const bool inner_corners =
-      p.fillet_before_shell ? p.vertical_fillet > 0 : p.inner_vertical_fillet > 0;
-  int n = 1;
-  if (p.rim_outer_fillet > 0) n += p.vertical_fillet > 0 ? 8 : 4;
-  if (p.rim_inner_fillet > 0) n += inner_corners ? 8 : 4;
-  return n;
-}
-
-double InnerBottomRadius(const BoxShellParams& p) {
-  return p.fillet_before_shell ? std::max(0.0, p.bottom_fillet - p.thickness)
-                               : p.inner_bottom_fillet;
-}
-
 std::vector<int> FacesWithOrigin(const LabeledPart& part, const std::string& origin) {
   std::vector<int> out;
   for (size_t i = 0; i < part.faces.size(); ++i) {
@@ -192,9 +176,9 @@ TEST(LargeOpeningsTest, PartsAreWellFormedWithTheShellLabelsKept) {
         outer_finish_faces += o.outer_edge.present() ? o.LiningFaces() : 0;
         collars += o.collar_height > 0;
       }
-      EXPECT_EQ(CountExactly(*part, T::kTransition), RimTransitionFaces(plan.box) + opening_faces);
+      EXPECT_EQ(CountExactly(*part, T::kTransition), RimTransitionFaceCount(plan.box) + opening_faces);
       EXPECT_EQ(CountAccepting(*part, T::kTransition),
-                RimTransitionFaces(plan.box) + opening_faces + outer_finish_faces);
+                RimTransitionFaceCount(plan.box) + opening_faces + outer_finish_faces);
       // Only the small screw holes are THROUGH_HOLE: one cylinder each.
       EXPECT_EQ(CountAccepting(*part, T::kThroughHole), static_cast<int>(plan.screw_holes.size()));
       // One group per rib and per collar.

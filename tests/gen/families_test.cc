@@ -92,18 +92,6 @@ void ExpectBoxShellGeometry(const LabeledPart& part, const BoxShellParams& p,
   EXPECT_EQ(inner_walls, 4);
 }
 
-// Rim fillet chains follow the rim's edge loops: 4 straight edges plus one arc per
-// rounded vertical corner on that side.
-int ExpectedTransitionFaces(const BoxShellParams& p) {
-  const bool outer_corners = p.vertical_fillet > 0;
-  const bool inner_corners =
-      p.fillet_before_shell ? p.vertical_fillet > 0 : p.inner_vertical_fillet > 0;
-  int n = 1;
-  if (p.rim_outer_fillet > 0) n += outer_corners ? 8 : 4;
-  if (p.rim_inner_fillet > 0) n += inner_corners ? 8 : 4;
-  return n;
-}
-
 TEST(OpenBoxTest, TransitionFacesAreTheRimAndItsFillets) {
   int with_rim_fillets = 0;
   for (int v = 0; v < 6; ++v) {
@@ -111,11 +99,11 @@ TEST(OpenBoxTest, TransitionFacesAreTheRimAndItsFillets) {
     const LabeledPart* part = testing::CachedPart("open_box", v, kSeed);
     ASSERT_NE(part, nullptr);
     EXPECT_EQ(part->transition, TransitionType::kSimple);
-    EXPECT_EQ(testing::CountAccepting(*part, T::kTransition), ExpectedTransitionFaces(p))
+    EXPECT_EQ(testing::CountAccepting(*part, T::kTransition), RimTransitionFaceCount(p))
         << part->name;
     EXPECT_EQ(CountExactly(*part, T::kTransition, /*fillet_only=*/true),
-              ExpectedTransitionFaces(p) - 1);
-    with_rim_fillets += ExpectedTransitionFaces(p) > 1;
+              RimTransitionFaceCount(p) - 1);
+    with_rim_fillets += RimTransitionFaceCount(p) > 1;
     ExpectBoxShellGeometry(*part, p);
     EXPECT_TRUE(part->protrusion_groups.empty());
   }
@@ -189,7 +177,7 @@ TEST(RibsBossesTest, FeaturesAreInnerProtrusionGroupsBuriedInTheShell) {
     const BoxShellParams& p = plan.box;
     ExpectBoxShellGeometry(*part, p, /*inner_features=*/true);
     // Features stay below the rim: the transition is the open box's.
-    EXPECT_EQ(testing::CountAccepting(*part, T::kTransition), ExpectedTransitionFaces(p));
+    EXPECT_EQ(testing::CountAccepting(*part, T::kTransition), RimTransitionFaceCount(p));
     EXPECT_EQ(static_cast<int>(part->protrusion_groups.size()), ExpectedInnerGroups(plan.layout));
     for (const GroupLabel& g : part->protrusion_groups) EXPECT_EQ(g.side, Side::kInner);
 
@@ -224,7 +212,9 @@ TEST(RibsBossesTest, FeaturesAreInnerProtrusionGroupsBuriedInTheShell) {
     for (const BossSpec& b : plan.layout.bosses) holes += b.hole_radius > 0;
     EXPECT_EQ(hole_faces, 2 * holes) << "a blind hole is its side and its floor";
     // Foot fillets only where planned (OCCT may fail to blend some; see AddInnerFeatures).
-    if (plan.foot_fillet == 0) EXPECT_EQ(foot_fillets, 0);
+    if (plan.foot_fillet == 0) {
+      EXPECT_EQ(foot_fillets, 0);
+    }
     with_foot_fillets += foot_fillets > 0;
     with_holes += holes > 0;
   }
@@ -240,7 +230,7 @@ TEST(ThroughHolesTest, OpeningFacesAreThroughHoleAndGoThrough) {
     ASSERT_NE(part, nullptr);
     SCOPED_TRACE(part->name);
     ExpectBoxShellGeometry(*part, plan.box);
-    EXPECT_EQ(testing::CountAccepting(*part, T::kTransition), ExpectedTransitionFaces(plan.box));
+    EXPECT_EQ(testing::CountAccepting(*part, T::kTransition), RimTransitionFaceCount(plan.box));
     EXPECT_TRUE(part->protrusion_groups.empty());
     int expected = 0;
     for (const HoleSpec& h : plan.holes) {
@@ -283,7 +273,7 @@ TEST(StepWallTest, LayersBelowTheLedgesAreStepWalls) {
     SCOPED_TRACE(part->name);
     const BoxShellParams& p = plan.box;
     ExpectBoxShellGeometry(*part, p, /*inner_features=*/true);
-    EXPECT_EQ(testing::CountAccepting(*part, T::kTransition), ExpectedTransitionFaces(p));
+    EXPECT_EQ(testing::CountAccepting(*part, T::kTransition), RimTransitionFaceCount(p));
     EXPECT_EQ(testing::CountAccepting(*part, T::kInnerProtrusion), 0);
     EXPECT_TRUE(part->protrusion_groups.empty());
     two_ledges += plan.ledges.size() == 2;
@@ -397,7 +387,7 @@ TEST(LargeTest, BenchmarkSizedWithEveryFeatureLabeled) {
   EXPECT_GE(part->faces.size(), 500u);
   EXPECT_LE(part->faces.size(), 1000u);
   ExpectBoxShellGeometry(*part, plan.box, /*inner_features=*/true);
-  EXPECT_EQ(testing::CountAccepting(*part, T::kTransition), ExpectedTransitionFaces(plan.box));
+  EXPECT_EQ(testing::CountAccepting(*part, T::kTransition), RimTransitionFaceCount(plan.box));
   EXPECT_GE(CountExactly(*part, T::kThroughHole), static_cast<int>(plan.holes.size()));
   EXPECT_EQ(CountExactly(*part, T::kThroughHole), testing::CountAccepting(*part, T::kThroughHole));
   EXPECT_EQ(static_cast<int>(part->protrusion_groups.size()), ExpectedInnerGroups(plan.layout));

@@ -32,17 +32,6 @@ absl::Status Named(const absl::Status& s, int variant) {
                                              std::string(s.message())));
 }
 
-// Radii of the shell's inner edge loops (the offsets of the outer ones, or the radii the
-// shell was filleted with).
-double InnerVerticalRadius(const BoxShellParams& p) {
-  return p.fillet_before_shell ? std::max(0.0, p.vertical_fillet - p.thickness)
-                               : p.inner_vertical_fillet;
-}
-double InnerBottomRadius(const BoxShellParams& p) {
-  return p.fillet_before_shell ? std::max(0.0, p.bottom_fillet - p.thickness)
-                               : p.inner_bottom_fillet;
-}
-
 // Geometry of one side wall in its own frame: s = coordinate along the wall's outward
 // normal axis (from the part's centre), u = along the wall, z up.
 struct WallFrame {

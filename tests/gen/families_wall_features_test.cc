@@ -57,17 +57,6 @@ bool NamesFeature(const std::string& origin, const std::string& name, bool at_st
   return false;
 }
 
-// Rim fillet chains follow the rim's edge loops (as in families_test.cc): the rim face
-// plus 4 straight fillets and one arc per rounded corner on each filleted side.
-int ExpectedTransitionFaces(const BoxShellParams& p) {
-  const bool inner_corners =
-      p.fillet_before_shell ? p.vertical_fillet > 0 : p.inner_vertical_fillet > 0;
-  int n = 1;
-  if (p.rim_outer_fillet > 0) n += p.vertical_fillet > 0 ? 8 : 4;
-  if (p.rim_inner_fillet > 0) n += inner_corners ? 8 : 4;
-  return n;
-}
-
 // The faces made by one feature (origin starts with its name; foot fillets excluded),
 // and what the feature with its foot fillets touches.
 struct FeatureFaces {
@@ -184,7 +173,7 @@ TEST(WallFeaturesTest, PartsAreWellFormedWithTheShellLabelsKept) {
       const BoxShellParams& p = plan.box;
       EXPECT_EQ(part->transition, TransitionType::kSimple);
       // Features stay below the rim: the transition is the open box's.
-      EXPECT_EQ(CountAccepting(*part, T::kTransition), ExpectedTransitionFaces(p));
+      EXPECT_EQ(CountAccepting(*part, T::kTransition), RimTransitionFaceCount(p));
       // One group per feature (a blind hole is in its boss's group unless it opens in the
       // rim, a foot fillet in its feature's).
       EXPECT_EQ(static_cast<int>(part->protrusion_groups.size()), plan.ExpectedGroups());
