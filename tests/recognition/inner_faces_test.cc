@@ -7,13 +7,8 @@
 #include <vector>
 
 #include <BRepAlgoAPI_Fuse.hxx>
-#include <BRepBndLib.hxx>
-#include <BRepFilletAPI_MakeChamfer.hxx>
 #include <BRepPrimAPI_MakeCone.hxx>
-#include <Bnd_Box.hxx>
 #include <ShapeUpgrade_UnifySameDomain.hxx>
-#include <TopExp_Explorer.hxx>
-#include <TopoDS.hxx>
 
 #include "gtest/gtest.h"
 #include "tests/recognition/stage_fixture.h"
@@ -311,22 +306,16 @@ TEST(InnerFacesOnBoxShell, FloorRunningOutToAChamferedPlateEdgeIsInnerBottom) {
   ShapeUpgrade_UnifySameDomain unify(part);
   unify.Build();
   part = unify.Shape();
-  BRepFilletAPI_MakeChamfer chamfer(part);
-  for (TopExp_Explorer ex(part, TopAbs_EDGE); ex.More(); ex.Next()) {
-    Bnd_Box b;
-    BRepBndLib::Add(ex.Current(), b);
-    double x0, y0, z0, x1, y1, z1;
-    b.Get(x0, y0, z0, x1, y1, z1);
-    const bool at_floor = std::abs(z0 - t) < 1e-3 && std::abs(z1 - t) < 1e-3;
-    if (at_floor && std::abs(x0 - hx) < 1e-3 && std::abs(x1 - hx) < 1e-3) {
-      chamfer.Add(0.6, TopoDS::Edge(ex.Current()));
-    }
-  }
-  chamfer.Build();
-  ASSERT_TRUE(chamfer.IsDone());
+  // The floor's free edge along x = hx.
+  const TopoDS_Shape chamfered = stage_test::ChamferEdges(
+      part, 0.6, [&](double x0, double, double z0, double x1, double, double z1) {
+        return std::abs(z0 - t) < 1e-3 && std::abs(z1 - t) < 1e-3 && std::abs(x0 - hx) < 1e-3 &&
+               std::abs(x1 - hx) < 1e-3;
+      });
+  ASSERT_FALSE(chamfered.IsNull());
   Params params;
   params.auto_opening_direction = false;  // the rules under test, not the direction
-  auto staged = stage_test::RunStages(chamfer.Shape(), params);
+  auto staged = stage_test::RunStages(chamfered, params);
   ASSERT_TRUE(staged.ok()) << staged.status();
   const StagedPart& s = **staged;
   const std::vector<FaceType> floor = FloorTypesAt(s, t);

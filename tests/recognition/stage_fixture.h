@@ -18,9 +18,14 @@
 
 #include <BRepAlgoAPI_Cut.hxx>
 #include <BRepAlgoAPI_Fuse.hxx>
+#include <BRepBndLib.hxx>
+#include <BRepFilletAPI_MakeChamfer.hxx>
 #include <BRepPrimAPI_MakeBox.hxx>
 #include <BRepPrimAPI_MakeCylinder.hxx>
+#include <Bnd_Box.hxx>
 #include <Standard_Failure.hxx>
+#include <TopExp_Explorer.hxx>
+#include <TopoDS.hxx>
 #include <TopoDS_Shape.hxx>
 #include <gp_Ax2.hxx>
 #include <gp_Pnt.hxx>
@@ -285,6 +290,22 @@ inline std::optional<FaceType> BoxShellFaceType(const Model& m, int f, const Box
 // through a BoxShell's bottom) or a boss (fused onto its floor).
 inline TopoDS_Shape VerticalCylinder(double cx, double cy, double r, double z0, double h) {
   return BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(cx, cy, z0), gp::DZ()), r, h).Shape();
+}
+
+// `part` with a 45° chamfer of `distance` on every edge whose bounding box `pick` accepts
+// (the box as Bnd_Box::Get gives it: x0, y0, z0, x1, y1, z1). Null when OCCT fails.
+template <typename Pick>
+TopoDS_Shape ChamferEdges(const TopoDS_Shape& part, double distance, Pick pick) {
+  BRepFilletAPI_MakeChamfer chamfer(part);
+  for (TopExp_Explorer ex(part, TopAbs_EDGE); ex.More(); ex.Next()) {
+    Bnd_Box b;
+    BRepBndLib::Add(ex.Current(), b);
+    double x0, y0, z0, x1, y1, z1;
+    b.Get(x0, y0, z0, x1, y1, z1);
+    if (pick(x0, y0, z0, x1, y1, z1)) chamfer.Add(distance, TopoDS::Edge(ex.Current()));
+  }
+  chamfer.Build();
+  return chamfer.IsDone() ? chamfer.Shape() : TopoDS_Shape();
 }
 
 }  // namespace stage_test

@@ -5,12 +5,7 @@
 
 #include <BRepAlgoAPI_Cut.hxx>
 #include <BRepAlgoAPI_Fuse.hxx>
-#include <BRepBndLib.hxx>
-#include <BRepFilletAPI_MakeChamfer.hxx>
 #include <BRepPrimAPI_MakeBox.hxx>
-#include <Bnd_Box.hxx>
-#include <TopExp_Explorer.hxx>
-#include <TopoDS.hxx>
 #include <ShapeUpgrade_UnifySameDomain.hxx>
 
 #include <cmath>
@@ -365,21 +360,14 @@ TEST(TransitionOnBoxShell, ChamferedInnerEdgeOfALargeWindowIsPartOfIt) {
   TopoDS_Shape part =
       BRepAlgoAPI_Cut(stage_test::BoxShell(dims), opening_test::Box(-20, -15, -1, 20, 15, 5))
           .Shape();
-  BRepFilletAPI_MakeChamfer chamfer(part);
-  for (TopExp_Explorer ex(part, TopAbs_EDGE); ex.More(); ex.Next()) {
-    Bnd_Box b;
-    BRepBndLib::Add(ex.Current(), b);
-    double x0, y0, z0, x1, y1, z1;
-    b.Get(x0, y0, z0, x1, y1, z1);
-    // The window's top edges: on the floor, inside the window's plan.
-    if (std::abs(z0 - dims.thickness) < 1e-3 && std::abs(z1 - dims.thickness) < 1e-3 &&
-        x0 > -21 && x1 < 21 && y0 > -16 && y1 < 16) {
-      chamfer.Add(1.0, TopoDS::Edge(ex.Current()));
-    }
-  }
-  chamfer.Build();
-  ASSERT_TRUE(chamfer.IsDone());
-  auto staged = stage_test::RunStages(chamfer.Shape());
+  // The window's top edges: on the floor, inside the window's plan.
+  const TopoDS_Shape chamfered = stage_test::ChamferEdges(
+      part, 1.0, [&](double x0, double y0, double z0, double x1, double y1, double z1) {
+        return std::abs(z0 - dims.thickness) < 1e-3 && std::abs(z1 - dims.thickness) < 1e-3 &&
+               x0 > -21 && x1 < 21 && y0 > -16 && y1 < 16;
+      });
+  ASSERT_FALSE(chamfered.IsNull());
+  auto staged = stage_test::RunStages(chamfered);
   ASSERT_TRUE(staged.ok()) << staged.status();
   const StagedPart& s = **staged;
   int chamfers = 0;
