@@ -132,7 +132,7 @@ void RecognizeBottoms(InnerState& s) {
   // A bottom is the shell's floor: the outer skin lies about one wall thickness under
   // it. The floor of a blind hole in a solid boss passes the edge test too, with the
   // boss's whole height of material under it.
-  const double thickness = EstimateShellThickness(ctx, s.sep.side);
+  const double thickness = s.sep.shell_thickness;
   const double shell_depth = 3.0 * thickness;
   // (1) initial bottoms: not fillets, nearly horizontal (θ_f <= θ_t; the paper's
   // "θ_f > θ_t" contradicts "most bottom faces are horizontal"), and every edge of
@@ -308,7 +308,7 @@ bool IsEndOfAThinWall(const StageContext& ctx, int f, double max_width) {
 void RecognizeStepWalls(InnerState& s) {
   const StageContext& ctx = s.ctx;
   const int n = ctx.FaceCount();
-  const double thickness = EstimateShellThickness(ctx, s.sep.side);
+  const double thickness = s.sep.shell_thickness;
   // (1) reference faces: next to a wall (across its fillet); fillets themselves are
   // settled by the priority rule.
   // A blind hole's faces are never a wall layer: they join their protrusion (4.3.4),

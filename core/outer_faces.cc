@@ -206,7 +206,7 @@ std::vector<int> DetectConcaveBottom(OuterState& s, std::set<int>* g_cb_out) {
   // each rib's apart from the next (4.4.5 takes them as protrusions).
   {
     const double foot_tol =
-        std::max(EstimateShellThickness(ctx, s.sep.side), 1e-3 * ctx.model.Diagonal());
+        std::max(s.sep.shell_thickness, 1e-3 * ctx.model.Diagonal());
     std::set<int> foot;
     for (int f : g_cb) {
       if (ctx.face(f).box.min.z <= ring_box.min.z + foot_tol) foot.insert(f);
@@ -452,7 +452,7 @@ void RecognizeFlanges(OuterState& s, const std::set<int>& max_gb) {
   // a wall and leaves through an outer pad's underside is no flange, so the distance is
   // also bounded by a few shell thicknesses.
   const double d_z = std::min(0.5 * ctx.model.box().Size().z,
-                              4.0 * EstimateShellThickness(ctx, s.sep.side));
+                              4.0 * s.sep.shell_thickness);
   std::set<int> flange, candidate;
   // The paper casts one line from faces of at most 4 edges and two from others; every
   // sample is cast here (a rim ring's first point may sit over the wall, not the lip).
@@ -561,7 +561,7 @@ void FinalWallBottom(OuterState& s, const std::set<int>& max_gb) {
   }
   // (3)-(5) wall groups between flange and transition are flange; isolated wall groups
   // are bottom.
-  const double band = EstimateShellThickness(ctx, s.sep.side);
+  const double band = s.sep.shell_thickness;
   for (const auto& g : GroupsOf(s, FaceType::kOuterWall)) {
     bool flange = false, transition = false, bottom = false;
     for (int f : g) {

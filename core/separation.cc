@@ -509,6 +509,7 @@ SeparationResult SeparateInnerOuter(const StageContext& ctx) {
   } else {
     r.warnings.push_back("no transition edges found: no inner side recognized");
   }
+  r.shell_thickness = EstimateShellThickness(ctx, r.side);
   // G_cif: candidate inner groups that ended on the outer side.
   auto cand_inner = ConnectedGroups(
       m, [&](int f) { return r.candidate[f] == Candidate::kInner; }, [](int) { return true; });

@@ -23,6 +23,9 @@ struct SeparationResult {
   int parting_loop = -1;             // index into loops, -1 if none
   std::vector<int> parting_line;     // edges of loops[parting_loop]
   bool parting_line_closed = false;
+  // The shell's thickness as the inner faces see the outer skin behind them
+  // (EstimateShellThickness on `side`), measured once for every later stage.
+  double shell_thickness = 0;
   // Groups of candidate inner faces that ended on the outer side (G_cif, 4.4.3.5).
   std::vector<std::vector<int>> outer_candidate_inner_groups;
   std::vector<std::string> warnings;

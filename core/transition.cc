@@ -228,7 +228,7 @@ std::set<int> RimZone(const StageContext& ctx, const SeparationResult& sep,
   const double height = ctx.model.box().Size().z;
   const double d_w =
       std::min({ctx.params.ridge_max_width_mm, 0.4 * height,
-                std::max(0.25 * height, 1.5 * EstimateShellThickness(ctx, sep.side))});
+                std::max(0.25 * height, 1.5 * sep.shell_thickness)});
   // The rim's height band: from the top of the parting line down to where most of its
   // length runs (the length-weighted 10 % quantile), so that the few edges that run down
   // a slot cut through the wall to the floor do not pull the whole floor into the zone.
@@ -427,7 +427,7 @@ bool DetectInwardStep(const StageContext& ctx, const SeparationResult& sep,
   // Nor is a riser a tenth of the wall thickness or less a step (a tenth of a millimetre
   // left between a tray's floor and its open end's edge strip): a step's two rim faces
   // differ by about a wall thickness.
-  const double t = EstimateShellThickness(ctx, sep.side);
+  const double t = sep.shell_thickness;
   const double min_run = 3.0 * t;
   // And the step runs along the rim (Fig. 2b): its risers together follow a tenth of
   // the parting line at least. Ledges in the corners a few millimetres below the rim
@@ -450,15 +450,25 @@ bool DetectInwardStep(const StageContext& ctx, const SeparationResult& sep,
 }
 
 
-// How far a face reaches along a depth measure, over its samples.
+// The least and greatest depth of face f's samples, and of its edges' midpoints when
+// `with_edges` (a narrow face's samples may all sit along its middle).
+struct DepthRange {
+  double lo = std::numeric_limits<double>::infinity();
+  double hi = -std::numeric_limits<double>::infinity();
+  double Extent() const { return hi >= lo ? hi - lo : 0.0; }
+};
 template <typename Depth>
-double DepthExtent(const FaceInfo& f, const Depth& depth) {
-  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-  for (const FaceSample& q : f.samples) {
-    lo = std::min(lo, depth(q.point));
-    hi = std::max(hi, depth(q.point));
+DepthRange DepthRangeOf(const StageContext& ctx, int f, const Depth& depth, bool with_edges) {
+  DepthRange r;
+  auto take = [&](const Vec3& p) {
+    r.lo = std::min(r.lo, depth(p));
+    r.hi = std::max(r.hi, depth(p));
+  };
+  for (const FaceSample& q : ctx.face(f).samples) take(q.point);
+  if (with_edges) {
+    for (int e : ctx.face(f).edges) take(ctx.edge(e).midpoint);
   }
-  return hi >= lo ? hi - lo : 0.0;
+  return r;
 }
 
 // The sample of f nearest p (its normal stands for the face's normal there).
@@ -529,7 +539,7 @@ std::vector<bool> LargeOpeningFaces(const StageContext& ctx, const SeparationRes
   const int n = ctx.FaceCount();
   std::vector<bool> opening(n, false);
   if (sep.loops.size() < 2) return opening;
-  const double shell_t = EstimateShellThickness(ctx, sep.side);
+  const double shell_t = sep.shell_thickness;
   const double tol = 1e-4 * ctx.model.Diagonal();
   const double parallel_cos = std::cos(ctx.params.inclined_angle_deg * M_PI / 180.0);
   // A face's mean normal: one loop edge may be a whole circle (a ball hole's lining in
@@ -568,15 +578,17 @@ std::vector<bool> LargeOpeningFaces(const StageContext& ctx, const SeparationRes
     if (length <= 0) continue;
     origin = origin * (1.0 / length);
     Vec3 normal{0, 0, 0};
+    // An outer face on the loop that is the skin (or a 45° chamfer ring round the opening)
+    // by the current estimate of the skin's direction, not a lining face left outside.
+    auto skin_face = [&](int f) { return mean_normal(f).Normalized().Dot(normal) >= 0.6; };
     for (int pass = 0; pass < 2; ++pass) {
       Vec3 sum{0, 0, 0};
       for (int e : loop) {
         const EdgeInfo& ei = ctx.edge(e);
         for (int f : {ei.face0, ei.face1}) {
           if (f < 0 || sep.side[f] != Side::kOuter) continue;
-          const Vec3 m = mean_normal(f);
-          if (pass == 1 && m.Normalized().Dot(normal) < 0.6) continue;
-          sum = sum + m * (ei.length * ctx.face(f).area);
+          if (pass == 1 && !skin_face(f)) continue;
+          sum = sum + mean_normal(f) * (ei.length * ctx.face(f).area);
         }
       }
       if (sum.Norm() < 1e-9) break;
@@ -598,8 +610,7 @@ std::vector<bool> LargeOpeningFaces(const StageContext& ctx, const SeparationRes
       for (int e : loop) {
         const EdgeInfo& ei = ctx.edge(e);
         for (int f : {ei.face0, ei.face1}) {
-          if (f >= 0 && sep.side[f] == Side::kOuter &&
-              mean_normal(f).Normalized().Dot(normal) >= 0.6) {
+          if (f >= 0 && sep.side[f] == Side::kOuter && skin_face(f)) {
             on_skin = on_skin + ei.midpoint * ei.length;
             skin_length += ei.length;
             break;
@@ -613,7 +624,7 @@ std::vector<bool> LargeOpeningFaces(const StageContext& ctx, const SeparationRes
     // which only ever add to it: the least distance).
     double t = shell_t;
     for (int f : loop_outer) {
-      if (mean_normal(f).Normalized().Dot(normal) < 0.6) continue;
+      if (!skin_face(f)) continue;
       for (const RayHit& h : ctx.rays.SampleHits(f, RayDir::kAntiNormal)) {
         if (h.hit() && h.distance > tol && IsInner(sep, h.face)) t = std::min(t, h.distance);
       }
@@ -651,7 +662,7 @@ std::vector<bool> LargeOpeningFaces(const StageContext& ctx, const SeparationRes
         // shell (the floor a loop round a bottom-and-wall corner meets at 45° is wide).
         const double slope = std::abs(NearestSample(ctx.face(f), ei.midpoint).normal.Dot(normal));
         const bool edge_round = ei.convexity == EdgeConvexity::kSmooth && ctx.IsFillet(f);
-        const bool edge_chamfer = slope <= 0.8 && DepthExtent(ctx.face(f), depth) <= t + tol;
+        const bool edge_chamfer = slope <= 0.8 && DepthRangeOf(ctx, f, depth, false).Extent() <= t + tol;
         if (edge_round || edge_chamfer || slope <= 0.5) {
           lining.insert(f);
           square = true;
@@ -666,23 +677,15 @@ std::vector<bool> LargeOpeningFaces(const StageContext& ctx, const SeparationRes
     // And it runs from the skin into the material, not out of it: a loop round tabs or
     // bosses standing out of the skin has them on the other side.
     bool outside = false;
-    for (int f : lining) {
-      for (const FaceSample& q : ctx.face(f).samples) outside |= depth(q.point) < -0.5 * t - tol;
-    }
+    for (int f : lining) outside |= DepthRangeOf(ctx, f, depth, false).lo < -0.5 * t - tol;
     if (outside) {
       rejected(li, "its lining stands out of the skin");
       continue;
     }
     // Within the shell's thickness from the outer skin: every sample and edge midpoint.
     auto in_band = [&](int f) {
-      double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-      auto take = [&](const Vec3& p) {
-        lo = std::min(lo, depth(p));
-        hi = std::max(hi, depth(p));
-      };
-      for (const FaceSample& q : ctx.face(f).samples) take(q.point);
-      for (int e : ctx.face(f).edges) take(ctx.edge(e).midpoint);
-      return lo >= -0.5 * t - tol && hi <= 1.5 * t + tol;
+      const DepthRange r = DepthRangeOf(ctx, f, depth, true);
+      return r.lo >= -0.5 * t - tol && r.hi <= 1.5 * t + tol;
     };
     // The inner skin runs parallel to the outer one: a face facing away from it (the floor
     // round the opening) is where the opening ends.
@@ -811,7 +814,7 @@ TransitionResult ClassifyTransition(const StageContext& ctx, const SeparationRes
   const std::set<int> zone = RimZone(ctx, sep, dtr, exposed_floor);
   r.notes.push_back(absl::StrCat("rim zone: ", zone.size(), " faces from ", dtr.size(),
                                  " on the parting line"));
-  const RimSides sides = PairSides(ctx, zone, 3.0 * EstimateShellThickness(ctx, sep.side));
+  const RimSides sides = PairSides(ctx, zone, 3.0 * sep.shell_thickness);
   if (DetectOpenStep(ctx, sep, dtr, &faces, &r.notes)) {
     r.type = TransitionType::kOpenStep;
   } else if (!sides.too_wide && DetectExtrudedRidge(ctx, zone, sides)) {
