@@ -1,6 +1,7 @@
 #include "core/fillets.h"
 
 #include <algorithm>
+#include <map>
 #include <array>
 #include <chrono>
 #include <cmath>
@@ -46,6 +47,11 @@ constexpr double kSlotEndSpanDeg = 175.0;
 // A VBF meets at least this many edge blends (paper section 3: three fillets meeting
 // at a vertex).
 constexpr int kVertexBlendMinFillets = 3;
+// A chain's terminal joins it only along at least this share of the longest terminal's
+// run along its sides (step 5).
+constexpr double kJoinMinSideShare = 0.1;
+// Faces of one blend chain have radii within this factor of each other (step 3).
+constexpr double kChainMaxRadiusRatio = 3.0;
 // Faces whose curvature at their primary point is below this share of 1/r_max (radius
 // above twice r_max there) are not probed further.
 constexpr double kPrefilterCurvatureShare = 0.5;
@@ -334,12 +340,19 @@ FilletSet RecognizeFillets(const Model& model, const Params& params) {
     // tangentially into concave blends (a corner boss's cylinder and its root fillets
     // to the walls, an S-shaped cross-section) is no single blend.
     if (probe[ei.face0].convex != probe[ei.face1].convex) continue;
+    // Nor does a small fillet running along a large blend's side (where a rib's top
+    // meets a wall-to-bottom blend it crosses): it rounds the rib's edge, not the
+    // blend's, and their radii differ many times over.
+    const double r0 = probe[ei.face0].radius_mm, r1 = probe[ei.face1].radius_mm;
+    if (std::max(r0, r1) > kChainMaxRadiusRatio * std::min(r0, r1)) continue;
     if (is_side(e, ei.face0) && is_side(e, ei.face1)) chains.Union(ei.face0, ei.face1);
   }
   // Terminals of a chain: faces met along members' sides that are not members.
   std::vector<std::vector<int>> terminals(face_slots);  // indexed by chain root
   std::vector<std::vector<Vec3>> terminal_normals(face_slots);
   std::vector<int> concave_members(face_slots, 0), members(face_slots, 0);
+  // Length of the chain's sides each terminal runs along (for the joins, step 5).
+  std::vector<std::map<int, double>> terminal_length(face_slots);
   for (int f = 0; f < nf; ++f) {
     if (!candidate[f]) continue;
     const int root = chains.Find(f);
@@ -352,6 +365,7 @@ FilletSet RecognizeFillets(const Model& model, const Params& params) {
       if (!candidate[g] || chains.Find(g) != root) {
         terminals[root].push_back(g);
         terminal_normals[root].push_back(side_normal[e][ei.face0 == f ? 0 : 1]);
+        terminal_length[root][g] += ei.length;
       }
     }
   }
@@ -438,7 +452,13 @@ FilletSet RecognizeFillets(const Model& model, const Params& params) {
     if (chain_state[root] != 0) return chain_joins[root];  // done, or a cycle: partial
     chain_state[root] = 1;
     std::vector<int> joins;
+    // A face running along a sliver of the blend's sides (a rib crossing a wall-to-bottom
+    // blend, with its top's own small fillet tangent to it over the rib's width) is a
+    // feature crossing the blend, not a face it joins: the blend's faces run along it.
+    double longest = 0;
+    for (const auto& [g, len] : terminal_length[root]) longest = std::max(longest, len);
     for (int g : terminals[root]) {
+      if (terminal_length[root][g] < kJoinMinSideShare * longest) continue;
       if (!is_fillet[g]) {
         joins.push_back(g);
       } else if (edge_blend[g]) {

@@ -215,7 +215,11 @@ void RecognizeBottoms(InnerState& s) {
             add |= g_rb.count(j) > 0 && !ctx.IsFillet(j);
           }
         } else {
-          add = ConnectedConvexly(ctx, b, f) && ctx.Theta(f) <= ctx.params.inclined_angle_deg;
+          // (b) is "for some tiny faces that are not considered as fillets": a rib's top
+          // riding over a bottom blend meets that blend's root fillets convexly too, but
+          // it is no sliver (area above (2t)^2).
+          add = ConnectedConvexly(ctx, b, f) && ctx.Theta(f) <= ctx.params.inclined_angle_deg &&
+                ctx.face(f).area <= 4.0 * thickness * thickness;
         }
         if (add) {
           g_rb.insert(f);

@@ -267,6 +267,7 @@ void ScoreCandidate(const Model& model, const RayCaster& rays, const Params& par
   }
   candidate->lines_hit = lines_hit;
   candidate->score = lines_hit > 0 ? sum / (lines_hit * extent) : 0.0;
+  candidate->air_volume = sum * (lu / nu) * (lv / nv);
 }
 
 // The aligned frame's +X for an opening `direction` taken from a plane or principal
@@ -291,6 +292,12 @@ Vec3 HorizontalAxis(const Model& model, const Vec3& direction, double merge_deg)
   }
   return best;
 }
+
+// A candidate seeing at least this share of the best one's air volume sees the same
+// cavity through another mouth (see the tie rule).
+constexpr double kSameAirShare = 0.5;
+// Candidate axes closer than this see the cavity through the same mouth.
+constexpr double kSameMouthDeg = 30.0;
 
 // Area of the part's shadow on a plane across `axis` (half the projected area of the
 // closed surface). A shell's footprint along its opening is its bottom; across, only its
@@ -359,31 +366,48 @@ OpeningChoice ChooseOpeningDirection(const Model& model, const RayCaster& rays,
   // Near ties: a tray open on one side as well as on top (a U-shaped card shell) shows
   // as deep a "cavity" along the channel as along its true opening. The shell's
   // footprint settles it: its bottom faces the opening; across, only wall edges show.
-  // The first candidate is then the near-tied one with the clearly largest footprint.
-  double footprint_ratio = 0;  // chosen footprint / the best other near-tied one
-  {
-    const double top = std::abs(choice.candidates[0].score);
-    size_t tied = 0;
-    while (tied < choice.candidates.size() &&
-           std::abs(choice.candidates[tied].score) >= top - params.opening_tie_margin) {
-      ++tied;
+  // The score is air depth over the part's extent along the axis, so a long channel also
+  // outscores a shallow tray: a plate with a lip on three sides (a cover) shows the same
+  // air through its face and through its open end. A candidate that sees at least half
+  // the top one's air volume is tied with it too. A candidate within kSameMouthDeg of a
+  // better-scoring tied one (a principal axis a few degrees off a plane's normal) looks
+  // through the same mouth and is no rival. The first candidate is then the tied one with
+  // the clearly largest footprint.
+  double footprint_ratio = 0;  // chosen footprint / the best other tied one
+  const double top = std::abs(choice.candidates[0].score);
+  if (top >= params.opening_min_score) {
+    const double top_air = std::abs(choice.candidates[0].air_volume);
+    std::vector<size_t> tied = {0};
+    for (size_t i = 1; i < choice.candidates.size(); ++i) {
+      const OpeningCandidate& c = choice.candidates[i];
+      const bool near = std::abs(c.score) >= top - params.opening_tie_margin;
+      // (A cavity of its own, not just above the noise floor of a flat plate.)
+      const bool same_air = std::abs(c.score) >= 2.0 * params.opening_min_score &&
+                            std::abs(c.air_volume) >= kSameAirShare * top_air;
+      if (!near && !same_air) continue;
+      bool same_mouth = false;
+      for (size_t j : tied) {
+        same_mouth |= LineAngleDeg(c.axis, choice.candidates[j].axis) < kSameMouthDeg;
+      }
+      if (!same_mouth) tied.push_back(i);
     }
-    if (tied > 1 && top >= params.opening_min_score) {
-      std::vector<double> fp(tied);
-      for (size_t i = 0; i < tied; ++i) fp[i] = Footprint(model, choice.candidates[i].axis);
+    if (tied.size() > 1) {
+      std::vector<double> fp(tied.size());
+      for (size_t k = 0; k < tied.size(); ++k) fp[k] = Footprint(model, choice.candidates[tied[k]].axis);
       size_t widest = 0;
-      for (size_t i = 1; i < tied; ++i) {
-        if (fp[i] > fp[widest]) widest = i;
+      for (size_t k = 1; k < tied.size(); ++k) {
+        if (fp[k] > fp[widest]) widest = k;
       }
       double second = 0;
-      for (size_t i = 0; i < tied; ++i) {
-        if (i != widest) second = std::max(second, fp[i]);
+      for (size_t k = 0; k < tied.size(); ++k) {
+        if (k != widest) second = std::max(second, fp[k]);
       }
       constexpr double kClearFootprint = 1.5;  // a bottom against wall edges: several times
       if (second > 0 && fp[widest] >= kClearFootprint * second) {
         footprint_ratio = fp[widest] / second;
-        std::rotate(choice.candidates.begin(), choice.candidates.begin() + widest,
-                    choice.candidates.begin() + widest + 1);
+        const size_t w = tied[widest];
+        std::rotate(choice.candidates.begin(), choice.candidates.begin() + w,
+                    choice.candidates.begin() + w + 1);
       }
     }
   }

@@ -45,6 +45,9 @@ struct OpeningCandidate {
   // Signed cavity score of +axis in [-1, 1] (see above); -axis scores the negative.
   double score = 0;
   int lines_hit = 0;   // grid lines that met the part
+  // The enclosed air behind the score (mm^3, same sign): depth difference times the
+  // grid cell's area, summed over the lines. Comparable across axes, unlike the score.
+  double air_volume = 0;
 };
 
 struct OpeningChoice {

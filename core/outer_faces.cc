@@ -102,14 +102,36 @@ void InitialWallBottom(OuterState& s) {
         ctx.Theta(f) >= ctx.params.facing_down_angle_deg) {
       continue;
     }
+    // A cylinder or cone blend runs along its rails, the straight edges along its
+    // axis: the faces there are the ones it joins. The faces at its ends (a corner
+    // blend down at the bottom) do not say what it is, so where it has two rails only
+    // they are asked.
+    const FaceInfo& fi = ctx.face(f);
+    auto is_rail = [&](const EdgeInfo& ei) {
+      if (!fi.has_axis || (fi.surface != SurfaceKind::kCylinder &&
+                           fi.surface != SurfaceKind::kCone)) {
+        return false;
+      }
+      const Vec3 chord = ctx.model.vertex(ei.vertex1) - ctx.model.vertex(ei.vertex0);
+      const double len = chord.Norm();
+      return len > 0.999 * ei.length && std::abs(chord.Dot(fi.axis_dir)) >= 0.9 * len;
+    };
+    int rails = 0;
+    for (int e : fi.edges) {
+      const EdgeInfo& ei = ctx.edge(e);
+      if (!ei.is_seam && ei.face1 >= 0 && ei.convexity == EdgeConvexity::kSmooth &&
+          !ctx.IsFillet(ei.Other(f)) && is_rail(ei)) {
+        ++rails;
+      }
+    }
     std::optional<FaceType> common;
     bool agree = true;
     int tangent = 0;
-    for (int e : ctx.face(f).edges) {
+    for (int e : fi.edges) {
       const EdgeInfo& ei = ctx.edge(e);
       if (ei.is_seam || ei.face1 < 0 || ei.convexity != EdgeConvexity::kSmooth) continue;
       const int g = ei.Other(f);
-      if (ctx.IsFillet(g)) continue;
+      if (ctx.IsFillet(g) || (rails >= 2 && !is_rail(ei))) continue;
       if (!s.Outer(g) || !s.type[g] || (common && *common != *s.type[g])) {
         agree = false;
         break;

@@ -16,6 +16,7 @@
 #include <gp_Ax2.hxx>
 
 #include <algorithm>
+#include <cmath>
 #include <chrono>
 #include <functional>
 #include <cstdio>
@@ -159,6 +160,63 @@ TEST(FilletsTest, ConcaveFilletInAnLBlock) {
                       std::abs(fi.primary.point.y - 10) < 1e-6;
     EXPECT_TRUE(floor || wall) << "joined face " << j;
   }
+}
+
+// A rib crossing the wall-to-floor blend of the L-block, its top lower than the blend's
+// top, the concave edge between its top and the blend rounded with a small fillet. That
+// fillet runs along the blend's side over the rib's width only: the blend still joins
+// the floor and the wall, not the rib's top, and the small fillet is a blend of its own
+// (chain step 3, joins step 5): a rib's top is no face the wall-to-floor blend rounds.
+TEST(FilletsTest, RibTopFilletAlongALargeBlendIsNoPartOfIt) {
+  const TopoDS_Shape block = BRepPrimAPI_MakeBox(40, 20, 30).Shape();
+  const TopoDS_Shape notch = BRepPrimAPI_MakeBox(gp_Pnt(-1, -1, 15), 42, 11, 16).Shape();
+  const TopoDS_Shape l_block = BRepAlgoAPI_Cut(block, notch).Shape();
+  // Blend r = 6: centre line y = 4, z = 21; it meets the rib's top z = 18 at y = 4 + sqrt(27).
+  const TopoDS_Shape blended = FilletEdges(l_block, 6.0, [](const gp_Pnt& p) {
+    return std::abs(p.Y() - 10) < 1e-6 && std::abs(p.Z() - 15) < 1e-6;
+  });
+  const TopoDS_Shape rib = BRepPrimAPI_MakeBox(gp_Pnt(19.25, 2, 14), 1.5, 8, 4).Shape();
+  BRepAlgoAPI_Fuse fuse(blended, rib);
+  ASSERT_TRUE(fuse.IsDone());
+  const double y_meet = 4 + std::sqrt(27.0);
+  const TopoDS_Shape shape = FilletEdges(fuse.Shape(), 0.8, [&](const gp_Pnt& p) {
+    return std::abs(p.Z() - 18) < 1e-3 && std::abs(p.Y() - y_meet) < 1e-2;
+  });
+  auto m = BuildOrDie(shape);
+  ASSERT_NE(m, nullptr);
+  const FilletSet fs = RecognizeFillets(*m, Params{});
+  int rib_top = -1;
+  for (int f = 0; f < m->FaceCount(); ++f) {
+    const FaceInfo& fi = m->face(f);
+    if (fi.surface == SurfaceKind::kPlane && AngleDeg(fi.primary.normal, {0, 0, 1}) < 1e-3 &&
+        std::abs(fi.primary.point.z - 18) < 1e-6) {
+      rib_top = f;
+    }
+  }
+  ASSERT_GE(rib_top, 0);
+  int large = 0, small = 0;
+  for (const Fillet& fillet : fs.fillets) {
+    const bool joins_rib_top = std::find(fillet.joins.begin(), fillet.joins.end(), rib_top) !=
+                               fillet.joins.end();
+    if (std::abs(fillet.radius_mm - 6.0) < 1e-3) {
+      ++large;
+      EXPECT_FALSE(joins_rib_top) << "the wall-to-floor blend (face " << fillet.face
+                                  << ") joins the rib's top";
+      bool floor = false, wall = false;
+      for (int j : fillet.joins) {
+        const FaceInfo& fi = m->face(j);
+        floor |= AngleDeg(fi.primary.normal, {0, 0, 1}) < 1e-3 && std::abs(fi.primary.point.z - 15) < 1e-6;
+        wall |= AngleDeg(fi.primary.normal, {0, -1, 0}) < 1e-3 && std::abs(fi.primary.point.y - 10) < 1e-6;
+      }
+      EXPECT_TRUE(floor && wall) << "blend face " << fillet.face;
+    } else if (std::abs(fillet.radius_mm - 0.8) < 1e-3) {
+      ++small;
+      EXPECT_TRUE(joins_rib_top) << "the rib top's fillet (face " << fillet.face
+                                 << ") does not join the rib's top";
+    }
+  }
+  EXPECT_EQ(large, 1);  // one face: the rib stands in its lower part only
+  EXPECT_EQ(small, 1);
 }
 
 TEST(FilletsTest, RoundLargerThanRmaxIsNotAFillet) {

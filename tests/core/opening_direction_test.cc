@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <string>
 #include <utility>
 
@@ -15,7 +16,9 @@
 #include <gp_Ax2.hxx>
 #include <gp_Vec.hxx>
 
+#include "core/step_loader.h"
 #include "gtest/gtest.h"
+#include "tests/core/corpus.h"
 
 namespace shellseg {
 namespace {
@@ -185,6 +188,31 @@ TEST(ChooseOpeningDirectionTest, TrayOpenOnOneSideOpensAlongItsPlateNormal) {
   EXPECT_GE(r.choice.confidence, 0.3) << r.choice.reason;
   // The two scores are within the tie margin (the default +Z would be kept on them).
   EXPECT_NE(r.choice.reason.find("footprint"), std::string::npos) << r.choice.reason;
+}
+
+// The corpus' Framework 13 top cover (Creo): a perforated plate 16 mm thick overall (its
+// lip, bosses and a rib) with a lip on three sides, 135 x 79 mm. Along its 135 mm length
+// the air over the plate, seen through the open side, is a long channel and scores twice
+// what the shallow tray does across the plate; both see about the same air volume, and
+// the plate's footprint, several times the channel's mouth, makes its normal the opening.
+TEST(ChooseOpeningDirectionTest, LippedPlateOpensAlongItsNormalNotAlongItsLength) {
+  const std::filesystem::path file = corpus::CorpusDir() / "framework-fl13-top-cover-creo.step";
+  ASSERT_TRUE(std::filesystem::exists(file)) << file;
+  auto loaded = LoadStep(corpus::ReadBytes(file));
+  ASSERT_TRUE(loaded.ok()) << loaded.status();
+  ASSERT_FALSE(loaded->parts.empty());
+  const Chosen r = Choose(loaded->parts[0].shape);
+  ASSERT_NE(r.model, nullptr);
+  EXPECT_TRUE(r.choice.chosen) << r.choice.reason;
+  // The plate lies square to the file's Y axis (the box is 16 mm along Y only).
+  EXPECT_LT(LineAngle(r.choice.direction, {0, 1, 0}), 1e-6) << r.choice.reason;
+  EXPECT_NE(r.choice.reason.find("footprint"), std::string::npos) << r.choice.reason;
+  // A longer channel candidate scored higher: it is the footprint that decided.
+  bool higher_other = false;
+  for (const OpeningCandidate& c : r.choice.candidates) {
+    higher_other |= LineAngle(c.axis, {0, 1, 0}) > 30 && std::abs(c.score) > r.choice.score;
+  }
+  EXPECT_TRUE(higher_other) << r.choice.reason;
 }
 
 TEST(ChooseOpeningDirectionTest, SymmetricShellKeepsDefault) {

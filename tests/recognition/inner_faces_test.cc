@@ -76,7 +76,13 @@ INSTANTIATE_TEST_SUITE_P(
                       // The floor round a ball hole and round U-slot buttons (its edges
                       // onto the openings' linings are an opening's edge, 4.3.2 (1)).
                       InnerCase{{"large_openings", 0, 21}, FaceType::kInnerBottom},
-                      InnerCase{{"large_openings", 2, 7}, FaceType::kInnerBottom}),
+                      InnerCase{{"large_openings", 2, 7}, FaceType::kInnerBottom},
+                      // Low ribs riding over the wall-to-floor blend, their tops' edges
+                      // rounded: the tops are protrusion, not bottoms grown from the ribs'
+                      // root fillets (4.3.2 (2) (b) is for tiny faces), and the blend
+                      // stays bottom (its joins are the wall and the floor only).
+                      InnerCase{{"ribs_bosses", 0, 32}, FaceType::kInnerProtrusion},
+                      InnerCase{{"large", 1, 33}, FaceType::kInnerProtrusion}),
     [](const ::testing::TestParamInfo<InnerCase>& info) { return SpecName(info.param.part); });
 
 // rim_details variant 1: one notch cut down to the floor. The floor then runs out

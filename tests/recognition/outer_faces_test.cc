@@ -71,7 +71,14 @@ INSTANTIATE_TEST_SUITE_P(
                       // A domed outer bottom meeting the walls tangentially all round is
                       // the bottom, not a large blend of the walls (4.4.1).
                       OuterCase{{"freeform", 0, 21}, FaceType::kOuterBottom, kNon, kNon},
-                      OuterCase{{"outer_sparse", 0, 1}, FaceType::kOuterProtrusion, kNon, kNon}),
+                      OuterCase{{"outer_sparse", 0, 1}, FaceType::kOuterProtrusion, kNon, kNon},
+                      // Draft 3.5° (above ε) and vertical corner rounds above r_max (no
+                      // fillets) under a wide flange: C4 sees no inner face from the rounds'
+                      // side rays (they run inside the walls), yet they are walls, read from
+                      // the walls along their straight sides (4.4.1), so the flange's
+                      // underside does not join the bottom's group.
+                      OuterCase{{"flange", 0, 35}, FaceType::kFlange, kNon, kNon},
+                      OuterCase{{"outer_ribs", 1, 35}, FaceType::kOuterProtrusion, kNon, kConcave}),
     [](const ::testing::TestParamInfo<OuterCase>& info) { return SpecName(info.param.part); });
 
 // flange variant 1, mounting tabs: lips along part of the rim only. The tabs' edges and
