@@ -151,26 +151,17 @@ bool DetectOpenStep(const StageContext& ctx, const SeparationResult& sep,
       return false;
     }
   }
-  // A vertical corner round between two inner walls too large for a fillet (r > r_max)
-  // is judged like the corner fillets above: where the tongue ends inside it, it meets
-  // the simple rim beyond as the walls' corner does, not as a tongue's inner face.
-  auto corner_round = [&](int f) {
-    const FaceInfo& fi = ctx.face(f);
-    if (fi.surface == SurfaceKind::kPlane || !fi.has_axis ||
-        std::abs(fi.axis_dir.Normalized().z) < 0.9) {
-      return false;
-    }
-    std::set<int> tangent_walls;
-    for (int e : fi.edges) {
-      const EdgeInfo& ei = ctx.edge(e);
-      if (ei.is_seam || ei.face1 < 0 || ei.convexity != EdgeConvexity::kSmooth) continue;
-      const int o = ei.Other(f);
-      if (std::abs(ctx.Theta(o) - 90.0) <= ctx.params.inclined_angle_deg) tangent_walls.insert(o);
-    }
-    return tangent_walls.size() >= 2;
-  };
+  // A face of the inner wall itself (it runs down into the cavity, far below the rim)
+  // meets G_dtr where the tongue ends and the rim drops to a simple transition beyond:
+  // that is the open step's "sudden jump" (Fig. 2c), whether the tongue ends on a flat
+  // wall or inside a vertical corner round. A ridge's or a step's inner face stands on
+  // the rim, not below it, and is still held to (b).
+  double dtr_bottom = std::numeric_limits<double>::infinity();
+  for (int f : g_dtr) dtr_bottom = std::min(dtr_bottom, ctx.face(f).box.min.z);
+  const double wall_depth = 3.0 * sep.shell_thickness;
+  auto inner_wall = [&](int f) { return ctx.face(f).box.min.z < dtr_bottom - wall_depth; };
   for (int f : g_in) {
-    if (corner_round(f)) continue;
+    if (inner_wall(f)) continue;
     if (touches_dtr(f) && !dtr.count(f)) {
       notes->push_back(absl::StrCat("open step: G_in face ", f, " touches G_dtr"));
       return false;

@@ -79,6 +79,10 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(TransitionCase{{"open_box", 0, 1}, TransitionType::kSimple},
                       TransitionCase{{"rim_step", 0, 1}, TransitionType::kStep},
                       TransitionCase{{"rim_open_step", 0, 1}, TransitionType::kOpenStep},
+                      // The tongues end on the flat inner walls, not in the corner rounds:
+                      // those walls meet the lowered rim beyond the tongues' ends (4.2.1 (b)).
+                      TransitionCase{{"rim_open_step", 0, 41}, TransitionType::kOpenStep},
+                      TransitionCase{{"rim_open_step", 1, 41}, TransitionType::kOpenStep},
                       TransitionCase{{"rim_extruded_ridge", 2, 7}, TransitionType::kExtrudedRidge},
                       TransitionCase{{"rim_depressed_ridge", 3, 1},
                                      TransitionType::kDepressedRidge},
