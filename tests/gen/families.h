@@ -29,6 +29,9 @@ absl::StatusOr<LabeledPart> BuildWallFeatures(int variant, uint32_t seed);
 // families_openings.cc (through openings larger than l_max: ball holes with or without a
 // collar, U-slot buttons, bottom and wall windows; plan and labels in families_openings.h)
 absl::StatusOr<LabeledPart> BuildLargeOpenings(int variant, uint32_t seed);
+// families_outlines.cc (L, U, T, hexagon, octagon and notched footprints with a rib grid,
+// gusseted bosses, a wall boss, snap hooks and floor holes; plan in families_outlines.h)
+absl::StatusOr<LabeledPart> BuildOutlines(int variant, uint32_t seed);
 
 // GEN-B (families_outer.cc: compiled when it exists, SHELLSEG_GEN_HAS_OUTER)
 absl::StatusOr<LabeledPart> BuildOuterSparse(int variant, uint32_t seed);

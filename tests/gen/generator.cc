@@ -46,6 +46,7 @@ const std::vector<Family>& Families() {
       {"rim_details", &BuildRimDetails},
       {"wall_features", &BuildWallFeatures},
       {"large_openings", &BuildLargeOpenings},
+      {"outlines", &BuildOutlines},
   };
   return *kFamilies;
 }
