@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
 #include <limits>
 #include <optional>
 #include <utility>
@@ -18,7 +17,6 @@
 #include <GProp_GProps.hxx>
 #include <Standard_Failure.hxx>
 #include <TopTools_ListOfShape.hxx>
-#include <TopoDS.hxx>
 #include <gp_Ax2.hxx>
 #include <gp_Pln.hxx>
 #include <gp_Pnt.hxx>
@@ -95,7 +93,7 @@ class Footprint {
     }
     return d;
   }
-  // Interior turning angle sign: the exterior angle at vertex i (radians, > 0 convex).
+  // The exterior (turning) angle at vertex i, radians: > 0 convex, < 0 concave.
   double ExteriorAngle(int i) const {
     const Vec2 a = Direction(i - 1), b = Direction(i);
     return std::atan2(a.x * b.y - a.y * b.x, a.x * b.x + a.y * b.y);
@@ -202,12 +200,19 @@ void RandomCornerRadii(std::vector<OutlineVertex>& v, double t, Rng& rng) {
 
 // ---- Plan ---------------------------------------------------------------------------
 
+// The inner skin of a wall at height z, as the signed distance from the outer skin's
+// line at z = 0 along the wall's outward normal (the walls lean outwards going up, the
+// inner skin lies t / cos(draft) inside the outer one, measured horizontally).
+double InnerSkinAt(const OutlinesPlan& plan, double z) {
+  const double draft = plan.draft_deg * M_PI / 180;
+  return z * std::tan(draft) - plan.thickness / std::cos(draft);
+}
+
 struct Placement {
   const Footprint& fp;
-  double t, tan_draft, cos_draft, r_ib, wall_zone;
-  // The inner skin of edge i's wall at height z, as the signed distance from the outer
-  // skin's line at z = 0 along the outward normal (the walls lean outwards going up).
-  double InnerAt(double z) const { return z * tan_draft - t / cos_draft; }
+  const OutlinesPlan& plan;
+  double wall_zone;  // from the outer skin: the wall, its bottom fillet and a margin
+  double InnerAt(double z) const { return InnerSkinAt(plan, z); }
   Vec2 At(int edge, double along, double s) const {
     const Vec2 o = fp.Start(edge), d = fp.Direction(edge), n = fp.Normal(edge);
     return {o.x + d.x * along + n.x * s, o.y + d.y * along + n.y * s};
@@ -269,8 +274,7 @@ OutlinesPlan PlanOutlines(int variant, uint32_t seed) {
   RandomCornerRadii(plan.vertices, t, rng);
   const Footprint fp(plan.vertices);
   const double r_ib = plan.InnerBottomRadius();
-  const Placement place{fp, t, std::tan(plan.draft_deg * M_PI / 180),
-                        std::cos(plan.draft_deg * M_PI / 180), r_ib, t + r_ib + 2};
+  const Placement place{fp, plan, t + r_ib + 2};
   // Feature tops stay this far below the rim and its inner fillet.
   const double below_rim = h - plan.rim_inner_fillet - 2;
   double x_lo = 1e9, x_hi = -1e9, y_lo = 1e9, y_hi = -1e9;
@@ -666,10 +670,8 @@ absl::StatusOr<LabeledShape> MakeGussetedBoss(const OutlinesPlan& plan,
 
 absl::StatusOr<LabeledShape> MakeWallBoss(const OutlinesPlan& plan, const Footprint& fp,
                                           const TopoDS_Shape& mid_solid, const WallBoss& b) {
-  const double t = plan.thickness;
   const double tan_draft = std::tan(plan.draft_deg * M_PI / 180);
-  const double s_centre = t * tan_draft - t / std::cos(plan.draft_deg * M_PI / 180) -
-                          b.distance - b.radius;
+  const double s_centre = InnerSkinAt(plan, plan.thickness) - b.distance - b.radius;
   const FeatureFrame f{fp, b.edge};
   // From inside the boss wall (clear of the hole) to beyond the outer skin: the mid solid
   // buries the end half-way in the wall.
@@ -688,10 +690,7 @@ absl::StatusOr<LabeledShape> MakeWallBoss(const OutlinesPlan& plan, const Footpr
 
 absl::StatusOr<LabeledShape> MakeHook(const OutlinesPlan& plan, const Footprint& fp,
                                       const TopoDS_Shape& mid_solid, const SnapHook& k) {
-  const double t = plan.thickness;
-  const double inner_at_floor =
-      t * std::tan(plan.draft_deg * M_PI / 180) - t / std::cos(plan.draft_deg * M_PI / 180);
-  const double back = inner_at_floor - plan.InnerBottomRadius() - k.gap;
+  const double back = InnerSkinAt(plan, plan.thickness) - plan.InnerBottomRadius() - k.gap;
   const double front = back - k.tongue_thickness;
   const double bd = k.barb_depth, catch_z = k.tip_z - k.barb_height;
   const double land = 0.4;  // the barb's outer face: no knife edge

@@ -6,9 +6,10 @@
 //    (obtuse convex corners, walls at 45° / 60° to the axes), and a rounded rectangle
 //    with one rectangular notch cut into a corner;
 //  - walls drafted 1-4° about the outer bottom (z = 0), every vertical corner filleted
-//    (outer radii from under the wall thickness over 10 mm, so inner radii fall both
-//    below and above r_max = 6.5 mm), the bottom edge loop filleted, a flat rim (simple
-//    transition, planar parting line at z = height), rim fillets by chance;
+//    (convex corners t + 0.5 to t + 11 mm outside, r - t inside; concave ones 0.8-6 mm
+//    outside, r + t inside; so corner radii fall both below and above r_max = 6.5 mm),
+//    the bottom edge loop filleted, a flat rim (simple transition, planar parting line at
+//    z = height), rim fillets by chance;
 //  - inner features (INNER_PROTRUSION): a rib grid (ribs along X and Y crossing in
 //    + joints, a rib ending on another in a T joint, every rib running into the walls),
 //    screw bosses with 2-4 gussets (triangular ribs joining the boss to the floor), a

@@ -129,9 +129,10 @@ TEST(OutlinesTest, PartsAreClosedFullyLabeledSolidsOfEveryKind) {
       EXPECT_EQ(part->transition, TransitionType::kSimple);
       EXPECT_EQ(part->outer_bottom, ConcavityType::kNonConcave);
       EXPECT_EQ(part->outer_wall, ConcavityType::kNonConcave);
-      // The skins: one flat outer bottom and floor (holes pierce it, features stand on it
-      // without splitting it... unless a rib runs wall to wall, which splits the floor),
-      // one wall face per footprint edge on each side.
+      // The skins: one outer bottom (holes pierce it, nothing splits it), the floor in one
+      // or more pieces (ribs running wall to wall split it), one outer wall face per
+      // footprint edge and at least one inner wall face per edge (a rib running into a
+      // wall may split it).
       int outer_walls = 0, inner_walls = 0, outer_bottoms = 0;
       for (const FaceLabel& l : part->faces) {
         if (l.fillet) continue;
@@ -141,7 +142,7 @@ TEST(OutlinesTest, PartsAreClosedFullyLabeledSolidsOfEveryKind) {
       }
       const int edges = static_cast<int>(plan.vertices.size());
       EXPECT_EQ(outer_walls, edges);
-      EXPECT_GE(inner_walls, edges);  // ribs running into a wall may split it
+      EXPECT_GE(inner_walls, edges);
       EXPECT_EQ(outer_bottoms, 1);
       EXPECT_GE(CountExactly(*part, T::kInnerBottom), 1);
       EXPECT_EQ(CountAccepting(*part, T::kThroughHole), static_cast<int>(plan.holes.size()));
