@@ -132,15 +132,20 @@ TEST(FilletsTest, BoxWithAllEdgesFilletedHasTwelveEdgeAndEightVertexBlends) {
   EXPECT_EQ(vbf, 8);
 }
 
-TEST(FilletsTest, ConcaveFilletInAnLBlock) {
-  // L-block: 40 x 20 x 30 with the upper front quarter removed; the inner corner edge
-  // runs along X at y = 10, z = 15.
+// L-block: 40 x 20 x 30 with the upper front quarter removed, the inner corner edge
+// (running along X at y = 10, z = 15: notch floor z = 15, notch wall y = 10) filleted
+// with `radius`.
+TopoDS_Shape FilletedLBlock(double radius) {
   const TopoDS_Shape block = BRepPrimAPI_MakeBox(40, 20, 30).Shape();
   const TopoDS_Shape notch = BRepPrimAPI_MakeBox(gp_Pnt(-1, -1, 15), 42, 11, 16).Shape();
   const TopoDS_Shape l_block = BRepAlgoAPI_Cut(block, notch).Shape();
-  const TopoDS_Shape shape = FilletEdges(l_block, 4.0, [](const gp_Pnt& p) {
+  return FilletEdges(l_block, radius, [](const gp_Pnt& p) {
     return std::abs(p.Y() - 10) < 1e-6 && std::abs(p.Z() - 15) < 1e-6;
   });
+}
+
+TEST(FilletsTest, ConcaveFilletInAnLBlock) {
+  const TopoDS_Shape shape = FilletedLBlock(4.0);
   auto m = BuildOrDie(shape);
   ASSERT_NE(m, nullptr);
   const FilletSet fs = RecognizeFillets(*m, Params{});
@@ -168,13 +173,8 @@ TEST(FilletsTest, ConcaveFilletInAnLBlock) {
 // the floor and the wall, not the rib's top, and the small fillet is a blend of its own
 // (chain step 3, joins step 5): a rib's top is no face the wall-to-floor blend rounds.
 TEST(FilletsTest, RibTopFilletAlongALargeBlendIsNoPartOfIt) {
-  const TopoDS_Shape block = BRepPrimAPI_MakeBox(40, 20, 30).Shape();
-  const TopoDS_Shape notch = BRepPrimAPI_MakeBox(gp_Pnt(-1, -1, 15), 42, 11, 16).Shape();
-  const TopoDS_Shape l_block = BRepAlgoAPI_Cut(block, notch).Shape();
   // Blend r = 6: centre line y = 4, z = 21; it meets the rib's top z = 18 at y = 4 + sqrt(27).
-  const TopoDS_Shape blended = FilletEdges(l_block, 6.0, [](const gp_Pnt& p) {
-    return std::abs(p.Y() - 10) < 1e-6 && std::abs(p.Z() - 15) < 1e-6;
-  });
+  const TopoDS_Shape blended = FilletedLBlock(6.0);
   const TopoDS_Shape rib = BRepPrimAPI_MakeBox(gp_Pnt(19.25, 2, 14), 1.5, 8, 4).Shape();
   BRepAlgoAPI_Fuse fuse(blended, rib);
   ASSERT_TRUE(fuse.IsDone());
