@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <map>
 
 namespace shellseg {
@@ -83,26 +84,34 @@ const RayHit* FaceRays::CachedTwin(int f, RayDir d, size_t i, const Ray& ray) co
     twin[twins++] = RayDir::kAntiNormal;
   }
   for (int k = 0; k < twins; ++k) {
-    const int t = static_cast<int>(twin[k]);
-    if (!cached_[f][t]) continue;
+    const std::vector<RayHit>& other_hits = cache_[f][static_cast<int>(twin[k])];
+    if (other_hits.empty() || other_hits[i].face == kNotCast) continue;
     const Ray other = SampleRay(f, twin[k], i);
     // The same origin, direction and face give the same Embree query, so its answer.
     if (SameBits(other.origin, ray.origin) && SameBits(other.direction, ray.direction)) {
-      return &cache_[f][t][i];
+      return &other_hits[i];
     }
   }
   return nullptr;
 }
 
+std::vector<RayHit>& FaceRays::Slots(int f, RayDir d) const {
+  std::vector<RayHit>& slots = cache_[f][static_cast<int>(d)];
+  if (slots.empty()) {
+    slots.assign(model_.face(f).samples.size(),
+                 RayHit{kNotCast, std::numeric_limits<double>::infinity()});
+  }
+  return slots;
+}
+
 const std::vector<RayHit>& FaceRays::SampleHits(int f, RayDir d) const {
   const int di = static_cast<int>(d);
-  std::vector<RayHit>& out = cache_[f][di];
-  if (cached_[f][di]) return out;
-  const size_t n = model_.face(f).samples.size();
-  out.assign(n, RayHit{});
+  if (cached_[f][di]) return cache_[f][di];
+  std::vector<RayHit>& out = Slots(f, d);
   batch_.clear();
   batch_samples_.clear();
-  for (size_t i = 0; i < n; ++i) {
+  for (size_t i = 0; i < out.size(); ++i) {
+    if (out[i].face != kNotCast) continue;
     const Ray ray = SampleRay(f, d, i);
     if (const RayHit* twin = CachedTwin(f, d, i, ray)) {
       out[i] = *twin;
@@ -117,6 +126,43 @@ const std::vector<RayHit>& FaceRays::SampleHits(int f, RayDir d) const {
   rays_cast_ += batch_.size();
   cached_[f][di] = true;
   return out;
+}
+
+const RayHit& FaceRays::SampleHit(int f, RayDir d, size_t s) const {
+  const int di = static_cast<int>(d);
+  if (cached_[f][di]) return cache_[f][di][s];
+  RayHit& hit = Slots(f, d)[s];
+  if (hit.face != kNotCast) return hit;
+  const Ray ray = SampleRay(f, d, s);
+  if (const RayHit* twin = CachedTwin(f, d, s, ray)) {
+    hit = *twin;
+  } else {
+    hit = rays_.FirstHit(ray);
+    ++rays_cast_;
+  }
+  return hit;
+}
+
+bool FaceRays::Hits(int f, RayDir d) const {
+  const std::vector<FaceSample>& s = model_.face(f).samples;
+  double total = 0;
+  bool non_negative = true;
+  for (const FaceSample& sample : s) {
+    total += sample.weight;
+    non_negative = non_negative && sample.weight >= 0;
+  }
+  if (!non_negative) return HitShare(f, d) > 0.5;
+  if (!(total > 0)) return false;
+  // The same sums in the same order as ShareWhere; w only grows, so once w / total is
+  // above one half the full share is too.
+  double w = 0;
+  for (size_t i = 0; i < s.size(); ++i) {
+    if (SampleHit(f, d, i).hit()) {
+      w += s[i].weight;
+      if (w / total > 0.5) return true;
+    }
+  }
+  return false;
 }
 
 double FaceRays::HitShare(int f, RayDir d) const {

@@ -3,9 +3,13 @@
 // Measuring only: which faces the rays meet. The rules that turn these answers into
 // face types live in the stage files.
 //
-// Results are memoised per (face, direction) because the stages ask the same
-// question (e.g. "does the ray along +Z from f escape?") several times. A FaceRays
-// belongs to one recognition run; it is not shared between threads.
+// Results are memoised per (face, direction, sample) because the stages ask the same
+// question (e.g. "does the ray along +Z from f escape?") several times, and rays are
+// cast lazily: a rule that reads one sample's answer (SampleHit) casts that sample's
+// ray only, and a face-level query casts only the samples not cast yet. Every ray is
+// an independent Embree query, so when and in which batch it is cast does not change
+// its answer. A FaceRays belongs to one recognition run; it is not shared between
+// threads.
 #ifndef SHELLSEG_CORE_FACE_RAYS_H_
 #define SHELLSEG_CORE_FACE_RAYS_H_
 
@@ -33,11 +37,17 @@ class FaceRays {
   // First hit of each sample of face f along d (for kNormal/kAntiNormal: along each
   // sample's own outward normal, or against it).
   const std::vector<RayHit>& SampleHits(int f, RayDir d) const;
+  // First hit of sample s of face f along d: the element s of SampleHits(f, d), casting
+  // only that sample's ray if it was not cast yet.
+  const RayHit& SampleHit(int f, RayDir d, size_t s) const;
 
   // Weighted share of f's samples whose ray along d hits some face.
   double HitShare(int f, RayDir d) const;
-  // Majority verdict: does "the line from f along d" intersect the model?
-  bool Hits(int f, RayDir d) const { return HitShare(f, d) > 0.5; }
+  // Majority verdict: does "the line from f along d" intersect the model? The same
+  // answer as HitShare(f, d) > 0.5, but stops casting once the hits seen so far
+  // decide it (adding the remaining samples' non-negative weights cannot lower the
+  // share, rounding included).
+  bool Hits(int f, RayDir d) const;
   // Weighted share of samples whose first hit satisfies pred(face).
   template <typename Pred>
   double ShareWhere(int f, RayDir d, Pred pred) const {
@@ -68,14 +78,20 @@ class FaceRays {
   // bit to `ray` (a sample normal that is exactly an axis: kNormal and kPosZ of a flat
   // floor are the same rays), or null.
   const RayHit* CachedTwin(int f, RayDir d, size_t i, const Ray& ray) const;
+  // cache_[f][d], sized to f's samples with every entry not cast yet on first use.
+  std::vector<RayHit>& Slots(int f, RayDir d) const;
 
   const Model& model_;
   const RayCaster& rays_;
+  // Per face and direction, one entry per sample; an entry whose face is kNotCast has
+  // not been cast yet (an empty vector: none of them).
+  static constexpr int kNotCast = -2;
   mutable std::vector<std::array<std::vector<RayHit>, kRayDirCount>> cache_;
   // Scratch of SampleHits: the rays still to cast and their sample indices.
   mutable std::vector<Ray> batch_;
   mutable std::vector<size_t> batch_samples_;
   mutable std::vector<RayHit> batch_hits_;
+  // True once every sample of (face, direction) has been cast.
   mutable std::vector<std::array<bool, kRayDirCount>> cached_;
   mutable size_t rays_cast_ = 0;
   double lift_ = 0;

@@ -16,7 +16,7 @@ bool IsTwoFaceEdge(const EdgeInfo& e) { return e.face0 >= 0 && e.face1 >= 0 && !
 bool SampleIsCandidateOuter(const StageContext& ctx, int f, size_t s) {
   const FaceSample& fs = ctx.face(f).samples[s];
   return fs.theta_deg > ctx.params.facing_down_angle_deg &&
-         !ctx.rays.SampleHits(f, RayDir::kNormal)[s].hit();
+         !ctx.rays.SampleHit(f, RayDir::kNormal, s).hit();
 }
 
 // Weighted vote over f's samples of a per-sample predicate.
@@ -55,7 +55,7 @@ bool IsOuterSkinByVisibility(const StageContext& ctx, int f) {
     if (fs.theta_deg > 90.0 + ctx.params.draft_angle_deg) continue;
     const RayDir axis = ClosestAxis(fs.normal);
     if (axis == RayDir::kPosZ || axis == RayDir::kNegZ) continue;
-    if (!ctx.rays.SampleHits(f, axis)[s].hit()) open += fs.weight;
+    if (!ctx.rays.SampleHit(f, axis, s).hit()) open += fs.weight;
   }
   if (total <= 0 || open / total < 0.7) return false;
   double d = 0;
@@ -142,20 +142,24 @@ std::vector<Candidate> ClassifyCandidates(const StageContext& ctx, std::vector<b
         // Region I: C2 is the ray towards Max(n_b).
         if (!touches_outer) continue;  // (1) candidate inner
         const RayDir axis = ClosestAxis(fs.normal);
-        const bool c2 = ctx.rays.SampleHits(f, axis)[s].hit();
+        const bool c2 = ctx.rays.SampleHit(f, axis, s).hit();
         if (axis != RayDir::kPosZ && !c2) {
           wall += fs.weight;  // (2)
         } else {
           marked_vote += fs.weight;  // (3) inner, marked
         }
       } else {
-        // Region II: C5 counts hits along ±X, ±Y and -Z; 5 means enclosed (inner).
-        int c5 = 0;
+        // Region II: C5 counts hits along ±X, ±Y and -Z; 5 means enclosed (inner), so
+        // the first ray that escapes settles it (the rest are not cast).
+        bool enclosed = true;
         for (RayDir d : {RayDir::kPosX, RayDir::kNegX, RayDir::kPosY, RayDir::kNegY,
                          RayDir::kNegZ}) {
-          c5 += ctx.rays.SampleHits(f, d)[s].hit() ? 1 : 0;
+          if (!ctx.rays.SampleHit(f, d, s).hit()) {
+            enclosed = false;
+            break;
+          }
         }
-        if (c5 < 5) wall += fs.weight;
+        if (!enclosed) wall += fs.weight;  // C5 < 5
       }
     }
     wall_share[f] = total > 0 ? wall / total : 0;
@@ -211,14 +215,19 @@ void ModifyCandidates(const StageContext& ctx, std::vector<Candidate>* cand) {
   for (size_t g = 0; g < inner_groups.size(); ++g) {
     for (int f : inner_groups[g]) group_of[f] = static_cast<int>(g);
   }
+  // Counting stops at 4: only m_ci < 4 is asked, so the rest need not be cast.
+  constexpr int kSelfViewRays = 4;
   for (size_t g = 0; g < inner_groups.size(); ++g) {
     int m_ci = 0;
-    for (int f : inner_groups[g]) {
-      for (const RayHit& h : ctx.rays.SampleHits(f, RayDir::kNormal)) {
+    for (size_t k = 0; k < inner_groups[g].size() && m_ci < kSelfViewRays; ++k) {
+      const int f = inner_groups[g][k];
+      const size_t samples = ctx.face(f).samples.size();
+      for (size_t s = 0; s < samples && m_ci < kSelfViewRays; ++s) {
+        const RayHit& h = ctx.rays.SampleHit(f, RayDir::kNormal, s);
         m_ci += (h.hit() && group_of[h.face] == static_cast<int>(g)) ? 1 : 0;
       }
     }
-    if (m_ci < 4) {
+    if (m_ci < kSelfViewRays) {
       for (int f : inner_groups[g]) (*cand)[f] = Candidate::kWall;
     }
   }

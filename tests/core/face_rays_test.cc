@@ -1,6 +1,7 @@
 // FaceRays on a real OCCT solid: a sample ray already cast along another direction of
 // the same face (a normal exactly on an axis) is reused, with the answer a fresh cast
-// gives; other rays are cast.
+// gives; other rays are cast; one sample's ray is cast alone and answers as the face's
+// batch does; the majority verdict stops casting once decided and agrees with the share.
 #include "core/face_rays.h"
 
 #include <cstring>
@@ -99,6 +100,66 @@ TEST(FaceRaysTest, RaysOfATurnedPartAreCast) {
     expected += 2 * n;
   }
   EXPECT_EQ(rays.rays_cast(), expected);
+}
+
+// A part off the axes, so no ray is a twin of another and every cast is counted.
+Built TurnedTray() {
+  gp_Trsf turn;
+  turn.SetRotation(gp_Ax1(gp_Pnt(0, 0, 0), gp_Dir(1, 2, 3)), 0.7);
+  return Build(Tray().Moved(TopLoc_Location(turn)));
+}
+
+TEST(FaceRaysTest, OneSampleCastsOneRayAndAnswersAsTheBatch) {
+  const Built b = TurnedTray();
+  ASSERT_NE(b.caster, nullptr);
+  const double lift = Params{}.grazing_ray_lift_rel * b.model->Diagonal();
+  for (int f = 0; f < b.model->FaceCount(); ++f) {
+    const size_t n = b.model->face(f).samples.size();
+    if (n < 2) continue;
+    for (RayDir d : {RayDir::kNormal, RayDir::kAntiNormal, RayDir::kPosZ, RayDir::kNegX}) {
+      const FaceRays lazy(*b.model, *b.caster, lift);
+      const RayHit last = lazy.SampleHit(f, d, n - 1);
+      EXPECT_EQ(lazy.rays_cast(), 1u) << "face " << f;
+      lazy.SampleHit(f, d, n - 1);  // memoised
+      EXPECT_EQ(lazy.rays_cast(), 1u) << "face " << f;
+      // The face's batch casts only the samples not cast yet, and keeps the first answer.
+      const std::vector<RayHit> all = lazy.SampleHits(f, d);
+      EXPECT_EQ(lazy.rays_cast(), n) << "face " << f;
+      EXPECT_EQ(all[n - 1].face, last.face);
+      EXPECT_EQ(all[n - 1].distance, last.distance);
+      const FaceRays batch(*b.model, *b.caster, lift);
+      ExpectSameHits(all, batch.SampleHits(f, d));
+      for (size_t s = 0; s < n; ++s) {
+        EXPECT_EQ(lazy.SampleHit(f, d, s).face, all[s].face);
+      }
+      EXPECT_EQ(lazy.rays_cast(), n);
+    }
+  }
+}
+
+TEST(FaceRaysTest, MajorityVerdictAgreesWithTheShareAndStopsWhenDecided) {
+  const Built b = TurnedTray();
+  ASSERT_NE(b.caster, nullptr);
+  const double lift = Params{}.grazing_ray_lift_rel * b.model->Diagonal();
+  int decided_early = 0, verdicts = 0;
+  for (int f = 0; f < b.model->FaceCount(); ++f) {
+    const size_t n = b.model->face(f).samples.size();
+    for (int di = 0; di < kRayDirCount; ++di) {
+      const RayDir d = static_cast<RayDir>(di);
+      const FaceRays verdict(*b.model, *b.caster, lift);
+      const FaceRays share(*b.model, *b.caster, lift);
+      EXPECT_EQ(verdict.Hits(f, d), share.HitShare(f, d) > 0.5) << "face " << f << " dir " << di;
+      EXPECT_LE(verdict.rays_cast(), n);
+      ++verdicts;
+      if (verdict.rays_cast() < n) {
+        EXPECT_TRUE(verdict.Hits(f, d));  // only a hit majority can stop early
+        ++decided_early;
+      }
+    }
+  }
+  EXPECT_GT(verdicts, 0);
+  // Against-the-normal rays from a tray's faces meet the opposite skin: decided early.
+  EXPECT_GT(decided_early, 0);
 }
 
 }  // namespace
