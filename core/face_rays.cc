@@ -1,9 +1,9 @@
 #include "core/face_rays.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
-#include <map>
 
 namespace shellseg {
 
@@ -170,24 +170,73 @@ double FaceRays::HitShare(int f, RayDir d) const {
 }
 
 int FaceRays::ClosestFace(int f, RayDir d, double* distance) const {
-  const std::vector<RayHit>& hits = SampleHits(f, d);
   const std::vector<FaceSample>& s = model_.face(f).samples;
-  std::map<int, double> votes;  // face (-1 = escapes) -> weight
-  for (size_t i = 0; i < hits.size(); ++i) votes[hits[i].face] += s[i].weight;
+  const size_t n = s.size();
+  // remaining_[i]: the weight of samples i.. (a bound on what they can still add to
+  // any face's vote). Negative or NaN weights give no bound: every sample is cast.
+  remaining_.resize(n + 1);
+  remaining_[n] = 0;
+  bool bounded = true;
+  for (size_t i = n; i-- > 0;) {
+    remaining_[i] = remaining_[i + 1] + s[i].weight;
+    bounded = bounded && s[i].weight >= 0;
+  }
+  // A leader ahead of every other face by more than the samples still to come (and
+  // the ties' 1e-12 below, with room for rounding) wins the full vote whatever they
+  // hit: its sum only grows, the others' cannot pass it.
+  const double decided_margin = 1e-9 * remaining_[0] + 1e-11;
+  votes_.clear();  // (face, weight) in order of first hit; face -1 = escapes
   int best = -1;
-  double best_w = -1;
-  // Ties go to the primary sample's answer (samples[0]).
-  const int primary = hits.empty() ? -1 : hits[0].face;
-  for (const auto& [face, w] : votes) {
-    if (w > best_w + 1e-12 || (std::abs(w - best_w) <= 1e-12 && face == primary)) {
-      best = face;
-      best_w = w;
+  bool decided = false;
+  size_t cast = 0;
+  while (cast < n) {
+    const RayHit& h = SampleHit(f, d, cast);
+    const double w = s[cast].weight;
+    ++cast;
+    auto it = std::find_if(votes_.begin(), votes_.end(),
+                           [&](const std::pair<int, double>& v) { return v.first == h.face; });
+    if (it == votes_.end()) {
+      votes_.push_back({h.face, w});
+    } else {
+      it->second += w;  // the same sums in the same order as a full vote
+    }
+    if (!bounded) continue;
+    int leader = -1;
+    double first = -1, second = 0;
+    for (const auto& [face, vote] : votes_) {
+      if (vote > first) {
+        second = std::max(second, first);
+        first = vote;
+        leader = face;
+      } else {
+        second = std::max(second, vote);
+      }
+    }
+    if (first > second + remaining_[cast] + decided_margin) {
+      best = leader;
+      decided = true;
+      break;
+    }
+  }
+  if (!decided) {
+    // Every sample cast: the weighted vote, faces in ascending order; ties go to the
+    // primary sample's answer (samples[0]).
+    std::sort(votes_.begin(), votes_.end());
+    double best_w = -1;
+    const int primary = n == 0 ? -1 : SampleHit(f, d, 0).face;
+    for (const auto& [face, w] : votes_) {
+      if (w > best_w + 1e-12 || (std::abs(w - best_w) <= 1e-12 && face == primary)) {
+        best = face;
+        best_w = w;
+      }
     }
   }
   if (distance) {
+    // The first sample that hit it: among those cast, as the winner has hit some.
     *distance = std::numeric_limits<double>::infinity();
-    for (const RayHit& h : hits) {
-      if (h.face == best && best >= 0) {
+    for (size_t i = 0; i < cast && best >= 0; ++i) {
+      const RayHit& h = SampleHit(f, d, i);
+      if (h.face == best) {
         *distance = h.distance;
         break;
       }

@@ -14,6 +14,7 @@
 #define SHELLSEG_CORE_FACE_RAYS_H_
 
 #include <array>
+#include <utility>
 #include <vector>
 
 #include "core/geom.h"
@@ -62,7 +63,8 @@ class FaceRays {
   }
   // The closest face along d by weighted vote over the samples (the face hit by the
   // largest share of samples; -1 when most samples escape). `distance` gets the
-  // primary-most sample's distance to it.
+  // primary-most sample's distance to it. Samples are cast in order until the leader
+  // is ahead by more than the weight still to come (the rest cannot change the vote).
   int ClosestFace(int f, RayDir d, double* distance = nullptr) const;
 
   // A ray from an arbitrary point (not cached).
@@ -91,6 +93,9 @@ class FaceRays {
   mutable std::vector<Ray> batch_;
   mutable std::vector<size_t> batch_samples_;
   mutable std::vector<RayHit> batch_hits_;
+  // Scratch of ClosestFace: the weight of the samples from i on, and the votes.
+  mutable std::vector<double> remaining_;
+  mutable std::vector<std::pair<int, double>> votes_;
   // True once every sample of (face, direction) has been cast.
   mutable std::vector<std::array<bool, kRayDirCount>> cached_;
   mutable size_t rays_cast_ = 0;

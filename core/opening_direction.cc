@@ -132,7 +132,9 @@ std::vector<std::pair<int, double>> PlanarFacesByArea(const Model& model) {
 // X, Y; normals of planar faces with at least a tenth of the largest one's area (six
 // at most); the principal axes. Each one closer than merge_deg to an earlier one is
 // dropped.
-std::vector<OpeningCandidate> CandidateAxes(const Model& model, double merge_deg) {
+std::vector<OpeningCandidate> CandidateAxes(const Model& model,
+                                            const std::vector<Vec3>& principal_axes,
+                                            double merge_deg) {
   std::vector<OpeningCandidate> out;
   const auto add = [&](const Vec3& axis, const char* source) {
     const Vec3 a = axis.Normalized();
@@ -152,7 +154,7 @@ std::vector<OpeningCandidate> CandidateAxes(const Model& model, double merge_deg
     if (planes[i].second < kMinPlaneAreaShare * planes[0].second) break;
     add(model.face(planes[i].first).primary.normal, "plane");
   }
-  for (const Vec3& axis : PrincipalAxes(model.mesh())) add(axis, "principal");
+  for (const Vec3& axis : principal_axes) add(axis, "principal");
   return out;
 }
 
@@ -273,7 +275,8 @@ void ScoreCandidate(const Model& model, const RayCaster& rays, const Params& par
 // axis: the largest planar face standing upright (a wall) projected square to the
 // direction, else the principal axis most nearly square to it, so the paper's ±X, ±Y
 // rays (4.1.1) run along the part's walls.
-Vec3 HorizontalAxis(const Model& model, const Vec3& direction, double merge_deg) {
+Vec3 HorizontalAxis(const Model& model, const std::vector<Vec3>& principal_axes,
+                    const Vec3& direction, double merge_deg) {
   for (const auto& [f, area] : PlanarFacesByArea(model)) {
     const Vec3& n = model.face(f).primary.normal;
     if (std::abs(90.0 - AngleDeg(n, direction)) < merge_deg) {
@@ -282,7 +285,7 @@ Vec3 HorizontalAxis(const Model& model, const Vec3& direction, double merge_deg)
   }
   Vec3 best = Perpendicular(direction);
   double best_dot = 1;
-  for (const Vec3& axis : PrincipalAxes(model.mesh())) {
+  for (const Vec3& axis : principal_axes) {
     const double dot = std::abs(axis.Dot(direction));
     if (dot < best_dot) {
       best_dot = dot;
@@ -345,7 +348,10 @@ OpeningChoice ChooseOpeningDirection(const Model& model, const RayCaster& rays,
                               "kept the default");
     return choice;
   }
-  choice.candidates = CandidateAxes(model, params.opening_merge_angle_deg);
+  // The principal axes are both candidates and, off the axes, the source of the
+  // aligned frame's +X: computed once (a pass over every triangle).
+  const std::vector<Vec3> principal_axes = PrincipalAxes(model.mesh());
+  choice.candidates = CandidateAxes(model, principal_axes, params.opening_merge_angle_deg);
   const std::vector<CandidateFrame> frames = CandidateFrames(model.mesh(), choice.candidates);
   for (size_t c = 0; c < choice.candidates.size(); ++c) {
     ScoreCandidate(model, rays, params, frames[c], &choice.candidates[c]);
@@ -421,7 +427,7 @@ OpeningChoice ChooseOpeningDirection(const Model& model, const RayCaster& rays,
     // On an axis: the smallest turn keeps the other axes on axes (the part's walls stay
     // square to ±X, ±Y). Off the axes: take the horizontal axes from the part.
     choice.x_axis = on_axis ? Transformed(RotationToPlusZ(best_direction).Inverted(), {1, 0, 0})
-                            : HorizontalAxis(model, best_direction,
+                            : HorizontalAxis(model, principal_axes, best_direction,
                                              params.opening_merge_angle_deg);
   }
   choice.chosen = true;

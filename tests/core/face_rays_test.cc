@@ -4,7 +4,10 @@
 // batch does; the majority verdict stops casting once decided and agrees with the share.
 #include "core/face_rays.h"
 
+#include <cmath>
 #include <cstring>
+#include <limits>
+#include <map>
 
 #include <BRepAlgoAPI_Cut.hxx>
 #include <BRepPrimAPI_MakeBox.hxx>
@@ -160,6 +163,63 @@ TEST(FaceRaysTest, MajorityVerdictAgreesWithTheShareAndStopsWhenDecided) {
   EXPECT_GT(verdicts, 0);
   // Against-the-normal rays from a tray's faces meet the opposite skin: decided early.
   EXPECT_GT(decided_early, 0);
+}
+
+// The closest face as a full weighted vote over every sample's hit (what ClosestFace
+// answered before it stopped casting once the vote was decided).
+int FullVote(const std::vector<RayHit>& hits, const std::vector<FaceSample>& samples,
+             double* distance) {
+  std::map<int, double> votes;
+  for (size_t i = 0; i < hits.size(); ++i) votes[hits[i].face] += samples[i].weight;
+  int best = -1;
+  double best_w = -1;
+  const int primary = hits.empty() ? -1 : hits[0].face;
+  for (const auto& [face, w] : votes) {
+    if (w > best_w + 1e-12 || (std::abs(w - best_w) <= 1e-12 && face == primary)) {
+      best = face;
+      best_w = w;
+    }
+  }
+  *distance = std::numeric_limits<double>::infinity();
+  for (const RayHit& h : hits) {
+    if (h.face == best && best >= 0) {
+      *distance = h.distance;
+      break;
+    }
+  }
+  return best;
+}
+
+TEST(FaceRaysTest, ClosestFaceStopsWhenDecidedAndAnswersAsTheFullVote) {
+  for (const bool turned : {false, true}) {
+    const Built b = turned ? TurnedTray() : Build(Tray());
+    ASSERT_NE(b.caster, nullptr);
+    const double lift = Params{}.grazing_ray_lift_rel * b.model->Diagonal();
+    size_t cast = 0, full = 0;
+    for (int f = 0; f < b.model->FaceCount(); ++f) {
+      const std::vector<FaceSample>& samples = b.model->face(f).samples;
+      for (int di = 0; di < kRayDirCount; ++di) {
+        const RayDir d = static_cast<RayDir>(di);
+        const FaceRays lazy(*b.model, *b.caster, lift);
+        double lazy_distance = 0;
+        const int lazy_face = lazy.ClosestFace(f, d, &lazy_distance);
+        cast += lazy.rays_cast();
+        const FaceRays all(*b.model, *b.caster, lift);
+        double want_distance = 0;
+        const int want_face = FullVote(all.SampleHits(f, d), samples, &want_distance);
+        full += all.rays_cast();
+        EXPECT_EQ(lazy_face, want_face) << "face " << f << " dir " << di;
+        EXPECT_EQ(lazy_distance, want_distance) << "face " << f << " dir " << di;
+        // Asked again after every ray is cast: the same answer.
+        lazy.SampleHits(f, d);
+        double again = 0;
+        EXPECT_EQ(lazy.ClosestFace(f, d, &again), want_face);
+        EXPECT_EQ(again, want_distance);
+      }
+    }
+    // The tray's faces mostly see one face per direction: most votes end early.
+    EXPECT_LT(cast, full) << (turned ? "turned" : "on the axes");
+  }
 }
 
 }  // namespace
