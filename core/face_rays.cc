@@ -145,6 +145,7 @@ const RayHit& FaceRays::SampleHit(int f, RayDir d, size_t s) const {
 
 bool FaceRays::Hits(int f, RayDir d) const {
   const std::vector<FaceSample>& s = model_.face(f).samples;
+  const size_t n = s.size();
   double total = 0;
   bool non_negative = true;
   for (const FaceSample& sample : s) {
@@ -153,13 +154,21 @@ bool FaceRays::Hits(int f, RayDir d) const {
   }
   if (!non_negative) return HitShare(f, d) > 0.5;
   if (!(total > 0)) return false;
-  // The same sums in the same order as ShareWhere; w only grows, so once w / total is
-  // above one half the full share is too.
+  // remaining_[i]: the weight of samples i.. (what they can still add to the share).
+  remaining_.resize(n + 1);
+  remaining_[n] = 0;
+  for (size_t i = n; i-- > 0;) remaining_[i] = remaining_[i + 1] + s[i].weight;
+  // The same sums in the same order as ShareWhere. w only grows, so once w / total is
+  // above one half the full share is too. It can grow by at most the weight still to
+  // come: below one half by more than rounding could make up, the answer is no.
+  constexpr double kUndecided = 1e-9;
   double w = 0;
-  for (size_t i = 0; i < s.size(); ++i) {
+  for (size_t i = 0; i < n; ++i) {
     if (SampleHit(f, d, i).hit()) {
       w += s[i].weight;
       if (w / total > 0.5) return true;
+    } else if ((w + remaining_[i + 1]) / total < 0.5 - kUndecided) {
+      return false;
     }
   }
   return false;

@@ -45,9 +45,10 @@ class FaceRays {
   // Weighted share of f's samples whose ray along d hits some face.
   double HitShare(int f, RayDir d) const;
   // Majority verdict: does "the line from f along d" intersect the model? The same
-  // answer as HitShare(f, d) > 0.5, but stops casting once the hits seen so far
-  // decide it (adding the remaining samples' non-negative weights cannot lower the
-  // share, rounding included).
+  // answer as HitShare(f, d) > 0.5, but stops casting once the samples seen so far
+  // decide it: a share above one half (the remaining samples' non-negative weights
+  // cannot lower it, rounding included), or one that all the remaining weight could
+  // not lift above one half (with a margin far above rounding).
   bool Hits(int f, RayDir d) const;
   // Weighted share of samples whose first hit satisfies pred(face).
   template <typename Pred>
@@ -93,7 +94,7 @@ class FaceRays {
   mutable std::vector<Ray> batch_;
   mutable std::vector<size_t> batch_samples_;
   mutable std::vector<RayHit> batch_hits_;
-  // Scratch of ClosestFace: the weight of the samples from i on, and the votes.
+  // Scratch of Hits and ClosestFace: the weight of the samples from i on; the votes.
   mutable std::vector<double> remaining_;
   mutable std::vector<std::pair<int, double>> votes_;
   // True once every sample of (face, direction) has been cast.

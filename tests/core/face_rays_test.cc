@@ -144,25 +144,25 @@ TEST(FaceRaysTest, MajorityVerdictAgreesWithTheShareAndStopsWhenDecided) {
   const Built b = TurnedTray();
   ASSERT_NE(b.caster, nullptr);
   const double lift = Params{}.grazing_ray_lift_rel * b.model->Diagonal();
-  int decided_early = 0, verdicts = 0;
+  int early_yes = 0, early_no = 0, verdicts = 0;
   for (int f = 0; f < b.model->FaceCount(); ++f) {
     const size_t n = b.model->face(f).samples.size();
     for (int di = 0; di < kRayDirCount; ++di) {
       const RayDir d = static_cast<RayDir>(di);
       const FaceRays verdict(*b.model, *b.caster, lift);
       const FaceRays share(*b.model, *b.caster, lift);
-      EXPECT_EQ(verdict.Hits(f, d), share.HitShare(f, d) > 0.5) << "face " << f << " dir " << di;
+      const bool hits = verdict.Hits(f, d);
+      EXPECT_EQ(hits, share.HitShare(f, d) > 0.5) << "face " << f << " dir " << di;
       EXPECT_LE(verdict.rays_cast(), n);
       ++verdicts;
-      if (verdict.rays_cast() < n) {
-        EXPECT_TRUE(verdict.Hits(f, d));  // only a hit majority can stop early
-        ++decided_early;
-      }
+      if (verdict.rays_cast() < n) ++(hits ? early_yes : early_no);
     }
   }
   EXPECT_GT(verdicts, 0);
-  // Against-the-normal rays from a tray's faces meet the opposite skin: decided early.
-  EXPECT_GT(decided_early, 0);
+  // Against the normal, a tray's faces meet the opposite skin; along it, most of the
+  // outside faces see nothing: both verdicts are reached before the last sample.
+  EXPECT_GT(early_yes, 0);
+  EXPECT_GT(early_no, 0);
 }
 
 // The closest face as a full weighted vote over every sample's hit (what ClosestFace
