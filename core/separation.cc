@@ -48,16 +48,38 @@ bool IsOuterSkinByVisibility(const StageContext& ctx, int f) {
   if (fi.box.Size().z < std::min(ctx.params.ridge_max_width_mm, 0.2 * part_height)) {
     return false;
   }
-  double open = 0, total = 0;
-  for (size_t s = 0; s < fi.samples.size(); ++s) {
+  // The samples that look sideways (not along ±Z, not facing down past the draft), and
+  // after each of them the weight of those still to come: once even all of it could
+  // not bring the open share to 0.7 (by more than rounding), the rest are not cast.
+  const size_t n = fi.samples.size();
+  std::vector<char> sideways(n, 0);
+  std::vector<double> sideways_after(n + 1, 0.0);
+  double total = 0;
+  bool non_negative = true;
+  for (size_t s = 0; s < n; ++s) {
     const FaceSample& fs = fi.samples[s];
     total += fs.weight;
-    if (fs.theta_deg > 90.0 + ctx.params.draft_angle_deg) continue;
+    non_negative = non_negative && fs.weight >= 0;
     const RayDir axis = ClosestAxis(fs.normal);
-    if (axis == RayDir::kPosZ || axis == RayDir::kNegZ) continue;
-    if (!ctx.rays.SampleHit(f, axis, s).hit()) open += fs.weight;
+    sideways[s] = fs.theta_deg <= 90.0 + ctx.params.draft_angle_deg &&
+                  axis != RayDir::kPosZ && axis != RayDir::kNegZ;
   }
-  if (total <= 0 || open / total < 0.7) return false;
+  for (size_t s = n; s-- > 0;) {
+    sideways_after[s] = sideways_after[s + 1] + (sideways[s] ? fi.samples[s].weight : 0.0);
+  }
+  if (total <= 0) return false;
+  constexpr double kUndecided = 1e-9;
+  double open = 0;
+  for (size_t s = 0; s < n; ++s) {
+    if (!sideways[s]) continue;
+    const FaceSample& fs = fi.samples[s];
+    if (!ctx.rays.SampleHit(f, ClosestAxis(fs.normal), s).hit()) {
+      open += fs.weight;
+    } else if (non_negative && (open + sideways_after[s + 1]) / total < 0.7 - kUndecided) {
+      return false;
+    }
+  }
+  if (open / total < 0.7) return false;
   double d = 0;
   const int behind = ctx.rays.ClosestFace(f, RayDir::kAntiNormal, &d);
   if (behind < 0 || behind == f || d > 0.1 * ctx.model.Diagonal()) return false;
