@@ -1,8 +1,9 @@
 #include "core/face_rays.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <map>
+#include <limits>
 
 namespace shellseg {
 
@@ -83,26 +84,34 @@ const RayHit* FaceRays::CachedTwin(int f, RayDir d, size_t i, const Ray& ray) co
     twin[twins++] = RayDir::kAntiNormal;
   }
   for (int k = 0; k < twins; ++k) {
-    const int t = static_cast<int>(twin[k]);
-    if (!cached_[f][t]) continue;
+    const std::vector<RayHit>& other_hits = cache_[f][static_cast<int>(twin[k])];
+    if (other_hits.empty() || other_hits[i].face == kNotCast) continue;
     const Ray other = SampleRay(f, twin[k], i);
     // The same origin, direction and face give the same Embree query, so its answer.
     if (SameBits(other.origin, ray.origin) && SameBits(other.direction, ray.direction)) {
-      return &cache_[f][t][i];
+      return &other_hits[i];
     }
   }
   return nullptr;
 }
 
+std::vector<RayHit>& FaceRays::Slots(int f, RayDir d) const {
+  std::vector<RayHit>& slots = cache_[f][static_cast<int>(d)];
+  if (slots.empty()) {
+    slots.assign(model_.face(f).samples.size(),
+                 RayHit{kNotCast, std::numeric_limits<double>::infinity()});
+  }
+  return slots;
+}
+
 const std::vector<RayHit>& FaceRays::SampleHits(int f, RayDir d) const {
   const int di = static_cast<int>(d);
-  std::vector<RayHit>& out = cache_[f][di];
-  if (cached_[f][di]) return out;
-  const size_t n = model_.face(f).samples.size();
-  out.assign(n, RayHit{});
+  if (cached_[f][di]) return cache_[f][di];
+  std::vector<RayHit>& out = Slots(f, d);
   batch_.clear();
   batch_samples_.clear();
-  for (size_t i = 0; i < n; ++i) {
+  for (size_t i = 0; i < out.size(); ++i) {
+    if (out[i].face != kNotCast) continue;
     const Ray ray = SampleRay(f, d, i);
     if (const RayHit* twin = CachedTwin(f, d, i, ray)) {
       out[i] = *twin;
@@ -119,29 +128,124 @@ const std::vector<RayHit>& FaceRays::SampleHits(int f, RayDir d) const {
   return out;
 }
 
+const RayHit& FaceRays::SampleHit(int f, RayDir d, size_t s) const {
+  const int di = static_cast<int>(d);
+  if (cached_[f][di]) return cache_[f][di][s];
+  RayHit& hit = Slots(f, d)[s];
+  if (hit.face != kNotCast) return hit;
+  const Ray ray = SampleRay(f, d, s);
+  if (const RayHit* twin = CachedTwin(f, d, s, ray)) {
+    hit = *twin;
+  } else {
+    hit = rays_.FirstHit(ray);
+    ++rays_cast_;
+  }
+  return hit;
+}
+
+bool FaceRays::Hits(int f, RayDir d) const {
+  const std::vector<FaceSample>& s = model_.face(f).samples;
+  const size_t n = s.size();
+  double total = 0;
+  bool non_negative = true;
+  for (const FaceSample& sample : s) {
+    total += sample.weight;
+    non_negative = non_negative && sample.weight >= 0;
+  }
+  if (!non_negative) return HitShare(f, d) > 0.5;
+  if (!(total > 0)) return false;
+  // remaining_[i]: the weight of samples i.. (what they can still add to the share).
+  remaining_.resize(n + 1);
+  remaining_[n] = 0;
+  for (size_t i = n; i-- > 0;) remaining_[i] = remaining_[i + 1] + s[i].weight;
+  // The same sums in the same order as ShareWhere. w only grows, so once w / total is
+  // above one half the full share is too. It can grow by at most the weight still to
+  // come: below one half by more than rounding could make up, the answer is no.
+  constexpr double kUndecided = 1e-9;
+  double w = 0;
+  for (size_t i = 0; i < n; ++i) {
+    if (SampleHit(f, d, i).hit()) {
+      w += s[i].weight;
+      if (w / total > 0.5) return true;
+    } else if ((w + remaining_[i + 1]) / total < 0.5 - kUndecided) {
+      return false;
+    }
+  }
+  return false;
+}
+
 double FaceRays::HitShare(int f, RayDir d) const {
   return ShareWhere(f, d, [](int) { return true; });
 }
 
 int FaceRays::ClosestFace(int f, RayDir d, double* distance) const {
-  const std::vector<RayHit>& hits = SampleHits(f, d);
   const std::vector<FaceSample>& s = model_.face(f).samples;
-  std::map<int, double> votes;  // face (-1 = escapes) -> weight
-  for (size_t i = 0; i < hits.size(); ++i) votes[hits[i].face] += s[i].weight;
+  const size_t n = s.size();
+  // remaining_[i]: the weight of samples i.. (a bound on what they can still add to
+  // any face's vote). Negative or NaN weights give no bound: every sample is cast.
+  remaining_.resize(n + 1);
+  remaining_[n] = 0;
+  bool bounded = true;
+  for (size_t i = n; i-- > 0;) {
+    remaining_[i] = remaining_[i + 1] + s[i].weight;
+    bounded = bounded && s[i].weight >= 0;
+  }
+  // A leader ahead of every other face by more than the samples still to come (and
+  // the ties' 1e-12 below, with room for rounding) wins the full vote whatever they
+  // hit: its sum only grows, the others' cannot pass it.
+  const double decided_margin = 1e-9 * remaining_[0] + 1e-11;
+  votes_.clear();  // (face, weight) in order of first hit; face -1 = escapes
   int best = -1;
-  double best_w = -1;
-  // Ties go to the primary sample's answer (samples[0]).
-  const int primary = hits.empty() ? -1 : hits[0].face;
-  for (const auto& [face, w] : votes) {
-    if (w > best_w + 1e-12 || (std::abs(w - best_w) <= 1e-12 && face == primary)) {
-      best = face;
-      best_w = w;
+  bool decided = false;
+  size_t cast = 0;
+  while (cast < n) {
+    const RayHit& h = SampleHit(f, d, cast);
+    const double w = s[cast].weight;
+    ++cast;
+    auto it = std::find_if(votes_.begin(), votes_.end(),
+                           [&](const std::pair<int, double>& v) { return v.first == h.face; });
+    if (it == votes_.end()) {
+      votes_.push_back({h.face, w});
+    } else {
+      it->second += w;  // the same sums in the same order as a full vote
+    }
+    if (!bounded) continue;
+    int leader = -1;
+    double first = -1, second = 0;
+    for (const auto& [face, vote] : votes_) {
+      if (vote > first) {
+        second = std::max(second, first);
+        first = vote;
+        leader = face;
+      } else {
+        second = std::max(second, vote);
+      }
+    }
+    if (first > second + remaining_[cast] + decided_margin) {
+      best = leader;
+      decided = true;
+      break;
+    }
+  }
+  if (!decided) {
+    // Every sample cast: the weighted vote, faces in ascending order; ties go to the
+    // primary sample's answer (samples[0]).
+    std::sort(votes_.begin(), votes_.end());
+    double best_w = -1;
+    const int primary = n == 0 ? -1 : SampleHit(f, d, 0).face;
+    for (const auto& [face, w] : votes_) {
+      if (w > best_w + 1e-12 || (std::abs(w - best_w) <= 1e-12 && face == primary)) {
+        best = face;
+        best_w = w;
+      }
     }
   }
   if (distance) {
+    // The first sample that hit it: among those cast, as the winner has hit some.
     *distance = std::numeric_limits<double>::infinity();
-    for (const RayHit& h : hits) {
-      if (h.face == best && best >= 0) {
+    for (size_t i = 0; i < cast && best >= 0; ++i) {
+      const RayHit& h = SampleHit(f, d, i);
+      if (h.face == best) {
         *distance = h.distance;
         break;
       }
