@@ -8,7 +8,6 @@
 
 #include <BRepAlgoAPI_Fuse.hxx>
 #include <BRepPrimAPI_MakeCone.hxx>
-#include <ShapeUpgrade_UnifySameDomain.hxx>
 
 #include "gtest/gtest.h"
 #include "tests/recognition/stage_fixture.h"
@@ -253,9 +252,7 @@ TEST(InnerFacesOnBoxShell, LowRibTopIsNoFloor) {
       BRepAlgoAPI_Fuse(stage_test::BoxShell(dims),
                        BRepPrimAPI_MakeBox(gp_Pnt(-20, -1, t), gp_Pnt(20, 1, t + 0.5 * t)).Shape())
           .Shape();
-  ShapeUpgrade_UnifySameDomain unify(part);
-  unify.Build();
-  auto staged = stage_test::RunStages(unify.Shape());
+  auto staged = stage_test::RunStages(stage_test::Unified(part));
   ASSERT_TRUE(staged.ok()) << staged.status();
   const StagedPart& s = **staged;
   const std::vector<FaceType> top = FloorTypesAt(s, 1.5 * t);
@@ -278,9 +275,7 @@ TEST(InnerFacesOnBoxShell, DeepStepDownStillMakesALedge) {
                                                            gp_Pnt(0, hy - t, 10))
                                            .Shape())
                           .Shape();
-  ShapeUpgrade_UnifySameDomain unify(part);
-  unify.Build();
-  auto staged = stage_test::RunStages(unify.Shape());
+  auto staged = stage_test::RunStages(stage_test::Unified(part));
   ASSERT_TRUE(staged.ok()) << staged.status();
   const StagedPart& s = **staged;
   const std::vector<FaceType> ledge = FloorTypesAt(s, 10);
@@ -309,9 +304,7 @@ TEST(InnerFacesOnBoxShell, FloorRunningOutToAChamferedPlateEdgeIsInnerBottom) {
   // (4.3.4 (l)); it has to pass 4.3.2 itself.
   part = BRepAlgoAPI_Fuse(part, BRepPrimAPI_MakeBox(gp_Pnt(-20, -1, t), gp_Pnt(20, 1, t + 6)).Shape())
              .Shape();
-  ShapeUpgrade_UnifySameDomain unify(part);
-  unify.Build();
-  part = unify.Shape();
+  part = stage_test::Unified(part);
   // The floor's free edge along x = hx.
   const TopoDS_Shape chamfered = stage_test::ChamferEdges(
       part, 0.6, [&](double x0, double, double z0, double x1, double, double z1) {

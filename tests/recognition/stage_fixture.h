@@ -23,6 +23,7 @@
 #include <BRepPrimAPI_MakeBox.hxx>
 #include <BRepPrimAPI_MakeCylinder.hxx>
 #include <Bnd_Box.hxx>
+#include <ShapeUpgrade_UnifySameDomain.hxx>
 #include <Standard_Failure.hxx>
 #include <TopExp_Explorer.hxx>
 #include <TopoDS.hxx>
@@ -257,6 +258,14 @@ inline TopoDS_Shape BoxShellCavity(const BoxShellDims& d) {
   return BRepPrimAPI_MakeBox(gp_Pnt(-hx + t, -hy + t, t), gp_Pnt(hx - t, hy - t, d.height + 1))
       .Shape();
 }
+// `shape` with coplanar faces and collinear edges merged (a Boolean leaves the pieces
+// of one floor apart; a modelled part has one face there).
+inline TopoDS_Shape Unified(const TopoDS_Shape& shape) {
+  ShapeUpgrade_UnifySameDomain unify(shape);
+  unify.Build();
+  return unify.Shape();
+}
+
 inline TopoDS_Shape BoxShell(const BoxShellDims& d) {
   return BRepAlgoAPI_Cut(BoxShellOuter(d), BoxShellCavity(d)).Shape();
 }

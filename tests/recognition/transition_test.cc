@@ -236,9 +236,8 @@ TEST(TransitionOnBoxShell, RaisedInnerHalfOfTheRimIsAStep) {
                           .Shape())
           .Shape();
   // One face per plane: the ring's inner faces continue the inner walls.
-  ShapeUpgrade_UnifySameDomain unify(BRepAlgoAPI_Fuse(stage_test::BoxShell(dims), ring).Shape());
-  unify.Build();
-  auto staged = stage_test::RunStages(unify.Shape());
+  auto staged = stage_test::RunStages(
+      stage_test::Unified(BRepAlgoAPI_Fuse(stage_test::BoxShell(dims), ring).Shape()));
   ASSERT_TRUE(staged.ok()) << staged.status();
   const StagedPart& s = **staged;
   EXPECT_EQ(s.PartTransition(), TransitionType::kStep)
