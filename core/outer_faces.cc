@@ -757,13 +757,48 @@ void ProtrusionsConcaveWall(OuterState& s) {
   }
 }
 
+// Outer shell faces on one surface with a piece whose ray along -n_f meets the inner
+// skin one wall behind. A modeller's split lines cut a wall into strips (the band of a
+// side wall along a thick bottom, an end wall around a slot); a strip seen edge-on
+// along the bottom slab meets only outer faces behind it, yet the surface is the wall
+// (paper 4.3: "a smooth face is often partitioned into many pieces"), no protrusion.
+std::vector<bool> ShellWallSurfaces(const OuterState& s) {
+  const StageContext& ctx = s.ctx;
+  const int n = ctx.FaceCount();
+  std::vector<bool> shell(n, false);
+  std::vector<bool> seen(n, false);
+  for (int f = 0; f < n; ++f) {
+    if (seen[f] || !IsShellOuterType(s, f) || ctx.same_surface[f].empty()) continue;
+    // The pieces of f's surface joined to it by edges.
+    std::vector<int> piece{f}, stack{f};
+    seen[f] = true;
+    while (!stack.empty()) {
+      const int p = stack.back();
+      stack.pop_back();
+      for (int g : ctx.same_surface[p]) {
+        if (seen[g] || !IsShellOuterType(s, g) || ctx.model.EdgesBetween(p, g).empty()) continue;
+        seen[g] = true;
+        piece.push_back(g);
+        stack.push_back(g);
+      }
+    }
+    bool wall = false;
+    for (int p : piece) wall = wall || s.IsInnerFace(ctx.rays.ClosestFace(p, RayDir::kAntiNormal));
+    if (!wall) continue;
+    for (int p : piece) shell[p] = true;
+  }
+  return shell;
+}
+
 // 4.4.5.2 Step 9-2 (non-concave wall type).
 void ProtrusionsNonConcaveWall(OuterState& s, const std::set<int>& max_gb) {
   const StageContext& ctx = s.ctx;
+  const std::vector<bool> shell_surface = ShellWallSurfaces(s);
   std::set<int> g1, g2;
   for (int f = 0; f < ctx.FaceCount(); ++f) {
     const bool outer_hole = s.Outer(f) && ctx.holes.IsHoleFace(f);
     if (!IsShellOuterType(s, f) && !outer_hole) continue;
+    if (shell_surface[f]) continue;
     const int fc = ctx.rays.ClosestFace(f, RayDir::kAntiNormal);
     if (outer_hole) {
       if (fc >= 0 && s.Outer(fc) && !s.SkirtPair(f, fc)) g2.insert(f);  // (d)

@@ -154,6 +154,8 @@ std::vector<Candidate> ClassifyCandidates(const StageContext& ctx, std::vector<b
     // Each sample decides with its own normal (a long curved face may cross regions,
     // Fig. 18a); the face takes the weighted majority.
     double wall = 0, marked_vote = 0, total = 0;
+    // Drafted, not vertical: half a degree is no rounding error of a vertical face.
+    const bool leans_down = ctx.Theta(f) >= 90.5 && ctx.Theta(f) <= 90.0 + p.draft_angle_deg;
     const std::vector<FaceSample>& samples = ctx.face(f).samples;
     for (size_t s = 0; s < samples.size(); ++s) {
       const FaceSample& fs = samples[s];
@@ -165,7 +167,13 @@ std::vector<Candidate> ClassifyCandidates(const StageContext& ctx, std::vector<b
         if (!touches_outer) continue;  // (1) candidate inner
         const RayDir axis = ClosestAxis(fs.normal);
         const bool c2 = ctx.rays.SampleHit(f, axis, s).hit();
-        if (axis != RayDir::kPosZ && !c2) {
+        // A face that leans down within the draft allowance (90° < θ_f <= 90° + ε) and
+        // sees nothing below it is on the outer skin even where C2 meets a face across
+        // a gap (the walls of a notch cut into the outline, drafted at most ε, see each
+        // other): Region II's -Z ray of C5 settles it, as for a draft above ε.
+        const bool open_below = leans_down && fs.theta_deg > 90.0 &&
+                                !ctx.rays.SampleHit(f, RayDir::kNegZ, s).hit();
+        if (axis != RayDir::kPosZ && (!c2 || open_below)) {
           wall += fs.weight;  // (2)
         } else {
           marked_vote += fs.weight;  // (3) inner, marked

@@ -48,6 +48,30 @@ TEST_P(CorpusTest, RecognizesEverySolid) {
   }
 }
 
+// FreeCAD's 9 V battery cover: a plain box outside (side walls cut by split lines into
+// coplanar strips along its thick bottom, a finger-grip ramp sunk into the bottom), the
+// slide rails on the rim. Nothing stands out of its outer skin: no outer protrusion, and
+// the strips are outer walls (tests/recognition/outer_faces_test.cc builds the case).
+TEST(CorpusBatteryCover, OuterSkinHasNoProtrusion) {
+  const std::string path =
+      std::string(SHELLSEG_SOURCE_DIR) + "/../shared/corpus/real/battery-9v-cover-freecad.step";
+  std::ifstream in(path, std::ios::binary);
+  ASSERT_TRUE(in.good()) << path;
+  std::stringstream ss;
+  ss << in.rdbuf();
+  auto loaded = LoadStep(ss.str());
+  ASSERT_TRUE(loaded.ok()) << loaded.status();
+  ASSERT_EQ(loaded->parts.size(), 1u);
+  auto r = Recognize(loaded->parts[0], Params{});
+  ASSERT_TRUE(r.ok()) << r.status();
+  const std::vector<int> counts = r->CountsByType();
+  EXPECT_EQ(counts[static_cast<int>(FaceType::kOuterProtrusion)], 0);
+  // Four sides, each in at least two pieces (the strip along the bottom, the wall).
+  EXPECT_GE(counts[static_cast<int>(FaceType::kOuterWall)], 8);
+  EXPECT_GE(counts[static_cast<int>(FaceType::kOuterBottom)], 1);
+  for (const ProtrusionGroup& g : r->protrusion_groups) EXPECT_NE(g.side, Side::kOuter);
+}
+
 INSTANTIATE_TEST_SUITE_P(RealParts, CorpusTest, ::testing::ValuesIn(CorpusFiles()),
                          [](const auto& info) {
                            std::string n = info.param;

@@ -6,6 +6,11 @@
 #include <string>
 #include <vector>
 
+#include <BRepBuilderAPI_MakePolygon.hxx>
+#include <BRepBuilderAPI_MakeFace.hxx>
+#include <BRepPrimAPI_MakePrism.hxx>
+#include <gp_Vec.hxx>
+
 #include "gtest/gtest.h"
 #include "tests/recognition/stage_fixture.h"
 
@@ -277,6 +282,62 @@ TEST(OuterFacesOnBoxShell, PocketInTheBottomIsConcave) {
     }
   }
   EXPECT_EQ(floors, 1);
+}
+
+// The corpus' 9 V battery cover: a box shell whose bottom is twice the walls' thickness,
+// modelled as a base slab and the walls on it, so every outer wall is two coplanar
+// pieces split at the inner bottom's height, and a finger-grip ramp sunk into the
+// bottom. The lower pieces, seen edge-on, look along the slab and meet only outer
+// faces behind them (the ramp's walls, the opposite strip), as a rib's sides see each
+// other (4.4.5.2 (B)); the upper pieces of the same planes meet the inner walls: one
+// wall surface each, the shell, and nothing on the part is a protrusion.
+TEST(OuterFacesOnBoxShell, WallsSplitAlongAThickBottomAreNoProtrusion) {
+  const stage_test::BoxShellDims dims;
+  const double hx = dims.length / 2, hy = dims.width / 2, t = dims.thickness;
+  const double slab_top = t;  // the inner bottom
+  const TopoDS_Shape slab =
+      BRepPrimAPI_MakeBox(gp_Pnt(-hx, -hy, -t), gp_Pnt(hx, hy, slab_top)).Shape();
+  const TopoDS_Shape upper =
+      BRepPrimAPI_MakeBox(gp_Pnt(-hx, -hy, slab_top), gp_Pnt(hx, hy, dims.height)).Shape();
+  // Fused without unifying: the side faces stay split at the slab's top, as written.
+  const TopoDS_Shape outer = BRepAlgoAPI_Fuse(slab, upper).Shape();
+  // The ramp: a wedge along X, its floor rising from the bottom plane to half the slab
+  // and a steep end wall.
+  const double y0 = 0.2 * hy, y1 = 0.6 * hy;
+  BRepBuilderAPI_MakePolygon profile(gp_Pnt(-0.4 * hx, y0, -2 * t), gp_Pnt(-0.4 * hx, y1, -2 * t),
+                                     gp_Pnt(-0.4 * hx, y1, 0), /*Close=*/true);
+  const TopoDS_Shape ramp =
+      BRepPrimAPI_MakePrism(BRepBuilderAPI_MakeFace(profile.Wire()).Face(), gp_Vec(0.8 * hx, 0, 0))
+          .Shape();
+  const TopoDS_Shape part =
+      BRepAlgoAPI_Cut(BRepAlgoAPI_Cut(outer, stage_test::BoxShellCavity(dims)).Shape(), ramp)
+          .Shape();
+  auto staged = stage_test::RunStages(part);
+  ASSERT_TRUE(staged.ok()) << staged.status();
+  const StagedPart& s = **staged;
+  int lower_pieces = 0, upper_pieces = 0, bottoms = 0;
+  for (int f = 0; f < s.FaceCount(); ++f) {
+    if (s.outer.type[f].has_value()) {
+      EXPECT_NE(*s.outer.type[f], FaceType::kOuterProtrusion) << "face " << f;
+    }
+    const FaceInfo& fi = s.model->face(f);
+    const Vec3& n = fi.primary.normal;
+    if (n.z < -0.99 && std::abs(fi.centroid.z + t) < 1e-6) {
+      ++bottoms;
+      ASSERT_TRUE(s.outer.type[f].has_value()) << "bottom " << f;
+      EXPECT_EQ(*s.outer.type[f], FaceType::kOuterBottom) << "bottom " << f;
+    }
+    if (std::abs(n.z) > 1e-6) continue;
+    const double at = std::abs(n.x) > 0.5 ? std::abs(fi.centroid.x) : std::abs(fi.centroid.y);
+    const double half = std::abs(n.x) > 0.5 ? hx : hy;
+    if (std::abs(at - half) > 1e-6) continue;  // not on the outer skin
+    ASSERT_TRUE(s.outer.type[f].has_value()) << "wall piece " << f;
+    EXPECT_EQ(*s.outer.type[f], FaceType::kOuterWall) << "wall piece " << f;
+    (fi.box.max.z <= slab_top + 1e-6 ? lower_pieces : upper_pieces) += 1;
+  }
+  EXPECT_EQ(lower_pieces, 4);
+  EXPECT_EQ(upper_pieces, 4);
+  EXPECT_EQ(bottoms, 1);
 }
 
 }  // namespace

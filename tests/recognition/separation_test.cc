@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "gtest/gtest.h"
+#include "tests/gen/families_outlines.h"
 #include "tests/recognition/stage_fixture.h"
 
 namespace shellseg {
@@ -99,6 +100,28 @@ INSTANTIATE_TEST_SUITE_P(
                       SeparationCase{{"rim_step", 0, 1}}, SeparationCase{{"rim_details", 1, 7}},
                       SeparationCase{{"concave_bottom", 0, 7}}, SeparationCase{{"curved", 1, 1}}),
     [](const ::testing::TestParamInfo<SeparationCase>& info) { return SpecName(info.param.part); });
+
+// U (C) footprints drafted at most ε: the notch between the arms is cut through the
+// whole height, and its walls, leaning down within the draft allowance (Region I),
+// see each other across it (C2 true, 4.1.1 (3)). They see nothing below them: the
+// outer skin, on the outer side, with the parting line along the rim all round.
+TEST(SeparationOnUOutline, NotchWallsDraftedWithinEpsilonAreOuter) {
+  const Params defaults;
+  int parts = 0;
+  for (uint32_t seed = 1; seed <= 60 && parts < 3; ++seed) {
+    const gen::OutlinesPlan plan = gen::PlanOutlines(/*variant=*/1, seed);
+    ASSERT_EQ(plan.kind, gen::OutlineKind::kU);
+    if (plan.draft_deg > defaults.draft_angle_deg) continue;
+    ++parts;
+    auto staged = stage_test::RunGenerated("outlines", 1, seed);
+    ASSERT_TRUE(staged.ok()) << staged.status();
+    const StagedPart& s = **staged;
+    ExpectSidesMatchLabels(s);
+    EXPECT_TRUE(s.sep.parting_line_closed) << s.labeled.name;
+    ExpectPartingLineJoinsInnerAndOuter(s);
+  }
+  EXPECT_EQ(parts, 3) << "fewer U outlines drafted within ε than expected in 60 seeds";
+}
 
 // The hand-built box shell: every face's side known from where it lies; the parting
 // line is the rim's outer edge loop, 4 edges, closed.
