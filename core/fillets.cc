@@ -16,6 +16,8 @@
 #include <BRepTools.hxx>
 #include <BRep_Tool.hxx>
 #include <Geom2d_Curve.hxx>
+#include <Geom_Surface.hxx>
+#include <TopLoc_Location.hxx>
 #include <Standard_Failure.hxx>
 #include <TopoDS.hxx>
 #include <gp_Pnt2d.hxx>
@@ -212,6 +214,20 @@ EdgeOnBlend ClassifyEdge(const TopoDS_Edge& edge, const TopoDS_Face& face,
   return out;
 }
 
+// BRepAdaptor_Surface(face, true): the face's surface loaded with its UV bounds, those
+// the model kept where it has them (the same BRepTools::UVBounds).
+std::unique_ptr<BRepAdaptor_Surface> RestrictedSurface(const Model& model, int f) {
+  const FaceInfo& fi = model.face(f);
+  const TopoDS_Face& face = model.occ_face(f);
+  if (!fi.has_uv_bounds) return std::make_unique<BRepAdaptor_Surface>(face, /*R=*/true);
+  auto surface = std::make_unique<BRepAdaptor_Surface>(face, /*R=*/false);
+  TopLoc_Location location;
+  const Handle(Geom_Surface)& geometry = BRep_Tool::Surface(face, location);
+  if (geometry.IsNull()) return surface;
+  surface->ChangeSurface().Load(geometry, fi.u_min, fi.u_max, fi.v_min, fi.v_max);
+  return surface;
+}
+
 void SortUnique(std::vector<int>* v) {
   std::sort(v->begin(), v->end());
   v->erase(std::unique(v->begin(), v->end()), v->end());
@@ -263,13 +279,12 @@ FilletSet RecognizeFillets(const Model& model, const Params& params) {
   result.fillet_of_face.assign(face_slots, -1);
 
   // One restricted surface adaptor per curved face, made when first needed and shared
-  // by the probe (1) and the edge classification (2): building one walks every pcurve
-  // of the face for its UV bounds, which was half of this stage.
+  // by the probe (1) and the edge classification (2). Its UV bounds come from the model
+  // (the exact part box computed them): BRepAdaptor_Surface(face, true) would walk every
+  // pcurve of the face for them again, which was nearly all of this stage.
   std::vector<std::unique_ptr<BRepAdaptor_Surface>> adaptors(face_slots);
   auto surface_of = [&](int f) -> const BRepAdaptor_Surface& {
-    if (!adaptors[f]) {
-      adaptors[f] = std::make_unique<BRepAdaptor_Surface>(model.occ_face(f), /*R=*/true);
-    }
+    if (!adaptors[f]) adaptors[f] = RestrictedSurface(model, f);
     return *adaptors[f];
   };
 

@@ -21,6 +21,10 @@
 #include <BRep_TEdge.hxx>
 #include <BRep_Tool.hxx>
 #include <Bnd_Box.hxx>
+#include <BndLib_Add3dCurve.hxx>
+#include <BndLib_AddSurface.hxx>
+#include <Poly_Polygon3D.hxx>
+#include <TColgp_Array1OfPnt.hxx>
 #include <ElSLib.hxx>
 #include <GeomAdaptor_Curve.hxx>
 #include <Geom_Curve.hxx>
@@ -399,8 +403,9 @@ class ModelBuilder {
     for (int i = 1; i <= edge_map_.Extent(); ++i) {
       model_->occ_edges_.push_back(TopoDS::Edge(edge_map_(i)));
     }
+    model_->faces_.resize(face_map_.Extent());
     Bnd_Box bb;
-    BRepBndLib::Add(model_->shape_, bb, /*useTriangulation=*/false);
+    AddExactBox(&bb);
     if (bb.IsVoid()) return absl::InvalidArgumentError("solid has an empty bounding box");
     double x0, y0, z0, x1, y1, z1;
     bb.Get(x0, y0, z0, x1, y1, z1);
@@ -454,6 +459,71 @@ class ModelBuilder {
     for (TopoDS_Iterator it(shape); it.More(); it.Next()) MapSubShapes(it.Value());
   }
 
+  // BRepBndLib::Add(shape, box, /*useTriangulation=*/false), the same OCCT calls on the
+  // same faces, edges and vertices (a box only grows, so visiting a face shared by two
+  // shells once gives the same box), keeping each curved face's UV bounds: the
+  // restricted adaptor it builds bounds every pcurve of the face, which fillet
+  // recognition needed again.
+  void AddExactBox(Bnd_Box* box) {
+    BRepAdaptor_Surface surface;
+    BRepAdaptor_Curve curve;
+    for (int fi = 0; fi < static_cast<int>(model_->occ_faces_.size()); ++fi) {
+      const TopoDS_Face& face = model_->occ_faces_[fi];
+      TopLoc_Location triangulation_location, surface_location;
+      const Handle(Poly_Triangulation)& triangulation =
+          BRep_Tool::Triangulation(face, triangulation_location);
+      const Handle(Geom_Surface)& geometry = BRep_Tool::Surface(face, surface_location);
+      if (geometry.IsNull()) {
+        if (!triangulation.IsNull() && triangulation->MinMax(*box, triangulation_location)) {
+          box->Enlarge(triangulation->Deflection() + BRep_Tool::Tolerance(face));
+        }
+        continue;
+      }
+      surface.Initialize(face, /*Restriction=*/false);
+      TopExp_Explorer edges(face, TopAbs_EDGE);
+      if (surface.GetType() != GeomAbs_Plane || !edges.More()) {
+        surface.Initialize(face);
+        FaceInfo& info = model_->faces_[fi];
+        info.has_uv_bounds = true;
+        info.u_min = surface.FirstUParameter();
+        info.u_max = surface.LastUParameter();
+        info.v_min = surface.FirstVParameter();
+        info.v_max = surface.LastVParameter();
+        BndLib_AddSurface::Add(surface, BRep_Tool::Tolerance(face), *box);
+        continue;
+      }
+      // A plane is bounded by its edges' 3D curves.
+      for (; edges.More(); edges.Next()) {
+        const TopoDS_Edge& edge = TopoDS::Edge(edges.Current());
+        if (!BRep_Tool::IsGeometric(edge)) continue;
+        curve.Initialize(edge);
+        BndLib_Add3dCurve::Add(curve, BRep_Tool::Tolerance(edge), *box);
+      }
+      box->Enlarge(BRep_Tool::Tolerance(face));
+    }
+    // Edges outside faces and vertices outside edges (none in a solid read from STEP).
+    for (TopExp_Explorer ex(model_->shape_, TopAbs_EDGE, TopAbs_FACE); ex.More(); ex.Next()) {
+      const TopoDS_Edge& edge = TopoDS::Edge(ex.Current());
+      TopLoc_Location location;
+      const Handle(Poly_Polygon3D) polygon = BRep_Tool::Polygon3D(edge, location);
+      if (!polygon.IsNull() && polygon->NbNodes() > 0) {
+        const TColgp_Array1OfPnt& nodes = polygon->Nodes();
+        for (int i = nodes.Lower(); i <= nodes.Upper(); ++i) {
+          box->Add(location.IsIdentity() ? nodes(i) : nodes(i).Transformed(location.Transformation()));
+        }
+        box->Enlarge(polygon->Deflection() + BRep_Tool::Tolerance(edge));
+      } else if (BRep_Tool::IsGeometric(edge)) {
+        curve.Initialize(edge);
+        BndLib_Add3dCurve::Add(curve, BRep_Tool::Tolerance(edge), *box);
+      }
+    }
+    for (TopExp_Explorer ex(model_->shape_, TopAbs_VERTEX, TopAbs_EDGE); ex.More(); ex.Next()) {
+      const TopoDS_Vertex& vertex = TopoDS::Vertex(ex.Current());
+      box->Add(BRep_Tool::Pnt(vertex));
+      box->Enlarge(BRep_Tool::Tolerance(vertex));
+    }
+  }
+
   void BuildVertices() {
     const int nv = vertex_map_.Extent();
     model_->vertex_faces_.assign(nv, {});
@@ -465,7 +535,6 @@ class ModelBuilder {
 
   void BuildFaceTopology() {
     const int nf = face_map_.Extent();
-    model_->faces_.resize(nf);
     edge_orientation_.resize(nf);
     adaptors_.resize(nf);
     for (int fi = 0; fi < nf; ++fi) {

@@ -60,6 +60,12 @@ struct FaceInfo {
   double radius = 0, major_radius = 0;
   // Extreme principal curvature magnitudes at `primary` (1/mm).
   double min_curvature = 0, max_curvature = 0;
+  // The face's parameter bounds, BRepTools::UVBounds (what BRepAdaptor_Surface(face,
+  // true) restricts the surface to), kept from the exact part box, which computes them
+  // for every face that is not a plane with edges; they do not change when the model is
+  // turned (the pcurves do not move). has_uv_bounds is false where none were computed.
+  bool has_uv_bounds = false;
+  double u_min = 0, u_max = 0, v_min = 0, v_max = 0;
 };
 
 struct EdgeInfo {

@@ -367,5 +367,80 @@ TEST(ModelTest, OuterWireMatchesOcctOnTheCorpus) {
   EXPECT_GT(from_edges, checked / 2);
 }
 
+// The part box is BRepBndLib::Add's, bit for bit, and the UV bounds kept per face are
+// BRepTools::UVBounds (fillet recognition restricts its surfaces to them), on every
+// solid of the real corpus and on a part that is turned after building.
+void ExpectOcctBoxAndUVBounds(const Model& model, const TopoDS_Shape& shape,
+                              const std::string& name) {
+  Bnd_Box occt;
+  BRepBndLib::Add(shape, occt, /*useTriangulation=*/false);
+  double x0, y0, z0, x1, y1, z1;
+  occt.Get(x0, y0, z0, x1, y1, z1);
+  EXPECT_EQ(model.box().min.x, x0) << name;
+  EXPECT_EQ(model.box().min.y, y0) << name;
+  EXPECT_EQ(model.box().min.z, z0) << name;
+  EXPECT_EQ(model.box().max.x, x1) << name;
+  EXPECT_EQ(model.box().max.y, y1) << name;
+  EXPECT_EQ(model.box().max.z, z1) << name;
+  for (int f = 0; f < model.FaceCount(); ++f) {
+    const FaceInfo& fi = model.face(f);
+    if (fi.surface != SurfaceKind::kPlane) {
+      EXPECT_TRUE(fi.has_uv_bounds) << name << " face " << f;
+    }
+    if (!fi.has_uv_bounds) continue;
+    double u0, u1, v0, v1;
+    BRepTools::UVBounds(model.occ_face(f), u0, u1, v0, v1);
+    EXPECT_EQ(fi.u_min, u0) << name << " face " << f;
+    EXPECT_EQ(fi.u_max, u1) << name << " face " << f;
+    EXPECT_EQ(fi.v_min, v0) << name << " face " << f;
+    EXPECT_EQ(fi.v_max, v1) << name << " face " << f;
+  }
+}
+
+TEST(ModelTest, ExactBoxAndUVBoundsMatchOcctOnTheCorpus) {
+  const std::vector<std::filesystem::path> files = corpus::CorpusFiles();
+  ASSERT_FALSE(files.empty()) << "no corpus at " << corpus::CorpusDir();
+  int curved = 0;
+  for (const auto& file : files) {
+    auto loaded = LoadStep(corpus::ReadBytes(file));
+    ASSERT_TRUE(loaded.ok()) << file << ": " << loaded.status();
+    for (const Part& part : loaded->parts) {
+      const std::unique_ptr<Model> model = BuildOrDie(part.shape);
+      ASSERT_NE(model, nullptr) << file;
+      ExpectOcctBoxAndUVBounds(*model, part.shape, file.filename().string());
+      for (const FaceInfo& fi : model->faces()) curved += fi.has_uv_bounds ? 1 : 0;
+    }
+  }
+  EXPECT_GT(curved, 1000);
+}
+
+TEST(ModelTest, UVBoundsSurviveTurningTheModel) {
+  TopoDS_Shape box = BRepPrimAPI_MakeBox(40, 30, 20).Shape();
+  BRepFilletAPI_MakeFillet fillet(box);
+  for (TopExp_Explorer ex(box, TopAbs_EDGE); ex.More(); ex.Next()) {
+    fillet.Add(3.0, TopoDS::Edge(ex.Current()));
+  }
+  const TopoDS_Shape rounded = fillet.Shape();
+  const std::unique_ptr<Model> model = BuildOrDie(rounded);
+  ASSERT_NE(model, nullptr);
+  ExpectOcctBoxAndUVBounds(*model, rounded, "rounded box");
+  gp_Trsf turn;
+  turn.SetRotation(gp_Ax1(gp_Pnt(0, 0, 0), gp_Dir(1, 1, 0)), 0.7);
+  const std::unique_ptr<Model> turned = model->Rotated(turn);
+  int checked = 0;
+  for (int f = 0; f < turned->FaceCount(); ++f) {
+    const FaceInfo& fi = turned->face(f);
+    if (!fi.has_uv_bounds) continue;
+    double u0, u1, v0, v1;
+    BRepTools::UVBounds(turned->occ_face(f), u0, u1, v0, v1);
+    EXPECT_EQ(fi.u_min, u0);
+    EXPECT_EQ(fi.u_max, u1);
+    EXPECT_EQ(fi.v_min, v0);
+    EXPECT_EQ(fi.v_max, v1);
+    ++checked;
+  }
+  EXPECT_GT(checked, 12);  // 12 edge blends and 8 corner patches
+}
+
 }  // namespace
 }  // namespace shellseg
