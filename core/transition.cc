@@ -249,19 +249,24 @@ std::set<int> RimZone(const StageContext& ctx, const SeparationResult& sep,
     segments.push_back({a, mid});
     segments.push_back({mid, b});
   }
-  auto plan_distance = [&](const Vec3& p) {
-    double best = std::numeric_limits<double>::infinity();
+  // The plan distance from p to the parting line, as far as the rule below reads it:
+  // within `across` (0), within 3 `across` (1) or farther (2). The distance is the
+  // smallest over the segments, so the scan stops at the first segment within `across`.
+  const double across = ctx.params.ridge_max_width_mm;
+  auto plan_band = [&](const Vec3& p) {
+    bool within_three = false;
     for (const auto& [a, b] : segments) {
       const double ux = b.x - a.x, uy = b.y - a.y;
       const double len2 = ux * ux + uy * uy;
       double t = len2 > 0 ? ((p.x - a.x) * ux + (p.y - a.y) * uy) / len2 : 0.0;
       t = std::clamp(t, 0.0, 1.0);
       const double dx = p.x - (a.x + t * ux), dy = p.y - (a.y + t * uy);
-      best = std::min(best, std::sqrt(dx * dx + dy * dy));
+      const double d = std::sqrt(dx * dx + dy * dy);
+      if (d <= across) return 0;
+      within_three = within_three || d <= 3 * across;
     }
-    return best;
+    return within_three ? 1 : 2;
   };
-  const double across = ctx.params.ridge_max_width_mm;
   // Memoised: a face is met from each zone face next to it.
   std::vector<signed char> near(ctx.FaceCount(), -1);
   // A rim feature lies along the parting line as a whole: most of its samples within a
@@ -270,17 +275,18 @@ std::set<int> RimZone(const StageContext& ctx, const SeparationResult& sep,
   auto near_parting_line = [&](int f) {
     if (near[f] < 0) {
       int close = 0;
-      double farthest = 0;
+      bool far_off = false;
       const std::vector<FaceSample>& samples = ctx.face(f).samples;
       for (const FaceSample& smp : samples) {
-        const double d = plan_distance(smp.point);
-        close += d <= across ? 1 : 0;
-        farthest = std::max(farthest, d);
+        const int band = plan_band(smp.point);
+        close += band == 0 ? 1 : 0;
+        // One sample beyond 3 `across` settles it.
+        if (band == 2) {
+          far_off = true;
+          break;
+        }
       }
-      near[f] = (2 * close >= static_cast<int>(samples.size()) && close > 0 &&
-                 farthest <= 3 * across)
-                    ? 1
-                    : 0;
+      near[f] = (!far_off && 2 * close >= static_cast<int>(samples.size()) && close > 0) ? 1 : 0;
     }
     return near[f] == 1;
   };
