@@ -29,6 +29,9 @@
 #include <GeomAdaptor_Curve.hxx>
 #include <Geom_Curve.hxx>
 #include <Geom_BSplineCurve.hxx>
+#include <Geom_BSplineSurface.hxx>
+#include <Precision.hxx>
+#include <TColStd_Array1OfReal.hxx>
 #include <Geom_BezierCurve.hxx>
 #include <Geom_Plane.hxx>
 #include <gp_Elips.hxx>
@@ -384,6 +387,72 @@ const char* SurfaceKindName(SurfaceKind k) {
   return "OTHER";
 }
 
+// BndLib_AddSurface::Add(surface, tol, *box) (see model.h). Where the face's UV bounds run past a
+// B-spline surface's own (pcurves often overshoot them by a hair), BndLib bounds the
+// face by a grid of surface points in row order, and the evaluator, which caches one
+// knot span at a time, rebuilds its cache at nearly every point; this evaluates the
+// same grid (the same sample counts and parameters) span by span. A box is the same
+// whatever order its points come in, and a cached evaluation depends on the point
+// alone. Everything else is BndLib's own.
+void AddSurfaceToBox(const BRepAdaptor_Surface& surface, double tol, Bnd_Box* box) {
+  const double u0 = surface.FirstUParameter(), u1 = surface.LastUParameter();
+  const double v0 = surface.FirstVParameter(), v1 = surface.LastVParameter();
+  if (surface.GetType() != GeomAbs_BSplineSurface || Precision::IsInfinite(u0) ||
+      Precision::IsInfinite(u1) || Precision::IsInfinite(v0) || Precision::IsInfinite(v1)) {
+    BndLib_AddSurface::Add(surface, tol, *box);
+    return;
+  }
+  // The surface in its own frame (knots, degrees and bounds do not move; the
+  // adaptor's BSpline() would copy it transformed).
+  const Handle(Geom_BSplineSurface) spline = surface.Surface().BSpline();
+  double su0, su1, sv0, sv1;
+  spline->Bounds(su0, su1, sv0, sv1);
+  const double ptol = Precision::Parametric(Precision::Confusion());
+  const bool outside = (u0 - su0) < -ptol || (v0 - sv0) < -ptol || (u1 - su1) > ptol ||
+                       (v1 - sv1) > ptol;
+  if (!outside) {
+    BndLib_AddSurface::Add(surface, tol, *box);  // the poles of the spans covered
+    return;
+  }
+  // BndLib's sample counts: twice the points of a span's basis per span, 50 at most.
+  const int nu = std::min(50, 2 * (spline->UDegree() + 1) * (spline->NbUKnots() - 1));
+  const int nv = std::min(50, 2 * (spline->VDegree() + 1) * (spline->NbVKnots() - 1));
+  std::vector<double> us(nu), vs(nv);
+  for (int i = 1; i <= nu; ++i) us[i - 1] = u0 + ((u1 - u0) * (i - 1) / (nu - 1));
+  for (int j = 1; j <= nv; ++j) vs[j - 1] = v0 + ((v1 - v0) * (j - 1) / (nv - 1));
+  // Runs of consecutive samples in one knot span (any grouping gives the same box; this
+  // one keeps the evaluator's cache).
+  auto runs = [](const std::vector<double>& params, const TColStd_Array1OfReal& knots) {
+    std::vector<std::pair<int, int>> out;  // [first, last) sample index
+    int span_of_run = -1;
+    for (int k = 0; k < static_cast<int>(params.size()); ++k) {
+      int span = knots.Lower();
+      while (span < knots.Upper() && params[k] >= knots(span + 1)) ++span;
+      if (out.empty() || span != span_of_run) {
+        out.push_back({k, k + 1});
+        span_of_run = span;
+      } else {
+        out.back().second = k + 1;
+      }
+    }
+    return out;
+  };
+  const std::vector<std::pair<int, int>> u_runs = runs(us, spline->UKnots());
+  const std::vector<std::pair<int, int>> v_runs = runs(vs, spline->VKnots());
+  gp_Pnt p;
+  for (const auto& [ui0, ui1] : u_runs) {
+    for (const auto& [vj0, vj1] : v_runs) {
+      for (int i = ui0; i < ui1; ++i) {
+        for (int j = vj0; j < vj1; ++j) {
+          surface.D0(us[i], vs[j], p);
+          box->Add(p);
+        }
+      }
+    }
+  }
+  box->Enlarge(tol);
+}
+
 // Builds a Model in phases; a friend of Model so the result stays immutable to users.
 class ModelBuilder {
  public:
@@ -489,7 +558,7 @@ class ModelBuilder {
         info.u_max = surface.LastUParameter();
         info.v_min = surface.FirstVParameter();
         info.v_max = surface.LastVParameter();
-        BndLib_AddSurface::Add(surface, BRep_Tool::Tolerance(face), *box);
+        AddSurfaceToBox(surface, BRep_Tool::Tolerance(face), box);
         continue;
       }
       // A plane is bounded by its edges' 3D curves.

@@ -19,6 +19,9 @@
 #include "core/geom.h"
 #include "core/params.h"
 
+class BRepAdaptor_Surface;
+class Bnd_Box;
+
 namespace shellseg {
 
 enum class SurfaceKind {
@@ -100,6 +103,10 @@ struct Mesh {
 // anything else asks BRepTools::OuterWire, which projects every edge onto the plane.
 // `from_edges` (optional) tells whether a multi-wire face was settled the first way.
 TopoDS_Wire OuterWireOf(const TopoDS_Face& face, bool* from_edges = nullptr);
+
+// BndLib_AddSurface::Add(surface, tolerance, *box), the same box, faster on B-spline
+// faces whose UV bounds run past the surface's (the part box's costliest case).
+void AddSurfaceToBox(const BRepAdaptor_Surface& surface, double tolerance, Bnd_Box* box);
 
 class Model {
  public:

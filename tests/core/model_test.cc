@@ -6,6 +6,11 @@
 #include <BRepBndLib.hxx>
 #include <BRepPrimAPI_MakeBox.hxx>
 #include <Bnd_Box.hxx>
+#include <BndLib_AddSurface.hxx>
+#include <BRepAdaptor_Surface.hxx>
+#include <Geom_BSplineSurface.hxx>
+#include <GeomAbs_SurfaceType.hxx>
+#include <Precision.hxx>
 #include <BRepPrimAPI_MakeCylinder.hxx>
 #include <BRepPrimAPI_MakePrism.hxx>
 #include <BRepBuilderAPI_MakeEdge.hxx>
@@ -397,14 +402,48 @@ void ExpectOcctBoxAndUVBounds(const Model& model, const TopoDS_Shape& shape,
   }
 }
 
+// Every curved face of `shape` bounded by AddSurfaceToBox and by BndLib: the same box,
+// gap included, bit for bit (the B-spline faces with pcurves past the surface's bounds
+// take the span-by-span grid, the others BndLib itself). Adds to the face counts.
+void ExpectBndLibFaceBoxes(const TopoDS_Shape& shape, const std::string& name, int* faces,
+                           int* grid_faces) {
+  for (TopExp_Explorer ex(shape, TopAbs_FACE); ex.More(); ex.Next()) {
+    const TopoDS_Face& face = TopoDS::Face(ex.Current());
+    const BRepAdaptor_Surface surface(face);
+    if (surface.GetType() == GeomAbs_Plane) continue;
+    const double tol = BRep_Tool::Tolerance(face);
+    Bnd_Box ours, occt;
+    AddSurfaceToBox(surface, tol, &ours);
+    BndLib_AddSurface::Add(surface, tol, occt);
+    ASSERT_EQ(ours.IsVoid(), occt.IsVoid()) << name;
+    if (occt.IsVoid()) continue;
+    double a[6], b[6];
+    ours.Get(a[0], a[1], a[2], a[3], a[4], a[5]);
+    occt.Get(b[0], b[1], b[2], b[3], b[4], b[5]);
+    for (int k = 0; k < 6; ++k) EXPECT_EQ(a[k], b[k]) << name << " coordinate " << k;
+    EXPECT_EQ(ours.GetGap(), occt.GetGap()) << name;
+    ++*faces;
+    if (surface.GetType() != GeomAbs_BSplineSurface) continue;
+    double u0, u1, v0, v1;
+    surface.Surface().BSpline()->Bounds(u0, u1, v0, v1);
+    const double ptol = Precision::Parametric(Precision::Confusion());
+    *grid_faces += (surface.FirstUParameter() - u0 < -ptol ||
+                    surface.FirstVParameter() - v0 < -ptol ||
+                    surface.LastUParameter() - u1 > ptol || surface.LastVParameter() - v1 > ptol)
+                       ? 1
+                       : 0;
+  }
+}
+
 TEST(ModelTest, ExactBoxAndUVBoundsMatchOcctOnTheCorpus) {
   const std::vector<std::filesystem::path> files = corpus::CorpusFiles();
   ASSERT_FALSE(files.empty()) << "no corpus at " << corpus::CorpusDir();
-  int curved = 0;
+  int curved = 0, faces = 0, grid_faces = 0;
   for (const auto& file : files) {
     auto loaded = LoadStep(corpus::ReadBytes(file));
     ASSERT_TRUE(loaded.ok()) << file << ": " << loaded.status();
     for (const Part& part : loaded->parts) {
+      ExpectBndLibFaceBoxes(part.shape, file.filename().string(), &faces, &grid_faces);
       const std::unique_ptr<Model> model = BuildOrDie(part.shape);
       ASSERT_NE(model, nullptr) << file;
       ExpectOcctBoxAndUVBounds(*model, part.shape, file.filename().string());
@@ -412,6 +451,8 @@ TEST(ModelTest, ExactBoxAndUVBoundsMatchOcctOnTheCorpus) {
     }
   }
   EXPECT_GT(curved, 1000);
+  EXPECT_EQ(faces, curved);
+  EXPECT_GT(grid_faces, 100);
 }
 
 TEST(ModelTest, UVBoundsSurviveTurningTheModel) {
