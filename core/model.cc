@@ -1054,24 +1054,19 @@ class ModelBuilder {
     const double tol = 1e-7 * diag_ + BRep_Tool::Tolerance(face);
     Handle(ShapeAnalysis_Surface) sas;
     TopLoc_Location loc;
-    // Parameters of the surface point nearest to p; `guess` (if not null) is a start
-    // near the answer.
-    auto uv_of = [&](const Vec3& p, const gp_Pnt2d* guess) {
+    // Parameters of the surface point nearest to p, for triangulations without UV nodes
+    // (BRepMesh always stores them).
+    auto uv_of = [&](const Vec3& p) {
       // The surface in the face's own frame (the two-argument BRep_Tool::Surface; the
       // one-argument form returns it already moved by the location), the point taken there.
       if (sas.IsNull()) sas = new ShapeAnalysis_Surface(BRep_Tool::Surface(face, loc));
       gp_Pnt q(p.x, p.y, p.z);
       if (!loc.IsIdentity()) q.Transform(loc.Transformation().Inverted());
-      // From a start inside the piece's parent triangle, Newton's method finds the foot
-      // point directly (NextValueOfUV falls back to ValueOfUV where it fails, and analytic
-      // surfaces are inverted exactly either way); ValueOfUV alone first samples the
-      // whole surface on a grid, which was 85% of the face database on B-spline parts.
-      if (guess != nullptr) return sas->NextValueOfUV(*guess, q, tol);
       return sas->ValueOfUV(q, tol);
     };
     for (Candidate& c : cands) {
       if (std::isnan(c.u)) {
-        const gp_Pnt2d uv = uv_of(c.point, nullptr);
+        const gp_Pnt2d uv = uv_of(c.point);
         c.u = uv.X();
         c.v = uv.Y();
       }
@@ -1109,21 +1104,22 @@ class ModelBuilder {
       *s = MakeSample(p, n, weight);
       return true;
     };
-    // A chosen spread point: its parent's parameters, or a piece's projected from the
-    // parent's corner parameters interpolated at it.
+    // A chosen spread point: its parent's parameters, or a piece's: the parent's corner
+    // parameters interpolated at it, as a whole triangle's sample is taken at the mean
+    // of its corners' parameters. The piece lies inside its triangle's parameter-space
+    // triangle, so inside the meshed face; projecting its 3D centroid instead (Newton,
+    // and on B-splines near C0 knots a whole-surface search) moved the point by less
+    // than the mesh deflection and was a quarter of the face database on B-spline parts.
     const SpreadSet& spread = spread_;
     auto sample_at_spread = [&](size_t i, double weight, FaceSample* s) {
       const Candidate& t = cands[spread.parent[i]];
       if (!spread.piece[i]) return sample_at(t.u, t.v, weight, s);
-      gp_Pnt2d uv;
       if (t.has_corner_uv) {
         const double ps = spread.s[i], pr = spread.r[i];
-        const gp_Pnt2d guess(t.ua + (t.ub - t.ua) * ps + (t.uc - t.ua) * pr,
-                             t.va + (t.vb - t.va) * ps + (t.vc - t.va) * pr);
-        uv = uv_of(spread.Point(i), &guess);
-      } else {
-        uv = uv_of(spread.Point(i), nullptr);
+        return sample_at(t.ua + (t.ub - t.ua) * ps + (t.uc - t.ua) * pr,
+                         t.va + (t.vb - t.va) * ps + (t.vc - t.va) * pr, weight, s);
       }
+      const gp_Pnt2d uv = uv_of(spread.Point(i));
       return sample_at(uv.X(), uv.Y(), weight, s);
     };
     std::vector<int> chosen;  // spread index of every centre after the first
