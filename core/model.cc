@@ -21,10 +21,17 @@
 #include <BRep_TEdge.hxx>
 #include <BRep_Tool.hxx>
 #include <Bnd_Box.hxx>
+#include <BndLib_Add3dCurve.hxx>
+#include <BndLib_AddSurface.hxx>
+#include <Poly_Polygon3D.hxx>
+#include <TColgp_Array1OfPnt.hxx>
 #include <ElSLib.hxx>
 #include <GeomAdaptor_Curve.hxx>
 #include <Geom_Curve.hxx>
 #include <Geom_BSplineCurve.hxx>
+#include <Geom_BSplineSurface.hxx>
+#include <Precision.hxx>
+#include <TColStd_Array1OfReal.hxx>
 #include <Geom_BezierCurve.hxx>
 #include <Geom_Plane.hxx>
 #include <gp_Elips.hxx>
@@ -380,6 +387,72 @@ const char* SurfaceKindName(SurfaceKind k) {
   return "OTHER";
 }
 
+// BndLib_AddSurface::Add(surface, tol, *box) (see model.h). Where the face's UV bounds run past a
+// B-spline surface's own (pcurves often overshoot them by a hair), BndLib bounds the
+// face by a grid of surface points in row order, and the evaluator, which caches one
+// knot span at a time, rebuilds its cache at nearly every point; this evaluates the
+// same grid (the same sample counts and parameters) span by span. A box is the same
+// whatever order its points come in, and a cached evaluation depends on the point
+// alone. Everything else is BndLib's own.
+void AddSurfaceToBox(const BRepAdaptor_Surface& surface, double tol, Bnd_Box* box) {
+  const double u0 = surface.FirstUParameter(), u1 = surface.LastUParameter();
+  const double v0 = surface.FirstVParameter(), v1 = surface.LastVParameter();
+  if (surface.GetType() != GeomAbs_BSplineSurface || Precision::IsInfinite(u0) ||
+      Precision::IsInfinite(u1) || Precision::IsInfinite(v0) || Precision::IsInfinite(v1)) {
+    BndLib_AddSurface::Add(surface, tol, *box);
+    return;
+  }
+  // The surface in its own frame (knots, degrees and bounds do not move; the
+  // adaptor's BSpline() would copy it transformed).
+  const Handle(Geom_BSplineSurface) spline = surface.Surface().BSpline();
+  double su0, su1, sv0, sv1;
+  spline->Bounds(su0, su1, sv0, sv1);
+  const double ptol = Precision::Parametric(Precision::Confusion());
+  const bool outside = (u0 - su0) < -ptol || (v0 - sv0) < -ptol || (u1 - su1) > ptol ||
+                       (v1 - sv1) > ptol;
+  if (!outside) {
+    BndLib_AddSurface::Add(surface, tol, *box);  // the poles of the spans covered
+    return;
+  }
+  // BndLib's sample counts: twice the points of a span's basis per span, 50 at most.
+  const int nu = std::min(50, 2 * (spline->UDegree() + 1) * (spline->NbUKnots() - 1));
+  const int nv = std::min(50, 2 * (spline->VDegree() + 1) * (spline->NbVKnots() - 1));
+  std::vector<double> us(nu), vs(nv);
+  for (int i = 1; i <= nu; ++i) us[i - 1] = u0 + ((u1 - u0) * (i - 1) / (nu - 1));
+  for (int j = 1; j <= nv; ++j) vs[j - 1] = v0 + ((v1 - v0) * (j - 1) / (nv - 1));
+  // Runs of consecutive samples in one knot span (any grouping gives the same box; this
+  // one keeps the evaluator's cache).
+  auto runs = [](const std::vector<double>& params, const TColStd_Array1OfReal& knots) {
+    std::vector<std::pair<int, int>> out;  // [first, last) sample index
+    int span_of_run = -1;
+    for (int k = 0; k < static_cast<int>(params.size()); ++k) {
+      int span = knots.Lower();
+      while (span < knots.Upper() && params[k] >= knots(span + 1)) ++span;
+      if (out.empty() || span != span_of_run) {
+        out.push_back({k, k + 1});
+        span_of_run = span;
+      } else {
+        out.back().second = k + 1;
+      }
+    }
+    return out;
+  };
+  const std::vector<std::pair<int, int>> u_runs = runs(us, spline->UKnots());
+  const std::vector<std::pair<int, int>> v_runs = runs(vs, spline->VKnots());
+  gp_Pnt p;
+  for (const auto& [ui0, ui1] : u_runs) {
+    for (const auto& [vj0, vj1] : v_runs) {
+      for (int i = ui0; i < ui1; ++i) {
+        for (int j = vj0; j < vj1; ++j) {
+          surface.D0(us[i], vs[j], p);
+          box->Add(p);
+        }
+      }
+    }
+  }
+  box->Enlarge(tol);
+}
+
 // Builds a Model in phases; a friend of Model so the result stays immutable to users.
 class ModelBuilder {
  public:
@@ -399,8 +472,9 @@ class ModelBuilder {
     for (int i = 1; i <= edge_map_.Extent(); ++i) {
       model_->occ_edges_.push_back(TopoDS::Edge(edge_map_(i)));
     }
+    model_->faces_.resize(face_map_.Extent());
     Bnd_Box bb;
-    BRepBndLib::Add(model_->shape_, bb, /*useTriangulation=*/false);
+    AddExactBox(&bb);
     if (bb.IsVoid()) return absl::InvalidArgumentError("solid has an empty bounding box");
     double x0, y0, z0, x1, y1, z1;
     bb.Get(x0, y0, z0, x1, y1, z1);
@@ -454,6 +528,71 @@ class ModelBuilder {
     for (TopoDS_Iterator it(shape); it.More(); it.Next()) MapSubShapes(it.Value());
   }
 
+  // BRepBndLib::Add(shape, box, /*useTriangulation=*/false), the same OCCT calls on the
+  // same faces, edges and vertices (a box only grows, so visiting a face shared by two
+  // shells once gives the same box), keeping each curved face's UV bounds: the
+  // restricted adaptor it builds bounds every pcurve of the face, which fillet
+  // recognition needed again.
+  void AddExactBox(Bnd_Box* box) {
+    BRepAdaptor_Surface surface;
+    BRepAdaptor_Curve curve;
+    for (int fi = 0; fi < static_cast<int>(model_->occ_faces_.size()); ++fi) {
+      const TopoDS_Face& face = model_->occ_faces_[fi];
+      TopLoc_Location triangulation_location, surface_location;
+      const Handle(Poly_Triangulation)& triangulation =
+          BRep_Tool::Triangulation(face, triangulation_location);
+      const Handle(Geom_Surface)& geometry = BRep_Tool::Surface(face, surface_location);
+      if (geometry.IsNull()) {
+        if (!triangulation.IsNull() && triangulation->MinMax(*box, triangulation_location)) {
+          box->Enlarge(triangulation->Deflection() + BRep_Tool::Tolerance(face));
+        }
+        continue;
+      }
+      surface.Initialize(face, /*Restriction=*/false);
+      TopExp_Explorer edges(face, TopAbs_EDGE);
+      if (surface.GetType() != GeomAbs_Plane || !edges.More()) {
+        surface.Initialize(face);
+        FaceInfo& info = model_->faces_[fi];
+        info.has_uv_bounds = true;
+        info.u_min = surface.FirstUParameter();
+        info.u_max = surface.LastUParameter();
+        info.v_min = surface.FirstVParameter();
+        info.v_max = surface.LastVParameter();
+        AddSurfaceToBox(surface, BRep_Tool::Tolerance(face), box);
+        continue;
+      }
+      // A plane is bounded by its edges' 3D curves.
+      for (; edges.More(); edges.Next()) {
+        const TopoDS_Edge& edge = TopoDS::Edge(edges.Current());
+        if (!BRep_Tool::IsGeometric(edge)) continue;
+        curve.Initialize(edge);
+        BndLib_Add3dCurve::Add(curve, BRep_Tool::Tolerance(edge), *box);
+      }
+      box->Enlarge(BRep_Tool::Tolerance(face));
+    }
+    // Edges outside faces and vertices outside edges (none in a solid read from STEP).
+    for (TopExp_Explorer ex(model_->shape_, TopAbs_EDGE, TopAbs_FACE); ex.More(); ex.Next()) {
+      const TopoDS_Edge& edge = TopoDS::Edge(ex.Current());
+      TopLoc_Location location;
+      const Handle(Poly_Polygon3D) polygon = BRep_Tool::Polygon3D(edge, location);
+      if (!polygon.IsNull() && polygon->NbNodes() > 0) {
+        const TColgp_Array1OfPnt& nodes = polygon->Nodes();
+        for (int i = nodes.Lower(); i <= nodes.Upper(); ++i) {
+          box->Add(location.IsIdentity() ? nodes(i) : nodes(i).Transformed(location.Transformation()));
+        }
+        box->Enlarge(polygon->Deflection() + BRep_Tool::Tolerance(edge));
+      } else if (BRep_Tool::IsGeometric(edge)) {
+        curve.Initialize(edge);
+        BndLib_Add3dCurve::Add(curve, BRep_Tool::Tolerance(edge), *box);
+      }
+    }
+    for (TopExp_Explorer ex(model_->shape_, TopAbs_VERTEX, TopAbs_EDGE); ex.More(); ex.Next()) {
+      const TopoDS_Vertex& vertex = TopoDS::Vertex(ex.Current());
+      box->Add(BRep_Tool::Pnt(vertex));
+      box->Enlarge(BRep_Tool::Tolerance(vertex));
+    }
+  }
+
   void BuildVertices() {
     const int nv = vertex_map_.Extent();
     model_->vertex_faces_.assign(nv, {});
@@ -465,7 +604,6 @@ class ModelBuilder {
 
   void BuildFaceTopology() {
     const int nf = face_map_.Extent();
-    model_->faces_.resize(nf);
     edge_orientation_.resize(nf);
     adaptors_.resize(nf);
     for (int fi = 0; fi < nf; ++fi) {
@@ -916,24 +1054,19 @@ class ModelBuilder {
     const double tol = 1e-7 * diag_ + BRep_Tool::Tolerance(face);
     Handle(ShapeAnalysis_Surface) sas;
     TopLoc_Location loc;
-    // Parameters of the surface point nearest to p; `guess` (if not null) is a start
-    // near the answer.
-    auto uv_of = [&](const Vec3& p, const gp_Pnt2d* guess) {
+    // Parameters of the surface point nearest to p, for triangulations without UV nodes
+    // (BRepMesh always stores them).
+    auto uv_of = [&](const Vec3& p) {
       // The surface in the face's own frame (the two-argument BRep_Tool::Surface; the
       // one-argument form returns it already moved by the location), the point taken there.
       if (sas.IsNull()) sas = new ShapeAnalysis_Surface(BRep_Tool::Surface(face, loc));
       gp_Pnt q(p.x, p.y, p.z);
       if (!loc.IsIdentity()) q.Transform(loc.Transformation().Inverted());
-      // From a start inside the piece's parent triangle, Newton's method finds the foot
-      // point directly (NextValueOfUV falls back to ValueOfUV where it fails, and analytic
-      // surfaces are inverted exactly either way); ValueOfUV alone first samples the
-      // whole surface on a grid, which was 85% of the face database on B-spline parts.
-      if (guess != nullptr) return sas->NextValueOfUV(*guess, q, tol);
       return sas->ValueOfUV(q, tol);
     };
     for (Candidate& c : cands) {
       if (std::isnan(c.u)) {
-        const gp_Pnt2d uv = uv_of(c.point, nullptr);
+        const gp_Pnt2d uv = uv_of(c.point);
         c.u = uv.X();
         c.v = uv.Y();
       }
@@ -971,21 +1104,22 @@ class ModelBuilder {
       *s = MakeSample(p, n, weight);
       return true;
     };
-    // A chosen spread point: its parent's parameters, or a piece's projected from the
-    // parent's corner parameters interpolated at it.
+    // A chosen spread point: its parent's parameters, or a piece's: the parent's corner
+    // parameters interpolated at it, as a whole triangle's sample is taken at the mean
+    // of its corners' parameters. The piece lies inside its triangle's parameter-space
+    // triangle, so inside the meshed face; projecting its 3D centroid instead (Newton,
+    // and on B-splines near C0 knots a whole-surface search) moved the point by less
+    // than the mesh deflection and was a quarter of the face database on B-spline parts.
     const SpreadSet& spread = spread_;
     auto sample_at_spread = [&](size_t i, double weight, FaceSample* s) {
       const Candidate& t = cands[spread.parent[i]];
       if (!spread.piece[i]) return sample_at(t.u, t.v, weight, s);
-      gp_Pnt2d uv;
       if (t.has_corner_uv) {
         const double ps = spread.s[i], pr = spread.r[i];
-        const gp_Pnt2d guess(t.ua + (t.ub - t.ua) * ps + (t.uc - t.ua) * pr,
-                             t.va + (t.vb - t.va) * ps + (t.vc - t.va) * pr);
-        uv = uv_of(spread.Point(i), &guess);
-      } else {
-        uv = uv_of(spread.Point(i), nullptr);
+        return sample_at(t.ua + (t.ub - t.ua) * ps + (t.uc - t.ua) * pr,
+                         t.va + (t.vb - t.va) * ps + (t.vc - t.va) * pr, weight, s);
       }
+      const gp_Pnt2d uv = uv_of(spread.Point(i));
       return sample_at(uv.X(), uv.Y(), weight, s);
     };
     std::vector<int> chosen;  // spread index of every centre after the first

@@ -19,6 +19,9 @@
 #include "core/geom.h"
 #include "core/params.h"
 
+class BRepAdaptor_Surface;
+class Bnd_Box;
+
 namespace shellseg {
 
 enum class SurfaceKind {
@@ -60,6 +63,12 @@ struct FaceInfo {
   double radius = 0, major_radius = 0;
   // Extreme principal curvature magnitudes at `primary` (1/mm).
   double min_curvature = 0, max_curvature = 0;
+  // The face's parameter bounds, BRepTools::UVBounds (what BRepAdaptor_Surface(face,
+  // true) restricts the surface to), kept from the exact part box, which computes them
+  // for every face that is not a plane with edges; they do not change when the model is
+  // turned (the pcurves do not move). has_uv_bounds is false where none were computed.
+  bool has_uv_bounds = false;
+  double u_min = 0, u_max = 0, v_min = 0, v_max = 0;
 };
 
 struct EdgeInfo {
@@ -94,6 +103,10 @@ struct Mesh {
 // anything else asks BRepTools::OuterWire, which projects every edge onto the plane.
 // `from_edges` (optional) tells whether a multi-wire face was settled the first way.
 TopoDS_Wire OuterWireOf(const TopoDS_Face& face, bool* from_edges = nullptr);
+
+// BndLib_AddSurface::Add(surface, tolerance, *box), the same box, faster on B-spline
+// faces whose UV bounds run past the surface's (the part box's costliest case).
+void AddSurfaceToBox(const BRepAdaptor_Surface& surface, double tolerance, Bnd_Box* box);
 
 class Model {
  public:

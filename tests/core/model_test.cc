@@ -6,6 +6,11 @@
 #include <BRepBndLib.hxx>
 #include <BRepPrimAPI_MakeBox.hxx>
 #include <Bnd_Box.hxx>
+#include <BndLib_AddSurface.hxx>
+#include <BRepAdaptor_Surface.hxx>
+#include <Geom_BSplineSurface.hxx>
+#include <GeomAbs_SurfaceType.hxx>
+#include <Precision.hxx>
 #include <BRepPrimAPI_MakeCylinder.hxx>
 #include <BRepPrimAPI_MakePrism.hxx>
 #include <BRepBuilderAPI_MakeEdge.hxx>
@@ -365,6 +370,117 @@ TEST(ModelTest, OuterWireMatchesOcctOnTheCorpus) {
   }
   EXPECT_GT(checked, 300);
   EXPECT_GT(from_edges, checked / 2);
+}
+
+// The part box is BRepBndLib::Add's, bit for bit, and the UV bounds kept per face are
+// BRepTools::UVBounds (fillet recognition restricts its surfaces to them), on every
+// solid of the real corpus and on a part that is turned after building.
+void ExpectOcctBoxAndUVBounds(const Model& model, const TopoDS_Shape& shape,
+                              const std::string& name) {
+  Bnd_Box occt;
+  BRepBndLib::Add(shape, occt, /*useTriangulation=*/false);
+  double x0, y0, z0, x1, y1, z1;
+  occt.Get(x0, y0, z0, x1, y1, z1);
+  EXPECT_EQ(model.box().min.x, x0) << name;
+  EXPECT_EQ(model.box().min.y, y0) << name;
+  EXPECT_EQ(model.box().min.z, z0) << name;
+  EXPECT_EQ(model.box().max.x, x1) << name;
+  EXPECT_EQ(model.box().max.y, y1) << name;
+  EXPECT_EQ(model.box().max.z, z1) << name;
+  for (int f = 0; f < model.FaceCount(); ++f) {
+    const FaceInfo& fi = model.face(f);
+    if (fi.surface != SurfaceKind::kPlane) {
+      EXPECT_TRUE(fi.has_uv_bounds) << name << " face " << f;
+    }
+    if (!fi.has_uv_bounds) continue;
+    double u0, u1, v0, v1;
+    BRepTools::UVBounds(model.occ_face(f), u0, u1, v0, v1);
+    EXPECT_EQ(fi.u_min, u0) << name << " face " << f;
+    EXPECT_EQ(fi.u_max, u1) << name << " face " << f;
+    EXPECT_EQ(fi.v_min, v0) << name << " face " << f;
+    EXPECT_EQ(fi.v_max, v1) << name << " face " << f;
+  }
+}
+
+// Every curved face of `shape` bounded by AddSurfaceToBox and by BndLib: the same box,
+// gap included, bit for bit (the B-spline faces with pcurves past the surface's bounds
+// take the span-by-span grid, the others BndLib itself). Adds to the face counts.
+void ExpectBndLibFaceBoxes(const TopoDS_Shape& shape, const std::string& name, int* faces,
+                           int* grid_faces) {
+  for (TopExp_Explorer ex(shape, TopAbs_FACE); ex.More(); ex.Next()) {
+    const TopoDS_Face& face = TopoDS::Face(ex.Current());
+    const BRepAdaptor_Surface surface(face);
+    if (surface.GetType() == GeomAbs_Plane) continue;
+    const double tol = BRep_Tool::Tolerance(face);
+    Bnd_Box ours, occt;
+    AddSurfaceToBox(surface, tol, &ours);
+    BndLib_AddSurface::Add(surface, tol, occt);
+    ASSERT_EQ(ours.IsVoid(), occt.IsVoid()) << name;
+    if (occt.IsVoid()) continue;
+    double a[6], b[6];
+    ours.Get(a[0], a[1], a[2], a[3], a[4], a[5]);
+    occt.Get(b[0], b[1], b[2], b[3], b[4], b[5]);
+    for (int k = 0; k < 6; ++k) EXPECT_EQ(a[k], b[k]) << name << " coordinate " << k;
+    EXPECT_EQ(ours.GetGap(), occt.GetGap()) << name;
+    ++*faces;
+    if (surface.GetType() != GeomAbs_BSplineSurface) continue;
+    double u0, u1, v0, v1;
+    surface.Surface().BSpline()->Bounds(u0, u1, v0, v1);
+    const double ptol = Precision::Parametric(Precision::Confusion());
+    *grid_faces += (surface.FirstUParameter() - u0 < -ptol ||
+                    surface.FirstVParameter() - v0 < -ptol ||
+                    surface.LastUParameter() - u1 > ptol || surface.LastVParameter() - v1 > ptol)
+                       ? 1
+                       : 0;
+  }
+}
+
+TEST(ModelTest, ExactBoxAndUVBoundsMatchOcctOnTheCorpus) {
+  const std::vector<std::filesystem::path> files = corpus::CorpusFiles();
+  ASSERT_FALSE(files.empty()) << "no corpus at " << corpus::CorpusDir();
+  int curved = 0, faces = 0, grid_faces = 0;
+  for (const auto& file : files) {
+    auto loaded = LoadStep(corpus::ReadBytes(file));
+    ASSERT_TRUE(loaded.ok()) << file << ": " << loaded.status();
+    for (const Part& part : loaded->parts) {
+      ExpectBndLibFaceBoxes(part.shape, file.filename().string(), &faces, &grid_faces);
+      const std::unique_ptr<Model> model = BuildOrDie(part.shape);
+      ASSERT_NE(model, nullptr) << file;
+      ExpectOcctBoxAndUVBounds(*model, part.shape, file.filename().string());
+      for (const FaceInfo& fi : model->faces()) curved += fi.has_uv_bounds ? 1 : 0;
+    }
+  }
+  EXPECT_GT(curved, 1000);
+  EXPECT_EQ(faces, curved);
+  EXPECT_GT(grid_faces, 100);
+}
+
+TEST(ModelTest, UVBoundsSurviveTurningTheModel) {
+  TopoDS_Shape box = BRepPrimAPI_MakeBox(40, 30, 20).Shape();
+  BRepFilletAPI_MakeFillet fillet(box);
+  for (TopExp_Explorer ex(box, TopAbs_EDGE); ex.More(); ex.Next()) {
+    fillet.Add(3.0, TopoDS::Edge(ex.Current()));
+  }
+  const TopoDS_Shape rounded = fillet.Shape();
+  const std::unique_ptr<Model> model = BuildOrDie(rounded);
+  ASSERT_NE(model, nullptr);
+  ExpectOcctBoxAndUVBounds(*model, rounded, "rounded box");
+  gp_Trsf turn;
+  turn.SetRotation(gp_Ax1(gp_Pnt(0, 0, 0), gp_Dir(1, 1, 0)), 0.7);
+  const std::unique_ptr<Model> turned = model->Rotated(turn);
+  int checked = 0;
+  for (int f = 0; f < turned->FaceCount(); ++f) {
+    const FaceInfo& fi = turned->face(f);
+    if (!fi.has_uv_bounds) continue;
+    double u0, u1, v0, v1;
+    BRepTools::UVBounds(turned->occ_face(f), u0, u1, v0, v1);
+    EXPECT_EQ(fi.u_min, u0);
+    EXPECT_EQ(fi.u_max, u1);
+    EXPECT_EQ(fi.v_min, v0);
+    EXPECT_EQ(fi.v_max, v1);
+    ++checked;
+  }
+  EXPECT_GT(checked, 12);  // 12 edge blends and 8 corner patches
 }
 
 }  // namespace
