@@ -29,6 +29,9 @@ ABSL_FLAG(uint32_t, seed, 1, "seed");
 ABSL_FLAG(std::string, step, "",
           "a STEP file to read instead of a generated part (no labels; oriented as Recognize does)");
 ABSL_FLAG(int, solid, 0, "with --step: which solid");
+ABSL_FLAG(std::string, dialect, "native",
+          "CAD-exporter dialect of the generated part (tests/gen/dialect.h): native, nurbs, "
+          "split_closed, split_large");
 ABSL_FLAG(bool, auto_opening, true,
           "choose the mold opening direction (Params::auto_opening_direction); false keeps +Z");
 ABSL_FLAG(std::vector<std::string>, rays, {},
@@ -39,12 +42,17 @@ int main(int argc, char** argv) {
   absl::ParseCommandLine(argc, argv);
   Params params;
   params.auto_opening_direction = absl::GetFlag(FLAGS_auto_opening);
+  gen::Dialect dialect = gen::Dialect::kNative;
+  if (!gen::ParseDialect(absl::GetFlag(FLAGS_dialect), &dialect)) {
+    std::cerr << "unknown --dialect " << absl::GetFlag(FLAGS_dialect) << "\n";
+    return 1;
+  }
   gen::LabeledPart labeled;
   std::unique_ptr<Model> owned_model;
   std::unique_ptr<RayCaster> owned_rays;
   auto loaded = eval::LoadToolPart(absl::GetFlag(FLAGS_step), absl::GetFlag(FLAGS_solid),
                                    absl::GetFlag(FLAGS_family), absl::GetFlag(FLAGS_variant),
-                                   absl::GetFlag(FLAGS_seed));
+                                   absl::GetFlag(FLAGS_seed), dialect);
   if (!loaded.ok()) {
     std::cerr << loaded.status() << "\n";
     return 1;

@@ -10,8 +10,12 @@ namespace shellseg::eval {
 
 absl::StatusOr<gen::LabeledPart> LoadToolPart(const std::string& step_path, int solid,
                                               const std::string& family, int variant,
-                                              uint32_t seed) {
-  if (step_path.empty()) return gen::Generate(family, variant, seed);
+                                              uint32_t seed, gen::Dialect dialect) {
+  if (step_path.empty()) return gen::GenerateInDialect(family, variant, seed, dialect);
+  if (dialect != gen::Dialect::kNative) {
+    return absl::InvalidArgumentError(
+        "a dialect applies to generated parts only, not to a STEP file");
+  }
   std::ifstream in(step_path, std::ios::binary);
   if (!in) return absl::NotFoundError(absl::StrCat("cannot open ", step_path));
   const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

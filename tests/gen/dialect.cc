@@ -1,0 +1,277 @@
+#include "tests/gen/dialect.h"
+
+#include <string>
+#include <utility>
+
+#include <BRepBuilderAPI_NurbsConvert.hxx>
+#include <BRepCheck_Analyzer.hxx>
+#include <BRepCheck_ListOfStatus.hxx>
+#include <BRepCheck_Result.hxx>
+#include <TopAbs.hxx>
+#include <BRepGProp.hxx>
+#include <BRepLib.hxx>
+#include <Precision.hxx>
+#include <BRepTools_History.hxx>
+#include <GProp_GProps.hxx>
+#include <ShapeBuild_ReShape.hxx>
+#include <ShapeUpgrade_ShapeDivide.hxx>
+#include <ShapeUpgrade_ShapeDivideArea.hxx>
+#include <ShapeUpgrade_ShapeDivideClosed.hxx>
+#include <Standard_Failure.hxx>
+#include <TopExp.hxx>
+#include <TopTools_IndexedMapOfShape.hxx>
+#include <TopTools_ListOfShape.hxx>
+#include <TopoDS.hxx>
+
+#include "absl/strings/str_cat.h"
+
+namespace shellseg::gen {
+namespace {
+
+std::string OcctMessage(const Standard_Failure& e) {
+  const char* msg = e.GetMessageString();
+  return absl::StrCat(e.DynamicType()->Name(), ": ", msg != nullptr ? msg : "");
+}
+
+TopTools_IndexedMapOfShape FaceMap(const TopoDS_Shape& s) {
+  TopTools_IndexedMapOfShape m;
+  TopExp::MapShapes(s, TopAbs_FACE, m);
+  return m;
+}
+
+// Gives every face of `result` the role of the input face it descends from. `modified`
+// lists the shapes a face was turned into (a converted face, the pieces of a split
+// face); a face of `result` reached from two input faces must get equal types (it
+// cannot: no dialect merges faces, but a history bug must not go unnoticed).
+template <typename ModifiedFn>
+absl::StatusOr<LabeledShape> CarryLabels(const LabeledShape& in, const TopoDS_Shape& result,
+                                         ModifiedFn modified, const std::string& op) {
+  const TopTools_IndexedMapOfShape result_faces = FaceMap(result);
+  LabeledShape out;
+  out.shape = result;
+  for (const TopoDS_Face& f : in.Faces()) {
+    const FaceRole* role = in.RoleOf(f);
+    if (role == nullptr) {
+      return absl::InternalError(absl::StrCat(op, ": input face without a role"));
+    }
+    std::vector<TopoDS_Shape> targets;
+    if (result_faces.Contains(f)) targets.push_back(f);
+    for (const TopoDS_Shape& m : modified(f)) {
+      if (m.ShapeType() == TopAbs_FACE && result_faces.Contains(m)) targets.push_back(m);
+    }
+    for (const TopoDS_Shape& t : targets) {
+      auto [it, inserted] = out.roles.emplace(t, *role);
+      if (!inserted && it->second.accepted != role->accepted) {
+        return absl::InternalError(absl::StrCat(op, ": a result face descends from two faces "
+                                                "of different types (", it->second.origin,
+                                                " / ", role->origin, ")"));
+      }
+    }
+  }
+  if (absl::Status st = out.Validate(op); !st.ok()) return st;
+  return out;
+}
+
+// The first few BRepCheck statuses of invalid sub-shapes, e.g. "FACE BRepCheck_status 12",
+// so a failure says what is broken.
+std::string InvalidityReport(const TopoDS_Shape& shape, const BRepCheck_Analyzer& analyzer) {
+  std::string out;
+  int reported = 0;
+  for (TopAbs_ShapeEnum type : {TopAbs_VERTEX, TopAbs_EDGE, TopAbs_WIRE, TopAbs_FACE,
+                                TopAbs_SHELL, TopAbs_SOLID}) {
+    TopTools_IndexedMapOfShape subs;
+    TopExp::MapShapes(shape, type, subs);
+    for (int i = 1; i <= subs.Extent() && reported < 6; ++i) {
+      if (analyzer.IsValid(subs(i))) continue;
+      const Handle(BRepCheck_Result)& result = analyzer.Result(subs(i));
+      if (result.IsNull()) continue;
+      for (const BRepCheck_Status status : result->Status()) {
+        if (status == BRepCheck_NoError) continue;
+        absl::StrAppend(&out, reported > 0 ? "; " : "", TopAbs::ShapeTypeToString(type), " ",
+                        i, " status ", static_cast<int>(status));
+        ++reported;
+        break;
+      }
+    }
+  }
+  return out.empty() ? "no sub-shape status" : out;
+}
+
+absl::Status CheckValidSolid(const TopoDS_Shape& shape, const std::string& op) {
+  if (shape.IsNull()) return absl::InternalError(absl::StrCat(op, ": null result"));
+  BRepCheck_Analyzer analyzer(shape);
+  if (!analyzer.IsValid()) {
+    return absl::InternalError(absl::StrCat(op, ": result is not valid (BRepCheck_Analyzer: ",
+                                            InvalidityReport(shape, analyzer), ")"));
+  }
+  TopTools_IndexedMapOfShape solids;
+  TopExp::MapShapes(shape, TopAbs_SOLID, solids);
+  if (solids.Extent() != 1) {
+    return absl::InternalError(
+        absl::StrCat(op, ": result has ", solids.Extent(), " solids, expected 1"));
+  }
+  return absl::OkStatus();
+}
+
+absl::StatusOr<LabeledShape> ToNurbs(const LabeledShape& s) {
+  const std::string kOp = "dialect nurbs";
+  // Copy=true: the converter must not share (and so keep) any analytic geometry.
+  BRepBuilderAPI_NurbsConvert convert(s.shape, /*Copy=*/Standard_True);
+  if (!convert.IsDone()) return absl::InternalError(absl::StrCat(kOp, ": conversion failed"));
+  const TopoDS_Shape result = convert.Shape();
+  if (absl::Status st = CheckValidSolid(result, kOp); !st.ok()) return st;
+  return CarryLabels(
+      s, result, [&](const TopoDS_Shape& f) -> TopTools_ListOfShape { return convert.Modified(f); },
+      kOp);
+}
+
+// Runs a ShapeUpgrade divider and carries labels through its re-shape context: a split
+// face is replaced by the compound of its pieces, a face only re-built because its
+// edges were split (a plane around a split hole) by its re-built copy. Chains of
+// replacements are followed to the faces of the result.
+absl::StatusOr<LabeledShape> Divide(const LabeledShape& s, ShapeUpgrade_ShapeDivide& divider,
+                                    const std::string& op) {
+  Handle(ShapeBuild_ReShape) context = new ShapeBuild_ReShape;
+  divider.SetContext(context);
+  // Perform returns false when nothing was divided (no closed / large face): the shape
+  // is then already in the dialect.
+  if (!divider.Perform(/*newContext=*/Standard_False)) return s;
+  if (divider.Status(ShapeExtend_FAIL)) {
+    return absl::InternalError(absl::StrCat(op, ": ShapeUpgrade failed"));
+  }
+  const TopoDS_Shape result = divider.Result();
+  // The dividers cut edges but leave the new pieces' SameParameter flags unset (pcurve
+  // and 3D curve not re-checked against each other): re-establish them, as an exporter
+  // writing a valid B-rep would. Geometry and topology stay as they are.
+  BRepLib::SameParameter(result, Precision::Confusion(), /*forced=*/Standard_True);
+  BRepLib::UpdateTolerances(result, /*verifyFaceTolerance=*/Standard_False);
+  if (absl::Status st = CheckValidSolid(result, op); !st.ok()) return st;
+  const TopTools_IndexedMapOfShape result_faces = FaceMap(result);
+  Handle(BRepTools_History) history = context->History();
+  auto descendants = [&](const TopoDS_Shape& f) {
+    TopTools_ListOfShape out;
+    std::vector<TopoDS_Shape> stack = {f};
+    TopTools_IndexedMapOfShape seen;
+    while (!stack.empty()) {
+      const TopoDS_Shape cur = stack.back();
+      stack.pop_back();
+      if (seen.Contains(cur)) continue;
+      seen.Add(cur);
+      bool replaced = false;
+      if (!history.IsNull()) {
+        for (const TopoDS_Shape& m : history->Modified(cur)) {
+          replaced = true;
+          if (!m.IsSame(cur)) stack.push_back(m);
+        }
+      }
+      if (!replaced) {
+        // Not in the history: ShapeBuild_ReShape::Value still knows a replacement when
+        // the face was re-built as part of its parent (and returns the face otherwise).
+        const TopoDS_Shape value = context->Value(cur);
+        if (!value.IsNull() && !value.IsSame(cur)) {
+          const TopTools_IndexedMapOfShape pieces = FaceMap(value);
+          for (int i = 1; i <= pieces.Extent(); ++i) stack.push_back(pieces(i));
+        }
+      }
+      if (result_faces.Contains(cur)) out.Append(cur);
+    }
+    return out;
+  };
+  return CarryLabels(s, result, descendants, op);
+}
+
+absl::StatusOr<LabeledShape> SplitClosed(const LabeledShape& s) {
+  ShapeUpgrade_ShapeDivideClosed divider(s.shape);
+  // One cut: each closed face becomes two halves (num + 1 pieces), the usual exporter
+  // convention for cylinders.
+  divider.SetNbSplitPoints(1);
+  return Divide(s, divider, "dialect split_closed");
+}
+
+absl::StatusOr<LabeledShape> SplitLarge(const LabeledShape& s) {
+  GProp_GProps props;
+  BRepGProp::SurfaceProperties(s.shape, props);
+  const double total_area = props.Mass();
+  if (!(total_area > 0)) return absl::InternalError("dialect split_large: part has no area");
+  ShapeUpgrade_ShapeDivideArea divider(s.shape);
+  divider.MaxArea() = kSplitLargeAreaFraction * total_area;
+  return Divide(s, divider, "dialect split_large");
+}
+
+}  // namespace
+
+std::string_view DialectName(Dialect d) {
+  switch (d) {
+    case Dialect::kNative: return "native";
+    case Dialect::kNurbs: return "nurbs";
+    case Dialect::kSplitClosed: return "split_closed";
+    case Dialect::kSplitLarge: return "split_large";
+  }
+  return "unknown";
+}
+
+bool ParseDialect(std::string_view name, Dialect* out) {
+  for (Dialect d : AllDialects()) {
+    if (name == DialectName(d)) {
+      *out = d;
+      return true;
+    }
+  }
+  return false;
+}
+
+std::vector<Dialect> AllDialects() {
+  return {Dialect::kNative, Dialect::kNurbs, Dialect::kSplitClosed, Dialect::kSplitLarge};
+}
+
+absl::StatusOr<LabeledShape> ApplyDialect(const LabeledShape& s, Dialect d) {
+  if (absl::Status st = s.Validate("ApplyDialect input"); !st.ok()) return st;
+  try {
+    switch (d) {
+      case Dialect::kNative: return s;
+      case Dialect::kNurbs: return ToNurbs(s);
+      case Dialect::kSplitClosed: return SplitClosed(s);
+      case Dialect::kSplitLarge: return SplitLarge(s);
+    }
+  } catch (const Standard_Failure& e) {
+    return absl::InternalError(
+        absl::StrCat("dialect ", std::string(DialectName(d)), ": ", OcctMessage(e)));
+  }
+  return absl::InvalidArgumentError("unknown dialect");
+}
+
+absl::StatusOr<LabeledShape> ToLabeledShape(const LabeledPart& part) {
+  const TopTools_IndexedMapOfShape faces = FaceMap(part.part.shape);
+  if (faces.Extent() != static_cast<int>(part.faces.size())) {
+    return absl::InvalidArgumentError(absl::StrCat(part.name, ": ", part.faces.size(),
+                                                   " labels for ", faces.Extent(), " faces"));
+  }
+  LabeledShape out;
+  out.shape = part.part.shape;
+  for (int i = 1; i <= faces.Extent(); ++i) {
+    const FaceLabel& label = part.faces[i - 1];
+    out.roles.emplace(faces(i), FaceRole{label.accepted, label.fillet, label.origin});
+  }
+  if (absl::Status st = out.Validate(part.name); !st.ok()) return st;
+  return out;
+}
+
+absl::StatusOr<LabeledPart> GenerateInDialect(std::string_view family, int variant,
+                                              uint32_t seed, Dialect dialect) {
+  absl::StatusOr<LabeledPart> native = Generate(family, variant, seed);
+  if (!native.ok() || dialect == Dialect::kNative) return native;
+  absl::StatusOr<LabeledShape> shape = ToLabeledShape(*native);
+  if (!shape.ok()) return shape.status();
+  absl::StatusOr<LabeledShape> converted = ApplyDialect(*shape, dialect);
+  if (!converted.ok()) {
+    return absl::Status(converted.status().code(),
+                        absl::StrCat(native->name, ": ", converted.status().message()));
+  }
+  PartTypes types;
+  types.transition = native->transition;
+  types.outer_bottom = native->outer_bottom;
+  types.outer_wall = native->outer_wall;
+  return FinishPart(family, variant, seed, *converted, types);
+}
+
+}  // namespace shellseg::gen
