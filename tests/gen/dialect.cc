@@ -14,6 +14,7 @@
 #include <BRepTools_History.hxx>
 #include <GProp_GProps.hxx>
 #include <ShapeBuild_ReShape.hxx>
+#include <ShapeFix_Edge.hxx>
 #include <ShapeUpgrade_ShapeDivide.hxx>
 #include <ShapeUpgrade_ShapeDivideArea.hxx>
 #include <ShapeUpgrade_ShapeDivideClosed.hxx>
@@ -72,26 +73,40 @@ absl::StatusOr<LabeledShape> CarryLabels(const LabeledShape& in, const TopoDS_Sh
   return out;
 }
 
+// Every BRepCheck status of `sub`: its own and those in the context of its parents (an
+// edge whose pcurve on one face is off is flagged only in that face's context).
+std::vector<BRepCheck_Status> CheckStatuses(const BRepCheck_Analyzer& analyzer,
+                                            const TopoDS_Shape& sub) {
+  std::vector<BRepCheck_Status> out;
+  const Handle(BRepCheck_Result)& result = analyzer.Result(sub);
+  if (result.IsNull()) return out;
+  for (const BRepCheck_Status status : result->Status()) {
+    if (status != BRepCheck_NoError) out.push_back(status);
+  }
+  for (result->InitContextIterator(); result->MoreShapeInContext();
+       result->NextShapeInContext()) {
+    for (const BRepCheck_Status status : result->StatusOnShape()) {
+      if (status != BRepCheck_NoError) out.push_back(status);
+    }
+  }
+  return out;
+}
+
 // The first few BRepCheck statuses of invalid sub-shapes, e.g. "FACE BRepCheck_status 12",
 // so a failure says what is broken.
 std::string InvalidityReport(const TopoDS_Shape& shape, const BRepCheck_Analyzer& analyzer) {
   std::string out;
   int reported = 0;
   for (TopAbs_ShapeEnum type : {TopAbs_VERTEX, TopAbs_EDGE, TopAbs_WIRE, TopAbs_FACE,
-                                TopAbs_SHELL, TopAbs_SOLID}) {
+                                TopAbs_SHELL, TopAbs_SOLID, TopAbs_COMPSOLID, TopAbs_COMPOUND}) {
     TopTools_IndexedMapOfShape subs;
     TopExp::MapShapes(shape, type, subs);
     for (int i = 1; i <= subs.Extent() && reported < 6; ++i) {
-      if (analyzer.IsValid(subs(i))) continue;
-      const Handle(BRepCheck_Result)& result = analyzer.Result(subs(i));
-      if (result.IsNull()) continue;
-      for (const BRepCheck_Status status : result->Status()) {
-        if (status == BRepCheck_NoError) continue;
-        absl::StrAppend(&out, reported > 0 ? "; " : "", TopAbs::ShapeTypeToString(type), " ",
-                        i, " status ", static_cast<int>(status));
-        ++reported;
-        break;
-      }
+      const std::vector<BRepCheck_Status> statuses = CheckStatuses(analyzer, subs(i));
+      if (statuses.empty()) continue;
+      absl::StrAppend(&out, reported > 0 ? "; " : "", TopAbs::ShapeTypeToString(type), " ", i,
+                      " status ", static_cast<int>(statuses[0]));
+      ++reported;
     }
   }
   return out.empty() ? "no sub-shape status" : out;
@@ -144,6 +159,19 @@ absl::StatusOr<LabeledShape> Divide(const LabeledShape& s, ShapeUpgrade_ShapeDiv
   // and 3D curve not re-checked against each other): re-establish them, as an exporter
   // writing a valid B-rep would. Geometry and topology stay as they are.
   BRepLib::SameParameter(result, Precision::Confusion(), /*forced=*/Standard_True);
+  // Where BRepLib gives up (a pcurve cut on a surface of revolution), ShapeFix
+  // re-projects: it only raises the edge's tolerance / re-approximates its pcurves.
+  {
+    BRepCheck_Analyzer analyzer(result);
+    if (!analyzer.IsValid()) {
+      TopTools_IndexedMapOfShape edges;
+      TopExp::MapShapes(result, TopAbs_EDGE, edges);
+      ShapeFix_Edge fix_edge;
+      for (int i = 1; i <= edges.Extent(); ++i) {
+        if (!CheckStatuses(analyzer, edges(i)).empty()) fix_edge.FixSameParameter(TopoDS::Edge(edges(i)));
+      }
+    }
+  }
   BRepLib::UpdateTolerances(result, /*verifyFaceTolerance=*/Standard_False);
   if (absl::Status st = CheckValidSolid(result, op); !st.ok()) return st;
   const TopTools_IndexedMapOfShape result_faces = FaceMap(result);
