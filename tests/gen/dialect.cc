@@ -1,9 +1,12 @@
 #include "tests/gen/dialect.h"
 
+#include <sstream>
 #include <string>
 #include <utility>
 
 #include <BRepBuilderAPI_NurbsConvert.hxx>
+#include <BRepAdaptor_Surface.hxx>
+#include <BRepCheck.hxx>
 #include <BRepCheck_Analyzer.hxx>
 #include <BRepCheck_ListOfStatus.hxx>
 #include <BRepCheck_Result.hxx>
@@ -15,6 +18,7 @@
 #include <GProp_GProps.hxx>
 #include <ShapeBuild_ReShape.hxx>
 #include <ShapeFix_Edge.hxx>
+#include <ShapeFix_Shape.hxx>
 #include <ShapeUpgrade_ShapeDivide.hxx>
 #include <ShapeUpgrade_ShapeDivideArea.hxx>
 #include <ShapeUpgrade_ShapeDivideClosed.hxx>
@@ -92,7 +96,7 @@ std::vector<BRepCheck_Status> CheckStatuses(const BRepCheck_Analyzer& analyzer,
   return out;
 }
 
-// The first few BRepCheck statuses of invalid sub-shapes, e.g. "FACE BRepCheck_status 12",
+// The first few BRepCheck statuses of invalid sub-shapes, e.g. "EDGE 12: BRepCheck_FreeEdge",
 // so a failure says what is broken.
 std::string InvalidityReport(const TopoDS_Shape& shape, const BRepCheck_Analyzer& analyzer) {
   std::string out;
@@ -104,8 +108,17 @@ std::string InvalidityReport(const TopoDS_Shape& shape, const BRepCheck_Analyzer
     for (int i = 1; i <= subs.Extent() && reported < 6; ++i) {
       const std::vector<BRepCheck_Status> statuses = CheckStatuses(analyzer, subs(i));
       if (statuses.empty()) continue;
-      absl::StrAppend(&out, reported > 0 ? "; " : "", TopAbs::ShapeTypeToString(type), " ", i,
-                      " status ", static_cast<int>(statuses[0]));
+      std::ostringstream status_name;
+      BRepCheck::Print(statuses[0], status_name);
+      std::string name = status_name.str();
+      while (!name.empty() && (name.back() == '\n' || name.back() == ' ')) name.pop_back();
+      absl::StrAppend(&out, reported > 0 ? "; " : "", TopAbs::ShapeTypeToString(type), " ", i);
+      if (type == TopAbs_FACE) {
+        absl::StrAppend(&out, " (surface type ",
+                        static_cast<int>(BRepAdaptor_Surface(TopoDS::Face(subs(i))).GetType()),
+                        ")");
+      }
+      absl::StrAppend(&out, ": ", name);
       ++reported;
     }
   }
@@ -128,52 +141,14 @@ absl::Status CheckValidSolid(const TopoDS_Shape& shape, const std::string& op) {
   return absl::OkStatus();
 }
 
-absl::StatusOr<LabeledShape> ToNurbs(const LabeledShape& s) {
-  const std::string kOp = "dialect nurbs";
-  // Copy=true: the converter must not share (and so keep) any analytic geometry.
-  BRepBuilderAPI_NurbsConvert convert(s.shape, /*Copy=*/Standard_True);
-  if (!convert.IsDone()) return absl::InternalError(absl::StrCat(kOp, ": conversion failed"));
-  const TopoDS_Shape result = convert.Shape();
-  if (absl::Status st = CheckValidSolid(result, kOp); !st.ok()) return st;
-  return CarryLabels(
-      s, result, [&](const TopoDS_Shape& f) -> TopTools_ListOfShape { return convert.Modified(f); },
-      kOp);
-}
-
-// Runs a ShapeUpgrade divider and carries labels through its re-shape context: a split
-// face is replaced by the compound of its pieces, a face only re-built because its
-// edges were split (a plane around a split hole) by its re-built copy. Chains of
-// replacements are followed to the faces of the result.
-absl::StatusOr<LabeledShape> Divide(const LabeledShape& s, ShapeUpgrade_ShapeDivide& divider,
-                                    const std::string& op) {
-  Handle(ShapeBuild_ReShape) context = new ShapeBuild_ReShape;
-  divider.SetContext(context);
-  // Perform returns false when nothing was divided (no closed / large face): the shape
-  // is then already in the dialect.
-  if (!divider.Perform(/*newContext=*/Standard_False)) return s;
-  if (divider.Status(ShapeExtend_FAIL)) {
-    return absl::InternalError(absl::StrCat(op, ": ShapeUpgrade failed"));
-  }
-  const TopoDS_Shape result = divider.Result();
-  // The dividers cut edges but leave the new pieces' SameParameter flags unset (pcurve
-  // and 3D curve not re-checked against each other): re-establish them, as an exporter
-  // writing a valid B-rep would. Geometry and topology stay as they are.
-  BRepLib::SameParameter(result, Precision::Confusion(), /*forced=*/Standard_True);
-  // Where BRepLib gives up (a pcurve cut on a surface of revolution), ShapeFix
-  // re-projects: it only raises the edge's tolerance / re-approximates its pcurves.
-  {
-    BRepCheck_Analyzer analyzer(result);
-    if (!analyzer.IsValid()) {
-      TopTools_IndexedMapOfShape edges;
-      TopExp::MapShapes(result, TopAbs_EDGE, edges);
-      ShapeFix_Edge fix_edge;
-      for (int i = 1; i <= edges.Extent(); ++i) {
-        if (!CheckStatuses(analyzer, edges(i)).empty()) fix_edge.FixSameParameter(TopoDS::Edge(edges(i)));
-      }
-    }
-  }
-  BRepLib::UpdateTolerances(result, /*verifyFaceTolerance=*/Standard_False);
-  if (absl::Status st = CheckValidSolid(result, op); !st.ok()) return st;
+// Carries labels from `s` to `result` through a re-shape context: a split face is
+// replaced by the compound of its pieces, a face only re-built because its edges were
+// split (a plane around a split hole) by its re-built copy. Chains of replacements are
+// followed to the faces of the result.
+absl::StatusOr<LabeledShape> CarryThroughContext(const LabeledShape& s,
+                                                 const TopoDS_Shape& result,
+                                                 const Handle(ShapeBuild_ReShape)& context,
+                                                 const std::string& op) {
   const TopTools_IndexedMapOfShape result_faces = FaceMap(result);
   Handle(BRepTools_History) history = context->History();
   auto descendants = [&](const TopoDS_Shape& f) {
@@ -206,6 +181,92 @@ absl::StatusOr<LabeledShape> Divide(const LabeledShape& s, ShapeUpgrade_ShapeDiv
     return out;
   };
   return CarryLabels(s, result, descendants, op);
+}
+
+// Makes `s` a valid solid again where a dialect's conversion left it invalid (a face
+// whose converted surface flipped against its neighbours, an edge off its pcurves), as
+// an exporter writing a valid B-rep does: ShapeFix_Shape, labels carried through its
+// context. A valid `s` is returned as is.
+absl::StatusOr<LabeledShape> Repair(const LabeledShape& s, const std::string& op) {
+  if (BRepCheck_Analyzer(s.shape).IsValid()) return s;
+  Handle(ShapeBuild_ReShape) context = new ShapeBuild_ReShape;
+  ShapeFix_Shape fix(s.shape);
+  fix.SetContext(context);
+  fix.Perform();
+  const TopoDS_Shape result = fix.Shape();
+  if (absl::Status st = CheckValidSolid(result, op); !st.ok()) return st;
+  return CarryThroughContext(s, result, context, op);
+}
+
+// Runs a ShapeUpgrade divider; labels follow its re-shape context.
+absl::StatusOr<LabeledShape> Divide(const LabeledShape& s, ShapeUpgrade_ShapeDivide& divider,
+                                    const std::string& op) {
+  Handle(ShapeBuild_ReShape) context = new ShapeBuild_ReShape;
+  divider.SetContext(context);
+  // Perform returns false when nothing was divided (no closed / large face): the shape
+  // is then already in the dialect.
+  if (!divider.Perform(/*newContext=*/Standard_False)) return s;
+  if (divider.Status(ShapeExtend_FAIL)) {
+    return absl::InternalError(absl::StrCat(op, ": ShapeUpgrade failed"));
+  }
+  const TopoDS_Shape result = divider.Result();
+  // The dividers cut edges but leave the new pieces' SameParameter flags unset (pcurve
+  // and 3D curve not re-checked against each other): re-establish them, as an exporter
+  // writing a valid B-rep would. Geometry and topology stay as they are.
+  BRepLib::SameParameter(result, Precision::Confusion(), /*forced=*/Standard_True);
+  // Where BRepLib gives up (a pcurve cut on a surface of revolution), ShapeFix
+  // re-projects: it only raises the edge's tolerance / re-approximates its pcurves.
+  {
+    BRepCheck_Analyzer analyzer(result);
+    if (!analyzer.IsValid()) {
+      TopTools_IndexedMapOfShape edges;
+      TopExp::MapShapes(result, TopAbs_EDGE, edges);
+      ShapeFix_Edge fix_edge;
+      for (int i = 1; i <= edges.Extent(); ++i) {
+        if (!CheckStatuses(analyzer, edges(i)).empty()) {
+          fix_edge.FixSameParameter(TopoDS::Edge(edges(i)));
+        }
+      }
+    }
+  }
+  BRepLib::UpdateTolerances(result, /*verifyFaceTolerance=*/Standard_False);
+  if (absl::Status st = CheckValidSolid(result, op); !st.ok()) return st;
+  return CarryThroughContext(s, result, context, op);
+}
+
+absl::StatusOr<LabeledShape> ConvertToNurbs(const LabeledShape& s, const std::string& op) {
+  // Copy=true: the converter must not share (and so keep) any analytic geometry.
+  BRepBuilderAPI_NurbsConvert convert(s.shape, /*Copy=*/Standard_True);
+  if (!convert.IsDone()) return absl::InternalError(absl::StrCat(op, ": conversion failed"));
+  absl::StatusOr<LabeledShape> converted = CarryLabels(
+      s, convert.Shape(),
+      [&](const TopoDS_Shape& f) -> TopTools_ListOfShape { return convert.Modified(f); }, op);
+  if (!converted.ok()) return converted.status();
+  // Converting a face across a periodic surface's seam can leave its pcurves off the
+  // B-spline's period (BRepCheck: curve on closed surface, then an unorientable shell);
+  // Repair re-projects them.
+  return Repair(*converted, op);
+}
+
+absl::StatusOr<LabeledShape> SplitClosed(const LabeledShape& s);
+
+absl::StatusOr<LabeledShape> ToNurbs(const LabeledShape& s) {
+  const std::string op = "dialect nurbs";
+  absl::StatusOr<LabeledShape> direct = ConvertToNurbs(s, op);
+  if (direct.ok()) return direct;
+  // OCCT 7.6's converter cannot keep some seamed faces valid (a pcurve that straddles
+  // the seam comes out self-intersecting, and ShapeFix cannot untangle it). Such faces
+  // are written as two seamless B-spline halves instead -- what exporters that write
+  // no periodic B-splines do anyway.
+  absl::StatusOr<LabeledShape> split = SplitClosed(s);
+  if (!split.ok()) return direct.status();
+  absl::StatusOr<LabeledShape> converted = ConvertToNurbs(*split, op);
+  if (!converted.ok()) {
+    return absl::Status(converted.status().code(),
+                        absl::StrCat(direct.status().message(), "; after splitting closed faces: ",
+                                     converted.status().message()));
+  }
+  return converted;
 }
 
 absl::StatusOr<LabeledShape> SplitClosed(const LabeledShape& s) {
