@@ -27,10 +27,12 @@
 #include <Geom_BSplineCurve.hxx>
 #include <Geom_BezierCurve.hxx>
 #include <Geom_Plane.hxx>
+#include <GeomLib_IsPlanarSurface.hxx>
 #include <gp_Elips.hxx>
 #include <GProp_GProps.hxx>
 #include <Geom2d_Curve.hxx>
 #include <Poly_Triangulation.hxx>
+#include <Precision.hxx>
 #include <ShapeAnalysis_Surface.hxx>
 #include <Standard_Failure.hxx>
 #include <TopExp.hxx>
@@ -77,6 +79,110 @@ SurfaceKind KindOf(GeomAbs_SurfaceType t) {
     case GeomAbs_OffsetSurface: return SurfaceKind::kOffset;
     default: return SurfaceKind::kOther;
   }
+}
+
+// Forms a file may use for a surface whose canonical type it does not say.
+bool IsGeneralForm(SurfaceKind kind) {
+  return kind == SurfaceKind::kBSpline || kind == SurfaceKind::kBezier ||
+         kind == SurfaceKind::kExtrusion || kind == SurfaceKind::kOffset;
+}
+
+// A general-form surface that is a piece of a circular cylinder, by its geometry: on a
+// cylinder every normal is perpendicular to the axis and every point lies at the
+// radius from it along its normal. A 5 x 5 grid over the face's parameter range is
+// fitted (least squares for the axis point and the radius in the plane across the
+// axis) and accepted when every sample is within `tol`.
+bool FitCylinder(const BRepAdaptor_Surface& surf, double tol, gp_Ax1* axis, double* radius) {
+  constexpr int kGrid = 5;
+  const double u0 = surf.FirstUParameter(), u1 = surf.LastUParameter();
+  const double v0 = surf.FirstVParameter(), v1 = surf.LastVParameter();
+  if (Precision::IsInfinite(u0) || Precision::IsInfinite(u1) || Precision::IsInfinite(v0) ||
+      Precision::IsInfinite(v1)) {
+    return false;
+  }
+  std::vector<Vec3> points, normals;
+  for (int i = 0; i < kGrid; ++i) {
+    for (int j = 0; j < kGrid; ++j) {
+      gp_Pnt p;
+      gp_Vec du, dv;
+      surf.D1(u0 + (u1 - u0) * i / (kGrid - 1), v0 + (v1 - v0) * j / (kGrid - 1), p, du, dv);
+      const gp_Vec n = du.Crossed(dv);
+      if (n.Magnitude() < 1e-12) continue;
+      points.push_back(ToVec(p));
+      normals.push_back(ToVec(n.Normalized()));
+    }
+  }
+  if (points.size() < 9) return false;
+  // The axis: across the first normal and the one most unlike it.
+  Vec3 dir;
+  for (const Vec3& n : normals) {
+    const Vec3 c = normals[0].Cross(n);
+    if (c.Norm() > dir.Norm()) dir = c;
+  }
+  if (dir.Norm() < 1e-3) return false;  // normals all alike: flat, no axis
+  dir = dir.Normalized();
+  for (const Vec3& n : normals) {
+    if (std::abs(n.Dot(dir)) > 1e-5) return false;
+  }
+  const Vec3 e1 = normals[0];
+  const Vec3 e2 = dir.Cross(e1);
+  // p_i = c + r n_i in the (e1, e2) plane: normal equations for (cx, cy, r).
+  double a[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}}, b[3] = {0, 0, 0};
+  for (size_t i = 0; i < points.size(); ++i) {
+    const double px = points[i].Dot(e1), py = points[i].Dot(e2);
+    const double nx = normals[i].Dot(e1), ny = normals[i].Dot(e2);
+    const double rows[2][3] = {{1, 0, nx}, {0, 1, ny}};
+    const double rhs[2] = {px, py};
+    for (int r = 0; r < 2; ++r) {
+      for (int x = 0; x < 3; ++x) {
+        for (int y = 0; y < 3; ++y) a[x][y] += rows[r][x] * rows[r][y];
+        b[x] += rows[r][x] * rhs[r];
+      }
+    }
+  }
+  const auto det3 = [](const double m[3][3]) {
+    return m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
+           m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+           m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+  };
+  const double det = det3(a);
+  if (std::abs(det) < 1e-12) return false;
+  double x[3];
+  for (int k = 0; k < 3; ++k) {
+    double m[3][3];
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) m[r][c] = c == k ? b[r] : a[r][c];
+    }
+    x[k] = det3(m) / det;
+  }
+  const double r = x[2];
+  if (!(std::abs(r) > tol)) return false;
+  const Vec3 centre = e1 * x[0] + e2 * x[1];
+  for (size_t i = 0; i < points.size(); ++i) {
+    const Vec3 across = points[i] - normals[i] * r - centre;
+    if (std::abs(across.Dot(e1)) > tol || std::abs(across.Dot(e2)) > tol) return false;
+  }
+  *axis = gp_Ax1(gp_Pnt(centre.x, centre.y, centre.z), gp_Dir(dir.x, dir.y, dir.z));
+  *radius = std::abs(r);
+  return true;
+}
+
+// The kind of a face's surface by its geometry where the file's type hides it:
+// exporters that write every surface as a B-spline (NURBS-only systems, IGES round
+// trips) turn planes and cylinders into B-spline patches, and the rules that ask for a
+// plane or an axis (pieces of one wall, SameSurfaceFaces; holes; fillet radii;
+// tangent-edge convexity) must still see one. Planes: GeomLib_IsPlanarSurface (a
+// B-spline's poles against a plane within `tol`); cylinders: FitCylinder, which also
+// gives the axis and radius.
+SurfaceKind KindOfGeometry(const BRepAdaptor_Surface& surf, double tol, gp_Ax1* axis,
+                           double* radius) {
+  const SurfaceKind kind = KindOf(surf.GetType());
+  if (!IsGeneralForm(kind)) return kind;
+  if (GeomLib_IsPlanarSurface(surf.Surface().Surface(), tol).IsPlanar()) {
+    return SurfaceKind::kPlane;
+  }
+  if (FitCylinder(surf, tol, axis, radius)) return SurfaceKind::kCylinder;
+  return kind;
 }
 
 // Outward unit normal of `face` at (u, v): the surface normal, flipped for a
@@ -692,8 +798,17 @@ class ModelBuilder {
       FaceInfo& info = model_->faces_[fi];
       try {
         const BRepAdaptor_Surface& surf = SurfaceOf(fi);
-        info.surface = KindOf(surf.GetType());
+        // 1e-6 of the part: far below any feature, above STEP's coordinate noise.
+        gp_Ax1 fitted_axis;
+        double fitted_radius = 0;
+        info.surface = KindOfGeometry(surf, 1e-6 * diag_, &fitted_axis, &fitted_radius);
         FillAnalytic(surf, &info);
+        if (info.surface == SurfaceKind::kCylinder && !info.has_axis) {
+          info.has_axis = true;
+          info.axis_origin = ToVec(fitted_axis.Location());
+          info.axis_dir = ToVec(fitted_axis.Direction());
+          info.radius = fitted_radius;
+        }
         const absl::Span<Candidate> candidates = AppendTriangles(fi, &mesh, &info.box);
         // Area and centroid from the tessellation: within the deflection of the exact
         // values, and a hundred times cheaper than Gauss integration on B-splines.
