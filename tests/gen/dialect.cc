@@ -1,5 +1,6 @@
 #include "tests/gen/dialect.h"
 
+#include <cmath>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -15,13 +16,17 @@
 #include <BRepLib.hxx>
 #include <Precision.hxx>
 #include <BRepTools_History.hxx>
+#include <BRep_Tool.hxx>
+#include <TopExp_Explorer.hxx>
 #include <GProp_GProps.hxx>
 #include <ShapeBuild_ReShape.hxx>
 #include <ShapeFix_Edge.hxx>
 #include <ShapeFix_Shape.hxx>
 #include <ShapeUpgrade_ShapeDivide.hxx>
 #include <ShapeUpgrade_ShapeDivideArea.hxx>
+#include <ShapeUpgrade_ClosedFaceDivide.hxx>
 #include <ShapeUpgrade_ShapeDivideClosed.hxx>
+#include <ShapeUpgrade_WireDivide.hxx>
 #include <Standard_Failure.hxx>
 #include <TopExp.hxx>
 #include <TopTools_IndexedMapOfShape.hxx>
@@ -44,6 +49,12 @@ TopTools_IndexedMapOfShape FaceMap(const TopoDS_Shape& s) {
   return m;
 }
 
+double FaceArea(const TopoDS_Shape& face) {
+  GProp_GProps props;
+  BRepGProp::SurfaceProperties(face, props);
+  return props.Mass();
+}
+
 // Gives every face of `result` the role of the input face it descends from. `modified`
 // lists the shapes a face was turned into (a converted face, the pieces of a split
 // face); a face of `result` reached from two input faces must get equal types (it
@@ -62,7 +73,22 @@ absl::StatusOr<LabeledShape> CarryLabels(const LabeledShape& in, const TopoDS_Sh
     std::vector<TopoDS_Shape> targets;
     if (result_faces.Contains(f)) targets.push_back(f);
     for (const TopoDS_Shape& m : modified(f)) {
-      if (m.ShapeType() == TopAbs_FACE && result_faces.Contains(m)) targets.push_back(m);
+      if (m.ShapeType() != TopAbs_FACE || !result_faces.Contains(m)) continue;
+      bool listed = false;
+      for (const TopoDS_Shape& t : targets) listed = listed || t.IsSame(m);
+      if (!listed) targets.push_back(m);
+    }
+    // A converted or split face covers the same region: its pieces' areas add up to
+    // its own (a dialect changes how a surface is written, never where it is).
+    if (!(targets.size() == 1 && targets[0].IsSame(f))) {
+      double pieces_area = 0;
+      for (const TopoDS_Shape& t : targets) pieces_area += FaceArea(t);
+      const double area = FaceArea(f);
+      if (std::abs(pieces_area - area) > 1e-3 * area + 1e-6) {
+        return absl::InternalError(absl::StrCat(op, ": ", role->origin, " has area ", area,
+                                                " but its ", targets.size(),
+                                                " piece(s) have ", pieces_area));
+      }
     }
     for (const TopoDS_Shape& t : targets) {
       auto [it, inserted] = out.roles.emplace(t, *role);
@@ -269,11 +295,35 @@ absl::StatusOr<LabeledShape> ToNurbs(const LabeledShape& s) {
   return converted;
 }
 
+// ShapeUpgrade_ClosedFaceDivide restricted to faces with a seam edge: a full cylinder,
+// cone or revolved face, which exporters that avoid periodic faces write as halves.
+// The stock tool also cuts faces that are merely "geometrically closed" by their
+// parameter bounds -- a torus fillet piece whose pcurves straddle the tube's seam --
+// and there ShapeFix_ComposeShell rebuilds the halves on the wrong side of the tube
+// (more area than the face had: a different surface region).
+class SeamFaceDivide : public ShapeUpgrade_ClosedFaceDivide {
+ public:
+  Standard_Boolean SplitSurface() override {
+    if (myResult.IsNull() || myResult.ShapeType() != TopAbs_FACE) return Standard_False;
+    const TopoDS_Face face = TopoDS::Face(myResult);
+    bool seam = false;
+    for (TopExp_Explorer ex(face, TopAbs_EDGE); ex.More() && !seam; ex.Next()) {
+      seam = BRep_Tool::IsClosed(TopoDS::Edge(ex.Current()), face);
+    }
+    return seam && ShapeUpgrade_ClosedFaceDivide::SplitSurface();
+  }
+  DEFINE_STANDARD_RTTI_INLINE(SeamFaceDivide, ShapeUpgrade_ClosedFaceDivide)
+};
+
 absl::StatusOr<LabeledShape> SplitClosed(const LabeledShape& s) {
   ShapeUpgrade_ShapeDivideClosed divider(s.shape);
   // One cut: each closed face becomes two halves (num + 1 pieces), the usual exporter
   // convention for cylinders.
-  divider.SetNbSplitPoints(1);
+  Handle(SeamFaceDivide) tool = new SeamFaceDivide;
+  tool->SetNbSplitPoints(1);
+  // As ShapeUpgrade_ShapeDivideClosed: no wire splits.
+  tool->SetWireDivideTool(Handle(ShapeUpgrade_WireDivide)());
+  divider.SetSplitFaceTool(tool);
   return Divide(s, divider, "dialect split_closed");
 }
 
