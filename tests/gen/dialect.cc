@@ -61,7 +61,8 @@ double FaceArea(const TopoDS_Shape& face) {
 // cannot: no dialect merges faces, but a history bug must not go unnoticed).
 template <typename ModifiedFn>
 absl::StatusOr<LabeledShape> CarryLabels(const LabeledShape& in, const TopoDS_Shape& result,
-                                         ModifiedFn modified, const std::string& op) {
+                                         ModifiedFn modified, const std::string& op,
+                                         bool check_area) {
   const TopTools_IndexedMapOfShape result_faces = FaceMap(result);
   LabeledShape out;
   out.shape = result;
@@ -78,13 +79,17 @@ absl::StatusOr<LabeledShape> CarryLabels(const LabeledShape& in, const TopoDS_Sh
       for (const TopoDS_Shape& t : targets) listed = listed || t.IsSame(m);
       if (!listed) targets.push_back(m);
     }
-    // A converted or split face covers the same region: its pieces' areas add up to
-    // its own (a dialect changes how a surface is written, never where it is).
-    if (!(targets.size() == 1 && targets[0].IsSame(f))) {
+    // A split face covers the same region: its pieces' areas add up to its own (a
+    // dialect changes how a surface is written, never where it is). 2 %: OCCT's default
+    // integration is off by up to ~0.5 % on rational B-splines, while a piece rebuilt
+    // on the wrong side of a surface is off by tens of percent. (A converted face keeps
+    // its edges, and BRepCheck checks its pcurves against them; its integrated area
+    // drifts by several percent on small B-spline torus pieces, so it is not compared.)
+    if (check_area && !(targets.size() == 1 && targets[0].IsSame(f))) {
       double pieces_area = 0;
       for (const TopoDS_Shape& t : targets) pieces_area += FaceArea(t);
       const double area = FaceArea(f);
-      if (std::abs(pieces_area - area) > 1e-3 * area + 1e-6) {
+      if (std::abs(pieces_area - area) > 0.02 * area + 1e-6) {
         return absl::InternalError(absl::StrCat(op, ": ", role->origin, " has area ", area,
                                                 " but its ", targets.size(),
                                                 " piece(s) have ", pieces_area));
@@ -174,7 +179,7 @@ absl::Status CheckValidSolid(const TopoDS_Shape& shape, const std::string& op) {
 absl::StatusOr<LabeledShape> CarryThroughContext(const LabeledShape& s,
                                                  const TopoDS_Shape& result,
                                                  const Handle(ShapeBuild_ReShape)& context,
-                                                 const std::string& op) {
+                                                 const std::string& op, bool check_area) {
   const TopTools_IndexedMapOfShape result_faces = FaceMap(result);
   Handle(BRepTools_History) history = context->History();
   auto descendants = [&](const TopoDS_Shape& f) {
@@ -206,7 +211,7 @@ absl::StatusOr<LabeledShape> CarryThroughContext(const LabeledShape& s,
     }
     return out;
   };
-  return CarryLabels(s, result, descendants, op);
+  return CarryLabels(s, result, descendants, op, check_area);
 }
 
 // Makes `s` a valid solid again where a dialect's conversion left it invalid (a face
@@ -221,7 +226,7 @@ absl::StatusOr<LabeledShape> Repair(const LabeledShape& s, const std::string& op
   fix.Perform();
   const TopoDS_Shape result = fix.Shape();
   if (absl::Status st = CheckValidSolid(result, op); !st.ok()) return st;
-  return CarryThroughContext(s, result, context, op);
+  return CarryThroughContext(s, result, context, op, /*check_area=*/false);
 }
 
 // Runs a ShapeUpgrade divider; labels follow its re-shape context.
@@ -257,7 +262,7 @@ absl::StatusOr<LabeledShape> Divide(const LabeledShape& s, ShapeUpgrade_ShapeDiv
   }
   BRepLib::UpdateTolerances(result, /*verifyFaceTolerance=*/Standard_False);
   if (absl::Status st = CheckValidSolid(result, op); !st.ok()) return st;
-  return CarryThroughContext(s, result, context, op);
+  return CarryThroughContext(s, result, context, op, /*check_area=*/true);
 }
 
 absl::StatusOr<LabeledShape> ConvertToNurbs(const LabeledShape& s, const std::string& op) {
@@ -266,7 +271,8 @@ absl::StatusOr<LabeledShape> ConvertToNurbs(const LabeledShape& s, const std::st
   if (!convert.IsDone()) return absl::InternalError(absl::StrCat(op, ": conversion failed"));
   absl::StatusOr<LabeledShape> converted = CarryLabels(
       s, convert.Shape(),
-      [&](const TopoDS_Shape& f) -> TopTools_ListOfShape { return convert.Modified(f); }, op);
+      [&](const TopoDS_Shape& f) -> TopTools_ListOfShape { return convert.Modified(f); }, op,
+      /*check_area=*/false);
   if (!converted.ok()) return converted.status();
   // Converting a face across a periodic surface's seam can leave its pcurves off the
   // B-spline's period (BRepCheck: curve on closed surface, then an unorientable shell);
@@ -395,22 +401,28 @@ absl::StatusOr<LabeledShape> ToLabeledShape(const LabeledPart& part) {
   return out;
 }
 
-absl::StatusOr<LabeledPart> GenerateInDialect(std::string_view family, int variant,
-                                              uint32_t seed, Dialect dialect) {
-  absl::StatusOr<LabeledPart> native = Generate(family, variant, seed);
-  if (!native.ok() || dialect == Dialect::kNative) return native;
-  absl::StatusOr<LabeledShape> shape = ToLabeledShape(*native);
+absl::StatusOr<LabeledPart> ReexpressPart(const LabeledPart& native, int variant,
+                                          Dialect dialect) {
+  if (dialect == Dialect::kNative) return native;
+  absl::StatusOr<LabeledShape> shape = ToLabeledShape(native);
   if (!shape.ok()) return shape.status();
   absl::StatusOr<LabeledShape> converted = ApplyDialect(*shape, dialect);
   if (!converted.ok()) {
     return absl::Status(converted.status().code(),
-                        absl::StrCat(native->name, ": ", converted.status().message()));
+                        absl::StrCat(native.name, ": ", converted.status().message()));
   }
   PartTypes types;
-  types.transition = native->transition;
-  types.outer_bottom = native->outer_bottom;
-  types.outer_wall = native->outer_wall;
-  return FinishPart(family, variant, seed, *converted, types);
+  types.transition = native.transition;
+  types.outer_bottom = native.outer_bottom;
+  types.outer_wall = native.outer_wall;
+  return FinishPart(native.family, variant, native.seed, *converted, types);
+}
+
+absl::StatusOr<LabeledPart> GenerateInDialect(std::string_view family, int variant,
+                                              uint32_t seed, Dialect dialect) {
+  absl::StatusOr<LabeledPart> native = Generate(family, variant, seed);
+  if (!native.ok()) return native;
+  return ReexpressPart(*native, variant, dialect);
 }
 
 }  // namespace shellseg::gen

@@ -51,6 +51,11 @@ absl::StatusOr<LabeledShape> ApplyDialect(const LabeledShape& s, Dialect d);
 // (FaceLabel -> FaceRole) by the face index contract.
 absl::StatusOr<LabeledShape> ToLabeledShape(const LabeledPart& part);
 
+// A finished part (`variant` of its family) re-expressed in `dialect`, then written to
+// STEP and read back (FinishPart); `native` itself for kNative.
+absl::StatusOr<LabeledPart> ReexpressPart(const LabeledPart& native, int variant,
+                                          Dialect dialect);
+
 // gen::Generate(family, variant, seed), re-expressed in `dialect` and then written to
 // STEP and read back again (FinishPart), so `part` and `step` hold what an exporter of
 // that dialect would have written and labels follow the read-back face order.

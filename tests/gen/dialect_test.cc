@@ -91,6 +91,22 @@ TEST(DialectTest, SplitClosedCutsTheHoleCylinderInTwoHalvesThatKeepTheLabel) {
   }
 }
 
+TEST(DialectTest, SplitClosedLeavesSeamlessCurvedFacesWhole) {
+  // A fillet on one edge of a box is a quarter cylinder: curved, but not closed, so an
+  // exporter writes it as it is.
+  absl::StatusOr<LabeledShape> box = LabelAll(
+      BRepPrimAPI_MakeBox(gp_Pnt(0, 0, 0), 20, 10, 5).Shape(), Role(T::kOuterWall, "box"));
+  ASSERT_TRUE(box.ok()) << box.status();
+  const std::vector<TopoDS_Edge> edges = EdgesWhere(
+      *box, [](const FaceRole&, const FaceRole&) { return true; });
+  ASSERT_FALSE(edges.empty());
+  absl::StatusOr<LabeledShape> filleted = FilletEdges(*box, {{edges[0], 2.0}});
+  ASSERT_TRUE(filleted.ok()) << filleted.status();
+  absl::StatusOr<LabeledShape> split = ApplyDialect(*filleted, Dialect::kSplitClosed);
+  ASSERT_TRUE(split.ok()) << split.status();
+  EXPECT_EQ(split->Faces().size(), filleted->Faces().size());
+}
+
 TEST(DialectTest, NurbsMakesEverySurfaceABSplineAndKeepsLabels) {
   const LabeledShape plate = PlateWithHole();
   absl::StatusOr<LabeledShape> nurbs = ApplyDialect(plate, Dialect::kNurbs);
@@ -131,7 +147,7 @@ TEST(DialectTest, GeneratedPartsRoundTripInEveryDialect) {
   ASSERT_TRUE(native.ok()) << native.status();
   for (Dialect d : {Dialect::kNurbs, Dialect::kSplitClosed, Dialect::kSplitLarge}) {
     SCOPED_TRACE(DialectName(d));
-    absl::StatusOr<LabeledPart> part = GenerateInDialect("through_holes", 0, 7, d);
+    absl::StatusOr<LabeledPart> part = ReexpressPart(*native, 0, d);
     ASSERT_TRUE(part.ok()) << part.status();
     EXPECT_EQ(part->name, native->name);
     EXPECT_EQ(static_cast<int>(part->faces.size()), part->part.face_count);

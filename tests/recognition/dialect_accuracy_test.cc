@@ -1,0 +1,80 @@
+// The pipeline on labeled parts re-expressed the way other CAD exporters write them
+// (tests/gen/dialect.h): all-B-spline surfaces, cylinders split at their seams, large
+// faces split into patches. A floor per (dialect, family) at seed 7, set just under what
+// the recognizer reached when the floor was set (docs/ACCURACY.md has native runs;
+// `shellseg-eval --dialect D` the full ones), so a rule that starts to depend on one
+// exporter's B-rep conventions fails here.
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include "core/recognition.h"
+#include "gtest/gtest.h"
+#include "tests/eval/accuracy.h"
+#include "tests/gen/dialect.h"
+
+namespace shellseg {
+namespace {
+
+struct DialectCase {
+  gen::Dialect dialect;
+  std::string family;
+  double floor;  // face accuracy over kVariants variants
+};
+
+constexpr int kVariants = 2;
+constexpr uint32_t kSeed = 7;
+
+// Families chosen for what each dialect changes: holes and bosses (closed cylinders),
+// walls split by outer ribs (one surface in several faces, B-spline planes), revolved
+// and conical walls with boss fillets (split tori and cones).
+std::vector<DialectCase> Cases() {
+  using gen::Dialect;
+  return {
+      {Dialect::kNurbs, "through_holes", 0.99},
+      {Dialect::kNurbs, "outer_ribs", 0.99},
+      {Dialect::kNurbs, "curved", 0.99},
+      {Dialect::kSplitClosed, "through_holes", 0.99},
+      {Dialect::kSplitClosed, "outer_ribs", 0.99},
+      {Dialect::kSplitClosed, "curved", 0.99},
+      {Dialect::kSplitLarge, "through_holes", 0.99},
+      {Dialect::kSplitLarge, "outer_ribs", 0.99},
+      {Dialect::kSplitLarge, "curved", 0.99},
+  };
+}
+
+class DialectAccuracyTest : public ::testing::TestWithParam<DialectCase> {};
+
+TEST_P(DialectAccuracyTest, MeetsFloor) {
+  const DialectCase& c = GetParam();
+  int faces = 0, failed = 0;
+  for (int v = 0; v < kVariants; ++v) {
+    auto part = gen::GenerateInDialect(c.family, v, kSeed, c.dialect);
+    // A dialect that cannot express a part is a bug of the dialect (tests/gen).
+    ASSERT_TRUE(part.ok()) << c.family << "-" << v << ": " << part.status();
+    auto r = Recognize(part->part, Params{});
+    ASSERT_TRUE(r.ok()) << part->name << ": " << r.status();
+    ASSERT_EQ(r->faces.size(), part->faces.size()) << part->name;
+    const eval::PartScore score = eval::ScorePart(*part, *r, 0);
+    faces += score.faces;
+    failed += score.failed;
+    for (const std::string& m : score.mismatches) std::cerr << part->name << " " << m << "\n";
+    EXPECT_TRUE(score.transition_ok)
+        << part->name << ": transition " << TransitionTypeName(score.got_transition)
+        << " expected " << TransitionTypeName(score.expected_transition);
+  }
+  ASSERT_GT(faces, 0);
+  const double accuracy = static_cast<double>(faces - failed) / faces;
+  std::cerr << gen::DialectName(c.dialect) << " " << c.family << ": face accuracy " << accuracy
+            << " (floor " << c.floor << ")\n";
+  EXPECT_GE(accuracy, c.floor) << failed << " of " << faces << " faces wrong";
+}
+
+INSTANTIATE_TEST_SUITE_P(SeedSeven, DialectAccuracyTest, ::testing::ValuesIn(Cases()),
+                         [](const ::testing::TestParamInfo<DialectCase>& info) {
+                           return std::string(gen::DialectName(info.param.dialect)) + "_" +
+                                  info.param.family;
+                         });
+
+}  // namespace
+}  // namespace shellseg
