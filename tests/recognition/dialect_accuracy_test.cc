@@ -1,11 +1,9 @@
 // The pipeline on labeled parts re-expressed the way other CAD exporters write them
 // (tests/gen/dialect.h): all-B-spline surfaces, cylinders split at their seams, large
 // faces split into patches. A floor per (dialect, family) at seed 7, set just under what
-// the recognizer reached when the floor was set (docs/ACCURACY.md has native runs;
-// `shellseg-eval --dialect D` the full ones), so a rule that starts to depend on one
-// exporter's B-rep conventions fails here.
+// the recognizer reached when the floor was set (docs/DIALECTS.md has the full runs),
+// so a rule that starts to depend on one exporter's B-rep conventions fails here.
 #include <string>
-#include <tuple>
 #include <vector>
 
 #include "core/recognition.h"
@@ -19,10 +17,13 @@ namespace {
 struct DialectCase {
   gen::Dialect dialect;
   std::string family;
-  double floor;  // face accuracy over kVariants variants
+  double floor;  // face accuracy over the variants below
 };
 
-constexpr int kVariants = 2;
+// Variant 0 of each family: it is the one where each dialect first broke a rule (outer
+// ribs in nurbs, the boss fillets of curved in split_closed), and one variant keeps a
+// case well under a minute on two cores (`shellseg-eval --dialect D` runs them all).
+constexpr int kVariants = 1;
 constexpr uint32_t kSeed = 7;
 
 // Families chosen for what each dialect changes: holes and bosses (closed cylinders),
