@@ -2,6 +2,7 @@
 // construction, and over every real part of the corpus (invariants).
 #include "core/fillets.h"
 
+#include <BRepAdaptor_Surface.hxx>
 #include <BRepAlgoAPI_Cut.hxx>
 #include <BRepAlgoAPI_Fuse.hxx>
 #include <BRepBuilderAPI_NurbsConvert.hxx>
@@ -260,11 +261,26 @@ TEST(FilletsTest, BSplineFilletsAreRecognized) {
   const TopoDS_Shape filleted = FilletEdges(BRepPrimAPI_MakeBox(40, 30, 20).Shape(), 3.0,
                                             [](const gp_Pnt& p) { return VerticalEdge(p, 20); });
   BRepBuilderAPI_NurbsConvert convert(filleted, /*Copy=*/true);
+  int bsplines = 0;
+  for (TopExp_Explorer ex(convert.Shape(), TopAbs_FACE); ex.More(); ex.Next()) {
+    bsplines += BRepAdaptor_Surface(TopoDS::Face(ex.Current())).GetType() ==
+                GeomAbs_BSplineSurface;
+  }
+  ASSERT_EQ(bsplines, 10);
   auto m = BuildOrDie(convert.Shape());
   ASSERT_NE(m, nullptr);
-  int bsplines = 0;
-  for (const FaceInfo& fi : m->faces()) bsplines += fi.surface == SurfaceKind::kBSpline;
-  ASSERT_EQ(bsplines, 10);
+  // The model sees through the B-spline form (core/model.cc KindOfGeometry): the six
+  // sides are planes and the four fillets cylinders of the fillet radius.
+  int planes = 0, cylinders = 0;
+  for (const FaceInfo& fi : m->faces()) {
+    planes += fi.surface == SurfaceKind::kPlane;
+    if (fi.surface == SurfaceKind::kCylinder) {
+      ++cylinders;
+      EXPECT_NEAR(fi.radius, 3.0, 1e-4);
+    }
+  }
+  EXPECT_EQ(planes, 6);
+  EXPECT_EQ(cylinders, 4);
   const FilletSet fs = RecognizeFillets(*m, Params{});
   ASSERT_EQ(fs.fillets.size(), 4u);
   for (const Fillet& f : fs.fillets) {
