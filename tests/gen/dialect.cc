@@ -1,0 +1,428 @@
+#include "tests/gen/dialect.h"
+
+#include <cmath>
+#include <sstream>
+#include <string>
+#include <utility>
+
+#include <BRepBuilderAPI_NurbsConvert.hxx>
+#include <BRepAdaptor_Surface.hxx>
+#include <BRepCheck.hxx>
+#include <BRepCheck_Analyzer.hxx>
+#include <BRepCheck_ListOfStatus.hxx>
+#include <BRepCheck_Result.hxx>
+#include <TopAbs.hxx>
+#include <BRepGProp.hxx>
+#include <BRepLib.hxx>
+#include <Precision.hxx>
+#include <BRepTools_History.hxx>
+#include <BRep_Tool.hxx>
+#include <TopExp_Explorer.hxx>
+#include <GProp_GProps.hxx>
+#include <ShapeBuild_ReShape.hxx>
+#include <ShapeFix_Edge.hxx>
+#include <ShapeFix_Shape.hxx>
+#include <ShapeUpgrade_ShapeDivide.hxx>
+#include <ShapeUpgrade_ShapeDivideArea.hxx>
+#include <ShapeUpgrade_ClosedFaceDivide.hxx>
+#include <ShapeUpgrade_ShapeDivideClosed.hxx>
+#include <ShapeUpgrade_WireDivide.hxx>
+#include <Standard_Failure.hxx>
+#include <TopExp.hxx>
+#include <TopTools_IndexedMapOfShape.hxx>
+#include <TopTools_ListOfShape.hxx>
+#include <TopoDS.hxx>
+
+#include "absl/strings/str_cat.h"
+
+namespace shellseg::gen {
+namespace {
+
+std::string OcctMessage(const Standard_Failure& e) {
+  const char* msg = e.GetMessageString();
+  return absl::StrCat(e.DynamicType()->Name(), ": ", msg != nullptr ? msg : "");
+}
+
+TopTools_IndexedMapOfShape FaceMap(const TopoDS_Shape& s) {
+  TopTools_IndexedMapOfShape m;
+  TopExp::MapShapes(s, TopAbs_FACE, m);
+  return m;
+}
+
+double FaceArea(const TopoDS_Shape& face) {
+  GProp_GProps props;
+  BRepGProp::SurfaceProperties(face, props);
+  return props.Mass();
+}
+
+// Gives every face of `result` the role of the input face it descends from. `modified`
+// lists the shapes a face was turned into (a converted face, the pieces of a split
+// face); a face of `result` reached from two input faces must get equal types (it
+// cannot: no dialect merges faces, but a history bug must not go unnoticed).
+template <typename ModifiedFn>
+absl::StatusOr<LabeledShape> CarryLabels(const LabeledShape& in, const TopoDS_Shape& result,
+                                         ModifiedFn modified, const std::string& op,
+                                         bool check_area) {
+  const TopTools_IndexedMapOfShape result_faces = FaceMap(result);
+  LabeledShape out;
+  out.shape = result;
+  for (const TopoDS_Face& f : in.Faces()) {
+    const FaceRole* role = in.RoleOf(f);
+    if (role == nullptr) {
+      return absl::InternalError(absl::StrCat(op, ": input face without a role"));
+    }
+    std::vector<TopoDS_Shape> targets;
+    if (result_faces.Contains(f)) targets.push_back(f);
+    for (const TopoDS_Shape& m : modified(f)) {
+      if (m.ShapeType() != TopAbs_FACE || !result_faces.Contains(m)) continue;
+      bool listed = false;
+      for (const TopoDS_Shape& t : targets) listed = listed || t.IsSame(m);
+      if (!listed) targets.push_back(m);
+    }
+    // A split face covers the same region: its pieces' areas add up to its own (a
+    // dialect changes how a surface is written, never where it is). 2 %: OCCT's default
+    // integration is off by up to ~0.5 % on rational B-splines, while a piece rebuilt
+    // on the wrong side of a surface is off by tens of percent. (A converted face keeps
+    // its edges, and BRepCheck checks its pcurves against them; its integrated area
+    // drifts by several percent on small B-spline torus pieces, so it is not compared.)
+    if (check_area && !(targets.size() == 1 && targets[0].IsSame(f))) {
+      double pieces_area = 0;
+      for (const TopoDS_Shape& t : targets) pieces_area += FaceArea(t);
+      const double area = FaceArea(f);
+      if (std::abs(pieces_area - area) > 0.02 * area + 1e-6) {
+        return absl::InternalError(absl::StrCat(op, ": ", role->origin, " has area ", area,
+                                                " but its ", targets.size(),
+                                                " piece(s) have ", pieces_area));
+      }
+    }
+    for (const TopoDS_Shape& t : targets) {
+      auto [it, inserted] = out.roles.emplace(t, *role);
+      if (!inserted && it->second.accepted != role->accepted) {
+        return absl::InternalError(absl::StrCat(op, ": a result face descends from two faces "
+                                                "of different types (", it->second.origin,
+                                                " / ", role->origin, ")"));
+      }
+    }
+  }
+  if (absl::Status st = out.Validate(op); !st.ok()) return st;
+  return out;
+}
+
+// Every BRepCheck status of `sub`: its own and those in the context of its parents (an
+// edge whose pcurve on one face is off is flagged only in that face's context).
+std::vector<BRepCheck_Status> CheckStatuses(const BRepCheck_Analyzer& analyzer,
+                                            const TopoDS_Shape& sub) {
+  std::vector<BRepCheck_Status> out;
+  const Handle(BRepCheck_Result)& result = analyzer.Result(sub);
+  if (result.IsNull()) return out;
+  for (const BRepCheck_Status status : result->Status()) {
+    if (status != BRepCheck_NoError) out.push_back(status);
+  }
+  for (result->InitContextIterator(); result->MoreShapeInContext();
+       result->NextShapeInContext()) {
+    for (const BRepCheck_Status status : result->StatusOnShape()) {
+      if (status != BRepCheck_NoError) out.push_back(status);
+    }
+  }
+  return out;
+}
+
+// The first few BRepCheck statuses of invalid sub-shapes, e.g. "EDGE 12: BRepCheck_FreeEdge",
+// so a failure says what is broken.
+std::string InvalidityReport(const TopoDS_Shape& shape, const BRepCheck_Analyzer& analyzer) {
+  std::string out;
+  int reported = 0;
+  for (TopAbs_ShapeEnum type : {TopAbs_VERTEX, TopAbs_EDGE, TopAbs_WIRE, TopAbs_FACE,
+                                TopAbs_SHELL, TopAbs_SOLID, TopAbs_COMPSOLID, TopAbs_COMPOUND}) {
+    TopTools_IndexedMapOfShape subs;
+    TopExp::MapShapes(shape, type, subs);
+    for (int i = 1; i <= subs.Extent() && reported < 6; ++i) {
+      const std::vector<BRepCheck_Status> statuses = CheckStatuses(analyzer, subs(i));
+      if (statuses.empty()) continue;
+      std::ostringstream status_name;
+      BRepCheck::Print(statuses[0], status_name);
+      std::string name = status_name.str();
+      while (!name.empty() && (name.back() == '\n' || name.back() == ' ')) name.pop_back();
+      absl::StrAppend(&out, reported > 0 ? "; " : "", TopAbs::ShapeTypeToString(type), " ", i);
+      if (type == TopAbs_FACE) {
+        absl::StrAppend(&out, " (surface type ",
+                        static_cast<int>(BRepAdaptor_Surface(TopoDS::Face(subs(i))).GetType()),
+                        ")");
+      }
+      absl::StrAppend(&out, ": ", name);
+      ++reported;
+    }
+  }
+  return out.empty() ? "no sub-shape status" : out;
+}
+
+absl::Status CheckValidSolid(const TopoDS_Shape& shape, const std::string& op) {
+  if (shape.IsNull()) return absl::InternalError(absl::StrCat(op, ": null result"));
+  BRepCheck_Analyzer analyzer(shape);
+  if (!analyzer.IsValid()) {
+    return absl::InternalError(absl::StrCat(op, ": result is not valid (BRepCheck_Analyzer: ",
+                                            InvalidityReport(shape, analyzer), ")"));
+  }
+  TopTools_IndexedMapOfShape solids;
+  TopExp::MapShapes(shape, TopAbs_SOLID, solids);
+  if (solids.Extent() != 1) {
+    return absl::InternalError(
+        absl::StrCat(op, ": result has ", solids.Extent(), " solids, expected 1"));
+  }
+  return absl::OkStatus();
+}
+
+// Carries labels from `s` to `result` through a re-shape context: a split face is
+// replaced by the compound of its pieces, a face only re-built because its edges were
+// split (a plane around a split hole) by its re-built copy. Chains of replacements are
+// followed to the faces of the result.
+absl::StatusOr<LabeledShape> CarryThroughContext(const LabeledShape& s,
+                                                 const TopoDS_Shape& result,
+                                                 const Handle(ShapeBuild_ReShape)& context,
+                                                 const std::string& op, bool check_area) {
+  const TopTools_IndexedMapOfShape result_faces = FaceMap(result);
+  Handle(BRepTools_History) history = context->History();
+  auto descendants = [&](const TopoDS_Shape& f) {
+    TopTools_ListOfShape out;
+    std::vector<TopoDS_Shape> stack = {f};
+    TopTools_IndexedMapOfShape seen;
+    while (!stack.empty()) {
+      const TopoDS_Shape cur = stack.back();
+      stack.pop_back();
+      if (seen.Contains(cur)) continue;
+      seen.Add(cur);
+      bool replaced = false;
+      if (!history.IsNull()) {
+        for (const TopoDS_Shape& m : history->Modified(cur)) {
+          replaced = true;
+          if (!m.IsSame(cur)) stack.push_back(m);
+        }
+      }
+      if (!replaced) {
+        // Not in the history: ShapeBuild_ReShape::Value still knows a replacement when
+        // the face was re-built as part of its parent (and returns the face otherwise).
+        const TopoDS_Shape value = context->Value(cur);
+        if (!value.IsNull() && !value.IsSame(cur)) {
+          const TopTools_IndexedMapOfShape pieces = FaceMap(value);
+          for (int i = 1; i <= pieces.Extent(); ++i) stack.push_back(pieces(i));
+        }
+      }
+      if (result_faces.Contains(cur)) out.Append(cur);
+    }
+    return out;
+  };
+  return CarryLabels(s, result, descendants, op, check_area);
+}
+
+// Makes `s` a valid solid again where a dialect's conversion left it invalid (a face
+// whose converted surface flipped against its neighbours, an edge off its pcurves), as
+// an exporter writing a valid B-rep does: ShapeFix_Shape, labels carried through its
+// context. A valid `s` is returned as is.
+absl::StatusOr<LabeledShape> Repair(const LabeledShape& s, const std::string& op) {
+  if (BRepCheck_Analyzer(s.shape).IsValid()) return s;
+  Handle(ShapeBuild_ReShape) context = new ShapeBuild_ReShape;
+  ShapeFix_Shape fix(s.shape);
+  fix.SetContext(context);
+  fix.Perform();
+  const TopoDS_Shape result = fix.Shape();
+  if (absl::Status st = CheckValidSolid(result, op); !st.ok()) return st;
+  return CarryThroughContext(s, result, context, op, /*check_area=*/false);
+}
+
+// Runs a ShapeUpgrade divider; labels follow its re-shape context.
+absl::StatusOr<LabeledShape> Divide(const LabeledShape& s, ShapeUpgrade_ShapeDivide& divider,
+                                    const std::string& op) {
+  Handle(ShapeBuild_ReShape) context = new ShapeBuild_ReShape;
+  divider.SetContext(context);
+  // Perform returns false when nothing was divided (no closed / large face): the shape
+  // is then already in the dialect.
+  if (!divider.Perform(/*newContext=*/Standard_False)) return s;
+  if (divider.Status(ShapeExtend_FAIL)) {
+    return absl::InternalError(absl::StrCat(op, ": ShapeUpgrade failed"));
+  }
+  const TopoDS_Shape result = divider.Result();
+  // The dividers cut edges but leave the new pieces' SameParameter flags unset (pcurve
+  // and 3D curve not re-checked against each other): re-establish them, as an exporter
+  // writing a valid B-rep would. Geometry and topology stay as they are.
+  BRepLib::SameParameter(result, Precision::Confusion(), /*forced=*/Standard_True);
+  // Where BRepLib gives up (a pcurve cut on a surface of revolution), ShapeFix
+  // re-projects: it only raises the edge's tolerance / re-approximates its pcurves.
+  {
+    BRepCheck_Analyzer analyzer(result);
+    if (!analyzer.IsValid()) {
+      TopTools_IndexedMapOfShape edges;
+      TopExp::MapShapes(result, TopAbs_EDGE, edges);
+      ShapeFix_Edge fix_edge;
+      for (int i = 1; i <= edges.Extent(); ++i) {
+        if (!CheckStatuses(analyzer, edges(i)).empty()) {
+          fix_edge.FixSameParameter(TopoDS::Edge(edges(i)));
+        }
+      }
+    }
+  }
+  BRepLib::UpdateTolerances(result, /*verifyFaceTolerance=*/Standard_False);
+  if (absl::Status st = CheckValidSolid(result, op); !st.ok()) return st;
+  return CarryThroughContext(s, result, context, op, /*check_area=*/true);
+}
+
+absl::StatusOr<LabeledShape> ConvertToNurbs(const LabeledShape& s, const std::string& op) {
+  // Copy=true: the converter must not share (and so keep) any analytic geometry.
+  BRepBuilderAPI_NurbsConvert convert(s.shape, /*Copy=*/Standard_True);
+  if (!convert.IsDone()) return absl::InternalError(absl::StrCat(op, ": conversion failed"));
+  absl::StatusOr<LabeledShape> converted = CarryLabels(
+      s, convert.Shape(),
+      [&](const TopoDS_Shape& f) -> TopTools_ListOfShape { return convert.Modified(f); }, op,
+      /*check_area=*/false);
+  if (!converted.ok()) return converted.status();
+  // Converting a face across a periodic surface's seam can leave its pcurves off the
+  // B-spline's period (BRepCheck: curve on closed surface, then an unorientable shell);
+  // Repair re-projects them.
+  return Repair(*converted, op);
+}
+
+absl::StatusOr<LabeledShape> SplitClosed(const LabeledShape& s);
+
+absl::StatusOr<LabeledShape> ToNurbs(const LabeledShape& s) {
+  const std::string op = "dialect nurbs";
+  absl::StatusOr<LabeledShape> direct = ConvertToNurbs(s, op);
+  if (direct.ok()) return direct;
+  // OCCT 7.6's converter cannot keep some seamed faces valid (a pcurve that straddles
+  // the seam comes out self-intersecting, and ShapeFix cannot untangle it). Such faces
+  // are written as two seamless B-spline halves instead -- what exporters that write
+  // no periodic B-splines do anyway.
+  absl::StatusOr<LabeledShape> split = SplitClosed(s);
+  if (!split.ok()) return direct.status();
+  absl::StatusOr<LabeledShape> converted = ConvertToNurbs(*split, op);
+  if (!converted.ok()) {
+    return absl::Status(converted.status().code(),
+                        absl::StrCat(direct.status().message(), "; after splitting closed faces: ",
+                                     converted.status().message()));
+  }
+  return converted;
+}
+
+// ShapeUpgrade_ClosedFaceDivide restricted to faces with a seam edge: a full cylinder,
+// cone or revolved face, which exporters that avoid periodic faces write as halves.
+// The stock tool also cuts faces that are merely "geometrically closed" by their
+// parameter bounds -- a torus fillet piece whose pcurves straddle the tube's seam --
+// and there ShapeFix_ComposeShell rebuilds the halves on the wrong side of the tube
+// (more area than the face had: a different surface region).
+class SeamFaceDivide : public ShapeUpgrade_ClosedFaceDivide {
+ public:
+  Standard_Boolean SplitSurface() override {
+    if (myResult.IsNull() || myResult.ShapeType() != TopAbs_FACE) return Standard_False;
+    const TopoDS_Face face = TopoDS::Face(myResult);
+    bool seam = false;
+    for (TopExp_Explorer ex(face, TopAbs_EDGE); ex.More() && !seam; ex.Next()) {
+      seam = BRep_Tool::IsClosed(TopoDS::Edge(ex.Current()), face);
+    }
+    return seam && ShapeUpgrade_ClosedFaceDivide::SplitSurface();
+  }
+  DEFINE_STANDARD_RTTI_INLINE(SeamFaceDivide, ShapeUpgrade_ClosedFaceDivide)
+};
+
+absl::StatusOr<LabeledShape> SplitClosed(const LabeledShape& s) {
+  ShapeUpgrade_ShapeDivideClosed divider(s.shape);
+  // One cut: each closed face becomes two halves (num + 1 pieces), the usual exporter
+  // convention for cylinders.
+  Handle(SeamFaceDivide) tool = new SeamFaceDivide;
+  tool->SetNbSplitPoints(1);
+  // As ShapeUpgrade_ShapeDivideClosed: no wire splits.
+  tool->SetWireDivideTool(Handle(ShapeUpgrade_WireDivide)());
+  divider.SetSplitFaceTool(tool);
+  return Divide(s, divider, "dialect split_closed");
+}
+
+absl::StatusOr<LabeledShape> SplitLarge(const LabeledShape& s) {
+  GProp_GProps props;
+  BRepGProp::SurfaceProperties(s.shape, props);
+  const double total_area = props.Mass();
+  if (!(total_area > 0)) return absl::InternalError("dialect split_large: part has no area");
+  ShapeUpgrade_ShapeDivideArea divider(s.shape);
+  divider.MaxArea() = kSplitLargeAreaFraction * total_area;
+  return Divide(s, divider, "dialect split_large");
+}
+
+}  // namespace
+
+std::string_view DialectName(Dialect d) {
+  switch (d) {
+    case Dialect::kNative: return "native";
+    case Dialect::kNurbs: return "nurbs";
+    case Dialect::kSplitClosed: return "split_closed";
+    case Dialect::kSplitLarge: return "split_large";
+  }
+  return "unknown";
+}
+
+bool ParseDialect(std::string_view name, Dialect* out) {
+  for (Dialect d : AllDialects()) {
+    if (name == DialectName(d)) {
+      *out = d;
+      return true;
+    }
+  }
+  return false;
+}
+
+std::vector<Dialect> AllDialects() {
+  return {Dialect::kNative, Dialect::kNurbs, Dialect::kSplitClosed, Dialect::kSplitLarge};
+}
+
+absl::StatusOr<LabeledShape> ApplyDialect(const LabeledShape& s, Dialect d) {
+  if (absl::Status st = s.Validate("ApplyDialect input"); !st.ok()) return st;
+  try {
+    switch (d) {
+      case Dialect::kNative: return s;
+      case Dialect::kNurbs: return ToNurbs(s);
+      case Dialect::kSplitClosed: return SplitClosed(s);
+      case Dialect::kSplitLarge: return SplitLarge(s);
+    }
+  } catch (const Standard_Failure& e) {
+    return absl::InternalError(
+        absl::StrCat("dialect ", std::string(DialectName(d)), ": ", OcctMessage(e)));
+  }
+  return absl::InvalidArgumentError("unknown dialect");
+}
+
+absl::StatusOr<LabeledShape> ToLabeledShape(const LabeledPart& part) {
+  const TopTools_IndexedMapOfShape faces = FaceMap(part.part.shape);
+  if (faces.Extent() != static_cast<int>(part.faces.size())) {
+    return absl::InvalidArgumentError(absl::StrCat(part.name, ": ", part.faces.size(),
+                                                   " labels for ", faces.Extent(), " faces"));
+  }
+  LabeledShape out;
+  out.shape = part.part.shape;
+  for (int i = 1; i <= faces.Extent(); ++i) {
+    const FaceLabel& label = part.faces[i - 1];
+    out.roles.emplace(faces(i), FaceRole{label.accepted, label.fillet, label.origin});
+  }
+  if (absl::Status st = out.Validate(part.name); !st.ok()) return st;
+  return out;
+}
+
+absl::StatusOr<LabeledPart> ReexpressPart(const LabeledPart& native, int variant,
+                                          Dialect dialect) {
+  if (dialect == Dialect::kNative) return native;
+  absl::StatusOr<LabeledShape> shape = ToLabeledShape(native);
+  if (!shape.ok()) return shape.status();
+  absl::StatusOr<LabeledShape> converted = ApplyDialect(*shape, dialect);
+  if (!converted.ok()) {
+    return absl::Status(converted.status().code(),
+                        absl::StrCat(native.name, ": ", converted.status().message()));
+  }
+  PartTypes types;
+  types.transition = native.transition;
+  types.outer_bottom = native.outer_bottom;
+  types.outer_wall = native.outer_wall;
+  return FinishPart(native.family, variant, native.seed, *converted, types);
+}
+
+absl::StatusOr<LabeledPart> GenerateInDialect(std::string_view family, int variant,
+                                              uint32_t seed, Dialect dialect) {
+  absl::StatusOr<LabeledPart> native = Generate(family, variant, seed);
+  if (!native.ok()) return native;
+  return ReexpressPart(*native, variant, dialect);
+}
+
+}  // namespace shellseg::gen
