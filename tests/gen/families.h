@@ -32,6 +32,10 @@ absl::StatusOr<LabeledPart> BuildLargeOpenings(int variant, uint32_t seed);
 // families_outlines.cc (L, U, T, hexagon, octagon and notched footprints with a rib grid,
 // gusseted bosses, a wall boss, snap hooks and floor holes; plan in families_outlines.h)
 absl::StatusOr<LabeledPart> BuildOutlines(int variant, uint32_t seed);
+// families_vents.cc (vent slot arrays, louvers, countersunk and counterbored screw holes,
+// bosses, shallow recesses and raised features on the outer bottom; plan in
+// families_vents.h)
+absl::StatusOr<LabeledPart> BuildVents(int variant, uint32_t seed);
 
 // GEN-B (families_outer.cc: compiled when it exists, SHELLSEG_GEN_HAS_OUTER)
 absl::StatusOr<LabeledPart> BuildOuterSparse(int variant, uint32_t seed);

@@ -47,6 +47,9 @@ const std::vector<Family>& Families() {
       {"wall_features", &BuildWallFeatures},
       {"large_openings", &BuildLargeOpenings},
       {"outlines", &BuildOutlines},
+#ifdef SHELLSEG_GEN_HAS_OUTER  // vents builds on the block kit of families_outer.cc
+      {"vents", &BuildVents},
+#endif
   };
   return *kFamilies;
 }
