@@ -199,7 +199,11 @@ class HoleFinder {
 
   // The axis of a region: the axis of its largest cylinder/cone/torus when it has one
   // (exact for drilled holes), else the normal of the plane its wall normals lie in
-  // (windows, slots), else the normal of its mouth.
+  // (windows, slots), else the normal of its mouth. A cylinder whose axis runs across
+  // the mouth (not within ~72 degrees of its normal, as LoopIsCoaxial) does not go round
+  // the opening: it is the fillet along a straight stretch of a rounded mouth (an obround
+  // slot's), whose axis is that stretch's, so it does not give the hole's axis; nor does
+  // a plane of wall normals square to the mouth (those fillets' normals).
   void EstimateAxis(Region* r) const {
     const EdgeLoop& mouth = r->loops[r->mouth];
     const Vec3 mouth_normal = mouth.vector_area.Normalized();
@@ -207,6 +211,7 @@ class HoleFinder {
     for (int f : r->faces) {
       const FaceInfo& fi = model_.face(f);
       if (!IsRevolvedAboutAxis(fi)) continue;
+      if (std::abs(fi.axis_dir.Normalized().Dot(mouth_normal)) < kCoaxialNormalCos) continue;
       if (analytic < 0 || fi.area > model_.face(analytic).area) analytic = f;
     }
     Vec3 axis = mouth_normal;
@@ -247,7 +252,11 @@ class HoleFinder {
       if (weight > 0) {
         double share = 1;
         const Vec3 v = SmallestEigenvector(m, &share);
-        if (share <= kPlanarNormalsShare) axis = v;
+        // A hole's axis leaves through its mouth: a plane of normals square to the mouth
+        // (the fillets along a rounded mouth's straight stretches) is not the walls'.
+        if (share <= kPlanarNormalsShare && std::abs(v.Dot(mouth_normal)) >= kCoaxialNormalCos) {
+          axis = v;
+        }
       }
     }
     // Point the axis out of the part at the mouth.

@@ -5,6 +5,7 @@
 
 #include <BRepAlgoAPI_Cut.hxx>
 #include <BRepAlgoAPI_Fuse.hxx>
+#include <BRepBuilderAPI_Transform.hxx>
 #include <BRepFilletAPI_MakeFillet.hxx>
 #include <BRepOffsetAPI_MakeThickSolid.hxx>
 #include <BRepPrimAPI_MakeBox.hxx>
@@ -17,6 +18,7 @@
 #include <TopTools_ListOfShape.hxx>
 #include <TopoDS.hxx>
 #include <gp_Ax2.hxx>
+#include <gp_Trsf.hxx>
 
 #include <algorithm>
 #include <cstdio>
@@ -370,6 +372,75 @@ TEST(HolesTest, FilletedAndChamferedMouthsBelongToTheHole) {
   EXPECT_TRUE(r.fillets.Of(torus).convex);
   // The opening is the fillet's outer edge, r = 4.
   EXPECT_NEAR(h.perimeter_mm, 2 * M_PI * 4, 1e-2);
+}
+
+// A vent slot, 16 x 2.4 (round ends r = 1.2), through a 3 mm plate, cut at `tilt_deg`
+// from the plate's normal (as through a drafted wall), its top mouth filleted r = 0.6: at
+// the round ends tori (square cut) or B-spline blends (tilted cut), along the straight
+// sides two cylinders whose axes run along the slot, across its opening. The ring of
+// blends is one hole with the slot, on the slot's axis (Z), not a blend cylinder's (X) nor
+// the normal of the plane the straight blends' normals lie in.
+void ExpectFilletedObroundSlotIsOneHole(double tilt_deg) {
+  SCOPED_TRACE(tilt_deg);
+  constexpr double kLength = 16, kEndRadius = 1.2, kFillet = 0.6;
+  TopoDS_Shape tool =
+      BRepPrimAPI_MakeBox(gp_Pnt(30 - kLength / 2 + kEndRadius, 20 - kEndRadius, -1),
+                          kLength - 2 * kEndRadius, 2 * kEndRadius, 5)
+          .Shape();
+  tool = BRepAlgoAPI_Fuse(tool, VerticalCylinder(30 - kLength / 2 + kEndRadius, 20, -1, kEndRadius, 5)).Shape();
+  tool = BRepAlgoAPI_Fuse(tool, VerticalCylinder(30 + kLength / 2 - kEndRadius, 20, -1, kEndRadius, 5)).Shape();
+  gp_Trsf tilt;
+  tilt.SetRotation(gp_Ax1(gp_Pnt(30, 20, 1.5), gp::DY()), tilt_deg * M_PI / 180);
+  tool = BRepBuilderAPI_Transform(tool, tilt, /*Copy=*/true).Shape();
+  const TopoDS_Shape slotted = BRepAlgoAPI_Cut(Plate(60, 40, 3), tool).Shape();
+  BRepFilletAPI_MakeFillet fillet(slotted);
+  TopTools_IndexedMapOfShape edges;
+  TopExp::MapShapes(slotted, TopAbs_EDGE, edges);
+  int mouth_edges = 0;
+  for (int i = 1; i <= edges.Extent(); ++i) {
+    TopoDS_Vertex a, b;
+    TopExp::Vertices(TopoDS::Edge(edges(i)), a, b);
+    const gp_Pnt pa = BRep_Tool::Pnt(a), pb = BRep_Tool::Pnt(b);
+    auto in_slot = [](const gp_Pnt& p) {
+      return std::abs(p.Z() - 3) < 1e-6 && p.X() > 16 && p.X() < 44 && p.Y() > 16 && p.Y() < 24;
+    };
+    if (in_slot(pa) && in_slot(pb)) {
+      fillet.Add(kFillet, TopoDS::Edge(edges(i)));
+      ++mouth_edges;
+    }
+  }
+  ASSERT_GE(mouth_edges, 4);  // the round ends may come in pieces
+  ASSERT_TRUE((fillet.Build(), fillet.IsDone()));
+  const Recognized r = Recognize(fillet.Shape());
+  ASSERT_NE(r.model, nullptr);
+  ASSERT_EQ(r.holes.holes.size(), 1u);
+  const Hole& h = r.holes.holes[0];
+  EXPECT_TRUE(h.through);
+  // Every face inside the slot's footprint except the plate's two skins: the slot's
+  // walls and the blends.
+  int blends = 0, inside = 0;
+  for (int f = 0; f < r.model->FaceCount(); ++f) {
+    const Vec3& p = r.model->face(f).primary.point;
+    const bool in_footprint = p.x > 16 && p.x < 44 && p.y > 16 && p.y < 24 && p.z > 1e-6 &&
+                              p.z < 3 - 1e-6;
+    if (!in_footprint) continue;
+    ++inside;
+    EXPECT_TRUE(r.holes.IsThroughHoleFace(f)) << "face " << f;
+    blends += r.fillets.IsFillet(f) ? 1 : 0;
+  }
+  EXPECT_EQ(static_cast<int>(h.faces.size()), inside);
+  EXPECT_GE(blends, 4);
+  // The opening is the blends' outer edge: about the slot outline grown by the radius.
+  EXPECT_NEAR(h.perimeter_mm, 2 * (kLength - 2 * kEndRadius) + 2 * M_PI * (kEndRadius + kFillet), 0.3);
+  EXPECT_GT(std::abs(h.axis.z), 0.99);
+}
+
+TEST(HolesTest, FilletedMouthOfAnObroundSlotBelongsToTheSlot) {
+  ExpectFilletedObroundSlotIsOneHole(0);
+}
+
+TEST(HolesTest, FilletedMouthOfAnObliqueObroundSlotBelongsToTheSlot) {
+  ExpectFilletedObroundSlotIsOneHole(3);
 }
 
 // Every real part: no crash, each face in at most one hole, loops made of the hole's

@@ -398,6 +398,9 @@ VentsPlan PlanVents(int variant, uint32_t seed) {
   plan.relief_root_fillet = rng.Chance(0.5) ? rng.Uniform(0.25, 0.4) : 0;
   plan.boss_foot_fillet = rng.Chance(0.6) ? rng.Uniform(0.4, 1.0) : 0;
   plan.rim_inner_fillet = rng.Chance(0.5) ? rng.Uniform(0.2, 0.4) * t : 0;
+  plan.foot_edge_fillet = rng.Chance(0.5) ? rng.Uniform(0.3, 0.6) : 0;
+  plan.hood_root_fillet = rng.Chance(0.5) ? rng.Uniform(0.3, 0.6) : 0;
+  plan.slot_mouth_fillet = rng.Chance(0.5) ? rng.Uniform(0.2, 0.3) * t : 0;
 
   // Corner features first (their spots are fixed): feet (0, 3 without pockets) or
   // rubber-foot pockets (1, 3 by chance).
@@ -466,6 +469,7 @@ VentsPlan PlanVents(int variant, uint32_t seed) {
     logo.corner_radius = rng.Uniform(0.8, std::min(2.5, 0.6 * logo.half_y));
     logo.depth = rng.Uniform(0.3, 0.5) * t;
     logo.floor_fillet = rng.Chance(0.4) ? rng.Uniform(0.3, 0.5) * logo.depth : 0;
+    logo.mouth_fillet = rng.Chance(0.4) ? rng.Uniform(0.25, 0.4) * logo.depth : 0;
     if (logo.half_y >= 2.0) {
       if (const auto at = layout.Place(rng, logo.half_x, logo.half_y, kGap)) {
         logo.x = at->first;
@@ -768,6 +772,14 @@ absl::StatusOr<std::pair<LabeledShape, LabeledShape>> ScrewTools(const ScrewHole
   }
 }
 
+// A fillet the plan asks for by chance: if OCCT cannot build it, the part goes on
+// without it (same input, same outcome: deterministic).
+LabeledShape OptionalFillet(const LabeledShape& s, const shell_blocks::EdgePredicate& between,
+                            double radius) {
+  absl::StatusOr<LabeledShape> out = shell_blocks::FilletSelected(s, between, radius);
+  return out.ok() ? *std::move(out) : s;
+}
+
 bool OriginStarts(const FaceRole& r, const std::string& prefix) {
   return !r.fillet && absl::StartsWith(r.origin, prefix);
 }
@@ -819,6 +831,30 @@ absl::StatusOr<LabeledShape> BuildVentsShape(const VentsPlan& plan) {
     if (!part.ok()) return part.status();
   }
 
+  // Rounded underside edge of the feet (both faces the foot's: OUTER_PROTRUSION).
+  if (plan.foot_edge_fillet > 0) {
+    double min_height = 1e9;
+    for (const BottomRelief& r : plan.reliefs) {
+      if (r.kind == BottomRelief::Kind::kFoot) min_height = std::min(min_height, r.height);
+    }
+    *part = OptionalFillet(
+        *part,
+        [](const FaceRole& a, const FaceRole& b) {
+          return !a.fillet && !b.fillet && a.origin == b.origin &&
+                 absl::StartsWith(a.origin, "foot ");
+        },
+        std::min(plan.foot_edge_fillet, 0.4 * min_height));
+  }
+  // Hood roots on the wall (OUTER_PROTRUSION, 4.4.5 (5)).
+  *part = OptionalFillet(
+      *part,
+      [](const FaceRole& a, const FaceRole& b) {
+        return !a.fillet && absl::StartsWith(a.origin, "louver ") &&
+               absl::StrContains(a.origin, " hood") && !b.fillet &&
+               absl::StartsWith(b.origin, "outer wall");
+      },
+      plan.hood_root_fillet);
+
   // Recesses in the outer bottom.
   std::vector<LabeledShape> recess_tools;
   for (size_t i = 0; i < plan.recesses.size(); ++i) {
@@ -832,15 +868,20 @@ absl::StatusOr<LabeledShape> BuildVentsShape(const VentsPlan& plan) {
   }
   for (size_t i = 0; i < plan.recesses.size(); ++i) {
     const BottomRecess& r = plan.recesses[i];
-    if (r.kind != BottomRecess::Kind::kLogo || r.floor_fillet <= 0) continue;
+    if (r.kind != BottomRecess::Kind::kLogo) continue;
     const std::string name = absl::StrCat(r.Name(), " ", i);
-    part = shell_blocks::FilletSelected(
+    *part = OptionalFillet(
         *part,
         [&](const FaceRole& a, const FaceRole& b) {
           return OriginStarts(a, name + " floor") && absl::StrContains(b.origin, name + " side");
         },
         r.floor_fillet);
-    if (!part.ok()) return part.status();
+    *part = OptionalFillet(
+        *part,
+        [&](const FaceRole& a, const FaceRole& b) {
+          return absl::StrContains(a.origin, name + " side") && shell_blocks::OriginIs(b, "outer bottom");
+        },
+        r.mouth_fillet);
   }
 
   // The cavity (inner bottom fillet the offset of the outer one).
@@ -906,6 +947,16 @@ absl::StatusOr<LabeledShape> BuildVentsShape(const VentsPlan& plan) {
     part = Cut(*part, MakeCompound(heads));
     if (!part.ok()) return part.status();
   }
+
+  // Rounded outer mouths of the obround slots (THROUGH_HOLE, BlendRoles).
+  *part = OptionalFillet(
+      *part,
+      [](const FaceRole& a, const FaceRole& b) {
+        return !a.fillet && absl::StrContains(a.origin, "vent slot") &&
+               absl::StrContains(a.origin, "(obround)") && !b.fillet &&
+               (shell_blocks::OriginIs(b, "outer bottom") || absl::StartsWith(b.origin, "outer wall"));
+      },
+      plan.slot_mouth_fillet);
 
   // Rim fillet on the cavity side (TRANSITION, 4.2.4).
   part = shell_blocks::FilletSelected(

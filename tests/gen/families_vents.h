@@ -30,6 +30,11 @@
 //  - raised on the outer bottom: an embossed label pad, a row of raised lettering-like
 //    bars, or short round feet: OUTER_PROTRUSION (paper 1: logos and the like are
 //    protrusions; 4.4.5.2), their root fillets too (4.4.5 (5)).
+// Fillets by chance: relief roots and foot edges (OUTER_PROTRUSION), hood roots
+// (OUTER_PROTRUSION, 4.4.5 (5)), the logo's floor and mouth (OUTER_BOTTOM: both neighbours
+// are), the outer mouths of obround slots (THROUGH_HOLE), boss feet (INNER_PROTRUSION), the
+// rim's inner edge (TRANSITION). An optional fillet OCCT cannot build is left out (the part
+// stays valid and deterministic).
 // Every face gets its role from the construction (labeled_shape.h); the plan keeps every
 // feature clear of the others, of the corner and bottom fillet bands and of the rim.
 //
@@ -108,6 +113,7 @@ struct BottomRecess {
   bool ramp_along_x = true;       // grip ramp: slopes along X (else Y)
   int ramp_deep_side = 1;         // the ramp's deep end at +1 or -1 along its slope
   double floor_fillet = 0;        // logo: fillet between floor and sides (0 = none)
+  double mouth_fillet = 0;        // logo: fillet between sides and the outer bottom
   double FloorArea() const;
   std::string Name() const;       // "logo recess 0", "foot pocket 2", "grip ramp 0"
 };
@@ -130,6 +136,11 @@ struct VentsPlan {
   std::vector<BottomRecess> recesses;
   std::vector<BottomRelief> reliefs;
   double relief_root_fillet = 0;  // root fillet of the raised features (0 = none)
+  double foot_edge_fillet = 0;    // round edge at the underside of the feet (0 = none)
+  double hood_root_fillet = 0;    // fillet where the louver hoods meet the wall (0 = none)
+  // Fillet round the outer-skin mouth of the obround slots (THROUGH_HOLE: a fillet on a
+  // through hole's edge is part of the opening, paper 3 "coaxial holes"; 0 = none).
+  double slot_mouth_fillet = 0;
   double boss_foot_fillet = 0;    // fillet at the feet of the screw bosses (0 = none)
   double rim_inner_fillet = 0;    // rim/inner wall fillet (TRANSITION, 4.2.4)
   // Flat part of the outer bottom (half extents at z = 0) every bottom feature lies in.
