@@ -490,7 +490,8 @@ VentsPlan PlanVents(int variant, uint32_t seed) {
     across *= scale;
     ramp.half_x = ramp.ramp_along_x ? along : across;
     ramp.half_y = ramp.ramp_along_x ? across : along;
-    ramp.depth = rng.Uniform(0.4, 0.55) * t;
+    // A gentle slope (at most 8°): the ramp's floor faces down like the bottom round it.
+    ramp.depth = std::min(rng.Uniform(0.4, 0.55) * t, std::tan(8 * M_PI / 180) * 2 * along);
     if (across >= 3.0) {
       if (const auto at = layout.Place(rng, ramp.half_x, ramp.half_y, kGap)) {
         ramp.x = at->first;
