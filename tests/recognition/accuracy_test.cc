@@ -17,7 +17,13 @@ constexpr double kDefaultFloor = 0.98;
 const std::map<std::string, double>& Floors() {
   // A family that cannot reach the default is listed here with the reason and the floor
   // just under what it reaches.
-  static const auto* floors = new std::map<std::string, double>{};
+  static const auto* floors = new std::map<std::string, double>{
+      // vents (seed 7, variants 0-1: 234 of 236 faces, 99.2 %): the side and floor of a
+      // rubber-foot pocket whose ray along -n_f runs through the bottom slab into another
+      // pocket's side are taken for an outer protrusion by 4.4.5.2 (B) (core/outer_faces.cc,
+      // reported to the lead); the floor keeps a margin under that.
+      {"vents", 0.985},
+  };
   return *floors;
 }
 
