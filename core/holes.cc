@@ -199,19 +199,25 @@ class HoleFinder {
 
   // The axis of a region: the axis of its largest cylinder/cone/torus when it has one
   // (exact for drilled holes), else the normal of the plane its wall normals lie in
-  // (windows, slots), else the normal of its mouth. A cylinder whose axis runs across
-  // the mouth (not within ~72 degrees of its normal, as LoopIsCoaxial) does not go round
-  // the opening: it is the fillet along a straight stretch of a rounded mouth (an obround
-  // slot's), whose axis is that stretch's, so it does not give the hole's axis; nor does
-  // a plane of wall normals square to the mouth (those fillets' normals).
+  // (windows, slots), else the normal of its mouth.
+  // A ring of blends alone (a rounded mouth, merged into its hole by MergeCoaxial) goes
+  // round the opening, but the blends along the mouth's straight stretches (an obround
+  // slot's) are cylinders whose axes run along those stretches, across the mouth, and
+  // their normals lie in a plane square to the mouth: in such a ring neither a cylinder
+  // whose axis is not within ~72 degrees of the mouth's normal (as LoopIsCoaxial) nor such
+  // a plane gives the axis. (Regions with real walls keep the rules above: a rib cell's
+  // foot fillets are not its axis either, and its walls are what rejects it.)
   void EstimateAxis(Region* r) const {
     const EdgeLoop& mouth = r->loops[r->mouth];
     const Vec3 mouth_normal = mouth.vector_area.Normalized();
+    const bool blend_ring = !r->has_non_fillet;
+    auto across_mouth = [&](const Vec3& dir) {
+      return blend_ring && std::abs(dir.Normalized().Dot(mouth_normal)) < kCoaxialNormalCos;
+    };
     int analytic = -1;
     for (int f : r->faces) {
       const FaceInfo& fi = model_.face(f);
-      if (!IsRevolvedAboutAxis(fi)) continue;
-      if (std::abs(fi.axis_dir.Normalized().Dot(mouth_normal)) < kCoaxialNormalCos) continue;
+      if (!IsRevolvedAboutAxis(fi) || across_mouth(fi.axis_dir)) continue;
       if (analytic < 0 || fi.area > model_.face(analytic).area) analytic = f;
     }
     Vec3 axis = mouth_normal;
@@ -252,11 +258,7 @@ class HoleFinder {
       if (weight > 0) {
         double share = 1;
         const Vec3 v = SmallestEigenvector(m, &share);
-        // A hole's axis leaves through its mouth: a plane of normals square to the mouth
-        // (the fillets along a rounded mouth's straight stretches) is not the walls'.
-        if (share <= kPlanarNormalsShare && std::abs(v.Dot(mouth_normal)) >= kCoaxialNormalCos) {
-          axis = v;
-        }
+        if (share <= kPlanarNormalsShare && !across_mouth(v)) axis = v;
       }
     }
     // Point the axis out of the part at the mouth.
