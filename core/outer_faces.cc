@@ -790,6 +790,46 @@ std::vector<bool> ShellWallSurfaces(const OuterState& s) {
   return shell;
 }
 
+// Whether most of f's rays along -n_f run through the bottom slab itself: halfway along,
+// the main outer bottom lies right below (within 1.5 wall thicknesses) and an inner
+// face right above. Pockets sunk into the outer bottom (rubber-foot pockets, a logo, a
+// grip ramp) see each other's sides through the floor between them, as a rib's sides
+// see each other through the rib (4.4.5.2 (B)); but what lies between them is the shell,
+// not something standing out of it. Halfway through a rib on the bottom, the face below
+// is the rib's own tip, never the main bottom.
+bool RaysRunThroughTheBottomSlab(const OuterState& s, int f, const std::set<int>& max_gb) {
+  const StageContext& ctx = s.ctx;
+  double largest = 0;
+  for (int b : max_gb) largest = std::max(largest, ctx.face(b).area);
+  // The main bottom: its large faces (a modeller may leave it in pieces) and faces on
+  // their surface (the island of an engraved "O"), not the small faces that joined its
+  // group (a rib's tip stands out of the bottom's plane).
+  auto large = [&](int b) { return max_gb.count(b) && ctx.face(b).area >= 0.5 * largest; };
+  auto main_bottom = [&](int b) {
+    if (!max_gb.count(b)) return false;
+    if (large(b)) return true;
+    for (int o : ctx.same_surface[b]) {
+      if (large(o)) return true;
+    }
+    return false;
+  };
+  const double reach = 1.5 * s.sep.shell_thickness;
+  const FaceInfo& fi = ctx.face(f);
+  double through = 0, total = 0;
+  for (size_t i = 0; i < fi.samples.size(); ++i) {
+    const FaceSample& fs = fi.samples[i];
+    total += fs.weight;
+    const RayHit& behind = ctx.rays.SampleHit(f, RayDir::kAntiNormal, i);
+    if (!behind.hit()) continue;
+    const Vec3 halfway = fs.point - fs.normal * (0.5 * behind.distance);
+    const RayHit below = ctx.rays.Cast(halfway, Vec3{0, 0, -1}, -1);
+    if (!below.hit() || below.distance > reach || !main_bottom(below.face)) continue;
+    const RayHit above = ctx.rays.Cast(halfway, Vec3{0, 0, 1}, -1);
+    if (above.hit() && above.distance <= reach && s.IsInnerFace(above.face)) through += fs.weight;
+  }
+  return total > 0 && through > 0.5 * total;
+}
+
 // 4.4.5.2 Step 9-2 (non-concave wall type).
 void ProtrusionsNonConcaveWall(OuterState& s, const std::set<int>& max_gb) {
   const StageContext& ctx = s.ctx;
@@ -805,7 +845,10 @@ void ProtrusionsNonConcaveWall(OuterState& s, const std::set<int>& max_gb) {
       continue;
     }
     if (AdjacentToType(s, f, FaceType::kTransition) || s.on_parting_line[f]) continue;  // (a)
-    if (fc >= 0 && (s.Outer(fc) || fc == f) && !s.SkirtPair(f, fc)) g1.insert(f);  // (b), (c)
+    if (fc >= 0 && (s.Outer(fc) || fc == f) && !s.SkirtPair(f, fc) &&
+        !RaysRunThroughTheBottomSlab(s, f, max_gb)) {
+      g1.insert(f);  // (b), (c)
+    }
   }
   // (B) members whose ray meets another member are protrusion faces.
   // A boss with a blind hole: its outer side sees the hole (G2) behind it and the hole

@@ -340,5 +340,48 @@ TEST(OuterFacesOnBoxShell, WallsSplitAlongAThickBottomAreNoProtrusion) {
   EXPECT_EQ(bottoms, 1);
 }
 
+// Rubber-foot pockets and an engraved ring (a letter "O") sunk into the outer bottom of
+// a box shell, shallower than the bottom is thick. Their sides see each other through
+// the floor between them, as a rib's sides see each other through the rib (4.4.5.2
+// (B)), but what lies between them is the bottom slab: no protrusion. They are walls
+// meeting only the bottom, so bottom by 4.4.3.4 Step 6 (1), and so is the ring's island,
+// flush with the bottom.
+TEST(OuterFacesOnBoxShell, PocketsSunkIntoTheBottomAreNoProtrusion) {
+  stage_test::BoxShellDims dims;
+  dims.thickness = 3;
+  const double hx = dims.length / 2, hy = dims.width / 2, depth = 1.2;
+  TopoDS_Shape part = stage_test::BoxShell(dims);
+  for (double sx : {-1.0, 1.0}) {
+    for (double sy : {-1.0, 1.0}) {
+      part = BRepAlgoAPI_Cut(part, stage_test::VerticalCylinder(sx * (hx - 10), sy * (hy - 10), 3,
+                                                                -1, 1 + depth))
+                 .Shape();
+    }
+  }
+  const TopoDS_Shape ring = BRepAlgoAPI_Cut(stage_test::VerticalCylinder(0, 0, 6, -1, 1 + depth),
+                                            stage_test::VerticalCylinder(0, 0, 3.5, -2, 3 + depth))
+                                .Shape();
+  part = BRepAlgoAPI_Cut(part, ring).Shape();
+  auto staged = stage_test::RunStages(part);
+  ASSERT_TRUE(staged.ok()) << staged.status();
+  const StagedPart& s = **staged;
+  EXPECT_EQ(s.outer.bottom_type, ConcavityType::kNonConcave);
+  int sunk = 0;
+  for (int f = 0; f < s.FaceCount(); ++f) {
+    if (s.outer.type[f].has_value()) {
+      EXPECT_NE(*s.outer.type[f], FaceType::kOuterProtrusion) << "face " << f;
+    }
+    const FaceInfo& fi = s.model->face(f);
+    if (fi.box.max.z > depth + 1e-6) continue;  // above the pockets: the shell's own faces
+    if (fi.surface != SurfaceKind::kCylinder && fi.primary.normal.z > -0.99) continue;
+    ++sunk;
+    ASSERT_TRUE(s.outer.type[f].has_value()) << "face " << f;
+    EXPECT_EQ(*s.outer.type[f], FaceType::kOuterBottom) << "face " << f;
+  }
+  // The bottom (with the island), 4 pocket floors and sides, the ring's floor, its two
+  // sides (each maybe in two halves).
+  EXPECT_GE(sunk, 1 + 4 * 2 + 3);
+}
+
 }  // namespace
 }  // namespace shellseg
