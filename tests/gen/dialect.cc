@@ -38,17 +38,6 @@
 namespace shellseg::gen {
 namespace {
 
-std::string OcctMessage(const Standard_Failure& e) {
-  const char* msg = e.GetMessageString();
-  return absl::StrCat(e.DynamicType()->Name(), ": ", msg != nullptr ? msg : "");
-}
-
-TopTools_IndexedMapOfShape FaceMap(const TopoDS_Shape& s) {
-  TopTools_IndexedMapOfShape m;
-  TopExp::MapShapes(s, TopAbs_FACE, m);
-  return m;
-}
-
 double FaceArea(const TopoDS_Shape& face) {
   GProp_GProps props;
   BRepGProp::SurfaceProperties(face, props);

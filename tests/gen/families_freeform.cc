@@ -32,6 +32,7 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/match.h"
 #include "tests/gen/families.h"
+#include "tests/gen/labeled_shape.h"
 
 namespace shellseg::gen {
 namespace {
@@ -51,11 +52,6 @@ constexpr int kPointsPerSegment = 8;
 absl::Status Named(const absl::Status& s, int variant) {
   return absl::Status(s.code(), absl::StrCat(std::string(kFamily), "-", variant, ": ",
                                              std::string(s.message())));
-}
-
-std::string OcctMessage(const Standard_Failure& e) {
-  const char* msg = e.GetMessageString();
-  return absl::StrCat(e.DynamicType()->Name(), ": ", msg != nullptr ? msg : "");
 }
 
 // The wall skins of a plan: the outline at height z, moved inwards by `inset` (distance

@@ -39,13 +39,6 @@
 #include "core/step_loader.h"
 
 namespace shellseg::gen {
-namespace {
-
-std::string TypesString(const std::vector<FaceType>& types) {
-  return absl::StrJoin(types, ",", [](std::string* out, FaceType t) {
-    absl::StrAppend(out, std::string(FaceTypeName(t)));
-  });
-}
 
 std::string OcctMessage(const Standard_Failure& e) {
   const char* msg = e.GetMessageString();
@@ -56,6 +49,14 @@ TopTools_IndexedMapOfShape FaceMap(const TopoDS_Shape& s) {
   TopTools_IndexedMapOfShape m;
   TopExp::MapShapes(s, TopAbs_FACE, m);
   return m;
+}
+
+namespace {
+
+std::string TypesString(const std::vector<FaceType>& types) {
+  return absl::StrJoin(types, ",", [](std::string* out, FaceType t) {
+    absl::StrAppend(out, std::string(FaceTypeName(t)));
+  });
 }
 
 // Assigns `role` to `face` in `out`; a face reached twice must get the same types.

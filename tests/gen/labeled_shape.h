@@ -25,6 +25,8 @@
 #include <utility>
 #include <vector>
 
+#include <Standard_Failure.hxx>
+#include <TopTools_IndexedMapOfShape.hxx>
 #include <TopTools_ShapeMapHasher.hxx>
 #include <TopoDS_Edge.hxx>
 #include <TopoDS_Face.hxx>
@@ -38,6 +40,11 @@
 #include "tests/gen/generator.h"
 
 namespace shellseg::gen {
+
+// "<OCCT exception type>: <message>", for Status messages from caught Standard_Failure.
+std::string OcctMessage(const Standard_Failure& e);
+// The faces of s in TopExp::MapShapes order (the order Model and the labels use).
+TopTools_IndexedMapOfShape FaceMap(const TopoDS_Shape& s);
 
 // What a face is, as known from how it was made.
 struct FaceRole {

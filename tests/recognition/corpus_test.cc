@@ -20,15 +20,21 @@ std::vector<std::string> CorpusFiles() {
   return files;
 }
 
+// The bytes of a corpus file; empty when it cannot be read (LoadStep then says so).
+std::string ReadCorpusFile(const std::string& name) {
+  std::ifstream in(std::string(SHELLSEG_SOURCE_DIR) + "/../shared/corpus/real/" + name,
+                   std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
 class CorpusTest : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(CorpusTest, RecognizesEverySolid) {
-  const std::string path = std::string(SHELLSEG_SOURCE_DIR) + "/../shared/corpus/real/" + GetParam();
-  std::ifstream in(path, std::ios::binary);
-  ASSERT_TRUE(in.good()) << path;
-  std::stringstream ss;
-  ss << in.rdbuf();
-  auto loaded = LoadStep(ss.str());
+  const std::string bytes = ReadCorpusFile(GetParam());
+  ASSERT_FALSE(bytes.empty()) << GetParam();
+  auto loaded = LoadStep(bytes);
   ASSERT_TRUE(loaded.ok()) << loaded.status();
   for (const Part& part : loaded->parts) {
     auto r = Recognize(part, Params{});
@@ -53,13 +59,9 @@ TEST_P(CorpusTest, RecognizesEverySolid) {
 // slide rails on the rim. Nothing stands out of its outer skin: no outer protrusion, and
 // the strips are outer walls (tests/recognition/outer_faces_test.cc builds the case).
 TEST(CorpusBatteryCover, OuterSkinHasNoProtrusion) {
-  const std::string path =
-      std::string(SHELLSEG_SOURCE_DIR) + "/../shared/corpus/real/battery-9v-cover-freecad.step";
-  std::ifstream in(path, std::ios::binary);
-  ASSERT_TRUE(in.good()) << path;
-  std::stringstream ss;
-  ss << in.rdbuf();
-  auto loaded = LoadStep(ss.str());
+  const std::string bytes = ReadCorpusFile("battery-9v-cover-freecad.step");
+  ASSERT_FALSE(bytes.empty());
+  auto loaded = LoadStep(bytes);
   ASSERT_TRUE(loaded.ok()) << loaded.status();
   ASSERT_EQ(loaded->parts.size(), 1u);
   auto r = Recognize(loaded->parts[0], Params{});
