@@ -790,6 +790,21 @@ std::vector<bool> ShellWallSurfaces(const OuterState& s) {
   return shell;
 }
 
+// The main outer bottom: the large faces of Max(GB) (a modeller may leave it in pieces)
+// and faces on their surface (the island of an engraved "O"), not the small faces that
+// joined its group (a rib's tip stands out of the bottom's plane).
+std::vector<bool> MainBottomFaces(const StageContext& ctx, const std::set<int>& max_gb) {
+  double largest = 0;
+  for (int b : max_gb) largest = std::max(largest, ctx.face(b).area);
+  std::vector<bool> large(ctx.FaceCount(), false), main(ctx.FaceCount(), false);
+  for (int b : max_gb) large[b] = ctx.face(b).area >= 0.5 * largest;
+  for (int b : max_gb) {
+    main[b] = large[b];
+    for (int o : ctx.same_surface[b]) main[b] = main[b] || large[o];
+  }
+  return main;
+}
+
 // Whether most of f's rays along -n_f run through the bottom slab itself: halfway along,
 // the main outer bottom lies right below (within 1.5 wall thicknesses) and an inner
 // face right above. Pockets sunk into the outer bottom (rubber-foot pockets, a logo, a
@@ -797,22 +812,9 @@ std::vector<bool> ShellWallSurfaces(const OuterState& s) {
 // see each other through the rib (4.4.5.2 (B)); but what lies between them is the shell,
 // not something standing out of it. Halfway through a rib on the bottom, the face below
 // is the rib's own tip, never the main bottom.
-bool RaysRunThroughTheBottomSlab(const OuterState& s, int f, const std::set<int>& max_gb) {
+bool RaysRunThroughTheBottomSlab(const OuterState& s, int f,
+                                 const std::vector<bool>& main_bottom) {
   const StageContext& ctx = s.ctx;
-  double largest = 0;
-  for (int b : max_gb) largest = std::max(largest, ctx.face(b).area);
-  // The main bottom: its large faces (a modeller may leave it in pieces) and faces on
-  // their surface (the island of an engraved "O"), not the small faces that joined its
-  // group (a rib's tip stands out of the bottom's plane).
-  auto large = [&](int b) { return max_gb.count(b) && ctx.face(b).area >= 0.5 * largest; };
-  auto main_bottom = [&](int b) {
-    if (!max_gb.count(b)) return false;
-    if (large(b)) return true;
-    for (int o : ctx.same_surface[b]) {
-      if (large(o)) return true;
-    }
-    return false;
-  };
   const double reach = 1.5 * s.sep.shell_thickness;
   const FaceInfo& fi = ctx.face(f);
   double through = 0, total = 0;
@@ -823,7 +825,7 @@ bool RaysRunThroughTheBottomSlab(const OuterState& s, int f, const std::set<int>
     if (!behind.hit()) continue;
     const Vec3 halfway = fs.point - fs.normal * (0.5 * behind.distance);
     const RayHit below = ctx.rays.Cast(halfway, Vec3{0, 0, -1}, -1);
-    if (!below.hit() || below.distance > reach || !main_bottom(below.face)) continue;
+    if (!below.hit() || below.distance > reach || !main_bottom[below.face]) continue;
     const RayHit above = ctx.rays.Cast(halfway, Vec3{0, 0, 1}, -1);
     if (above.hit() && above.distance <= reach && s.IsInnerFace(above.face)) through += fs.weight;
   }
@@ -834,6 +836,7 @@ bool RaysRunThroughTheBottomSlab(const OuterState& s, int f, const std::set<int>
 void ProtrusionsNonConcaveWall(OuterState& s, const std::set<int>& max_gb) {
   const StageContext& ctx = s.ctx;
   const std::vector<bool> shell_surface = ShellWallSurfaces(s);
+  const std::vector<bool> main_bottom = MainBottomFaces(ctx, max_gb);
   std::set<int> g1, g2;
   for (int f = 0; f < ctx.FaceCount(); ++f) {
     const bool outer_hole = s.Outer(f) && ctx.holes.IsHoleFace(f);
@@ -846,7 +849,7 @@ void ProtrusionsNonConcaveWall(OuterState& s, const std::set<int>& max_gb) {
     }
     if (AdjacentToType(s, f, FaceType::kTransition) || s.on_parting_line[f]) continue;  // (a)
     if (fc >= 0 && (s.Outer(fc) || fc == f) && !s.SkirtPair(f, fc) &&
-        !RaysRunThroughTheBottomSlab(s, f, max_gb)) {
+        !RaysRunThroughTheBottomSlab(s, f, main_bottom)) {
       g1.insert(f);  // (b), (c)
     }
   }
