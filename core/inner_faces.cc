@@ -75,12 +75,17 @@ void RecognizeWalls(InnerState& s) {
   }
   // (3b) several walls pointing at one outer face: the closest stays. Faces at the
   // same distance (a wall split into pieces) all stay; deeper layers (step walls)
-  // do not. "Same" allows 25% of the distance.
+  // do not. "Same" allows 25% of the distance. An initial wall (1) hanging from the
+  // rim stays too: a deeper layer hangs from a ledge, never from the rim, and a thick
+  // wall with slots sunk into it from the rim has its slot backs nearer the skin.
+  const std::set<int> initial(g_rw.begin(), g_rw.end());
   for (auto& [fo, list] : by_outer) {
     double dmin = std::numeric_limits<double>::infinity();
     for (const auto& [d, f] : list) dmin = std::min(dmin, d);
     for (const auto& [d, f] : list) {
-      if (d <= dmin * 1.25 + 1e-4 * ctx.model.Diagonal()) s.type[f] = FaceType::kInnerWall;
+      if (initial.count(f) || d <= dmin * 1.25 + 1e-4 * ctx.model.Diagonal()) {
+        s.type[f] = FaceType::kInnerWall;
+      }
     }
   }
 }
@@ -381,11 +386,14 @@ void RecognizeStepWalls(InnerState& s) {
       tried[gi] = true;
       grown = true;
       // (2) the shell behind every face is the outer skin: any inner face right behind
-      // means a protrusion (a rib's other side).
+      // means a protrusion (a rib's other side). Asked of every sample, not of a vote:
+      // a wall layer has the skin behind each of its points, while a hook or rib that
+      // merges into the wall at one end has it behind only that end.
       bool behind_inner = false, has_layer = false;
       for (int f : g) {
-        const int fc = ctx.rays.ClosestFace(f, RayDir::kAntiNormal);
-        if (fc >= 0 && s.Inner(fc)) behind_inner = true;
+        for (const RayHit& h : ctx.rays.SampleHits(f, RayDir::kAntiNormal)) {
+          if (h.hit() && s.Inner(h.face)) behind_inner = true;
+        }
         has_layer = has_layer || is_layer_wall(f);
       }
       if (behind_inner || !has_layer) continue;

@@ -728,9 +728,13 @@ void ProtrusionsConcaveWall(OuterState& s) {
   // (2) an outer wall on top of a protrusion: more convex than concave edges to it.
   // Fillets are settled by (5) from the faces they blend (a wall's rounded corner
   // meets a rib's blends tangentially, which reads as both convex and concave).
+  // A wall on the parting line (or next to a transition face) is the shell's own skin,
+  // never the top of a protrusion, as in 9-2 (a): a latch pocket sunk into the wall's
+  // foot meets it convexly, as a rib's top meets the rib's side.
   std::vector<int> to_protrusion;
   for (int f = 0; f < ctx.FaceCount(); ++f) {
     if (!s.Outer(f) || !s.Is(f, FaceType::kOuterWall) || ctx.IsFillet(f)) continue;
+    if (AdjacentToType(s, f, FaceType::kTransition) || s.on_parting_line[f]) continue;
     int c_v = 0, c_c = 0;
     for (int a : ctx.face(f).adjacent) {
       if (!s.Is(a, FaceType::kOuterProtrusion)) continue;

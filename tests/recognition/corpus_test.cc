@@ -4,6 +4,12 @@
 #include <fstream>
 #include <sstream>
 
+#include <BRepGProp.hxx>
+#include <GProp_GProps.hxx>
+#include <TopAbs_ShapeEnum.hxx>
+#include <TopExp.hxx>
+#include <TopTools_IndexedMapOfShape.hxx>
+
 #include "core/recognition.h"
 #include "core/step_loader.h"
 #include "gtest/gtest.h"
@@ -72,6 +78,35 @@ TEST(CorpusBatteryCover, OuterSkinHasNoProtrusion) {
   EXPECT_GE(counts[static_cast<int>(FaceType::kOuterWall)], 8);
   EXPECT_GE(counts[static_cast<int>(FaceType::kOuterBottom)], 1);
   for (const ProtrusionGroup& g : r->protrusion_groups) EXPECT_NE(g.side, Side::kOuter);
+}
+
+// Ploopy's Adept base (SolidWorks, solid 5): a tray whose walls carry a 15° draft, tilted
+// 10° in the assembly, with two latch pockets sunk into the foot of its front wall. Its
+// drafted walls run up to the parting line: every large outer face is outer skin (wall or
+// bottom), never the top of a protrusion (4.4.5.1 (2), as 9-2 (a)).
+TEST(CorpusPloopyBase, DraftedWallsOnThePartingLineStayOuterWall) {
+  const std::string bytes = ReadCorpusFile("ploopy-adept-trackball-rev3-solidworks.step");
+  ASSERT_FALSE(bytes.empty());
+  auto loaded = LoadStep(bytes);
+  ASSERT_TRUE(loaded.ok()) << loaded.status();
+  ASSERT_GT(loaded->parts.size(), 5u);
+  const Part& part = loaded->parts[5];
+  auto r = Recognize(part, Params{});
+  ASSERT_TRUE(r.ok()) << r.status();
+  TopTools_IndexedMapOfShape faces;
+  TopExp::MapShapes(part.shape, TopAbs_FACE, faces);
+  ASSERT_EQ(faces.Extent(), static_cast<int>(r->faces.size()));
+  int large_walls = 0;
+  for (int i = 1; i <= faces.Extent(); ++i) {
+    GProp_GProps props;
+    BRepGProp::SurfaceProperties(faces(i), props);
+    const FaceResult& fr = r->faces[i - 1];
+    if (fr.side != Side::kOuter || props.Mass() < 200) continue;  // mm²
+    EXPECT_TRUE(fr.type == FaceType::kOuterWall || fr.type == FaceType::kOuterBottom)
+        << "face " << i - 1 << " (" << props.Mass() << " mm²): " << FaceTypeName(fr.type);
+    large_walls += fr.type == FaceType::kOuterWall ? 1 : 0;
+  }
+  EXPECT_GE(large_walls, 4);
 }
 
 INSTANTIATE_TEST_SUITE_P(RealParts, CorpusTest, ::testing::ValuesIn(CorpusFiles()),

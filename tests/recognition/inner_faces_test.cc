@@ -3,9 +3,11 @@
 // hand-built box shells.
 #include "core/inner_faces.h"
 
+#include <cmath>
 #include <string>
 #include <vector>
 
+#include <BRepAlgoAPI_Cut.hxx>
 #include <BRepAlgoAPI_Fuse.hxx>
 #include <BRepPrimAPI_MakeCone.hxx>
 
@@ -359,6 +361,98 @@ TEST(InnerFacesOnBoxShell, FloorWithCountersunkHolesIsInnerBottom) {
   }
   EXPECT_EQ(chamfers, 3);
   EXPECT_EQ(floors, 1);
+}
+
+// A snap hook hanging from the wall -Y: a bridge block joins the wall for the upper two
+// thirds, the arm hangs free below it (a gap to the wall) and ends in a barb pointing into
+// the cavity. The arm's front face has the outer skin behind its upper part (through the
+// bridge) but the arm's own back face behind its lower part: it is no layer of a stepped
+// wall (4.3.3 (2), asked of every sample), and every hook face is a protrusion.
+TEST(InnerFacesOnBoxShell, SnapHookMergedIntoTheWallIsAProtrusion) {
+  const stage_test::BoxShellDims dims;
+  const double wall_y = -dims.width / 2 + dims.thickness;  // the inner wall -Y
+  const double half_x = 5, arm_front = wall_y + 4, arm_back = wall_y + 2;
+  const double arm_bottom = 18, barb_top = 21, bridge_bottom = 26, hook_top = 36;
+  TopoDS_Shape part = stage_test::BoxShell(dims);
+  for (const TopoDS_Shape& block :
+       {BRepPrimAPI_MakeBox(gp_Pnt(-half_x, wall_y - 0.5, bridge_bottom),
+                            gp_Pnt(half_x, arm_front, hook_top))
+            .Shape(),
+        BRepPrimAPI_MakeBox(gp_Pnt(-half_x, arm_back, arm_bottom),
+                            gp_Pnt(half_x, arm_front, hook_top))
+            .Shape(),
+        BRepPrimAPI_MakeBox(gp_Pnt(-half_x, arm_back, arm_bottom),
+                            gp_Pnt(half_x, arm_front + 2, barb_top))
+            .Shape()}) {
+    part = BRepAlgoAPI_Fuse(part, block).Shape();
+  }
+  auto staged = stage_test::RunStages(stage_test::Unified(part));
+  ASSERT_TRUE(staged.ok()) << staged.status();
+  const StagedPart& s = **staged;
+  int hook_faces = 0;
+  for (int f = 0; f < s.FaceCount(); ++f) {
+    const FaceInfo& fi = s.model->face(f);
+    const bool on_hook = fi.box.min.x > -half_x - 1e-6 && fi.box.max.x < half_x + 1e-6 &&
+                         fi.box.min.z > arm_bottom - 1e-6 && fi.box.max.z < hook_top + 1e-6 &&
+                         fi.box.min.y > wall_y - 1e-6;
+    if (!on_hook) {
+      const std::optional<FaceType> type = stage_test::BoxShellFaceType(*s.model, f, dims);
+      ASSERT_TRUE(type.has_value()) << s.Describe(f);
+      if (SideOf(*type) == Side::kInner) {
+        ASSERT_TRUE(s.inner.type[f].has_value()) << s.Describe(f);
+        EXPECT_EQ(*s.inner.type[f], *type) << s.Describe(f);
+      }
+      continue;
+    }
+    ++hook_faces;
+    ASSERT_TRUE(s.inner.type[f].has_value()) << s.Describe(f);
+    EXPECT_EQ(*s.inner.type[f], FaceType::kInnerProtrusion) << s.Describe(f);
+  }
+  // Top, bridge underside, arm front and back, barb top, front and bottom, two L-shaped
+  // sides.
+  EXPECT_EQ(hook_faces, 9);
+}
+
+// A box whose wall -Y is four times as thick (bosses and card guides live in it), with a
+// slot sunk into it from the rim down to mid-height: the slot's back is nearer the outer
+// skin than the wall's face. Both hang from the rim, so both are first-layer walls; the
+// 4.3.1 (3b) "closest face to one outer face stays" is for deeper layers, which hang from
+// a ledge.
+TEST(InnerFacesOnBoxShell, ThickWallWithASlotFromTheRimIsInnerWall) {
+  const stage_test::BoxShellDims dims;
+  const double t = dims.thickness, hx = dims.length / 2, hy = dims.width / 2;
+  const double wall_face_y = -hy + 4 * t, slot_back_y = -hy + 2 * t;
+  const double slot_half_x = 5, slot_bottom = dims.height / 2;
+  TopoDS_Shape part = BRepAlgoAPI_Fuse(
+      stage_test::BoxShell(dims),
+      BRepPrimAPI_MakeBox(gp_Pnt(-hx + t, -hy + t, t), gp_Pnt(hx - t, wall_face_y, dims.height))
+          .Shape())
+                          .Shape();
+  part = BRepAlgoAPI_Cut(part, BRepPrimAPI_MakeBox(gp_Pnt(-slot_half_x, slot_back_y, slot_bottom),
+                                                   gp_Pnt(slot_half_x, wall_face_y + 1,
+                                                          dims.height + 1))
+                                   .Shape())
+             .Shape();
+  auto staged = stage_test::RunStages(stage_test::Unified(part));
+  ASSERT_TRUE(staged.ok()) << staged.status();
+  const StagedPart& s = **staged;
+  int wall_faces = 0, slot_backs = 0;
+  for (int f = 0; f < s.FaceCount(); ++f) {
+    const FaceInfo& fi = s.model->face(f);
+    if (fi.primary.normal.y < 0.99) continue;  // faces looking along +Y only
+    const double y = fi.box.min.y;
+    if (std::abs(y - wall_face_y) < 1e-6) {
+      ++wall_faces;
+    } else if (std::abs(y - slot_back_y) < 1e-6) {
+      ++slot_backs;
+    } else {
+      continue;
+    }
+    ASSERT_TRUE(s.inner.type[f].has_value()) << s.Describe(f);
+    EXPECT_EQ(*s.inner.type[f], FaceType::kInnerWall) << s.Describe(f);
+  }
+  EXPECT_EQ(wall_faces, 1);
+  EXPECT_EQ(slot_backs, 1);
 }
 
 }  // namespace
