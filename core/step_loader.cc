@@ -17,6 +17,10 @@
 #include <StepData_StepWriter.hxx>
 #include <TColStd_SequenceOfAsciiString.hxx>
 #include <TopExp.hxx>
+#include <TopoDS_Shell.hxx>
+#include <TopoDS_Solid.hxx>
+#include <BRep_Tool.hxx>
+#include <ShapeFix_Solid.hxx>
 #include <TopTools_IndexedMapOfShape.hxx>
 #include <TopoDS.hxx>
 #include <XSControl_TransferReader.hxx>
@@ -64,6 +68,24 @@ absl::Status CheckLooksLikeStep(std::string_view bytes) {
         "STEP file is truncated (no END-ISO-10303-21; terminator)");
   }
   return absl::OkStatus();
+}
+
+// Adds, after the file's solids, a solid for every closed shell that belongs to no solid
+// (oriented outward by ShapeFix_Solid). Open shells stay out: they bound nothing.
+void AddClosedShellsAsSolids(const TopoDS_Shape& all, TopTools_IndexedMapOfShape* solids) {
+  TopTools_IndexedMapOfShape in_solids, shells;
+  for (int i = 1; i <= solids->Extent(); ++i) {
+    TopExp::MapShapes((*solids)(i), TopAbs_SHELL, in_solids);
+  }
+  TopExp::MapShapes(all, TopAbs_SHELL, shells);
+  for (int i = 1; i <= shells.Extent(); ++i) {
+    const TopoDS_Shell& shell = TopoDS::Shell(shells(i));
+    if (in_solids.Contains(shell) || !BRep_Tool::IsClosed(shell)) continue;
+    ShapeFix_Solid fix;
+    const TopoDS_Solid solid = fix.SolidFromShell(shell);
+    if (solid.IsNull()) continue;
+    solids->Add(solid);
+  }
 }
 
 }  // namespace
@@ -118,9 +140,15 @@ absl::StatusOr<LoadedStep> LoadStep(std::string_view bytes) {
     TopTools_IndexedMapOfShape solids, all_faces;
     TopExp::MapShapes(all, TopAbs_SOLID, solids);
     TopExp::MapShapes(all, TopAbs_FACE, all_faces);
+    const int file_solids = solids.Extent();
+    // Surface-model exports (SHELL_BASED_SURFACE_MODEL) write a part as a shell with no
+    // solid around it: a closed one bounds a solid all the same. Its faces stay the
+    // file's own, so the face index contract holds.
+    AddClosedShellsAsSolids(all, &solids);
     if (solids.IsEmpty()) {
       return absl::InvalidArgumentError(absl::StrCat(
-          "STEP file contains no solid (", all_faces.Extent(), " loose faces)"));
+          "STEP file contains no solid and no closed shell (", all_faces.Extent(),
+          " loose faces)"));
     }
     for (int i = 1; i <= solids.Extent(); ++i) {
       Part part;
@@ -130,7 +158,8 @@ absl::StatusOr<LoadedStep> LoadStep(std::string_view bytes) {
       TopExp::MapShapes(part.shape, TopAbs_FACE, faces);
       part.face_count = faces.Extent();
       part.face_offset = faces.IsEmpty() ? 0 : all_faces.FindIndex(faces(1)) - 1;
-      part.name = absl::StrCat("solid-", i - 1);
+      part.name = i <= file_solids ? absl::StrCat("solid-", i - 1)
+                                   : absl::StrCat("closed-shell-", i - 1 - file_solids);
       out.parts.push_back(std::move(part));
     }
     // Product names, when the transfer recorded them.

@@ -3,9 +3,10 @@
 // Face index contract: within a Part, a face's index is its 0-based position in
 // TopExp::MapShapes(part.shape, TopAbs_FACE). Everything downstream (Model, the
 // recognizer, the proto, JSON, labels, tests) uses that index. A file with several
-// solids yields one Part per solid, in TopExp::MapShapes(file, TopAbs_SOLID) order;
-// `face_offset` is where the solid's faces start in the whole file's face map, so
-// file-level index = face_offset + index.
+// solids yields one Part per solid, in TopExp::MapShapes(file, TopAbs_SOLID) order, then
+// one per closed shell that lies in no solid (surface-model exports), in
+// TopExp::MapShapes(file, TopAbs_SHELL) order; `face_offset` is where the part's faces
+// start in the whole file's face map, so file-level index = face_offset + index.
 #ifndef SHELLSEG_CORE_STEP_LOADER_H_
 #define SHELLSEG_CORE_STEP_LOADER_H_
 

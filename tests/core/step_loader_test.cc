@@ -6,7 +6,11 @@
 #include <BRepAlgoAPI_Fuse.hxx>
 #include <BRepBndLib.hxx>
 #include <BRepPrimAPI_MakeBox.hxx>
+#include <BRepGProp.hxx>
 #include <BRep_Builder.hxx>
+#include <GProp_GProps.hxx>
+#include <TopExp_Explorer.hxx>
+#include <TopoDS_Shell.hxx>
 #include <Bnd_Box.hxx>
 #include <TopExp.hxx>
 #include <TopTools_IndexedMapOfShape.hxx>
@@ -19,6 +23,7 @@ namespace shellseg {
 namespace {
 
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 std::string BoxStep(double x, double y, double z) {
   auto step = WriteStep(BRepPrimAPI_MakeBox(x, y, z).Shape());
@@ -78,6 +83,41 @@ TEST(StepLoaderTest, GarbageAfterHeaderIsInvalidArgumentNotACrash) {
                        "ENDSEC;\nEND-ISO-10303-21;\n";
   auto loaded = LoadStep(broken);
   EXPECT_EQ(loaded.status().code(), absl::StatusCode::kInvalidArgument);
+}
+
+// A surface-model export: the part's closed shell with no solid entity around it (as
+// SHELL_BASED_SURFACE_MODEL). It bounds a solid, so it loads as one part with the file's
+// faces, oriented outward (positive volume); an open shell still bounds nothing.
+TEST(StepLoaderTest, ClosedShellWithoutSolidLoadsAsAPart) {
+  const TopoDS_Shell shell = BRepPrimAPI_MakeBox(gp_Pnt(0, 0, 0), 20, 10, 5).Shell();
+  auto step = WriteStep(shell);
+  ASSERT_TRUE(step.ok()) << step.status();
+  EXPECT_THAT(*step, Not(HasSubstr("MANIFOLD_SOLID_BREP")));
+  auto loaded = LoadStep(*step);
+  ASSERT_TRUE(loaded.ok()) << loaded.status();
+  ASSERT_EQ(loaded->parts.size(), 1u);
+  const Part& part = loaded->parts[0];
+  EXPECT_EQ(part.shape.ShapeType(), TopAbs_SOLID);
+  EXPECT_EQ(part.face_count, 6);
+  EXPECT_EQ(part.face_offset, 0);
+  EXPECT_EQ(part.name, "closed-shell-0");
+  GProp_GProps props;
+  BRepGProp::VolumeProperties(part.shape, props);
+  EXPECT_NEAR(props.Mass(), 20.0 * 10.0 * 5.0, 1e-6);
+
+  // The same box with its top face left out: an open shell, no part.
+  BRep_Builder b;
+  TopoDS_Shell open;
+  b.MakeShell(open);
+  int kept = 0;
+  for (TopExp_Explorer ex(shell, TopAbs_FACE); ex.More(); ex.Next()) {
+    if (kept++ < 5) b.Add(open, ex.Current());
+  }
+  auto open_step = WriteStep(open);
+  ASSERT_TRUE(open_step.ok()) << open_step.status();
+  auto open_loaded = LoadStep(*open_step);
+  ASSERT_EQ(open_loaded.status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_THAT(open_loaded.status().message(), HasSubstr("no closed shell"));
 }
 
 TEST(StepLoaderTest, SeveralSolidsYieldEachWithFaceOffsets) {
