@@ -77,13 +77,15 @@ void RecognizeWalls(InnerState& s) {
   // same distance (a wall split into pieces) all stay; deeper layers (step walls)
   // do not. "Same" allows 25% of the distance. An initial wall (1) hanging from the
   // rim stays too: a deeper layer hangs from a ledge, never from the rim, and a thick
-  // wall with slots sunk into it from the rim has its slot backs nearer the skin.
+  // wall with slots sunk into it from the rim has its slot backs nearer the skin. Not
+  // a blind hole's bore (a screw boss merged into a corner): it joins its protrusion.
   const std::set<int> initial(g_rw.begin(), g_rw.end());
   for (auto& [fo, list] : by_outer) {
     double dmin = std::numeric_limits<double>::infinity();
     for (const auto& [d, f] : list) dmin = std::min(dmin, d);
     for (const auto& [d, f] : list) {
-      if (initial.count(f) || d <= dmin * 1.25 + 1e-4 * ctx.model.Diagonal()) {
+      const bool hangs_from_rim = initial.count(f) > 0 && !ctx.holes.IsHoleFace(f);
+      if (hangs_from_rim || d <= dmin * 1.25 + 1e-4 * ctx.model.Diagonal()) {
         s.type[f] = FaceType::kInnerWall;
       }
     }
