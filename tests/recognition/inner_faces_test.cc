@@ -69,6 +69,10 @@ INSTANTIATE_TEST_SUITE_P(
                       InnerCase{{"wall_features", 0, 7}, FaceType::kInnerProtrusion},
                       InnerCase{{"wall_features", 0, 1}, FaceType::kInnerProtrusion},
                       InnerCase{{"wall_features", 3, 7}, FaceType::kInnerProtrusion},
+                      // A boss near the corner whose blind hole's bore hangs from the rim
+                      // with the skin behind most of it: no wall kept for hanging from
+                      // the rim (4.3.1 (3b)), it joins its boss.
+                      InnerCase{{"wall_features", 2, 1}, FaceType::kInnerProtrusion},
                       // A small rib cell with vents through its floor is floor, not a
                       // blind hole (holes: its floor lies in the plane of the next cell's).
                       InnerCase{{"large", 2, 21}, FaceType::kInnerBottom},
