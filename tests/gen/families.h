@@ -36,6 +36,9 @@ absl::StatusOr<LabeledPart> BuildOutlines(int variant, uint32_t seed);
 // bosses, shallow recesses and raised features on the outer bottom; plan in
 // families_vents.h)
 absl::StatusOr<LabeledPart> BuildVents(int variant, uint32_t seed);
+// families_sleeves.cc (parts open at both ends: tubes with keys and bosses, tubes on a
+// collar at the foot or mid-height, display bezels; plan and labels in families_sleeves.h)
+absl::StatusOr<LabeledPart> BuildSleeves(int variant, uint32_t seed);
 
 // GEN-B (families_outer.cc: compiled when it exists, SHELLSEG_GEN_HAS_OUTER)
 absl::StatusOr<LabeledPart> BuildOuterSparse(int variant, uint32_t seed);

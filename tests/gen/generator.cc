@@ -49,6 +49,7 @@ const std::vector<Family>& Families() {
       {"outlines", &BuildOutlines},
 #ifdef SHELLSEG_GEN_HAS_OUTER  // vents builds on the block kit of families_outer.cc
       {"vents", &BuildVents},
+      {"sleeves", &BuildSleeves},  // also on the block kit
 #endif
   };
   return *kFamilies;
