@@ -398,13 +398,56 @@ std::vector<int> MaxBottomGroupByArea(const OuterState& s) {
       }
     }
   }
-  std::vector<double> area(n, 0.0);
+  // The bottom of a thin shell has the inner skin right behind it (3): what its rays
+  // along -n meet first is an inner face. A down-facing face with outer faces behind it
+  // is the underside of something standing out of the outer skin (a collar at
+  // mid-height round a tube open at both ends, whose far end ring is the bottom): when
+  // the largest group by area has outer faces behind nearly all of it, the group with
+  // the most area backed by the inner side is the bottom (none: a plate whose bottom
+  // has only its own top behind keeps it).
+  auto behind_share = [&](int f, bool inner) {
+    const std::vector<FaceSample>& samples = s.ctx.face(f).samples;
+    double share = 0, total = 0;
+    for (size_t i = 0; i < samples.size(); ++i) {
+      total += samples[i].weight;
+      const RayHit& h = s.ctx.rays.SampleHit(f, RayDir::kAntiNormal, i);
+      if (h.hit() && (inner ? s.IsInnerFace(h.face) : s.Outer(h.face))) share += samples[i].weight;
+    }
+    return total > 0 ? share / total : 0.0;
+  };
+  std::vector<double> area(n, 0.0), backed_area(n, 0.0), outer_backed_area(n, 0.0);
   for (int g = 0; g < n; ++g) {
-    for (int f : groups[g]) area[sharing.Find(g)] += s.ctx.face(f).area;
+    for (int f : groups[g]) {
+      area[sharing.Find(g)] += s.ctx.face(f).area;
+      backed_area[sharing.Find(g)] += s.ctx.face(f).area * behind_share(f, true);
+      outer_backed_area[sharing.Find(g)] += s.ctx.face(f).area * behind_share(f, false);
+    }
   }
   int best = -1;
   for (int g = 0; g < n; ++g) {
     if (best < 0 || area[g] > area[best]) best = g;
+  }
+  if (best >= 0 && outer_backed_area[best] >= 0.9 * area[best]) {
+    // ...and only a group mostly backed so, lying below it (the far end of the part,
+    // under the collar).
+    auto lowest = [&](int root) {
+      double z = std::numeric_limits<double>::infinity();
+      for (int g = 0; g < n; ++g) {
+        if (sharing.Find(g) != root) continue;
+        for (int f : groups[g]) z = std::min(z, s.ctx.face(f).box.min.z);
+      }
+      return z;
+    };
+    const double best_low = lowest(best);
+    int backed_best = -1;
+    for (int g = 0; g < n; ++g) {
+      if (backed_area[g] >= 0.5 * area[g] && area[g] > 0 &&
+          lowest(g) < best_low - s.sep.shell_thickness &&
+          (backed_best < 0 || backed_area[g] > backed_area[backed_best])) {
+        backed_best = g;
+      }
+    }
+    if (backed_best >= 0) best = backed_best;
   }
   std::vector<int> faces;
   for (int g = 0; g < n; ++g) {
@@ -848,6 +891,15 @@ void ProtrusionsNonConcaveWall(OuterState& s, const std::set<int>& max_gb) {
       continue;
     }
     if (AdjacentToType(s, f, FaceType::kTransition) || s.on_parting_line[f]) continue;  // (a)
+    // The main outer bottom is the shell (Max(GB_i), 4.4.3.4 (D)), never a protrusion's
+    // face, nor is a face whose ray behind meets it through the material: what stands
+    // out of the outer skin has the skin (and the inner side) between it and the bottom.
+    // A base plate round the foot of a tube open at both ends (a collar) has its top
+    // right above its bottom; the rim's rays then meet the top, no member. Only where
+    // separation found the inner side: without one there is no shell to read.
+    if (!s.sep.parting_line.empty() && (max_gb.count(f) > 0 || (fc >= 0 && main_bottom[fc]))) {
+      continue;
+    }
     if (fc >= 0 && (s.Outer(fc) || fc == f) && !s.SkirtPair(f, fc) &&
         !RaysRunThroughTheBottomSlab(s, f, main_bottom)) {
       g1.insert(f);  // (b), (c)

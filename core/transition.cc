@@ -671,6 +671,61 @@ std::vector<bool> LargeOpeningFaces(const StageContext& ctx, const SeparationRes
       rejected(li, "no lining square to the skin along it");
       continue;
     }
+    // 4.1 assumes a shell with a bottom, so a second loop is a hole through it. A part
+    // open at both ends (a sleeve, a tube on a collar) has none: the cavity is the bore,
+    // and the loop round its far end is lined by the bore's walls, which run on up to the
+    // rim (on the parting line, or joined to a rim face on it). A window's lining spans
+    // the shell's thickness and ends at the floor; a lining face reaching far deeper and
+    // up to the rim is the shell's inner wall (3), not an opening's lining.
+    std::set<int> on_parting_line;
+    for (int e : sep.parting_line) {
+      const EdgeInfo& ei = ctx.edge(e);
+      for (int f : {ei.face0, ei.face1}) {
+        if (f >= 0) on_parting_line.insert(f);
+      }
+    }
+    // The rim's depth where a face meets it: the parting-line edges of the face itself
+    // or of an inner face next to it (the rim face); the lining face must run that deep.
+    const std::set<int> parting_edges(sep.parting_line.begin(), sep.parting_line.end());
+    auto pl_edge_depth = [&](int face, double* deepest_pl) {
+      for (int e : ctx.face(face).edges) {
+        if (parting_edges.count(e)) {
+          *deepest_pl = std::max(*deepest_pl, depth(ctx.edge(e).midpoint));
+        }
+      }
+    };
+    // ...and the part is a tube along the axis, not a plate: the lining runs over half
+    // the part's extent along it. Most of the loop is lined so (keys standing in a bore
+    // break it only for their width).
+    const Vec3 size = ctx.model.box().Size();
+    const double extent = std::abs(normal.x) * size.x + std::abs(normal.y) * size.y +
+                          std::abs(normal.z) * size.z;
+    std::set<int> runs_to_rim;
+    for (int f : lining) {
+      const double lining_deepest = DepthRangeOf(ctx, f, depth, true).hi;
+      if (lining_deepest <= std::max(1.5 * t + tol, 0.5 * extent)) continue;
+      double rim_depth = -std::numeric_limits<double>::infinity();
+      if (on_parting_line.count(f)) pl_edge_depth(f, &rim_depth);
+      for (int g : ctx.face(f).adjacent) {
+        if (IsInner(sep, g) && on_parting_line.count(g)) pl_edge_depth(g, &rim_depth);
+      }
+      // The shell's own wall: its outer skin right behind it. A tube standing inside a
+      // shell round an opening (a ball cage up to the rim) has its own outer side there.
+      double behind_distance = 0;
+      const int behind = ctx.rays.ClosestFace(f, RayDir::kAntiNormal, &behind_distance);
+      const bool skin_behind = behind >= 0 && sep.side[behind] == Side::kOuter &&
+                               behind_distance <= 2 * t + tol;
+      if (skin_behind && lining_deepest >= rim_depth - 1.5 * t - tol) runs_to_rim.insert(f);
+    }
+    double lined_to_rim = 0;
+    for (int e : loop) {
+      const EdgeInfo& ei = ctx.edge(e);
+      if (runs_to_rim.count(ei.face0) || runs_to_rim.count(ei.face1)) lined_to_rim += ei.length;
+    }
+    if (lined_to_rim >= 0.5 * length) {
+      rejected(li, "its lining runs up to the parting line (open at both ends: the bore)");
+      continue;
+    }
     // And it runs from the skin into the material, not out of it: a loop round tabs or
     // bosses standing out of the skin has them on the other side.
     bool outside = false;

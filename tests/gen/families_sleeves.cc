@@ -272,8 +272,9 @@ absl::StatusOr<LabeledShape> BossSolid(const SleevesPlan& p, const SleeveBoss& b
   try {
     BRepPrimAPI_MakeCylinder cyl(gp_Ax2(gp_Pnt(0, 0, b.z), gp_Dir(1, 0, 0)), b.radius,
                                  OuterReach(p, b.angle_rad, b.z) + b.reach);
-    boss = LabelAll(cyl.Shape(), Role(FaceType::kOuterProtrusion,
-                                      absl::StrCat(name, " (stands out of the outer wall, 4.4.5)")));
+    boss = LabelAll(cyl.Shape(),
+                    Role(FaceType::kOuterProtrusion,
+                         absl::StrCat(name, " (stands out of the outer wall, 4.4.5)")));
   } catch (const Standard_Failure& e) {
     return absl::InternalError(absl::StrCat(name, ": ", OcctMessage(e)));
   }
@@ -319,7 +320,8 @@ absl::StatusOr<LabeledShape> BuildBezel(const SleevesPlan& p) {
   return shell_blocks::FilletSelected(
       *part,
       [](const FaceRole& a, const FaceRole& b) {
-        return shell_blocks::OriginIs(a, RimRole().origin) && shell_blocks::Accepts(b, FaceType::kInnerWall);
+        return shell_blocks::OriginIs(a, RimRole().origin) &&
+               shell_blocks::Accepts(b, FaceType::kInnerWall);
       },
       p.rim_inner_fillet);
 }

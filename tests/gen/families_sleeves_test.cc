@@ -173,8 +173,9 @@ TEST(SleevesTest, PartsAreValidLabeledSolidsWithTheHeadersReading) {
           EXPECT_NEAR(g.centroid.Z(), plan.height, 1e-3);
         }
         const double radial = g.normal.X() * g.centroid.X() + g.normal.Y() * g.centroid.Y();
-        if (!l.fillet && (StartsWith(l.origin, "bore wall") || StartsWith(l.origin, "inner wall")) &&
-            g.type == GeomAbs_Plane) {
+        const bool inner_skin =
+            StartsWith(l.origin, "bore wall") || StartsWith(l.origin, "inner wall");
+        if (!l.fillet && inner_skin && g.type == GeomAbs_Plane) {
           EXPECT_LT(radial, 0) << "face " << i;
         }
         if (!l.fillet && StartsWith(l.origin, "outer wall") && g.type == GeomAbs_Plane) {

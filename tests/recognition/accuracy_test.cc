@@ -16,13 +16,16 @@ namespace {
 constexpr double kDefaultFloor = 0.98;
 const std::map<std::string, double>& Floors() {
   // A family that cannot reach the default is listed here with the reason and the floor
-  // just under what it reaches.
+  // just under what it reaches; a family held above the default says so.
   static const auto* floors = new std::map<std::string, double>{
       // vents (seed 7, variants 0-1: 234 of 236 faces, 99.2 %): the side and floor of a
       // rubber-foot pocket whose ray along -n_f runs through the bottom slab into another
       // pocket's side are taken for an outer protrusion by 4.4.5.2 (B) (core/outer_faces.cc,
       // reported to the lead); the floor keeps a margin under that.
       {"vents", 0.985},
+      // sleeves (seed 7, variants 0-1: 59 of 59 faces): held to what it reaches; the
+      // test below covers every kind of the family.
+      {"sleeves", 0.99},
   };
   return *floors;
 }
@@ -81,6 +84,29 @@ TEST_P(FamilyAccuracyTest, MeetsFloorAndInvariants) {
   const double floor = Floors().count(family) ? Floors().at(family) : kDefaultFloor;
   std::cerr << family << ": face accuracy " << accuracy << " (floor " << floor << ")\n";
   EXPECT_GE(accuracy, floor) << family << ": " << failed << " of " << faces << " faces wrong";
+}
+
+// Parts open at both ends (families_sleeves.h), every kind of the family on two seeds:
+// a keyed tube with bosses, a tube on a collar at its foot, one with a collar at
+// mid-height, a bezel. The paper assumes a bottom (4.1); with none the cavity is the
+// bore: its walls are INNER_WALL (not a large opening's TRANSITION lining, 4.1.5 (c)),
+// a foot collar's faces the outer skin and its underside the bottom (not a protrusion,
+// 4.4.5.2), and under a mid-height collar the tube's outside stays OUTER_WALL (the far
+// end ring is the main bottom, 4.4.3.4).
+TEST(SleevesAccuracyTest, EveryKindOfPartOpenAtBothEndsIsRight) {
+  for (uint32_t seed : {7u, 1u}) {
+    for (int v = 0; v < 4; ++v) {
+      auto part = gen::Generate("sleeves", v, seed);
+      ASSERT_TRUE(part.ok()) << part.status();
+      auto r = Recognize(part->part, Params{});
+      ASSERT_TRUE(r.ok()) << part->name << ": " << r.status();
+      const eval::PartScore score = eval::ScorePart(*part, *r, 0);
+      for (const std::string& m : score.mismatches) std::cerr << part->name << " " << m << "\n";
+      EXPECT_EQ(score.failed, 0) << part->name << " seed " << seed << ": " << score.failed
+                                 << " of " << score.faces << " faces wrong";
+      EXPECT_TRUE(score.transition_ok) << part->name << " seed " << seed;
+    }
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(AllFamilies, FamilyAccuracyTest,
