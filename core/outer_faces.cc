@@ -892,14 +892,14 @@ void ProtrusionsNonConcaveWall(OuterState& s, const std::set<int>& max_gb) {
     }
     if (AdjacentToType(s, f, FaceType::kTransition) || s.on_parting_line[f]) continue;  // (a)
     // The main outer bottom is the shell (Max(GB_i), 4.4.3.4 (D)), never a protrusion's
-    // face, nor is a face whose ray behind meets it through the material: what stands
-    // out of the outer skin has the skin (and the inner side) between it and the bottom.
-    // A base plate round the foot of a tube open at both ends (a collar) has its top
-    // right above its bottom; the rim's rays then meet the top, no member. Only where
-    // separation found the inner side: without one there is no shell to read.
-    if (!s.sep.parting_line.empty() && (max_gb.count(f) > 0 || (fc >= 0 && main_bottom[fc]))) {
-      continue;
-    }
+    // face, nor is an up-facing face right above it with nothing but material between
+    // (the top of the plate the bottom belongs to). A base plate round the foot of a
+    // tube open at both ends (a collar) has its top right above its bottom; the rim's
+    // rays then meet the top, no member. Only where separation found the inner side:
+    // without one there is no shell to read.
+    const bool plate_top = fc >= 0 && main_bottom[fc] &&
+                           ctx.Theta(f) <= ctx.params.draft_angle_deg;
+    if (!s.sep.parting_line.empty() && (main_bottom[f] || plate_top)) continue;
     if (fc >= 0 && (s.Outer(fc) || fc == f) && !s.SkirtPair(f, fc) &&
         !RaysRunThroughTheBottomSlab(s, f, main_bottom)) {
       g1.insert(f);  // (b), (c)
