@@ -116,6 +116,25 @@ bool FitCylinder(const BRepAdaptor_Surface& surf, double tol, gp_Ax1* axis, doub
       if (n.Magnitude() < 1e-12) continue;
       points.push_back(ToVec(p));
       normals.push_back(ToVec(n.Normalized()));
+      // Early rejection, the same verdict without the rest of the grid (B-spline D1
+      // near the patch's bounds and across its spans costs thousands of instructions a
+      // point, and most general-form faces are not cylinders). Accepting needs every
+      // unit normal within 1e-5 of the plane across the unit axis; then the triple
+      // product of any three of them is at most 3e-5 in magnitude (each normal is its
+      // component in that plane, whose triple product is 0, plus at most 1e-5 along
+      // the axis, and the determinant is linear in each column). Three normals with a
+      // triple product above 1e-3 (rounding is ~1e-15) therefore mean the full fit
+      // would fail. Checked among the first kTripleChecked normals only, so that a
+      // true cylinder pays a bounded number of determinants.
+      constexpr size_t kTripleChecked = 10;
+      const size_t k = normals.size() - 1;
+      if (k >= 2 && k < kTripleChecked) {
+        for (size_t a = 0; a + 1 < k; ++a) {
+          for (size_t b = a + 1; b < k; ++b) {
+            if (std::abs(normals[a].Cross(normals[b]).Dot(normals[k])) > 1e-3) return false;
+          }
+        }
+      }
     }
   }
   if (points.size() < 9) return false;
