@@ -1306,10 +1306,20 @@ class ModelBuilder {
     // Two Lloyd steps: each centre but the primary moves to the piece nearest to the area
     // centroid of the pieces it stands for, so samples sit inside their share of the face
     // rather than at its rim (where rays graze the neighbours).
+    // `settled`: no centre moved in the last step, so `label` already holds the nearest
+    // centre of every point for the centres as they are (after the spread passes, which
+    // keep the first of equally near centres with the same strict comparisons as
+    // nearest_centres, and after an assignment pass). A step from settled centres would
+    // assign, sum and move exactly as the one before, and the final assignment would
+    // repeat the last one: both are skipped, with the same labels, centres and shares.
+    bool settled = false;
     std::vector<Vec3> sum(kc);
     std::vector<double> mass(kc);
     for (int step = 0; step < 2 && kc > 1; ++step) {
-      if (step > 0) kernels.nearest_centres(spread, centres.data(), kc, label.data());
+      if (step > 0) {
+        if (settled) break;
+        kernels.nearest_centres(spread, centres.data(), kc, label.data());
+      }
       std::fill(sum.begin(), sum.end(), Vec3{});
       std::fill(mass.begin(), mass.end(), 0.0);
       for (size_t i = 0; i < n; ++i) {
@@ -1322,14 +1332,16 @@ class ModelBuilder {
         if (mass[k] <= 0) continue;
         moved[k] = kernels.nearest_point(spread, sum[k] * (1.0 / mass[k]));
       }
+      settled = true;
       for (size_t k = 1; k < kc; ++k) {
         if (moved[k] < 0) continue;
+        if (moved[k] != chosen[k - 1]) settled = false;
         chosen[k - 1] = moved[k];
         centres[k] = spread.Point(moved[k]);
       }
     }
     // Area share of each centre (nearest-centre assignment of triangles).
-    if (kc > 1) kernels.nearest_centres(spread, centres.data(), kc, label.data());
+    if (kc > 1 && !settled) kernels.nearest_centres(spread, centres.data(), kc, label.data());
     std::vector<double> share(kc, 0.0);
     for (size_t i = 0; i < n; ++i) share[kc > 1 ? label[i] : 0] += spread.area[i];
     const double denom = total_area > 0 ? total_area : 1.0;
