@@ -21,6 +21,9 @@
 #include <BRep_TEdge.hxx>
 #include <BRep_Tool.hxx>
 #include <Bnd_Box.hxx>
+#include <Bnd_Box2d.hxx>
+#include <BndLib_Add2dCurve.hxx>
+#include <Geom_RectangularTrimmedSurface.hxx>
 #include <BndLib_Add3dCurve.hxx>
 #include <BndLib_AddSurface.hxx>
 #include <Poly_Polygon3D.hxx>
@@ -91,6 +94,164 @@ SurfaceKind KindOf(GeomAbs_SurfaceType t) {
 bool IsGeneralForm(SurfaceKind kind) {
   return kind == SurfaceKind::kBSpline || kind == SurfaceKind::kBezier ||
          kind == SurfaceKind::kExtrusion || kind == SurfaceKind::kOffset;
+}
+
+// BRepTools::UVBounds(face) as OCCT 7.6 computes it (BRepTools.cxx, UVBounds and
+// AddUVBounds of a face and of an edge), the same calls in the same order, with what is
+// the same for every edge of the face asked once: the surface, its bounds and
+// periodicity, and the first of AddUVBounds' two B-spline periodicity checks (1. the
+// surface is U- or V-closed, or its opposite boundaries meet at two points), which
+// depends on the surface alone. AddUVBounds asks it again for every edge whose pcurve
+// box overruns the surface's bounds, and Geom_BSplineSurface::IsUClosed/IsVClosed build
+// and compare two iso curves each time: a third of the restricted adaptors' cost on a
+// B-spline part. The second check (points at the edge's own overrun) stays per edge.
+// Returns false where it does not follow OCCT's common path (no surface, no pcurve
+// anywhere); the caller then asks BRepTools::UVBounds itself. model_test
+// ExactBoxAndUVBoundsMatchOcctOnTheCorpus compares every curved face's bounds with
+// BRepTools::UVBounds bit for bit.
+bool FaceUVBounds(const TopoDS_Face& face, double* u_min, double* u_max, double* v_min,
+                  double* v_max) {
+  TopoDS_Face forward = face;
+  forward.Orientation(TopAbs_FORWARD);
+  TopLoc_Location location;
+  const Handle(Geom_Surface)& geometry = BRep_Tool::Surface(forward, location);
+  if (geometry.IsNull()) return false;
+  double su0, su1, sv0, sv1;
+  geometry->Bounds(su0, su1, sv0, sv1);
+  Handle(Geom_Surface) basis = geometry;
+  if (basis->DynamicType() == STANDARD_TYPE(Geom_RectangularTrimmedSurface)) {
+    basis = Handle(Geom_RectangularTrimmedSurface)::DownCast(basis)->BasisSurface();
+  }
+  const bool u_periodic = basis->IsUPeriodic(), v_periodic = basis->IsVPeriodic();
+  const bool bspline = basis->DynamicType() == STANDARD_TYPE(Geom_BSplineSurface);
+  const double kTol2 = 100 * Precision::Confusion() * Precision::Confusion();
+  // Check 1 of each direction: -1 not asked yet, else its answer.
+  int u_closed = -1, v_closed = -1;
+  const auto closed_in_u = [&] {
+    if (u_closed < 0) {
+      u_closed = 1;
+      if (!basis->IsUClosed()) {
+        const double step = sv1 - sv0;
+        for (double v = sv0; v <= sv1; v += step) {
+          if (basis->Value(su0, v).SquareDistance(basis->Value(su1, v)) > kTol2) {
+            u_closed = 0;
+            break;
+          }
+        }
+      }
+    }
+    return u_closed == 1;
+  };
+  const auto closed_in_v = [&] {
+    if (v_closed < 0) {
+      v_closed = 1;
+      if (!basis->IsVClosed()) {
+        const double step = su1 - su0;
+        for (double u = su0; u <= su1; u += step) {
+          if (basis->Value(u, sv0).SquareDistance(basis->Value(u, sv1)) > kTol2) {
+            v_closed = 0;
+            break;
+          }
+        }
+      }
+    }
+    return v_closed == 1;
+  };
+  Bnd_Box2d box;
+  for (TopExp_Explorer ex(forward, TopAbs_EDGE); ex.More(); ex.Next()) {
+    double t1, t2;
+    const Handle(Geom2d_Curve) pcurve =
+        BRep_Tool::CurveOnSurface(TopoDS::Edge(ex.Current()), forward, t1, t2);
+    if (pcurve.IsNull()) continue;
+    Bnd_Box2d curve_box;
+    BndLib_Add2dCurve::Add(pcurve, t1, t2, 0., curve_box);
+    double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+    if (!curve_box.IsVoid()) curve_box.Get(x0, y0, x1, y1);
+    if (!u_periodic) {
+      bool periodic = false;
+      if (bspline && (x0 < su0 || x1 > su1)) {
+        periodic = closed_in_u();
+        if (periodic) {  // 2. periodic inside the edge's U overrun
+          const double v = (sv0 + sv1) * 0.5;
+          double us[6], shifted[6];
+          int count = 0;
+          if (x0 < su0) {
+            us[0] = x0;
+            us[1] = (x0 + su0) * 0.5;
+            us[2] = su0;
+            shifted[0] = us[0] + su1 - su0;
+            shifted[1] = us[1] + su1 - su0;
+            shifted[2] = us[2] + su1 - su0;
+            count += 3;
+          }
+          if (x1 > su1) {
+            us[count] = su1;
+            us[count + 1] = (x1 + su1) * 0.5;
+            us[count + 2] = x1;
+            shifted[count] = us[count] - su1 + su0;
+            shifted[count + 1] = us[count + 1] - su1 + su0;
+            shifted[count + 2] = us[count + 2] - su1 + su0;
+            count += 3;
+          }
+          for (int i = 0; i < count; ++i) {
+            if (basis->Value(us[i], v).SquareDistance(basis->Value(shifted[i], v)) > kTol2) {
+              periodic = false;
+              break;
+            }
+          }
+        }
+      }
+      if (!periodic) {
+        if (x0 < su0 && su0 < x1) x0 = su0;
+        if (x0 < su1 && su1 < x1) x1 = su1;
+      }
+    }
+    if (!v_periodic) {
+      bool periodic = false;
+      if (bspline && (y0 < sv0 || y1 > sv1)) {
+        periodic = closed_in_v();
+        if (periodic) {  // 2. periodic inside the edge's V overrun
+          const double u = (su0 + su1) * 0.5;
+          double vs[6], shifted[6];
+          int count = 0;
+          if (y0 < sv0) {
+            vs[0] = y0;
+            vs[1] = (y0 + sv0) * 0.5;
+            vs[2] = sv0;
+            shifted[0] = vs[0] + sv1 - sv0;
+            shifted[1] = vs[1] + sv1 - sv0;
+            shifted[2] = vs[2] + sv1 - sv0;
+            count += 3;
+          }
+          if (y1 > sv1) {
+            vs[count] = sv1;
+            vs[count + 1] = (y1 + sv1) * 0.5;
+            vs[count + 2] = y1;
+            shifted[count] = vs[count] - sv1 + sv0;
+            shifted[count + 1] = vs[count + 1] - sv1 + sv0;
+            shifted[count + 2] = vs[count + 2] - sv1 + sv0;
+            count += 3;
+          }
+          for (int i = 0; i < count; ++i) {
+            if (basis->Value(u, vs[i]).SquareDistance(basis->Value(u, shifted[i])) > kTol2) {
+              periodic = false;
+              break;
+            }
+          }
+        }
+      }
+      if (!periodic) {
+        if (y0 < sv0 && sv0 < y1) y0 = sv0;
+        if (y0 < sv1 && sv1 < y1) y1 = sv1;
+      }
+    }
+    Bnd_Box2d edge_box;
+    edge_box.Update(x0, y0, x1, y1);
+    box.Add(edge_box);
+  }
+  if (box.IsVoid()) return false;
+  box.Get(*u_min, *v_min, *u_max, *v_max);
+  return true;
 }
 
 // A general-form surface that is a piece of a circular cylinder, by its geometry: on a
@@ -675,7 +836,13 @@ class ModelBuilder {
       surface.Initialize(face, /*Restriction=*/false);
       TopExp_Explorer edges(face, TopAbs_EDGE);
       if (surface.GetType() != GeomAbs_Plane || !edges.More()) {
-        surface.Initialize(face);
+        // BRepAdaptor_Surface(face, true): the surface loaded with the face's UV bounds.
+        double u0, u1, v0, v1;
+        if (FaceUVBounds(face, &u0, &u1, &v0, &v1)) {
+          surface.ChangeSurface().Load(geometry, u0, u1, v0, v1);
+        } else {
+          surface.Initialize(face);
+        }
         FaceInfo& info = model_->faces_[fi];
         info.has_uv_bounds = true;
         info.u_min = surface.FirstUParameter();
