@@ -1,6 +1,7 @@
 #include "core/model.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -897,19 +898,57 @@ class ModelBuilder {
     const int nf = face_map_.Extent();
     edge_orientation_.resize(nf);
     adaptors_.resize(nf);
+    // The vertices of each edge (in TopoDS_Iterator order, at most two), looked up in
+    // the vertex map once per edge rather than once per use: -1 not looked up yet.
+    const int ne = edge_map_.Extent();
+    std::vector<std::array<int, 2>> edge_vertices(ne, {-1, -1});
+    std::vector<int> edge_vertex_count(ne, -1);
+    std::vector<int> vertex_uses;
     for (int fi = 0; fi < nf; ++fi) {
       const TopoDS_Face& face = model_->occ_faces_[fi];
       FaceInfo& info = model_->faces_[fi];
       const TopoDS_Wire outer = OuterWireOf(face);
+      // The face's vertices in the order TopExp_Explorer(face, TopAbs_VERTEX) finds
+      // them (depth first: wires, their edges, the edges' vertices), gathered from the
+      // walk below when the face holds wires of edges of at most two vertices only
+      // (`plain`); the explorer, with its stack of composed locations, is asked
+      // otherwise. A vertex's index depends on its TShape and composed location, which
+      // are those of the edge (the map's key) and not of its orientation in the use.
+      bool plain = true;
+      vertex_uses.clear();
       for (TopoDS_Iterator wit(face); wit.More(); wit.Next()) {
-        if (wit.Value().ShapeType() != TopAbs_WIRE) continue;
+        if (wit.Value().ShapeType() != TopAbs_WIRE) {
+          plain = false;
+          continue;
+        }
         std::vector<int> loop;
         // Iterating the wire with the composed orientation gives each edge's use in
         // the face (TopoDS_Iterator composes by default).
         for (TopoDS_Iterator eit(wit.Value()); eit.More(); eit.Next()) {
-          if (eit.Value().ShapeType() != TopAbs_EDGE) continue;
+          if (eit.Value().ShapeType() != TopAbs_EDGE) {
+            plain = false;
+            continue;
+          }
           const int e = edge_map_.FindIndex(eit.Value()) - 1;
-          if (e < 0) continue;
+          if (e < 0) {
+            plain = false;
+            continue;
+          }
+          if (plain && edge_vertex_count[e] < 0) {
+            int count = 0;
+            for (TopoDS_Iterator vit(eit.Value()); vit.More(); vit.Next()) {
+              if (count == 2 || vit.Value().ShapeType() != TopAbs_VERTEX) {
+                count = 3;
+                break;
+              }
+              edge_vertices[e][count++] = vertex_map_.FindIndex(vit.Value()) - 1;
+            }
+            edge_vertex_count[e] = count;
+          }
+          if (plain && edge_vertex_count[e] > 2) plain = false;
+          if (plain) {
+            for (int k = 0; k < edge_vertex_count[e]; ++k) vertex_uses.push_back(edge_vertices[e][k]);
+          }
           edge_orientation_[fi].push_back({e, eit.Value().Orientation()});
           if (std::find(loop.begin(), loop.end(), e) == loop.end()) loop.push_back(e);
         }
@@ -924,12 +963,18 @@ class ModelBuilder {
           }
         }
       }
-      for (TopExp_Explorer ex(face, TopAbs_VERTEX); ex.More(); ex.Next()) {
-        const int v = vertex_map_.FindIndex(ex.Current()) - 1;
+      const auto add_vertex = [&](int v) {
         if (v >= 0 && std::find(info.vertices.begin(), info.vertices.end(), v) ==
                           info.vertices.end()) {
           info.vertices.push_back(v);
           model_->vertex_faces_[v].push_back(fi);
+        }
+      };
+      if (plain) {
+        for (int v : vertex_uses) add_vertex(v);
+      } else {
+        for (TopExp_Explorer ex(face, TopAbs_VERTEX); ex.More(); ex.Next()) {
+          add_vertex(vertex_map_.FindIndex(ex.Current()) - 1);
         }
       }
     }
