@@ -1,5 +1,7 @@
 #include "core/model.h"
 
+#include <algorithm>
+
 #include <BRepAlgoAPI_Cut.hxx>
 #include <BRepFilletAPI_MakeFillet.hxx>
 #include <BRepOffsetAPI_MakeThickSolid.hxx>
@@ -453,6 +455,56 @@ TEST(ModelTest, ExactBoxAndUVBoundsMatchOcctOnTheCorpus) {
   EXPECT_GT(curved, 1000);
   EXPECT_EQ(faces, curved);
   EXPECT_GT(grid_faces, 100);
+}
+
+// FaceInfo::vertices is filled from the face's wire walk (each edge's vertices looked up
+// once); it must list what TopExp_Explorer(face, TopAbs_VERTEX) finds, in its order, once
+// each, and every vertex's face list must hold the face.
+void ExpectExplorerVertexOrder(const Model& model, const std::string& what) {
+  for (int f = 0; f < model.FaceCount(); ++f) {
+    std::vector<gp_Pnt> explored;
+    std::vector<TopoDS_Shape> seen_vertices;
+    for (TopExp_Explorer ex(model.occ_face(f), TopAbs_VERTEX); ex.More(); ex.Next()) {
+      bool seen = false;
+      for (const TopoDS_Shape& v : seen_vertices) seen = seen || v.IsSame(ex.Current());
+      if (seen) continue;
+      seen_vertices.push_back(ex.Current());
+      explored.push_back(BRep_Tool::Pnt(TopoDS::Vertex(ex.Current())));
+    }
+    const std::vector<int>& vertices = model.face(f).vertices;
+    ASSERT_EQ(vertices.size(), explored.size()) << what << " face " << f;
+    for (size_t k = 0; k < vertices.size(); ++k) {
+      const Vec3& v = model.vertex(vertices[k]);
+      EXPECT_EQ(v.x, explored[k].X()) << what << " face " << f << " vertex " << k;
+      EXPECT_EQ(v.y, explored[k].Y()) << what << " face " << f << " vertex " << k;
+      EXPECT_EQ(v.z, explored[k].Z()) << what << " face " << f << " vertex " << k;
+      const std::vector<int>& faces = model.VertexFaces(vertices[k]);
+      EXPECT_NE(std::find(faces.begin(), faces.end(), f), faces.end()) << what << " face " << f;
+    }
+  }
+}
+
+TEST(ModelTest, FaceVerticesFollowTheExplorerOrder) {
+  TopoDS_Shape box = BRepPrimAPI_MakeBox(40, 30, 20).Shape();
+  BRepFilletAPI_MakeFillet fillet(box);
+  for (TopExp_Explorer ex(box, TopAbs_EDGE); ex.More(); ex.Next()) {
+    fillet.Add(3.0, TopoDS::Edge(ex.Current()));
+  }
+  const std::unique_ptr<Model> rounded = BuildOrDie(fillet.Shape());
+  ASSERT_NE(rounded, nullptr);
+  ExpectExplorerVertexOrder(*rounded, "rounded box");
+  const std::vector<std::filesystem::path> files = corpus::CorpusFiles();
+  ASSERT_FALSE(files.empty()) << "no corpus at " << corpus::CorpusDir();
+  // Three real parts of different exporters: seams, degenerated edges, holes.
+  for (size_t i = 0; i < files.size() && i < 3; ++i) {
+    auto loaded = LoadStep(corpus::ReadBytes(files[i]));
+    ASSERT_TRUE(loaded.ok()) << files[i] << ": " << loaded.status();
+    for (const Part& part : loaded->parts) {
+      const std::unique_ptr<Model> model = BuildOrDie(part.shape);
+      ASSERT_NE(model, nullptr) << files[i];
+      ExpectExplorerVertexOrder(*model, files[i].filename().string());
+    }
+  }
 }
 
 TEST(ModelTest, UVBoundsSurviveTurningTheModel) {
