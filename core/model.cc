@@ -1,6 +1,7 @@
 #include "core/model.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -21,6 +22,9 @@
 #include <BRep_TEdge.hxx>
 #include <BRep_Tool.hxx>
 #include <Bnd_Box.hxx>
+#include <Bnd_Box2d.hxx>
+#include <BndLib_Add2dCurve.hxx>
+#include <Geom_RectangularTrimmedSurface.hxx>
 #include <BndLib_Add3dCurve.hxx>
 #include <BndLib_AddSurface.hxx>
 #include <Poly_Polygon3D.hxx>
@@ -93,6 +97,164 @@ bool IsGeneralForm(SurfaceKind kind) {
          kind == SurfaceKind::kExtrusion || kind == SurfaceKind::kOffset;
 }
 
+// BRepTools::UVBounds(face) as OCCT 7.6 computes it (BRepTools.cxx, UVBounds and
+// AddUVBounds of a face and of an edge), the same calls in the same order, with what is
+// the same for every edge of the face asked once: the surface, its bounds and
+// periodicity, and the first of AddUVBounds' two B-spline periodicity checks (1. the
+// surface is U- or V-closed, or its opposite boundaries meet at two points), which
+// depends on the surface alone. AddUVBounds asks it again for every edge whose pcurve
+// box overruns the surface's bounds, and Geom_BSplineSurface::IsUClosed/IsVClosed build
+// and compare two iso curves each time: a third of the restricted adaptors' cost on a
+// B-spline part. The second check (points at the edge's own overrun) stays per edge.
+// Returns false where it does not follow OCCT's common path (no surface, no pcurve
+// anywhere); the caller then asks BRepTools::UVBounds itself. model_test
+// ExactBoxAndUVBoundsMatchOcctOnTheCorpus compares every curved face's bounds with
+// BRepTools::UVBounds bit for bit.
+bool FaceUVBounds(const TopoDS_Face& face, double* u_min, double* u_max, double* v_min,
+                  double* v_max) {
+  TopoDS_Face forward = face;
+  forward.Orientation(TopAbs_FORWARD);
+  TopLoc_Location location;
+  const Handle(Geom_Surface)& geometry = BRep_Tool::Surface(forward, location);
+  if (geometry.IsNull()) return false;
+  double su0, su1, sv0, sv1;
+  geometry->Bounds(su0, su1, sv0, sv1);
+  Handle(Geom_Surface) basis = geometry;
+  if (basis->DynamicType() == STANDARD_TYPE(Geom_RectangularTrimmedSurface)) {
+    basis = Handle(Geom_RectangularTrimmedSurface)::DownCast(basis)->BasisSurface();
+  }
+  const bool u_periodic = basis->IsUPeriodic(), v_periodic = basis->IsVPeriodic();
+  const bool bspline = basis->DynamicType() == STANDARD_TYPE(Geom_BSplineSurface);
+  const double kTol2 = 100 * Precision::Confusion() * Precision::Confusion();
+  // Check 1 of each direction: -1 not asked yet, else its answer.
+  int u_closed = -1, v_closed = -1;
+  const auto closed_in_u = [&] {
+    if (u_closed < 0) {
+      u_closed = 1;
+      if (!basis->IsUClosed()) {
+        const double step = sv1 - sv0;
+        for (double v = sv0; v <= sv1; v += step) {
+          if (basis->Value(su0, v).SquareDistance(basis->Value(su1, v)) > kTol2) {
+            u_closed = 0;
+            break;
+          }
+        }
+      }
+    }
+    return u_closed == 1;
+  };
+  const auto closed_in_v = [&] {
+    if (v_closed < 0) {
+      v_closed = 1;
+      if (!basis->IsVClosed()) {
+        const double step = su1 - su0;
+        for (double u = su0; u <= su1; u += step) {
+          if (basis->Value(u, sv0).SquareDistance(basis->Value(u, sv1)) > kTol2) {
+            v_closed = 0;
+            break;
+          }
+        }
+      }
+    }
+    return v_closed == 1;
+  };
+  Bnd_Box2d box;
+  for (TopExp_Explorer ex(forward, TopAbs_EDGE); ex.More(); ex.Next()) {
+    double t1, t2;
+    const Handle(Geom2d_Curve) pcurve =
+        BRep_Tool::CurveOnSurface(TopoDS::Edge(ex.Current()), forward, t1, t2);
+    if (pcurve.IsNull()) continue;
+    Bnd_Box2d curve_box;
+    BndLib_Add2dCurve::Add(pcurve, t1, t2, 0., curve_box);
+    double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+    if (!curve_box.IsVoid()) curve_box.Get(x0, y0, x1, y1);
+    if (!u_periodic) {
+      bool periodic = false;
+      if (bspline && (x0 < su0 || x1 > su1)) {
+        periodic = closed_in_u();
+        if (periodic) {  // 2. periodic inside the edge's U overrun
+          const double v = (sv0 + sv1) * 0.5;
+          double us[6], shifted[6];
+          int count = 0;
+          if (x0 < su0) {
+            us[0] = x0;
+            us[1] = (x0 + su0) * 0.5;
+            us[2] = su0;
+            shifted[0] = us[0] + su1 - su0;
+            shifted[1] = us[1] + su1 - su0;
+            shifted[2] = us[2] + su1 - su0;
+            count += 3;
+          }
+          if (x1 > su1) {
+            us[count] = su1;
+            us[count + 1] = (x1 + su1) * 0.5;
+            us[count + 2] = x1;
+            shifted[count] = us[count] - su1 + su0;
+            shifted[count + 1] = us[count + 1] - su1 + su0;
+            shifted[count + 2] = us[count + 2] - su1 + su0;
+            count += 3;
+          }
+          for (int i = 0; i < count; ++i) {
+            if (basis->Value(us[i], v).SquareDistance(basis->Value(shifted[i], v)) > kTol2) {
+              periodic = false;
+              break;
+            }
+          }
+        }
+      }
+      if (!periodic) {
+        if (x0 < su0 && su0 < x1) x0 = su0;
+        if (x0 < su1 && su1 < x1) x1 = su1;
+      }
+    }
+    if (!v_periodic) {
+      bool periodic = false;
+      if (bspline && (y0 < sv0 || y1 > sv1)) {
+        periodic = closed_in_v();
+        if (periodic) {  // 2. periodic inside the edge's V overrun
+          const double u = (su0 + su1) * 0.5;
+          double vs[6], shifted[6];
+          int count = 0;
+          if (y0 < sv0) {
+            vs[0] = y0;
+            vs[1] = (y0 + sv0) * 0.5;
+            vs[2] = sv0;
+            shifted[0] = vs[0] + sv1 - sv0;
+            shifted[1] = vs[1] + sv1 - sv0;
+            shifted[2] = vs[2] + sv1 - sv0;
+            count += 3;
+          }
+          if (y1 > sv1) {
+            vs[count] = sv1;
+            vs[count + 1] = (y1 + sv1) * 0.5;
+            vs[count + 2] = y1;
+            shifted[count] = vs[count] - sv1 + sv0;
+            shifted[count + 1] = vs[count + 1] - sv1 + sv0;
+            shifted[count + 2] = vs[count + 2] - sv1 + sv0;
+            count += 3;
+          }
+          for (int i = 0; i < count; ++i) {
+            if (basis->Value(u, vs[i]).SquareDistance(basis->Value(u, shifted[i])) > kTol2) {
+              periodic = false;
+              break;
+            }
+          }
+        }
+      }
+      if (!periodic) {
+        if (y0 < sv0 && sv0 < y1) y0 = sv0;
+        if (y0 < sv1 && sv1 < y1) y1 = sv1;
+      }
+    }
+    Bnd_Box2d edge_box;
+    edge_box.Update(x0, y0, x1, y1);
+    box.Add(edge_box);
+  }
+  if (box.IsVoid()) return false;
+  box.Get(*u_min, *v_min, *u_max, *v_max);
+  return true;
+}
+
 // A general-form surface that is a piece of a circular cylinder, by its geometry: on a
 // cylinder every normal is perpendicular to the axis and every point lies at the
 // radius from it along its normal. A 5 x 5 grid over the face's parameter range is
@@ -116,6 +278,25 @@ bool FitCylinder(const BRepAdaptor_Surface& surf, double tol, gp_Ax1* axis, doub
       if (n.Magnitude() < 1e-12) continue;
       points.push_back(ToVec(p));
       normals.push_back(ToVec(n.Normalized()));
+      // Early rejection, the same verdict without the rest of the grid (B-spline D1
+      // near the patch's bounds and across its spans costs thousands of instructions a
+      // point, and most general-form faces are not cylinders). Accepting needs every
+      // unit normal within 1e-5 of the plane across the unit axis; then the triple
+      // product of any three of them is at most 3e-5 in magnitude (each normal is its
+      // component in that plane, whose triple product is 0, plus at most 1e-5 along
+      // the axis, and the determinant is linear in each column). Three normals with a
+      // triple product above 1e-3 (rounding is ~1e-15) therefore mean the full fit
+      // would fail. Checked among the first kTripleChecked normals only, so that a
+      // true cylinder pays a bounded number of determinants.
+      constexpr size_t kTripleChecked = 10;
+      const size_t k = normals.size() - 1;
+      if (k >= 2 && k < kTripleChecked) {
+        for (size_t a = 0; a + 1 < k; ++a) {
+          for (size_t b = a + 1; b < k; ++b) {
+            if (std::abs(normals[a].Cross(normals[b]).Dot(normals[k])) > 1e-3) return false;
+          }
+        }
+      }
     }
   }
   if (points.size() < 9) return false;
@@ -656,7 +837,13 @@ class ModelBuilder {
       surface.Initialize(face, /*Restriction=*/false);
       TopExp_Explorer edges(face, TopAbs_EDGE);
       if (surface.GetType() != GeomAbs_Plane || !edges.More()) {
-        surface.Initialize(face);
+        // BRepAdaptor_Surface(face, true): the surface loaded with the face's UV bounds.
+        double u0, u1, v0, v1;
+        if (FaceUVBounds(face, &u0, &u1, &v0, &v1)) {
+          surface.ChangeSurface().Load(geometry, u0, u1, v0, v1);
+        } else {
+          surface.Initialize(face);
+        }
         FaceInfo& info = model_->faces_[fi];
         info.has_uv_bounds = true;
         info.u_min = surface.FirstUParameter();
@@ -711,19 +898,57 @@ class ModelBuilder {
     const int nf = face_map_.Extent();
     edge_orientation_.resize(nf);
     adaptors_.resize(nf);
+    // The vertices of each edge (in TopoDS_Iterator order, at most two), looked up in
+    // the vertex map once per edge rather than once per use: -1 not looked up yet.
+    const int ne = edge_map_.Extent();
+    std::vector<std::array<int, 2>> edge_vertices(ne, {-1, -1});
+    std::vector<int> edge_vertex_count(ne, -1);
+    std::vector<int> vertex_uses;
     for (int fi = 0; fi < nf; ++fi) {
       const TopoDS_Face& face = model_->occ_faces_[fi];
       FaceInfo& info = model_->faces_[fi];
       const TopoDS_Wire outer = OuterWireOf(face);
+      // The face's vertices in the order TopExp_Explorer(face, TopAbs_VERTEX) finds
+      // them (depth first: wires, their edges, the edges' vertices), gathered from the
+      // walk below when the face holds wires of edges of at most two vertices only
+      // (`plain`); the explorer, with its stack of composed locations, is asked
+      // otherwise. A vertex's index depends on its TShape and composed location, which
+      // are those of the edge (the map's key) and not of its orientation in the use.
+      bool plain = true;
+      vertex_uses.clear();
       for (TopoDS_Iterator wit(face); wit.More(); wit.Next()) {
-        if (wit.Value().ShapeType() != TopAbs_WIRE) continue;
+        if (wit.Value().ShapeType() != TopAbs_WIRE) {
+          plain = false;
+          continue;
+        }
         std::vector<int> loop;
         // Iterating the wire with the composed orientation gives each edge's use in
         // the face (TopoDS_Iterator composes by default).
         for (TopoDS_Iterator eit(wit.Value()); eit.More(); eit.Next()) {
-          if (eit.Value().ShapeType() != TopAbs_EDGE) continue;
+          if (eit.Value().ShapeType() != TopAbs_EDGE) {
+            plain = false;
+            continue;
+          }
           const int e = edge_map_.FindIndex(eit.Value()) - 1;
-          if (e < 0) continue;
+          if (e < 0) {
+            plain = false;
+            continue;
+          }
+          if (plain && edge_vertex_count[e] < 0) {
+            int count = 0;
+            for (TopoDS_Iterator vit(eit.Value()); vit.More(); vit.Next()) {
+              if (count == 2 || vit.Value().ShapeType() != TopAbs_VERTEX) {
+                count = 3;
+                break;
+              }
+              edge_vertices[e][count++] = vertex_map_.FindIndex(vit.Value()) - 1;
+            }
+            edge_vertex_count[e] = count;
+          }
+          if (plain && edge_vertex_count[e] > 2) plain = false;
+          if (plain) {
+            for (int k = 0; k < edge_vertex_count[e]; ++k) vertex_uses.push_back(edge_vertices[e][k]);
+          }
           edge_orientation_[fi].push_back({e, eit.Value().Orientation()});
           if (std::find(loop.begin(), loop.end(), e) == loop.end()) loop.push_back(e);
         }
@@ -738,12 +963,18 @@ class ModelBuilder {
           }
         }
       }
-      for (TopExp_Explorer ex(face, TopAbs_VERTEX); ex.More(); ex.Next()) {
-        const int v = vertex_map_.FindIndex(ex.Current()) - 1;
+      const auto add_vertex = [&](int v) {
         if (v >= 0 && std::find(info.vertices.begin(), info.vertices.end(), v) ==
                           info.vertices.end()) {
           info.vertices.push_back(v);
           model_->vertex_faces_[v].push_back(fi);
+        }
+      };
+      if (plain) {
+        for (int v : vertex_uses) add_vertex(v);
+      } else {
+        for (TopExp_Explorer ex(face, TopAbs_VERTEX); ex.More(); ex.Next()) {
+          add_vertex(vertex_map_.FindIndex(ex.Current()) - 1);
         }
       }
     }
@@ -1287,10 +1518,20 @@ class ModelBuilder {
     // Two Lloyd steps: each centre but the primary moves to the piece nearest to the area
     // centroid of the pieces it stands for, so samples sit inside their share of the face
     // rather than at its rim (where rays graze the neighbours).
+    // `settled`: no centre moved in the last step, so `label` already holds the nearest
+    // centre of every point for the centres as they are (after the spread passes, which
+    // keep the first of equally near centres with the same strict comparisons as
+    // nearest_centres, and after an assignment pass). A step from settled centres would
+    // assign, sum and move exactly as the one before, and the final assignment would
+    // repeat the last one: both are skipped, with the same labels, centres and shares.
+    bool settled = false;
     std::vector<Vec3> sum(kc);
     std::vector<double> mass(kc);
     for (int step = 0; step < 2 && kc > 1; ++step) {
-      if (step > 0) kernels.nearest_centres(spread, centres.data(), kc, label.data());
+      if (step > 0) {
+        if (settled) break;
+        kernels.nearest_centres(spread, centres.data(), kc, label.data());
+      }
       std::fill(sum.begin(), sum.end(), Vec3{});
       std::fill(mass.begin(), mass.end(), 0.0);
       for (size_t i = 0; i < n; ++i) {
@@ -1303,14 +1544,16 @@ class ModelBuilder {
         if (mass[k] <= 0) continue;
         moved[k] = kernels.nearest_point(spread, sum[k] * (1.0 / mass[k]));
       }
+      settled = true;
       for (size_t k = 1; k < kc; ++k) {
         if (moved[k] < 0) continue;
+        if (moved[k] != chosen[k - 1]) settled = false;
         chosen[k - 1] = moved[k];
         centres[k] = spread.Point(moved[k]);
       }
     }
     // Area share of each centre (nearest-centre assignment of triangles).
-    if (kc > 1) kernels.nearest_centres(spread, centres.data(), kc, label.data());
+    if (kc > 1 && !settled) kernels.nearest_centres(spread, centres.data(), kc, label.data());
     std::vector<double> share(kc, 0.0);
     for (size_t i = 0; i < n; ++i) share[kc > 1 ? label[i] : 0] += spread.area[i];
     const double denom = total_area > 0 ? total_area : 1.0;
