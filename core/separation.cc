@@ -1,6 +1,7 @@
 #include "core/separation.h"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <numeric>
 #include <set>
@@ -478,6 +479,70 @@ std::vector<std::vector<int>> EdgeLoops(const Model& model, const std::vector<in
   return loops;
 }
 
+namespace {
+
+// 4.1.5 extension for a parting line that jumps in height: where the rim steps up along
+// the part, the riser joining the two rim levels crosses the wall from the outer skin to
+// the inner one, a face that "directly connects to inner and outer wall faces" (paper 3),
+// i.e. a transition face. A riser that leans over the lower level (a mould shut-off's
+// draft) or stands taller than a rim feature sees out along the wall and joins the outer
+// walls' candidate group (4.1.1 (2)), so steps 3-4 run the parting line round it. Such a
+// face is put back on the inner side when it: faces up or sideways (Region I), is on the
+// parting loop, meets (directly or across a rim fillet) an outer and an inner wall-like
+// face whose normals point apart (the wall's two skins, one each side of it), and is
+// only about a wall thickness wide from the outer skin (its area over its edges with
+// the outer side, within d_w).
+// The lining of a window through the wall has the same cross-section but lies on a loop
+// of its own (4.1.5 (c)), not on the parting line; an outer rib's top meets no inner face.
+std::vector<int> RimRisersAcrossTheWall(const StageContext& ctx, const SeparationResult& r) {
+  const Model& m = ctx.model;
+  std::vector<int> out;
+  if (r.loops.empty()) return out;
+  std::set<int> on_parting_loop;
+  for (int e : r.loops[0]) {
+    const EdgeInfo& ei = m.edge(e);
+    for (int f : {ei.face0, ei.face1}) {
+      if (f >= 0 && r.side[f] == Side::kOuter) on_parting_loop.insert(f);
+    }
+  }
+  constexpr double kSkinsApartCos = -0.5;  // normals more than 120° apart
+  for (int g : on_parting_loop) {
+    if (ctx.IsFillet(g) || r.candidate[g] != Candidate::kWall ||
+        ctx.Theta(g) > 90.0 + ctx.params.draft_angle_deg) {
+      continue;
+    }
+    double outer_edge_length = 0;
+    for (int e : m.face(g).edges) {
+      const EdgeInfo& ei = m.edge(e);
+      if (IsTwoFaceEdge(ei) && r.side[ei.Other(g)] == Side::kOuter) {
+        outer_edge_length += ei.length;
+      }
+    }
+    if (outer_edge_length <= 0 ||
+        m.face(g).area / outer_edge_length > ctx.params.ridge_max_width_mm) {
+      continue;
+    }
+    // The skins beside it, directly or across the rim fillets that round its edges:
+    // wall-like faces (within 45° of vertical) on either side of the parting line.
+    std::vector<int> inner, outer;
+    for (int o : ctx.across_fillets[g]) {
+      if (o == g || ctx.IsFillet(o) || std::abs(ctx.Theta(o) - 90.0) > 45.0) continue;
+      (r.side[o] == Side::kInner ? inner : outer).push_back(o);
+    }
+    bool skins_apart = false;
+    for (int i : inner) {
+      for (int o : outer) {
+        skins_apart = skins_apart ||
+                      m.face(i).primary.normal.Dot(m.face(o).primary.normal) < kSkinsApartCos;
+      }
+    }
+    if (skins_apart) out.push_back(g);
+  }
+  return out;
+}
+
+}  // namespace
+
 SeparationResult SeparateInnerOuter(const StageContext& ctx) {
   const Model& m = ctx.model;
   SeparationResult r;
@@ -537,6 +602,11 @@ SeparationResult SeparateInnerOuter(const StageContext& ctx) {
     r.transition_edges = InnerOuterEdges(m, r.side);
   }
   if (r.loops.empty()) r.loops = EdgeLoops(m, r.transition_edges, &r.loop_closed);
+  if (const std::vector<int> risers = RimRisersAcrossTheWall(ctx, r); !risers.empty()) {
+    for (int f : risers) r.side[f] = Side::kInner;
+    r.transition_edges = InnerOuterEdges(m, r.side);
+    r.loops = EdgeLoops(m, r.transition_edges, &r.loop_closed);
+  }
 
   if (!r.loops.empty()) {
     r.parting_loop = 0;  // the longest

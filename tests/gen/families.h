@@ -36,6 +36,9 @@ absl::StatusOr<LabeledPart> BuildOutlines(int variant, uint32_t seed);
 // bosses, shallow recesses and raised features on the outer bottom; plan in
 // families_vents.h)
 absl::StatusOr<LabeledPart> BuildVents(int variant, uint32_t seed);
+// families_contoured_rim.cc (non-planar parting lines: sloped, stepped, cylindrical and
+// saddle rims, cable dips, a domed bottom; plan and labels in families_contoured_rim.h)
+absl::StatusOr<LabeledPart> BuildContouredRim(int variant, uint32_t seed);
 
 // GEN-B (families_outer.cc: compiled when it exists, SHELLSEG_GEN_HAS_OUTER)
 absl::StatusOr<LabeledPart> BuildOuterSparse(int variant, uint32_t seed);

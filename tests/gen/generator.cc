@@ -47,6 +47,7 @@ const std::vector<Family>& Families() {
       {"wall_features", &BuildWallFeatures},
       {"large_openings", &BuildLargeOpenings},
       {"outlines", &BuildOutlines},
+      {"contoured_rim", &BuildContouredRim},
 #ifdef SHELLSEG_GEN_HAS_OUTER  // vents builds on the block kit of families_outer.cc
       {"vents", &BuildVents},
 #endif

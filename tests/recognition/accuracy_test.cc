@@ -23,6 +23,12 @@ const std::map<std::string, double>& Floors() {
       // pocket's side are taken for an outer protrusion by 4.4.5.2 (B) (core/outer_faces.cc,
       // reported to the lead); the floor keeps a margin under that.
       {"vents", 0.985},
+      // contoured_rim (seed 7, variants 0-1: every face right, the sloped rim with its
+      // cable dip and the stepped rim with its risers): held above the default, since
+      // the rim rules for non-planar parting lines (core/transition.cc
+      // SpansThicknessBehindRimFillets, core/separation.cc RimRisersAcrossTheWall) are
+      // what it checks.
+      {"contoured_rim", 0.995},
   };
   return *floors;
 }
