@@ -261,7 +261,6 @@ absl::StatusOr<LabeledShape> TallShell(const ContouredRimPlan& p, TopoDS_Shape* 
   inner.width -= 2 * t / cos_draft;
   inner.vertical_fillet = std::max(0.0, b.vertical_fillet - t);
   inner.height = outer.height + 5;  // through the body's top: the cut opens it
-  bool bottom_blended = false;
   auto domed = [&](const BoxShellParams& box, double radius,
                    double blend) -> absl::StatusOr<LabeledShape> {
     absl::StatusOr<LabeledShape> solid = MakeBoxBlank(box);
@@ -292,11 +291,12 @@ absl::StatusOr<LabeledShape> TallShell(const ContouredRimPlan& p, TopoDS_Shape* 
     }
     return FilletEdges(*solid, edges);
   };
+  // A bottom blend OCCT cannot build on the sphere is left out, on both skins.
+  bool bottom_blended = b.bottom_fillet >= shell_blocks::kMinRadius;
   absl::StatusOr<LabeledShape> body = domed(outer, p.dome_radius, b.bottom_fillet);
-  if (!body.ok() && b.bottom_fillet > 0) {
-    body = domed(outer, p.dome_radius, 0);  // the blend OCCT cannot build is left out
-  } else {
-    bottom_blended = b.bottom_fillet >= shell_blocks::kMinRadius;
+  if (!body.ok() && bottom_blended) {
+    bottom_blended = false;
+    body = domed(outer, p.dome_radius, 0);
   }
   if (!body.ok()) return body.status();
   absl::StatusOr<LabeledShape> cavity =
@@ -425,7 +425,6 @@ ContouredRimPlan PlanContouredRim(int variant, uint32_t seed) {
   const double hx = b.length / 2, hy = b.width / 2;
   double h0 = std::max(b.height, 25.0);  // rim height at the centre (low level)
   double rise = 0;                       // highest rim point above h0
-  double drop = 0;                       // lowest rim point below h0
   if (p.cut == RimCut::kSloped) {
     p.slope_along_x = rng.Chance(0.5);
     const double e = p.slope_along_x ? hx : hy;
@@ -433,7 +432,7 @@ ContouredRimPlan PlanContouredRim(int variant, uint32_t seed) {
     const double max_deg =
         std::min(12.0, std::atan(0.4 * h0 / (e + 10)) * 180 / M_PI);
     p.slope_rad = rng.Uniform(std::min(4.0, max_deg), max_deg) * M_PI / 180;
-    rise = drop = (e + 10) * std::tan(p.slope_rad);
+    rise = (e + 10) * std::tan(p.slope_rad);
   } else if (p.cut == RimCut::kStepped) {
     p.step_rise = rng.Uniform(0.15, 0.35) * h0;
     p.step_x = rng.Uniform(-0.3, 0.3) * hx;
@@ -448,7 +447,7 @@ ContouredRimPlan PlanContouredRim(int variant, uint32_t seed) {
     p.cylinder_radius = std::max((ex * ex + want * want) / (2 * want), min_r);
     const double r = p.cylinder_radius;
     const double sag = r - std::sqrt(r * r - ex * ex);
-    (p.concave_up ? rise : drop) = sag;
+    if (p.concave_up) rise = sag;  // concave down: the ends fall below h0
   } else {
     p.dome_radius = rng.Uniform(2.5, 4) * b.length;
     b.fillet_before_shell = true;
@@ -471,11 +470,9 @@ ContouredRimPlan PlanContouredRim(int variant, uint32_t seed) {
       p.saddle_b *= 0.9;
     }
     rise = p.saddle_a * 1.5;
-    drop = p.saddle_b * 1.5;
   }
   p.base_z = h0;
   b.height = h0 + rise + 6;  // the tall shell's flat rim, above the whole parting surface
-  (void)drop;
 
   // Features, below the rim over their own footprint.
   const double r_ib = InnerBottomRadius(b);

@@ -5,9 +5,11 @@
 //
 // Construction (real OCCT modelling, labels from the construction only):
 //  - a drafted, filleted box shell (box_shell.h) is made taller than the part, with its
-//    flat rim above every point of the parting surface; variant 3 first gives the blank a
-//    domed outer bottom (the blank in common with a large sphere, then filleted), as the
-//    top half of a mouse or a remote is domed;
+//    flat rim above every point of the parting surface; variant 3 has a domed outer
+//    bottom instead, as the top half of a mouse or a remote has: the drafted, rounded
+//    box in common with a large sphere, minus the cavity built the same way from the
+//    skin offset by the thickness (sides moved in by t / cos(draft), radii and the
+//    sphere's radius less t), since OCCT does not hollow the domed blank;
 //  - ribs and bosses are fused inside, each with its top below the rim over its own
 //    footprint (they reach to different heights as the rim does);
 //  - the rim tool, the solid above the parting surface z = RimZ(x, y), is cut away:
@@ -42,8 +44,9 @@
 // Limits the plan keeps (so the part stays a moldable thin shell the paper covers): wall
 // draft in [3°, 5°] (>= the paper's ε = 3°, 4.1.1); every rim face tilts at most
 // kMaxRimTiltDeg from +Z (it faces up, 4.1.1 Region I, well clear of 90° + ε); the rim
-// stays between 45 % and 100 % of the box height everywhere; rib and boss tops stay
-// kFeatureClearance below the rim over their footprint.
+// stays above 40 % of the tall box's height and at least 2 mm below its flat top
+// everywhere (so the cut removes that top entirely); rib and boss tops stay
+// kFeatureClearance below the rim over their footprint (a rib's: over its whole length).
 //
 // Variants (mod 4): 0 sloped rim + cable dip + ribs; 1 stepped rim + bosses (taller
 // under the high level); 2 cylindrical rim (concave up or down) + ribs and bosses with
