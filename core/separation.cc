@@ -489,12 +489,15 @@ namespace {
 // walls' candidate group (4.1.1 (2)), so steps 3-4 run the parting line round it. Such a
 // face is put back on the inner side when it: faces up or sideways (Region I), is on the
 // parting loop, meets (directly or across a rim fillet) an outer and an inner wall-like
-// face whose normals point apart (the wall's two skins, one each side of it), and is
-// only about a wall thickness wide from the outer skin (its area over its edges with
-// the outer side, within d_w).
+// face whose normals point apart (the wall's two skins, one each side of it) while its
+// own normal stands square to theirs (it faces along the wall, across it), and is a
+// strip about a wall thick from the outer skin (its area over its edges with the outer
+// side within 1.5 t, those edges a third of its boundary at least), and it joins two rim
+// levels, the lower along its foot and the higher along its top.
 // The lining of a window through the wall has the same cross-section but lies on a loop
 // of its own (4.1.5 (c)), not on the parting line; an outer rib's top meets no inner face.
-std::vector<int> RimRisersAcrossTheWall(const StageContext& ctx, const SeparationResult& r) {
+std::vector<int> RimRisersAcrossTheWall(const StageContext& ctx, const SeparationResult& r,
+                                        double shell_thickness) {
   const Model& m = ctx.model;
   std::vector<int> out;
   if (r.loops.empty()) return out;
@@ -505,21 +508,29 @@ std::vector<int> RimRisersAcrossTheWall(const StageContext& ctx, const Separatio
       if (f >= 0 && r.side[f] == Side::kOuter) on_parting_loop.insert(f);
     }
   }
-  constexpr double kSkinsApartCos = -0.5;  // normals more than 120° apart
+  constexpr double kSkinsApartCos = -0.5;  // skins' normals more than 120° apart
+  constexpr double kAcrossCos = 0.5;       // the riser's normal within 30° of square to them
   for (int g : on_parting_loop) {
     if (ctx.IsFillet(g) || r.candidate[g] != Candidate::kWall ||
         ctx.Theta(g) > 90.0 + ctx.params.draft_angle_deg) {
       continue;
     }
-    double outer_edge_length = 0;
+    // A riser lies at the rim, between its levels and the two skins: it never reaches
+    // the outer bottom (a candidate outer face), as the end face of a wall standing on
+    // the bottom does.
+    double outer_edge_length = 0, perimeter = 0;
+    bool on_bottom = false;
     for (int e : m.face(g).edges) {
       const EdgeInfo& ei = m.edge(e);
-      if (IsTwoFaceEdge(ei) && r.side[ei.Other(g)] == Side::kOuter) {
-        outer_edge_length += ei.length;
-      }
+      perimeter += ei.length;
+      if (!IsTwoFaceEdge(ei)) continue;
+      const int o = ei.Other(g);
+      if (r.side[o] == Side::kOuter) outer_edge_length += ei.length;
+      on_bottom = on_bottom || r.candidate[o] == Candidate::kOuter;
     }
-    if (outer_edge_length <= 0 ||
-        m.face(g).area / outer_edge_length > ctx.params.ridge_max_width_mm) {
+    if (on_bottom) continue;
+    if (outer_edge_length <= 0 || outer_edge_length < perimeter / 3 ||
+        m.face(g).area / outer_edge_length > 1.5 * shell_thickness) {
       continue;
     }
     // The skins beside it, directly or across the rim fillets that round its edges:
@@ -529,14 +540,43 @@ std::vector<int> RimRisersAcrossTheWall(const StageContext& ctx, const Separatio
       if (o == g || ctx.IsFillet(o) || std::abs(ctx.Theta(o) - 90.0) > 45.0) continue;
       (r.side[o] == Side::kInner ? inner : outer).push_back(o);
     }
+    // The riser crosses the wall: it faces along the wall (across both skins' normals,
+    // which point apart), not out of it like the skins themselves or a ridge's sides.
+    const Vec3& n_g = m.face(g).primary.normal;
     bool skins_apart = false;
     for (int i : inner) {
       for (int o : outer) {
+        const Vec3& n_i = m.face(i).primary.normal;
+        const Vec3& n_o = m.face(o).primary.normal;
         skins_apart = skins_apart ||
-                      m.face(i).primary.normal.Dot(m.face(o).primary.normal) < kSkinsApartCos;
+                      (n_i.Dot(n_o) < kSkinsApartCos && std::abs(n_g.Dot(n_i)) < kAcrossCos &&
+                       std::abs(n_g.Dot(n_o)) < kAcrossCos);
       }
     }
-    if (skins_apart) out.push_back(g);
+    if (!skins_apart) continue;
+    // And it joins two rim levels: an up-facing inner face (or a fillet onto one) along
+    // its foot, the lower level it stands on, and another along its top, the higher
+    // level it drops from. An outer wall meets the rim along its top only.
+    const Box3& box = m.face(g).box;
+    const double reach = 0.25 * box.Size().z;
+    bool foot = false, top = false;
+    for (int e : m.face(g).edges) {
+      const EdgeInfo& ei = m.edge(e);
+      if (!IsTwoFaceEdge(ei)) continue;
+      const int a = ei.Other(g);
+      if (r.side[a] != Side::kInner) continue;
+      bool level = ctx.Theta(a) <= ctx.params.inclined_angle_deg && !ctx.IsFillet(a);
+      if (ctx.IsFillet(a)) {
+        for (int j : ctx.fillets.Of(a).joins) {
+          level = level || (j != g && r.side[j] == Side::kInner && !ctx.IsFillet(j) &&
+                            ctx.Theta(j) <= ctx.params.inclined_angle_deg);
+        }
+      }
+      if (!level) continue;
+      foot = foot || ei.midpoint.z <= box.min.z + reach;
+      top = top || ei.midpoint.z >= box.max.z - reach;
+    }
+    if (foot && top) out.push_back(g);
   }
   return out;
 }
@@ -602,10 +642,13 @@ SeparationResult SeparateInnerOuter(const StageContext& ctx) {
     r.transition_edges = InnerOuterEdges(m, r.side);
   }
   if (r.loops.empty()) r.loops = EdgeLoops(m, r.transition_edges, &r.loop_closed);
-  if (const std::vector<int> risers = RimRisersAcrossTheWall(ctx, r); !risers.empty()) {
+  r.shell_thickness = EstimateShellThickness(ctx, r.side);
+  if (const std::vector<int> risers = RimRisersAcrossTheWall(ctx, r, r.shell_thickness);
+      !risers.empty()) {
     for (int f : risers) r.side[f] = Side::kInner;
     r.transition_edges = InnerOuterEdges(m, r.side);
     r.loops = EdgeLoops(m, r.transition_edges, &r.loop_closed);
+    r.shell_thickness = EstimateShellThickness(ctx, r.side);
   }
 
   if (!r.loops.empty()) {
@@ -618,7 +661,6 @@ SeparationResult SeparateInnerOuter(const StageContext& ctx) {
   } else {
     r.warnings.push_back("no transition edges found: no inner side recognized");
   }
-  r.shell_thickness = EstimateShellThickness(ctx, r.side);
   // G_cif: candidate inner groups that ended on the outer side.
   auto cand_inner = ConnectedGroups(
       m, [&](int f) { return r.candidate[f] == Candidate::kInner; }, [](int) { return true; });

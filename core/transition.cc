@@ -13,26 +13,30 @@ namespace {
 bool IsInner(const SeparationResult& sep, int f) { return sep.side[f] == Side::kInner; }
 
 // Whether face g, tangent to the rim fillets on the parting line, spans the wall's
-// thickness from them: its area over the length of its tangent edges with those fillets
-// is its width across the rim, about a wall thickness (within d_w). A rim face behind an
-// outer rim fillet is that narrow whatever its slope: the sloped or curved rim of a
-// non-planar parting line (4.1.5: the parting line is a loop, not a plane) and the riser
-// where the rim jumps in height, which stands vertical yet still crosses the wall from
-// the outer skin to the inner one (paper 3: a transition face connects to inner and
-// outer wall faces). An inner wall or a floor behind a fillet reaches far from it.
-bool SpansThicknessBehindRimFillets(const StageContext& ctx, int g,
-                                    const std::vector<bool>& on_parting_line) {
-  double tangent_length = 0;
+// thickness from them: a strip about a wall thick across (its area over the length of
+// its tangent edges with those fillets within 1.5 t) that those fillets run along (they
+// make up a third of its boundary at least, as they line the rim face's outer edge or a
+// riser's outer side). A rim face behind an outer rim fillet is such a strip whatever
+// its slope: the sloped or curved rim of a non-planar parting line (4.1.5: the parting
+// line is a loop, not a plane) and the riser where the rim jumps in height, which stands
+// vertical yet still crosses the wall from the outer skin to the inner one (paper 3: a
+// transition face connects to inner and outer wall faces). An inner wall or a floor
+// behind a fillet reaches far from it; a face that merely touches a fillet at one end is
+// not lined by it.
+bool SpansThicknessBehindRimFillets(const StageContext& ctx, const SeparationResult& sep,
+                                    int g, const std::vector<bool>& on_parting_line) {
+  double tangent_length = 0, perimeter = 0;
   for (int e : ctx.face(g).edges) {
     const EdgeInfo& ei = ctx.edge(e);
+    perimeter += ei.length;
     const int other = ei.Other(g);
     if (other < 0 || other == g || ei.convexity != EdgeConvexity::kSmooth) continue;
     if (ctx.IsFillet(other) && on_parting_line[other]) tangent_length += ei.length;
   }
-  if (tangent_length <= 0) return false;
+  if (tangent_length <= 0 || tangent_length < perimeter / 3) return false;
   // Facing up or sideways (Region I of 4.1.1), never down like a floor's underside.
   if (ctx.Theta(g) > 90.0 + ctx.params.draft_angle_deg) return false;
-  return ctx.face(g).area / tangent_length <= ctx.params.ridge_max_width_mm;
+  return ctx.face(g).area / tangent_length <= 1.5 * sep.shell_thickness;
 }
 
 // Faces of a simple transition: G_dtr plus the fillets that blend them (4.2.4), and
@@ -62,7 +66,7 @@ std::set<int> SimpleTransitionFaces(const StageContext& ctx, const SeparationRes
           }
         } else if (ctx.IsFillet(f) && on_parting_line[f] &&
                    (ctx.Theta(g) <= ctx.params.inclined_angle_deg ||
-                    SpansThicknessBehindRimFillets(ctx, g, on_parting_line)) &&
+                    SpansThicknessBehindRimFillets(ctx, sep, g, on_parting_line)) &&
                    AnyEdgeBetween(ctx.model, f, g, EdgeConvexity::kSmooth)) {
           add = ctx.face(g).box.max.z > deep_below;  // rim face behind the outer rim fillet
         }
