@@ -89,6 +89,30 @@ TEST_P(FamilyAccuracyTest, MeetsFloorAndInvariants) {
   EXPECT_GE(accuracy, floor) << family << ": " << failed << " of " << faces << " faces wrong";
 }
 
+// A rim stepped in height (contoured_rim variant 1): the riser joining the two rim
+// levels crosses the wall and is TRANSITION, whether it stands behind rim fillets (seed 7,
+// 4.2.4 rim face behind the fillets) or leans bare over the lower level and sees out
+// along the wall (seeds 3 and 11: put back on the inner side in 4.1.5).
+TEST(ContouredRimTest, StepRisersAcrossTheWallAreTransition) {
+  for (uint32_t seed : {7u, 3u, 11u}) {
+    auto part = gen::Generate("contoured_rim", 1, seed);
+    ASSERT_TRUE(part.ok()) << part.status();
+    auto r = Recognize(part->part, Params{});
+    ASSERT_TRUE(r.ok()) << part->name << ": " << r.status();
+    int risers = 0;
+    for (size_t f = 0; f < part->faces.size(); ++f) {
+      if (part->faces[f].origin.find("rim step riser") == std::string::npos) continue;
+      ++risers;
+      EXPECT_EQ(r->faces[f].type, FaceType::kTransition)
+          << part->name << " seed " << seed << " face " << f << " " << part->faces[f].origin;
+    }
+    EXPECT_GE(risers, 2) << part->name << " seed " << seed;
+    const eval::PartScore score = eval::ScorePart(*part, *r, 0);
+    EXPECT_EQ(score.failed, 0) << part->name << " seed " << seed;
+    EXPECT_TRUE(score.transition_ok) << part->name << " seed " << seed;
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(AllFamilies, FamilyAccuracyTest,
                          ::testing::ValuesIn(gen::FamilyNames()),
                          [](const auto& info) { return info.param; });
