@@ -493,7 +493,8 @@ namespace {
 // own normal stands square to theirs (it faces along the wall, across it), and is a
 // strip about a wall thick from the outer skin (its area over its edges with the outer
 // side within 1.5 t, those edges a third of its boundary at least), and it joins two rim
-// levels, the lower along its foot and the higher along its top.
+// levels, the lower along its foot and the higher along its top, both of which run on
+// along the top of the outer skin face beside it.
 // The lining of a window through the wall has the same cross-section but lies on a loop
 // of its own (4.1.5 (c)), not on the parting line; an outer rib's top meets no inner face.
 std::vector<int> RimRisersAcrossTheWall(const StageContext& ctx, const SeparationResult& r,
@@ -540,43 +541,57 @@ std::vector<int> RimRisersAcrossTheWall(const StageContext& ctx, const Separatio
       if (o == g || ctx.IsFillet(o) || std::abs(ctx.Theta(o) - 90.0) > 45.0) continue;
       (r.side[o] == Side::kInner ? inner : outer).push_back(o);
     }
-    // The riser crosses the wall: it faces along the wall (across both skins' normals,
-    // which point apart), not out of it like the skins themselves or a ridge's sides.
-    const Vec3& n_g = m.face(g).primary.normal;
-    bool skins_apart = false;
-    for (int i : inner) {
-      for (int o : outer) {
-        const Vec3& n_i = m.face(i).primary.normal;
-        const Vec3& n_o = m.face(o).primary.normal;
-        skins_apart = skins_apart ||
-                      (n_i.Dot(n_o) < kSkinsApartCos && std::abs(n_g.Dot(n_i)) < kAcrossCos &&
-                       std::abs(n_g.Dot(n_o)) < kAcrossCos);
-      }
-    }
-    if (!skins_apart) continue;
-    // And it joins two rim levels: an up-facing inner face (or a fillet onto one) along
-    // its foot, the lower level it stands on, and another along its top, the higher
-    // level it drops from. An outer wall meets the rim along its top only.
+    // It joins two rim levels: an up-facing inner face (or a fillet onto one) along its
+    // foot, the lower level it stands on, and another along its top, the higher level it
+    // drops from. An outer wall meets the rim along its top only.
     const Box3& box = m.face(g).box;
     const double reach = 0.25 * box.Size().z;
-    bool foot = false, top = false;
+    std::set<int> foot, top;
     for (int e : m.face(g).edges) {
       const EdgeInfo& ei = m.edge(e);
       if (!IsTwoFaceEdge(ei)) continue;
       const int a = ei.Other(g);
       if (r.side[a] != Side::kInner) continue;
-      bool level = ctx.Theta(a) <= ctx.params.inclined_angle_deg && !ctx.IsFillet(a);
+      std::vector<int> levels;
+      auto is_level = [&](int j) {
+        return j != g && r.side[j] == Side::kInner && !ctx.IsFillet(j) &&
+               ctx.Theta(j) <= ctx.params.inclined_angle_deg;
+      };
       if (ctx.IsFillet(a)) {
         for (int j : ctx.fillets.Of(a).joins) {
-          level = level || (j != g && r.side[j] == Side::kInner && !ctx.IsFillet(j) &&
-                            ctx.Theta(j) <= ctx.params.inclined_angle_deg);
+          if (is_level(j)) levels.push_back(j);
         }
+      } else if (is_level(a)) {
+        levels.push_back(a);
       }
-      if (!level) continue;
-      foot = foot || ei.midpoint.z <= box.min.z + reach;
-      top = top || ei.midpoint.z >= box.max.z - reach;
+      for (int j : levels) {
+        if (ei.midpoint.z <= box.min.z + reach) foot.insert(j);
+        if (ei.midpoint.z >= box.max.z - reach) top.insert(j);
+      }
     }
-    if (foot && top) out.push_back(g);
+    if (foot.empty() || top.empty()) continue;
+    // The riser crosses the wall: it faces along the wall (across both skins' normals,
+    // which point apart), not out of it like the skins themselves or a ridge's sides;
+    // and the rim runs on along the top of that same wall on both sides of the jump: the
+    // outer skin face beside it meets both levels too.
+    auto meets = [&](int o, const std::set<int>& levels) {
+      for (int a : ctx.across_fillets[o]) {
+        if (levels.count(a)) return true;
+      }
+      return false;
+    };
+    const Vec3& n_g = m.face(g).primary.normal;
+    bool crosses = false;
+    for (int i : inner) {
+      for (int o : outer) {
+        const Vec3& n_i = m.face(i).primary.normal;
+        const Vec3& n_o = m.face(o).primary.normal;
+        crosses = crosses ||
+                  (n_i.Dot(n_o) < kSkinsApartCos && std::abs(n_g.Dot(n_i)) < kAcrossCos &&
+                   std::abs(n_g.Dot(n_o)) < kAcrossCos && meets(o, foot) && meets(o, top));
+      }
+    }
+    if (crosses) out.push_back(g);
   }
   return out;
 }

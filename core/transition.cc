@@ -18,11 +18,11 @@ bool IsInner(const SeparationResult& sep, int f) { return sep.side[f] == Side::k
 // make up a third of its boundary at least, as they line the rim face's outer edge or a
 // riser's outer side). A rim face behind an outer rim fillet is such a strip whatever
 // its slope: the sloped or curved rim of a non-planar parting line (4.1.5: the parting
-// line is a loop, not a plane) and the riser where the rim jumps in height, which stands
-// vertical yet still crosses the wall from the outer skin to the inner one (paper 3: a
-// transition face connects to inner and outer wall faces). An inner wall or a floor
-// behind a fillet reaches far from it; a face that merely touches a fillet at one end is
-// not lined by it.
+// line is a loop, not a plane), facing up within 2 θ_t, and the riser where the rim jumps
+// in height, which stands vertical between the two rim levels yet still crosses the wall
+// from the outer skin to the inner one (paper 3: a transition face connects to inner and
+// outer wall faces). An inner wall or a floor behind a fillet reaches far from it; a
+// face that merely touches a fillet at one end is not lined by it.
 bool SpansThicknessBehindRimFillets(const StageContext& ctx, const SeparationResult& sep,
                                     int g, const std::vector<bool>& on_parting_line) {
   double tangent_length = 0, perimeter = 0;
@@ -34,9 +34,58 @@ bool SpansThicknessBehindRimFillets(const StageContext& ctx, const SeparationRes
     if (ctx.IsFillet(other) && on_parting_line[other]) tangent_length += ei.length;
   }
   if (tangent_length <= 0 || tangent_length < perimeter / 3) return false;
-  // Facing up or sideways (Region I of 4.1.1), never down like a floor's underside.
+  if (ctx.face(g).area / tangent_length > 1.5 * sep.shell_thickness) return false;
+  // A rim top faces up: a parting line that slopes along the part rises gently (a few
+  // degrees to some 15° on handheld shells), within twice θ_t; steeper up-facing strips
+  // are chamfers and ridge sides, which the chamfer and ridge rules read.
+  if (ctx.Theta(g) <= 2.0 * ctx.params.inclined_angle_deg) return true;
+  // A riser stands within 30° of vertical (a mould shut-off's draft at most).
+  if (ctx.Theta(g) < 60.0) return false;
+  // Steeper, it is a riser only where it joins two rim levels: an up-facing inner face
+  // (or a fillet onto one) along its foot and another along its top. A narrow inner
+  // face hanging from the rim (a wall's strip between fillets) has no level at its foot.
   if (ctx.Theta(g) > 90.0 + ctx.params.draft_angle_deg) return false;
-  return ctx.face(g).area / tangent_length <= 1.5 * sep.shell_thickness;
+  const Box3& box = ctx.face(g).box;
+  const double reach = 0.25 * box.Size().z;
+  auto is_level = [&](int j) {
+    return j != g && IsInner(sep, j) && !ctx.IsFillet(j) &&
+           ctx.Theta(j) <= ctx.params.inclined_angle_deg;
+  };
+  bool foot = false, top = false;
+  for (int e : ctx.face(g).edges) {
+    const EdgeInfo& ei = ctx.edge(e);
+    const int a = ei.Other(g);
+    if (a < 0 || a == g || !IsInner(sep, a)) continue;
+    bool level = is_level(a);
+    if (ctx.IsFillet(a)) {
+      for (int j : ctx.fillets.fillets[ctx.fillets.fillet_of_face[a]].joins) {
+        level = level || is_level(j);
+      }
+    }
+    if (!level) continue;
+    foot = foot || ei.midpoint.z <= box.min.z + reach;
+    top = top || ei.midpoint.z >= box.max.z - reach;
+  }
+  if (!foot || !top) return false;
+  // And it crosses the wall: the wall's two skins beside it (directly or across the rim
+  // fillets, normals pointing apart), its own normal square to both (it faces along the
+  // wall), unlike a wall's strip or a rib's side, which face the way the skins do.
+  const Vec3& n_g = ctx.face(g).primary.normal;
+  std::vector<int> inner, outer;
+  for (int o : ctx.across_fillets[g]) {
+    if (o == g || ctx.IsFillet(o) || std::abs(ctx.Theta(o) - 90.0) > 45.0) continue;
+    (IsInner(sep, o) ? inner : outer).push_back(o);
+  }
+  for (int i : inner) {
+    for (int o : outer) {
+      const Vec3& n_i = ctx.face(i).primary.normal;
+      const Vec3& n_o = ctx.face(o).primary.normal;
+      if (n_i.Dot(n_o) < -0.5 && std::abs(n_g.Dot(n_i)) < 0.5 && std::abs(n_g.Dot(n_o)) < 0.5) {
+        return true;
+      }
+    }
+  }
+  return false;
 }
 
 // Faces of a simple transition: G_dtr plus the fillets that blend them (4.2.4), and
