@@ -24,7 +24,8 @@ bool IsInner(const SeparationResult& sep, int f) { return sep.side[f] == Side::k
 // outer wall faces). An inner wall or a floor behind a fillet reaches far from it; a
 // face that merely touches a fillet at one end is not lined by it.
 bool SpansThicknessBehindRimFillets(const StageContext& ctx, const SeparationResult& sep,
-                                    int g, const std::vector<bool>& on_parting_line) {
+                                    int g, const std::vector<bool>& on_parting_line,
+                                    const std::set<int>& rim) {
   double tangent_length = 0, perimeter = 0;
   for (int e : ctx.face(g).edges) {
     const EdgeInfo& ei = ctx.edge(e);
@@ -41,14 +42,15 @@ bool SpansThicknessBehindRimFillets(const StageContext& ctx, const SeparationRes
   if (ctx.Theta(g) <= 2.0 * ctx.params.inclined_angle_deg) return true;
   // A riser stands within 30° of vertical (a mould shut-off's draft at most).
   if (ctx.Theta(g) < 60.0) return false;
-  // Steeper, it is a riser only where it joins two rim levels: an up-facing inner face
-  // (or a fillet onto one) along its foot and another along its top. A narrow inner
-  // face hanging from the rim (a wall's strip between fillets) has no level at its foot.
+  // Steeper, it is a riser only where it joins two rim levels: an up-facing face of the
+  // rim found so far (`rim`), or a fillet onto one, along its foot and another along its
+  // top. A narrow inner face hanging from the rim (a wall's strip between fillets, a
+  // notch's end standing on a floor or a boss top) has no rim level at its foot.
   if (ctx.Theta(g) > 90.0 + ctx.params.draft_angle_deg) return false;
   const Box3& box = ctx.face(g).box;
   const double reach = 0.25 * box.Size().z;
   auto is_level = [&](int j) {
-    return j != g && IsInner(sep, j) && !ctx.IsFillet(j) &&
+    return j != g && rim.count(j) > 0 && !ctx.IsFillet(j) &&
            ctx.Theta(j) <= ctx.params.inclined_angle_deg;
   };
   bool foot = false, top = false;
@@ -115,7 +117,7 @@ std::set<int> SimpleTransitionFaces(const StageContext& ctx, const SeparationRes
           }
         } else if (ctx.IsFillet(f) && on_parting_line[f] &&
                    (ctx.Theta(g) <= ctx.params.inclined_angle_deg ||
-                    SpansThicknessBehindRimFillets(ctx, sep, g, on_parting_line)) &&
+                    SpansThicknessBehindRimFillets(ctx, sep, g, on_parting_line, t)) &&
                    AnyEdgeBetween(ctx.model, f, g, EdgeConvexity::kSmooth)) {
           add = ctx.face(g).box.max.z > deep_below;  // rim face behind the outer rim fillet
         }
