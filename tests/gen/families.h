@@ -39,6 +39,9 @@ absl::StatusOr<LabeledPart> BuildVents(int variant, uint32_t seed);
 // families_sleeves.cc (parts open at both ends: tubes with keys and bosses, tubes on a
 // collar at the foot or mid-height, display bezels; plan and labels in families_sleeves.h)
 absl::StatusOr<LabeledPart> BuildSleeves(int variant, uint32_t seed);
+// families_contoured_rim.cc (non-planar parting lines: sloped, stepped, cylindrical and
+// saddle rims, cable dips, a domed bottom; plan and labels in families_contoured_rim.h)
+absl::StatusOr<LabeledPart> BuildContouredRim(int variant, uint32_t seed);
 
 // GEN-B (families_outer.cc: compiled when it exists, SHELLSEG_GEN_HAS_OUTER)
 absl::StatusOr<LabeledPart> BuildOuterSparse(int variant, uint32_t seed);
