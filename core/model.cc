@@ -97,6 +97,34 @@ bool IsGeneralForm(SurfaceKind kind) {
          kind == SurfaceKind::kExtrusion || kind == SurfaceKind::kOffset;
 }
 
+// AddUVBounds' second B-spline periodicity check along one parameter: the surface at
+// three points of each overrun of [s0, s1] by the pcurve box [lo, hi] (its end, middle
+// and the bound) matches itself one period back; `at` evaluates the surface along it.
+template <typename At>
+bool PeriodicInOverrun(double lo, double hi, double s0, double s1, const At& at) {
+  const double kTol2 = 100 * Precision::Confusion() * Precision::Confusion();
+  double ts[6], shifted[6];
+  int count = 0;
+  if (lo < s0) {
+    ts[0] = lo;
+    ts[1] = (lo + s0) * 0.5;
+    ts[2] = s0;
+    for (int i = 0; i < 3; ++i) shifted[i] = ts[i] + s1 - s0;
+    count += 3;
+  }
+  if (hi > s1) {
+    ts[count] = s1;
+    ts[count + 1] = (hi + s1) * 0.5;
+    ts[count + 2] = hi;
+    for (int i = count; i < count + 3; ++i) shifted[i] = ts[i] - s1 + s0;
+    count += 3;
+  }
+  for (int i = 0; i < count; ++i) {
+    if (at(ts[i]).SquareDistance(at(shifted[i])) > kTol2) return false;
+  }
+  return true;
+}
+
 // BRepTools::UVBounds(face) as OCCT 7.6 computes it (BRepTools.cxx, UVBounds and
 // AddUVBounds of a face and of an edge), the same calls in the same order, with what is
 // the same for every edge of the face asked once: the surface, its bounds and
@@ -169,79 +197,21 @@ bool FaceUVBounds(const TopoDS_Face& face, double* u_min, double* u_max, double*
     double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
     if (!curve_box.IsVoid()) curve_box.Get(x0, y0, x1, y1);
     if (!u_periodic) {
-      bool periodic = false;
-      if (bspline && (x0 < su0 || x1 > su1)) {
-        periodic = closed_in_u();
-        if (periodic) {  // 2. periodic inside the edge's U overrun
-          const double v = (sv0 + sv1) * 0.5;
-          double us[6], shifted[6];
-          int count = 0;
-          if (x0 < su0) {
-            us[0] = x0;
-            us[1] = (x0 + su0) * 0.5;
-            us[2] = su0;
-            shifted[0] = us[0] + su1 - su0;
-            shifted[1] = us[1] + su1 - su0;
-            shifted[2] = us[2] + su1 - su0;
-            count += 3;
-          }
-          if (x1 > su1) {
-            us[count] = su1;
-            us[count + 1] = (x1 + su1) * 0.5;
-            us[count + 2] = x1;
-            shifted[count] = us[count] - su1 + su0;
-            shifted[count + 1] = us[count + 1] - su1 + su0;
-            shifted[count + 2] = us[count + 2] - su1 + su0;
-            count += 3;
-          }
-          for (int i = 0; i < count; ++i) {
-            if (basis->Value(us[i], v).SquareDistance(basis->Value(shifted[i], v)) > kTol2) {
-              periodic = false;
-              break;
-            }
-          }
-        }
-      }
-      if (!periodic) {
+      const bool periodic = bspline && (x0 < su0 || x1 > su1) && closed_in_u() &&
+                            PeriodicInOverrun(x0, x1, su0, su1, [&](double u) {
+                              return basis->Value(u, (sv0 + sv1) * 0.5);
+                            });
+      if (!periodic) {  // 2. periodic inside the edge's U overrun, else clipped
         if (x0 < su0 && su0 < x1) x0 = su0;
         if (x0 < su1 && su1 < x1) x1 = su1;
       }
     }
     if (!v_periodic) {
-      bool periodic = false;
-      if (bspline && (y0 < sv0 || y1 > sv1)) {
-        periodic = closed_in_v();
-        if (periodic) {  // 2. periodic inside the edge's V overrun
-          const double u = (su0 + su1) * 0.5;
-          double vs[6], shifted[6];
-          int count = 0;
-          if (y0 < sv0) {
-            vs[0] = y0;
-            vs[1] = (y0 + sv0) * 0.5;
-            vs[2] = sv0;
-            shifted[0] = vs[0] + sv1 - sv0;
-            shifted[1] = vs[1] + sv1 - sv0;
-            shifted[2] = vs[2] + sv1 - sv0;
-            count += 3;
-          }
-          if (y1 > sv1) {
-            vs[count] = sv1;
-            vs[count + 1] = (y1 + sv1) * 0.5;
-            vs[count + 2] = y1;
-            shifted[count] = vs[count] - sv1 + sv0;
-            shifted[count + 1] = vs[count + 1] - sv1 + sv0;
-            shifted[count + 2] = vs[count + 2] - sv1 + sv0;
-            count += 3;
-          }
-          for (int i = 0; i < count; ++i) {
-            if (basis->Value(u, vs[i]).SquareDistance(basis->Value(u, shifted[i])) > kTol2) {
-              periodic = false;
-              break;
-            }
-          }
-        }
-      }
-      if (!periodic) {
+      const bool periodic = bspline && (y0 < sv0 || y1 > sv1) && closed_in_v() &&
+                            PeriodicInOverrun(y0, y1, sv0, sv1, [&](double v) {
+                              return basis->Value((su0 + su1) * 0.5, v);
+                            });
+      if (!periodic) {  // likewise in V
         if (y0 < sv0 && sv0 < y1) y0 = sv0;
         if (y0 < sv1 && sv1 < y1) y1 = sv1;
       }
