@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <set>
+
+#include "core/edge_geometry.h"
 
 namespace shellseg {
 namespace {
@@ -22,6 +25,19 @@ struct InnerState {
   bool Outer(int f) const { return f >= 0 && sep.side[f] == Side::kOuter; }
 };
 
+// Whether inner face f, with the outer skin `skin_distance` behind it, lines a solid
+// core rather than the shell: a face that bulges into the cavity (a boss's side) or a
+// hole's bore, with more than three shell thicknesses of material behind it (as the
+// floor's depth in 4.3.2). A screw boss merged into a corner and rising to the rim hangs
+// from the rim like a wall and has the corner's skin as the first face behind it
+// (4.3.1 (3)), yet is the boss's protrusion (4.3.4 (2)). A thick wall's flat face does
+// not bulge; a wall's inside corner is hollow towards the cavity.
+bool LinesASolidCore(const InnerState& s, int f, double skin_distance) {
+  const StageContext& ctx = s.ctx;
+  if (!(skin_distance > 3.0 * s.sep.shell_thickness)) return false;
+  return ctx.holes.IsHoleFace(f) || (!ctx.IsFillet(f) && BulgesOutward(ctx.model, f));
+}
+
 // 4.3.1 Wall faces.
 void RecognizeWalls(InnerState& s) {
   const StageContext& ctx = s.ctx;
@@ -29,11 +45,23 @@ void RecognizeWalls(InnerState& s) {
   std::vector<int> g_rw;
   // (1) initial walls: connected to a transition face by a convex edge, along the
   // wall's top (a wall hangs from the rim). A notch cut down through the wall meets the
-  // floor's blend convexly too, but across the blend's whole height.
+  // floor's blend convexly too, but across the blend's whole height. Along the top: the
+  // edge's midpoint in the wall's top quarter; or, under a rim that slopes along the
+  // wall (the midpoint then sits mid-height), an edge that reaches the top quarter with
+  // the face running down from it (within 60° of straight down in the face's plane;
+  // a notch's side or a blend's end runs sideways from its edge) on a face taller than
+  // two shell thicknesses (slivers and chamfer ends near a rim are no walls).
   auto along_top = [&](int f, int a) {
     const Box3& b = ctx.face(f).box;
+    const double top_quarter = b.max.z - 0.25 * b.Size().z;
     for (int e : ctx.model.EdgesBetween(f, a)) {
-      if (ctx.edge(e).midpoint.z >= b.max.z - 0.25 * b.Size().z) return true;
+      const EdgeInfo& ei = ctx.edge(e);
+      if (ei.midpoint.z >= top_quarter) return true;
+      auto z_of = [&](int v) { return v >= 0 ? ctx.model.vertex(v).z : ei.midpoint.z; };
+      const double edge_top = std::max({ei.midpoint.z, z_of(ei.vertex0), z_of(ei.vertex1)});
+      if (edge_top < top_quarter || b.Size().z < 2.0 * s.sep.shell_thickness) continue;
+      const std::optional<Vec3> into = IntoFaceFromEdge(ctx.model, f, e);
+      if (into && into->z <= -0.5) return true;
     }
     return false;
   };
@@ -84,6 +112,7 @@ void RecognizeWalls(InnerState& s) {
     double dmin = std::numeric_limits<double>::infinity();
     for (const auto& [d, f] : list) dmin = std::min(dmin, d);
     for (const auto& [d, f] : list) {
+      if (LinesASolidCore(s, f, d)) continue;  // a protrusion's (4.3.4 (2))
       const bool hangs_from_rim = initial.count(f) > 0 && !ctx.holes.IsHoleFace(f);
       if (hangs_from_rim || d <= dmin * 1.25 + 1e-4 * ctx.model.Diagonal()) {
         s.type[f] = FaceType::kInnerWall;
@@ -433,13 +462,15 @@ void RecognizeProtrusions(InnerState& s) {
     // (2) the face right behind any member is inner or a hole: a protrusion.
     bool protrusion = false;
     for (int f : g) {
-      const int fc = ctx.rays.ClosestFace(f, RayDir::kAntiNormal);
+      double d = 0;
+      const int fc = ctx.rays.ClosestFace(f, RayDir::kAntiNormal, &d);
       // A blind hole behind (a boss's bore) marks a protrusion; a through hole behind
       // a bottom blend is only an opening in the shell.
       if (fc >= 0 && (s.Inner(fc) || (ctx.holes.IsHoleFace(fc) &&
                                       !ctx.holes.IsThroughHoleFace(fc)))) {
         protrusion = true;
       }
+      if (fc >= 0 && LinesASolidCore(s, f, d)) protrusion = true;
     }
     FaceType result = FaceType::kInnerProtrusion;
     if (!protrusion) {

@@ -87,7 +87,13 @@ INSTANTIATE_TEST_SUITE_P(
                       // root fillets (4.3.2 (2) (b) is for tiny faces), and the blend
                       // stays bottom (its joins are the wall and the floor only).
                       InnerCase{{"ribs_bosses", 0, 32}, FaceType::kInnerProtrusion},
-                      InnerCase{{"large", 1, 33}, FaceType::kInnerProtrusion}),
+                      InnerCase{{"large", 1, 33}, FaceType::kInnerProtrusion},
+                      // A rim sloping along the long wall: the wall's top edge runs across
+                      // most of its height, yet the wall hangs from it (4.3.1 (1)).
+                      InnerCase{{"contoured_rim", 0, 8}, FaceType::kInnerWall},
+                      // Corner bosses rising to the rim, merged into both walls: solid
+                      // cores, protrusions, not walls (4.3.1 (3b), 4.3.4 (2)).
+                      InnerCase{{"wall_features", 2, 4}, FaceType::kInnerProtrusion}),
     [](const ::testing::TestParamInfo<InnerCase>& info) { return SpecName(info.param.part); });
 
 // rim_details variant 1: one notch cut down to the floor. The floor then runs out
@@ -457,6 +463,44 @@ TEST(InnerFacesOnBoxShell, ThickWallWithASlotFromTheRimIsInnerWall) {
   }
   EXPECT_EQ(wall_faces, 1);
   EXPECT_EQ(slot_backs, 1);
+}
+
+
+// A screw boss in a corner, merged into both walls and rising to the rim, with a blind
+// hole from its top: a solid core, not the thin shell. Its round side hangs from the rim
+// like a wall and the corner's outer skin is the first face behind it, but that skin lies
+// several shell thicknesses away; the bore's too. Both are the boss's (4.3.4), the walls
+// beside it stay walls.
+TEST(InnerFacesOnBoxShell, CornerBossUpToTheRimIsAProtrusion) {
+  const stage_test::BoxShellDims dims;
+  const double t = dims.thickness, hx = dims.length / 2, hy = dims.width / 2;
+  const double cx = hx - t - 3, cy = hy - t - 3, r = 4.5, hole_r = 1.2;
+  TopoDS_Shape part =
+      BRepAlgoAPI_Fuse(stage_test::BoxShell(dims),
+                       stage_test::VerticalCylinder(cx, cy, r, t / 2, dims.height - t / 2))
+          .Shape();
+  part = BRepAlgoAPI_Cut(part, stage_test::VerticalCylinder(cx, cy, hole_r, dims.height - 12, 13))
+             .Shape();
+  auto staged = stage_test::RunStages(stage_test::Unified(part));
+  ASSERT_TRUE(staged.ok()) << staged.status();
+  const StagedPart& s = **staged;
+  int boss_faces = 0, walls = 0;
+  for (int f = 0; f < s.FaceCount(); ++f) {
+    const FaceInfo& fi = s.model->face(f);
+    if (fi.surface == SurfaceKind::kCylinder && fi.has_axis &&
+        std::abs(fi.axis_origin.x - cx) < 1e-6 && std::abs(fi.axis_origin.y - cy) < 1e-6) {
+      ++boss_faces;  // the boss's side, the bore
+      ASSERT_TRUE(s.inner.type[f].has_value()) << s.Describe(f);
+      EXPECT_EQ(*s.inner.type[f], FaceType::kInnerProtrusion) << s.Describe(f);
+    } else if (s.sep.side[f] == Side::kInner && fi.surface == SurfaceKind::kPlane &&
+               std::abs(fi.primary.normal.z) < 1e-6) {
+      ++walls;  // the four inner walls, two of them with the boss merged into
+      ASSERT_TRUE(s.inner.type[f].has_value()) << s.Describe(f);
+      EXPECT_EQ(*s.inner.type[f], FaceType::kInnerWall) << s.Describe(f);
+    }
+  }
+  EXPECT_EQ(boss_faces, 2);
+  EXPECT_EQ(walls, 4);
 }
 
 }  // namespace

@@ -1,0 +1,61 @@
+#include "core/edge_geometry.h"
+
+#include <BRepAdaptor_Curve.hxx>
+#include <BRepAdaptor_Surface.hxx>
+#include <BRep_Tool.hxx>
+#include <Geom2d_Curve.hxx>
+#include <Standard_Failure.hxx>
+#include <TopAbs_Orientation.hxx>
+#include <TopExp_Explorer.hxx>
+#include <TopoDS.hxx>
+#include <gp_Pnt.hxx>
+#include <gp_Pnt2d.hxx>
+#include <gp_Vec.hxx>
+
+namespace shellseg {
+
+std::optional<Vec3> IntoFaceFromEdge(const Model& model, int f, int e) {
+  if (f < 0 || f >= model.FaceCount() || e < 0 || e >= model.EdgeCount()) return std::nullopt;
+  const EdgeInfo& info = model.edge(e);
+  if (info.is_seam || info.is_degenerate || (info.face0 != f && info.face1 != f)) {
+    return std::nullopt;
+  }
+  try {
+    const TopoDS_Face& face = model.occ_face(f);
+    // The edge as the face's wire holds it: its orientation there says which side of
+    // the edge the face lies on (on the left of the oriented edge, seen from the face's
+    // outward normal; explored from the face, both carry the face's orientation).
+    TopoDS_Edge edge;
+    for (TopExp_Explorer it(face, TopAbs_EDGE); it.More(); it.Next()) {
+      if (it.Current().IsSame(model.occ_edge(e))) {
+        edge = TopoDS::Edge(it.Current());
+        break;
+      }
+    }
+    if (edge.IsNull()) return std::nullopt;
+    double first = 0, last = 0;
+    const Handle(Geom2d_Curve) pcurve = BRep_Tool::CurveOnSurface(edge, face, first, last);
+    if (pcurve.IsNull()) return std::nullopt;
+    const double mid = 0.5 * (first + last);
+    BRepAdaptor_Curve curve(edge);
+    gp_Pnt p;
+    gp_Vec tangent;
+    curve.D1(mid, p, tangent);
+    if (edge.Orientation() == TopAbs_REVERSED) tangent.Reverse();
+    const gp_Pnt2d uv = pcurve->Value(mid);
+    BRepAdaptor_Surface surface(face, false);
+    gp_Pnt q;
+    gp_Vec du, dv;
+    surface.D1(uv.X(), uv.Y(), q, du, dv);
+    gp_Vec normal = du.Crossed(dv);
+    if (face.Orientation() == TopAbs_REVERSED) normal.Reverse();
+    gp_Vec into = normal.Crossed(tangent);
+    if (into.Magnitude() < 1e-12) return std::nullopt;
+    into.Normalize();
+    return Vec3{into.X(), into.Y(), into.Z()};
+  } catch (const Standard_Failure&) {
+    return std::nullopt;
+  }
+}
+
+}  // namespace shellseg
