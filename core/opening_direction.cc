@@ -78,28 +78,54 @@ void SymmetricEigenvectors(double a[3][3], double vec[3][3]) {
   }
 }
 
-// Principal axes of the surface: eigenvectors of the area-weighted covariance of the
-// triangle centroids. A shell is thinnest along its opening, and a curved shell has no
-// large plane to take the axis from.
-std::vector<Vec3> PrincipalAxes(const Mesh& mesh) {
+// What the part's surface says about its axes, from one pass over the triangles.
+struct SurfaceAxes {
+  // Eigenvectors of the area-weighted covariance of the triangle centroids. A shell is
+  // thinnest along its opening, and a curved shell has no large plane to take the axis
+  // from.
+  std::vector<Vec3> principal;
+  // The least eigenvector of the area-weighted scatter of the triangle normals
+  // (sum of area * n n^T): the direction most nearly square to the surface, and its
+  // eigenvalue over the trace (the area-weighted mean of (n . axis)^2, 1/3 for a sphere
+  // or a cube). A part open at both ends (a tube, a rectangular bore) is nearly all
+  // wall: its normals all lie across its draw axis, so this share is small (its end
+  // rings and the draft's sine squared) and the axis is the bore's, which no planar
+  // face normal gives (the end rings are small) and which the principal axes miss when
+  // a key in the bore leans them.
+  Vec3 least_normal_axis;
+  double least_normal_share = 1;
+  // Planar faces, largest first: (face, area) (PlanarFacesByArea, sorted once).
+  std::vector<std::pair<int, double>> planes;
+};
+
+SurfaceAxes AxesOfSurface(const Mesh& mesh) {
   const auto vertex = [&](std::uint32_t i) {
     return Vec3{mesh.positions[3 * i], mesh.positions[3 * i + 1], mesh.positions[3 * i + 2]};
   };
   double total = 0;
   Vec3 mean;
+  double scatter[3][3] = {};
   std::vector<std::pair<Vec3, double>> centroids;
   centroids.reserve(mesh.TriangleCount());
   for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
     const Vec3 a = vertex(mesh.indices[t]), b = vertex(mesh.indices[t + 1]),
                c = vertex(mesh.indices[t + 2]);
-    const double area = 0.5 * (b - a).Cross(c - a).Norm();
-    if (!(area > 0)) continue;
+    const Vec3 doubled_normal = (b - a).Cross(c - a);
+    const double doubled_area = doubled_normal.Norm();
+    if (!(doubled_area > 0)) continue;
+    const double area = 0.5 * doubled_area;
     const Vec3 centroid = (a + b + c) * (1.0 / 3.0);
     centroids.push_back({centroid, area});
     mean = mean + centroid * area;
     total += area;
+    // area * n n^T with n = N / |N|, |N| = 2 * area: N N^T / (4 area).
+    const double w = 1.0 / (4.0 * area);
+    for (int i = 0; i < 3; ++i) {
+      for (int j = i; j < 3; ++j) scatter[i][j] += w * doubled_normal[i] * doubled_normal[j];
+    }
   }
-  if (total <= 0) return {};
+  SurfaceAxes out;
+  if (total <= 0) return out;
   mean = mean * (1.0 / total);
   double cov[3][3] = {};
   for (const auto& [p, w] : centroids) {
@@ -110,9 +136,53 @@ std::vector<Vec3> PrincipalAxes(const Mesh& mesh) {
   }
   double vec[3][3];
   SymmetricEigenvectors(cov, vec);
-  std::vector<Vec3> axes;
-  for (int k = 0; k < 3; ++k) axes.push_back(Vec3{vec[0][k], vec[1][k], vec[2][k]}.Normalized());
-  return axes;
+  for (int k = 0; k < 3; ++k) {
+    out.principal.push_back(Vec3{vec[0][k], vec[1][k], vec[2][k]}.Normalized());
+  }
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < i; ++j) scatter[i][j] = scatter[j][i];
+  }
+  SymmetricEigenvectors(scatter, vec);
+  int order[3] = {0, 1, 2};
+  std::sort(order, order + 3, [&](int a, int b) { return scatter[a][a] < scatter[b][b]; });
+  const int least = order[0];
+  out.least_normal_axis = Vec3{vec[0][least], vec[1][least], vec[2][least]}.Normalized();
+  const double trace = scatter[0][0] + scatter[1][1] + scatter[2][2];
+  out.least_normal_share = trace > 0 ? std::max(0.0, scatter[least][least]) / trace : 1.0;
+  return out;
+}
+
+// Axes of the cylindrical and conical faces with the area standing on each (faces on
+// one line, within merge_deg, pooled: a tube's bore and outside share an axis), the
+// largest first; each line's axis is its largest face's (exact, not an average).
+std::vector<std::pair<Vec3, double>> RevolutionAxes(const Model& model, double merge_deg) {
+  std::vector<std::pair<int, double>> faces;
+  for (int f = 0; f < model.FaceCount(); ++f) {
+    const FaceInfo& fi = model.face(f);
+    if ((fi.surface == SurfaceKind::kCylinder || fi.surface == SurfaceKind::kCone) &&
+        fi.has_axis && fi.area > 0 && fi.axis_dir.Norm() > 0) {
+      faces.push_back({f, fi.area});
+    }
+  }
+  std::sort(faces.begin(), faces.end(), [](const auto& a, const auto& b) {
+    return a.second != b.second ? a.second > b.second : a.first < b.first;
+  });
+  std::vector<std::pair<Vec3, double>> lines;
+  for (const auto& [f, area] : faces) {
+    const Vec3 axis = model.face(f).axis_dir.Normalized();
+    bool pooled = false;
+    for (auto& [line, line_area] : lines) {
+      if (LineAngleDeg(line, axis) < merge_deg) {
+        line_area += area;
+        pooled = true;
+        break;
+      }
+    }
+    if (!pooled) lines.push_back({axis, area});
+  }
+  std::stable_sort(lines.begin(), lines.end(),
+                   [](const auto& a, const auto& b) { return a.second > b.second; });
+  return lines;
 }
 
 // Planar faces, largest first: (face, area).
@@ -128,42 +198,102 @@ std::vector<std::pair<int, double>> PlanarFacesByArea(const Model& model) {
   return planes;
 }
 
+// A candidate seeing at least this share of the best one's air volume sees the same
+// cavity through another mouth (see the tie rule).
+constexpr double kSameAirShare = 0.5;
+// Candidate axes closer than this see the cavity through the same mouth.
+constexpr double kSameMouthDeg = 30.0;
+
+// A line of cylindrical and conical faces is a candidate when it carries at least this
+// share of the part's area (a tube's bore and outside carry nearly all of it; fillets
+// and screw bosses a little), two lines at most.
+constexpr double kMinRevolutionAreaShare = 0.25;
+constexpr int kMaxRevolutionCandidates = 2;
+// The least normal-scatter eigenvector is a candidate when the area-weighted mean of
+// (n . axis)^2 along it is at most this: a part that is nearly all wall round one axis
+// (a tube or a rectangular bore, 0.04-0.07 with its end rings and draft; a wide flat
+// one's narrow sides do not raise it). A box shell's faces face all three ways (an
+// open box 100 x 60 x 30: 0.23), and its axes come from its planes.
+constexpr double kMaxWallNormalShare = 0.1;
+
+// The wall-normal and principal axes are estimates from the whole surface, which any
+// asymmetric feature leans (keys on one side of a bore lean a tube's principal axis
+// ~3°): one this close to an exact candidate (a model axis, a plane's normal, a
+// revolution axis) is that candidate leant, and is dropped, so it cannot outscore the
+// exact direction it leans off (a leaning axis looks along the bore's far wall).
+constexpr double kEstimateLeanDeg = 6.0;
+
 // Candidate axes in order of preference: the model frame's Z (the caller's default),
 // X, Y; normals of planar faces with at least a tenth of the largest one's area (six
-// at most); the principal axes. Each one closer than merge_deg to an earlier one is
-// dropped.
-std::vector<OpeningCandidate> CandidateAxes(const Model& model,
-                                            const std::vector<Vec3>& principal_axes,
+// at most); the axes of large cylindrical and conical faces; the direction square to a
+// part that is nearly all wall; the principal axes. Each one closer than merge_deg
+// (an estimate: kEstimateLeanDeg, if larger) to an earlier one is dropped.
+std::vector<OpeningCandidate> CandidateAxes(const Model& model, const SurfaceAxes& surface,
                                             double merge_deg) {
   std::vector<OpeningCandidate> out;
-  const auto add = [&](const Vec3& axis, const char* source) {
+  const auto add = [&](const Vec3& axis, const char* source, bool estimate = false) {
     const Vec3 a = axis.Normalized();
     if (a.Norm() == 0) return;
+    const double merge = estimate ? std::max(merge_deg, kEstimateLeanDeg) : merge_deg;
     for (const OpeningCandidate& c : out) {
-      if (LineAngleDeg(c.axis, a) < merge_deg) return;
+      if (LineAngleDeg(c.axis, a) < merge) return;
     }
     out.push_back(OpeningCandidate{a, source});
   };
   add({0, 0, 1}, "axis");
   add({1, 0, 0}, "axis");
   add({0, 1, 0}, "axis");
-  const std::vector<std::pair<int, double>> planes = PlanarFacesByArea(model);
+  const std::vector<std::pair<int, double>>& planes = surface.planes;
   constexpr int kMaxPlaneCandidates = 6;
   constexpr double kMinPlaneAreaShare = 0.1;
   for (size_t i = 0; i < planes.size() && i < kMaxPlaneCandidates; ++i) {
     if (planes[i].second < kMinPlaneAreaShare * planes[0].second) break;
     add(model.face(planes[i].first).primary.normal, "plane");
   }
-  for (const Vec3& axis : principal_axes) add(axis, "principal");
+  double total_area = 0;
+  for (int f = 0; f < model.FaceCount(); ++f) total_area += model.face(f).area;
+  const std::vector<std::pair<Vec3, double>> lines = RevolutionAxes(model, merge_deg);
+  for (size_t i = 0; i < lines.size() && i < kMaxRevolutionCandidates; ++i) {
+    if (lines[i].second < kMinRevolutionAreaShare * total_area) break;
+    add(lines[i].first, "revolution");
+  }
+  const bool nearly_all_wall = surface.least_normal_share <= kMaxWallNormalShare;
+  if (nearly_all_wall) add(surface.least_normal_axis, "walls", true);
+  for (const Vec3& axis : surface.principal) {
+    // A part that is nearly all wall round one axis has no thinnest direction for its
+    // principal axes to find; one near that axis only looks down its bore at a lean
+    // (a key makes two of its variances nearly equal, and tips their axes by many
+    // degrees), and sees a deep "cavity" where the bore's far wall meets its lines.
+    if (nearly_all_wall && LineAngleDeg(axis, surface.least_normal_axis) < kSameMouthDeg) continue;
+    add(axis, "principal", true);
+  }
   return out;
 }
 
-// The cavity score of +axis (see the header): along each grid line, the air depth seen
-// from above (+axis side) minus that seen from below, each weighted by how enclosed the
-// air is, over the extent along the axis. Enclosure: of four rays cast across the line
-// (±u, ±v) from the middle of the air segment, the share that hit the part. The cavity
-// of a shell is walled in all round; the air under a flange or outer rib and under a
-// dome's outer skin is open to the outside.
+// The aligned frame's +X for an opening `direction` off the model axes (and the frame a
+// candidate off them is scored in): the largest planar face standing upright (a wall)
+// projected square to the direction, else the principal axis most nearly square to it,
+// so the paper's ±X, ±Y rays (4.1.1) run along the part's walls.
+Vec3 HorizontalAxis(const Model& model, const SurfaceAxes& surface, const Vec3& direction,
+                    double merge_deg) {
+  for (const auto& [f, area] : surface.planes) {
+    const Vec3& n = model.face(f).primary.normal;
+    if (std::abs(90.0 - AngleDeg(n, direction)) < merge_deg) {
+      return (n - direction * n.Dot(direction)).Normalized();
+    }
+  }
+  Vec3 best = Perpendicular(direction);
+  double best_dot = 1;
+  for (const Vec3& axis : surface.principal) {
+    const double dot = std::abs(axis.Dot(direction));
+    if (dot < best_dot) {
+      best_dot = dot;
+      best = (axis - direction * axis.Dot(direction)).Normalized();
+    }
+  }
+  return best;
+}
+
 // The frame (u, v, d) a candidate axis d is scored in.
 struct CandidateFrame {
   Vec3 u, v, d;
@@ -171,16 +301,27 @@ struct CandidateFrame {
 };
 
 // Every candidate's frame and the mesh's extent along its axes, in one pass over the
-// vertices (each vertex converted once, not once per candidate).
-std::vector<CandidateFrame> CandidateFrames(const Mesh& mesh,
-                                            const std::vector<OpeningCandidate>& candidates) {
+// vertices (each vertex converted once, not once per candidate). A candidate on a model
+// axis is scored in the model's own axes; one off the axes in the part's horizontal axes
+// for it (HorizontalAxis), so that a part turned off the axes lays the same grid and
+// casts the same sideways rays as it would upright. (Rays cast across the walls of a
+// tube open at both ends, along the diagonals of a frame turned against them, see twice
+// the enclosure outside it and halve its small cavity score.)
+std::vector<CandidateFrame> CandidateFrames(const Model& model, const SurfaceAxes& surface,
+                                            const std::vector<OpeningCandidate>& candidates,
+                                            double merge_deg) {
   std::vector<CandidateFrame> frames(candidates.size());
   for (size_t c = 0; c < candidates.size(); ++c) {
-    frames[c].d = candidates[c].axis;
-    frames[c].u = Perpendicular(frames[c].d);
-    frames[c].v = frames[c].d.Cross(frames[c].u).Normalized();
+    const Vec3 d = candidates[c].axis;
+    bool on_axis = false;
+    for (const Vec3& axis : {Vec3{1, 0, 0}, Vec3{0, 1, 0}, Vec3{0, 0, 1}}) {
+      on_axis = on_axis || LineAngleDeg(axis, d) < 1e-9;
+    }
+    frames[c].d = d;
+    frames[c].u = on_axis ? Perpendicular(d) : HorizontalAxis(model, surface, d, merge_deg);
+    frames[c].v = d.Cross(frames[c].u).Normalized();
   }
-  const std::vector<float>& pos = mesh.positions;
+  const std::vector<float>& pos = model.mesh().positions;
   for (size_t i = 0; i + 2 < pos.size(); i += 3) {
     const Vec3 p{pos[i], pos[i + 1], pos[i + 2]};
     for (CandidateFrame& f : frames) {
@@ -194,6 +335,12 @@ std::vector<CandidateFrame> CandidateFrames(const Mesh& mesh,
   return frames;
 }
 
+// The cavity score of +axis (see the header): along each grid line, the air depth seen
+// from above (+axis side) minus that seen from below, each weighted by how enclosed the
+// air is, over the extent along the axis. Enclosure: of four rays cast across the line
+// (±u, ±v) from the middle of the air segment, the share that hit the part. The cavity
+// of a shell is walled in all round; the air under a flange or outer rib and under a
+// dome's outer skin is open to the outside.
 void ScoreCandidate(const Model& model, const RayCaster& rays, const Params& params,
                     const CandidateFrame& frame, OpeningCandidate* candidate) {
   const Vec3 d = frame.d, u = frame.u, v = frame.v;
@@ -272,36 +419,6 @@ void ScoreCandidate(const Model& model, const RayCaster& rays, const Params& par
   candidate->air_volume = sum * (lu / nu) * (lv / nv);
 }
 
-// The aligned frame's +X for an opening `direction` taken from a plane or principal
-// axis: the largest planar face standing upright (a wall) projected square to the
-// direction, else the principal axis most nearly square to it, so the paper's ±X, ±Y
-// rays (4.1.1) run along the part's walls.
-Vec3 HorizontalAxis(const Model& model, const std::vector<Vec3>& principal_axes,
-                    const Vec3& direction, double merge_deg) {
-  for (const auto& [f, area] : PlanarFacesByArea(model)) {
-    const Vec3& n = model.face(f).primary.normal;
-    if (std::abs(90.0 - AngleDeg(n, direction)) < merge_deg) {
-      return (n - direction * n.Dot(direction)).Normalized();
-    }
-  }
-  Vec3 best = Perpendicular(direction);
-  double best_dot = 1;
-  for (const Vec3& axis : principal_axes) {
-    const double dot = std::abs(axis.Dot(direction));
-    if (dot < best_dot) {
-      best_dot = dot;
-      best = (axis - direction * axis.Dot(direction)).Normalized();
-    }
-  }
-  return best;
-}
-
-// A candidate seeing at least this share of the best one's air volume sees the same
-// cavity through another mouth (see the tie rule).
-constexpr double kSameAirShare = 0.5;
-// Candidate axes closer than this see the cavity through the same mouth.
-constexpr double kSameMouthDeg = 30.0;
-
 // Area of the part's shadow on a plane across `axis` (half the projected area of the
 // closed surface). A shell's footprint along its opening is its bottom; across, only its
 // walls' edges.
@@ -356,10 +473,13 @@ OpeningChoice ChooseOpeningDirection(const Model& model, const RayCaster& rays,
     return choice;
   }
   // The principal axes are both candidates and, off the axes, the source of the
-  // aligned frame's +X: computed once (a pass over every triangle).
-  const std::vector<Vec3> principal_axes = PrincipalAxes(model.mesh());
-  choice.candidates = CandidateAxes(model, principal_axes, params.opening_merge_angle_deg);
-  const std::vector<CandidateFrame> frames = CandidateFrames(model.mesh(), choice.candidates);
+  // aligned frame's +X: computed once (a pass over every triangle, with the normals'
+  // scatter).
+  SurfaceAxes surface = AxesOfSurface(model.mesh());
+  surface.planes = PlanarFacesByArea(model);
+  choice.candidates = CandidateAxes(model, surface, params.opening_merge_angle_deg);
+  const std::vector<CandidateFrame> frames = CandidateFrames(model, surface, choice.candidates,
+                                                             params.opening_merge_angle_deg);
   for (size_t c = 0; c < choice.candidates.size(); ++c) {
     ScoreCandidate(model, rays, params, frames[c], &choice.candidates[c]);
   }
@@ -451,7 +571,7 @@ OpeningChoice ChooseOpeningDirection(const Model& model, const RayCaster& rays,
     // On an axis: the smallest turn keeps the other axes on axes (the part's walls stay
     // square to ±X, ±Y). Off the axes: take the horizontal axes from the part.
     choice.x_axis = on_axis ? Transformed(RotationToPlusZ(best_direction).Inverted(), {1, 0, 0})
-                            : HorizontalAxis(model, principal_axes, best_direction,
+                            : HorizontalAxis(model, surface, best_direction,
                                              params.opening_merge_angle_deg);
   }
   choice.chosen = true;

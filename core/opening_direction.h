@@ -17,10 +17,17 @@
 // Candidates: ±X, ±Y, ±Z of the model frame (which is the caller's frame already
 // rotated by Params::opening_direction, so its +Z is the caller's default), the
 // normals of the largest planar faces (a thin shell's outer bottom is usually its
-// largest face and its normal is the cavity axis), and the principal axes of the
-// surface (curved shells have no large plane; a shell is thinnest along its opening).
-// Candidates within Params::opening_merge_angle_deg of an earlier one are merged, axes
-// first, so a part modelled on the axes keeps exact axis directions.
+// largest face and its normal is the cavity axis), the axes of large cylindrical and
+// conical faces (a tube's bore and outside share one), the direction most nearly square
+// to every face when the part is nearly all wall round it (the least eigenvector of the
+// area-weighted normal scatter: a rectangular bore's draw axis), and the principal axes
+// of the surface (curved shells have no large plane; a shell is thinnest along its
+// opening). Candidates within Params::opening_merge_angle_deg of an earlier one are
+// merged, axes first, so a part modelled on the axes keeps exact axis directions; the
+// two estimated ones (walls, principal) merge within 6° of an exact one, which keys or
+// ribs lean them off. A candidate off the model axes is scored in the part's own
+// horizontal axes (the grid and the sideways rays square to its walls), so a part
+// turned off the axes scores as it does upright.
 #ifndef SHELLSEG_CORE_OPENING_DIRECTION_H_
 #define SHELLSEG_CORE_OPENING_DIRECTION_H_
 
@@ -41,7 +48,10 @@ namespace shellseg {
 
 struct OpeningCandidate {
   Vec3 axis;           // unit, model frame; the candidate is the line ±axis
-  const char* source;  // "axis", "plane" (largest planar face normal) or "principal"
+  // "axis", "plane" (a large planar face's normal), "revolution" (axis of large
+  // cylindrical/conical faces), "walls" (square to a part that is nearly all wall) or
+  // "principal"
+  const char* source;
   // Signed cavity score of +axis in [-1, 1] (see above); -axis scores the negative.
   double score = 0;
   int lines_hit = 0;   // grid lines that met the part

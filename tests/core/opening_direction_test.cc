@@ -8,10 +8,18 @@
 
 #include <BRepAlgoAPI_Common.hxx>
 #include <BRepAlgoAPI_Cut.hxx>
+#include <BRepAdaptor_Curve.hxx>
+#include <BRepAlgoAPI_Fuse.hxx>
+#include <BRepFilletAPI_MakeFillet.hxx>
 #include <BRepPrimAPI_MakeBox.hxx>
+#include <BRepPrimAPI_MakeCone.hxx>
 #include <BRepPrimAPI_MakeCylinder.hxx>
 #include <BRepPrimAPI_MakeSphere.hxx>
+#include <BRepPrimAPI_MakeWedge.hxx>
+#include <TopExp_Explorer.hxx>
 #include <TopLoc_Location.hxx>
+#include <TopoDS.hxx>
+#include <TopoDS_Edge.hxx>
 #include <gp_Ax1.hxx>
 #include <gp_Ax2.hxx>
 #include <gp_Vec.hxx>
@@ -64,6 +72,64 @@ TopoDS_Shape Bowl() {
                                  .Shape();
   const TopoDS_Shape below = BRepPrimAPI_MakeBox(gp_Pnt(-50, -50, -50), gp_Pnt(50, 50, 0)).Shape();
   return BRepAlgoAPI_Common(shell, below).Shape();
+}
+
+// Tubes open at both ends (the generator's sleeves family), drafted so that they release
+// towards +Z (outside and bore widen going up, 2 mm wall), with keys standing in the bore
+// from the lower end to below the upper one: the bore is the cavity and opens towards +Z.
+constexpr double kTubeDraftDeg = 3.0;
+
+// A round tube: outer radius 20 at z = 0, 40 long, both ends rounded over (no planar
+// end ring to give the axis), two keys in the bore on one side (so the surface's
+// principal axes lean off the bore).
+TopoDS_Shape KeyedRoundTube() {
+  const double t = std::tan(kTubeDraftDeg * M_PI / 180);
+  const double h = 40, r = 20;
+  const TopoDS_Shape outer = BRepPrimAPI_MakeCone(r, r + h * t, h).Shape();
+  // The bore runs 1 mm past both ends so that the cut leaves no skin.
+  const gp_Ax2 below(gp_Pnt(0, 0, -1), gp_Dir(0, 0, 1));
+  const TopoDS_Shape bore =
+      BRepPrimAPI_MakeCone(below, r - 2 - t, r - 2 + (h + 1) * t, h + 2).Shape();
+  const TopoDS_Shape tube = BRepAlgoAPI_Cut(outer, bore).Shape();
+  // Round over both edges of both ends (0.9 of the 2 mm wall each).
+  BRepFilletAPI_MakeFillet rounds(tube);
+  for (TopExp_Explorer e(tube, TopAbs_EDGE); e.More(); e.Next()) {
+    const TopoDS_Edge& edge = TopoDS::Edge(e.Current());
+    if (BRepAdaptor_Curve(edge).GetType() == GeomAbs_Circle) rounds.Add(0.9, edge);
+  }
+  TopoDS_Shape keyed = rounds.Shape();
+  // Keys 3 mm wide reaching 2.5 mm into the bore at z = 2, their backs inside the wall
+  // over their whole height (the bore's radius grows to r - 0.53 at z = 28), clear of
+  // the rounded ends.
+  const TopoDS_Shape key_x =
+      BRepPrimAPI_MakeBox(gp_Pnt(r - 4.5, -1.5, 2), gp_Pnt(r - 0.2, 1.5, 28)).Shape();
+  const TopoDS_Shape key_y =
+      BRepPrimAPI_MakeBox(gp_Pnt(-1.5, r - 4.5, 2), gp_Pnt(1.5, r - 0.2, 22)).Shape();
+  keyed = BRepAlgoAPI_Fuse(keyed, key_x).Shape();
+  return BRepAlgoAPI_Fuse(keyed, key_y).Shape();
+}
+
+// A drafted rectangular frustum along +Z over the base [x0, x1] x [y0, y1] at z = z0, h
+// high, each side leaning out by tan(draft) per mm of height.
+TopoDS_Shape DraftedBlock(double x0, double y0, double x1, double y1, double z0, double h) {
+  const double grow = h * std::tan(kTubeDraftDeg * M_PI / 180);
+  // MakeWedge builds along its local Y; the frame's Y is the world +Z (X stays X, local Z
+  // is world -Y, so the local base spans y1 down to y0).
+  const gp_Ax2 frame(gp_Pnt(x0, y1, z0), gp_Dir(0, -1, 0), gp_Dir(1, 0, 0));
+  const double dx = x1 - x0, dy = y1 - y0;
+  return BRepPrimAPI_MakeWedge(frame, dx, h, dy, -grow, -grow, dx + grow, dy + grow).Shape();
+}
+
+// A rectangular tube, 50 x 30 outside at z = 0 and 40 long, with a key in the bore on its
+// -Y side: no planar face lies across the bore but its end rings, smaller than the walls.
+TopoDS_Shape KeyedRectangularTube() {
+  const double t = std::tan(kTubeDraftDeg * M_PI / 180);
+  const TopoDS_Shape outer = DraftedBlock(0, 0, 50, 30, 0, 40);
+  const TopoDS_Shape bore = DraftedBlock(2 + t, 2 + t, 48 - t, 28 - t, -1, 42);
+  const TopoDS_Shape tube = BRepAlgoAPI_Cut(outer, bore).Shape();
+  // Its back inside the wall over its height (the bore's -Y side reaches y = 0.64 at z = 26).
+  const TopoDS_Shape key = BRepPrimAPI_MakeBox(gp_Pnt(20, 0.3, 0), gp_Pnt(23, 4.5, 26)).Shape();
+  return BRepAlgoAPI_Fuse(tube, key).Shape();
 }
 
 struct Chosen {
@@ -160,6 +226,60 @@ TEST(ChooseOpeningDirectionTest, TiltedCupAndBowlFoundOffTheAxes) {
     EXPECT_LT(AngleDeg(r.choice.direction, expected), 1.0) << r.choice.reason;
     // The horizontal axis is square to the opening.
     EXPECT_NEAR(r.choice.x_axis.Dot(r.choice.direction), 0.0, 1e-9);
+  }
+}
+
+// A tube open at both ends turned off the model axes: its end rings are too small for
+// the plane candidates and the keys lean its principal axis, so the bore's axis comes
+// from the tube's own cones, where the bore and the outside share one axis.
+TEST(ChooseOpeningDirectionTest, TurnedRoundTubeOpensAlongItsConesAxis) {
+  const std::pair<const char*, gp_Trsf> turns[] = {
+      {"upright", gp_Trsf()},
+      {"30 deg", Rotation(gp_Dir(1, 2, 3), 30)},
+      {"40 deg", Rotation(gp_Dir(-2, 1, 0.5), 40)},
+  };
+  for (const auto& [name, turn] : turns) {
+    SCOPED_TRACE(name);
+    const Chosen r = Choose(KeyedRoundTube().Moved(TopLoc_Location(turn)));
+    ASSERT_NE(r.model, nullptr);
+    const Vec3 expected = Apply(turn, {0, 0, 1});
+    EXPECT_TRUE(r.choice.chosen) << r.choice.reason;
+    // Exactly the cones' axis, not an estimate near it.
+    EXPECT_LT(AngleDeg(r.choice.direction, expected), 1e-6) << r.choice.reason;
+    bool from_cones = false;
+    for (const OpeningCandidate& c : r.choice.candidates) {
+      from_cones |= std::string(c.source) == "revolution" && LineAngle(c.axis, expected) < 1e-6;
+      // A leaning estimate of the same line is no candidate of its own.
+      if (std::string(c.source) == "principal" || std::string(c.source) == "walls") {
+        EXPECT_GT(LineAngle(c.axis, expected), 6.0) << c.source;
+      }
+    }
+    // Upright, the model's +Z is the bore (an axis candidate, first).
+    EXPECT_EQ(from_cones, turn.Form() != gp_Identity) << r.choice.reason;
+    EXPECT_NEAR(r.choice.x_axis.Dot(r.choice.direction), 0.0, 1e-9);
+  }
+}
+
+// A rectangular bore turned off the axes: no cone, and its end rings are not among the
+// largest planes (the walls are); the direction square to its walls' normals is the bore.
+TEST(ChooseOpeningDirectionTest, TurnedRectangularTubeOpensAlongItsWalls) {
+  const std::pair<const char*, gp_Trsf> turns[] = {
+      {"upright", gp_Trsf()},
+      {"30 deg", Rotation(gp_Dir(1, 2, 3), 30)},
+      {"40 deg", Rotation(gp_Dir(-2, 1, 0.5), 40)},
+  };
+  for (const auto& [name, turn] : turns) {
+    SCOPED_TRACE(name);
+    const Chosen r = Choose(KeyedRectangularTube().Moved(TopLoc_Location(turn)));
+    ASSERT_NE(r.model, nullptr);
+    const Vec3 expected = Apply(turn, {0, 0, 1});
+    EXPECT_TRUE(r.choice.chosen) << r.choice.reason;
+    // Within a tenth of the draft angle (the key leans the walls' direction a little).
+    EXPECT_LT(AngleDeg(r.choice.direction, expected), 0.3) << r.choice.reason;
+    if (turn.Form() != gp_Identity) {
+      ASSERT_FALSE(r.choice.candidates.empty());
+      EXPECT_STREQ(r.choice.candidates[0].source, "walls") << r.choice.reason;
+    }
   }
 }
 

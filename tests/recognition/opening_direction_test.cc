@@ -1,10 +1,11 @@
 // Automatic mold opening direction over the labeled families: every family's part,
 // turned so its opening (+Z by the generator's convention) points along each of the six
 // axis directions and along two arbitrary directions, gets its opening back and the same
-// face types as the part as generated.
+// face types as the part as generated; so do tubes open at both ends from other seeds.
 #include <cmath>
 #include <iostream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <TopLoc_Location.hxx>
@@ -12,7 +13,6 @@
 #include <gp_Trsf.hxx>
 #include <gp_Vec.hxx>
 
-#include "absl/strings/match.h"
 #include "absl/strings/str_format.h"
 #include "core/recognition.h"
 #include "gtest/gtest.h"
@@ -92,25 +92,18 @@ double SameTypeShare(const Recognition& a, const Recognition& b) {
   return static_cast<double>(same) / a.faces.size();
 }
 
-class TurnedFamilyTest : public ::testing::TestWithParam<std::string> {};
-
-TEST_P(TurnedFamilyTest, OpeningFoundAndFaceTypesKept) {
-  auto part = gen::Generate(GetParam(), 0, kSeed);
-  ASSERT_TRUE(part.ok()) << part.status();
-  auto upright = Recognize(part->part, Params{});
+// Recognizes `part` upright and turned every way of Turns(): the opening comes back and
+// the face types stay.
+void ExpectTurnsKeepOpeningAndTypes(const gen::LabeledPart& part) {
+  auto upright = Recognize(part.part, Params{});
   ASSERT_TRUE(upright.ok()) << upright.status();
   // Generated parts open along +Z: the default is confirmed, not merely kept.
-  EXPECT_TRUE(upright->opening_direction_auto) << part->name;
-  EXPECT_LT(AngleDeg(upright->opening_direction, {0, 0, 1}), 1e-9) << part->name;
+  EXPECT_TRUE(upright->opening_direction_auto) << part.name;
+  EXPECT_LT(AngleDeg(upright->opening_direction, {0, 0, 1}), 1e-9) << part.name;
   int faces = 0, same = 0;
   for (const Turn& turn : Turns()) {
-    // Known gap (issue 3 note, README "Known limits"): a part open at both ends turned off
-    // the model axes has no candidate along its bore (its end rings are too small for the
-    // plane candidates and a keyed tube's principal axis leans), so only the turns onto
-    // the axes are asked of it here, where the axis candidates find the bore.
-    if (GetParam() == "sleeves" && absl::StartsWith(turn.name, "arbitrary")) continue;
-    SCOPED_TRACE(part->name + " turned to " + turn.name);
-    auto r = Recognize(Turned(part->part, turn.trsf), Params{});
+    SCOPED_TRACE(part.name + " turned to " + turn.name);
+    auto r = Recognize(Turned(part.part, turn.trsf), Params{});
     ASSERT_TRUE(r.ok()) << r.status();
     const Vec3 expected = Apply(turn.trsf, {0, 0, 1});
     EXPECT_LT(AngleDeg(r->opening_direction, expected), kDirectionToleranceDeg)
@@ -119,7 +112,10 @@ TEST_P(TurnedFamilyTest, OpeningFoundAndFaceTypesKept) {
     EXPECT_TRUE(r->opening_direction_auto);
     const double share = SameTypeShare(*upright, *r);
     EXPECT_GE(share, kSameTypeShareOneTurn) << Differences(*upright, *r);
-    if (share < 1) std::cerr << part->name << " turned to " << turn.name << ":" << Differences(*upright, *r) << "\n";
+    if (share < 1) {
+      std::cerr << part.name << " turned to " << turn.name << ":" << Differences(*upright, *r)
+                << "\n";
+    }
     faces += static_cast<int>(r->faces.size());
     same += static_cast<int>(std::lround(share * r->faces.size()));
     EXPECT_EQ(r->transition, upright->transition);
@@ -129,9 +125,31 @@ TEST_P(TurnedFamilyTest, OpeningFoundAndFaceTypesKept) {
   EXPECT_GE(static_cast<double>(same) / faces, kSameTypeShare);
 }
 
+class TurnedFamilyTest : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(TurnedFamilyTest, OpeningFoundAndFaceTypesKept) {
+  auto part = gen::Generate(GetParam(), 0, kSeed);
+  ASSERT_TRUE(part.ok()) << part.status();
+  ExpectTurnsKeepOpeningAndTypes(*part);
+}
+
 INSTANTIATE_TEST_SUITE_P(AllFamilies, TurnedFamilyTest,
                          ::testing::ValuesIn(gen::FamilyNames()),
                          [](const auto& info) { return info.param; });
+
+// Parts open at both ends on other seeds: a round tube with keys in its bore on one side
+// (seed 3: the keys lean its principal axis ~3°, off the bore, and the leaning axis
+// outscored the bore upright), a rectangular tube on a collar plate and a bezel (seed
+// 7). Their bore has no large plane across it; its axis comes from the cones or from the
+// walls (core/opening_direction.h).
+TEST(TurnedSleevesTest, TubesOpenAtBothEndsFoundTurnedOffTheAxes) {
+  const std::pair<int, uint32_t> parts[] = {{0, 3}, {0, 7}, {1, 7}, {3, 7}};
+  for (const auto& [variant, seed] : parts) {
+    auto part = gen::Generate("sleeves", variant, seed);
+    ASSERT_TRUE(part.ok()) << part.status();
+    ExpectTurnsKeepOpeningAndTypes(*part);
+  }
+}
 
 // With the automatic choice off, the caller's direction is used as given, right or wrong.
 TEST(ExplicitOpeningTest, CallersDirectionIsRespectedWhenAutoIsOff) {
