@@ -104,7 +104,9 @@ SurfaceAxes AxesOfSurface(const Mesh& mesh) {
   };
   double total = 0;
   Vec3 mean;
-  double scatter[3][3] = {};
+  // The normals' scatter, upper triangle (kept in scalars: this loop runs over every
+  // triangle of the part).
+  double sxx = 0, sxy = 0, sxz = 0, syy = 0, syz = 0, szz = 0;
   std::vector<std::pair<Vec3, double>> centroids;
   centroids.reserve(mesh.TriangleCount());
   for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
@@ -118,11 +120,15 @@ SurfaceAxes AxesOfSurface(const Mesh& mesh) {
     centroids.push_back({centroid, area});
     mean = mean + centroid * area;
     total += area;
-    // area * n n^T with n = N / |N|, |N| = 2 * area: N N^T / (4 area).
-    const double w = 1.0 / (4.0 * area);
-    for (int i = 0; i < 3; ++i) {
-      for (int j = i; j < 3; ++j) scatter[i][j] += w * doubled_normal[i] * doubled_normal[j];
-    }
+    // area * n n^T with n = N / |N|, |N| = 2 * area: N N^T / (2 |N|).
+    const double w = 0.5 / doubled_area;
+    const Vec3 wn = doubled_normal * w;
+    sxx += wn.x * doubled_normal.x;
+    sxy += wn.x * doubled_normal.y;
+    sxz += wn.x * doubled_normal.z;
+    syy += wn.y * doubled_normal.y;
+    syz += wn.y * doubled_normal.z;
+    szz += wn.z * doubled_normal.z;
   }
   SurfaceAxes out;
   if (total <= 0) return out;
@@ -139,9 +145,7 @@ SurfaceAxes AxesOfSurface(const Mesh& mesh) {
   for (int k = 0; k < 3; ++k) {
     out.principal.push_back(Vec3{vec[0][k], vec[1][k], vec[2][k]}.Normalized());
   }
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < i; ++j) scatter[i][j] = scatter[j][i];
-  }
+  double scatter[3][3] = {{sxx, sxy, sxz}, {sxy, syy, syz}, {sxz, syz, szz}};
   SymmetricEigenvectors(scatter, vec);
   int order[3] = {0, 1, 2};
   std::sort(order, order + 3, [&](int a, int b) { return scatter[a][a] < scatter[b][b]; });
