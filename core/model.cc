@@ -29,6 +29,7 @@
 #include <BndLib_AddSurface.hxx>
 #include <Poly_Polygon3D.hxx>
 #include <TColgp_Array1OfPnt.hxx>
+#include <TColgp_Array2OfPnt.hxx>
 #include <ElSLib.hxx>
 #include <GeomAdaptor_Curve.hxx>
 #include <Geom_Curve.hxx>
@@ -643,6 +644,19 @@ const char* SurfaceKindName(SurfaceKind k) {
   return "OTHER";
 }
 
+// The parameters of the grid BndLib_AddSurface bounds a B-spline face by when its UV
+// bounds run past the surface's: twice the points of a span's basis per span, 50 at most
+// each way, spaced as BndLib spaces them.
+void BndLibGrid(const Geom_BSplineSurface& spline, double u0, double u1, double v0, double v1,
+                std::vector<double>* us, std::vector<double>* vs) {
+  const int nu = std::min(50, 2 * (spline.UDegree() + 1) * (spline.NbUKnots() - 1));
+  const int nv = std::min(50, 2 * (spline.VDegree() + 1) * (spline.NbVKnots() - 1));
+  us->resize(nu);
+  vs->resize(nv);
+  for (int i = 1; i <= nu; ++i) (*us)[i - 1] = u0 + ((u1 - u0) * (i - 1) / (nu - 1));
+  for (int j = 1; j <= nv; ++j) (*vs)[j - 1] = v0 + ((v1 - v0) * (j - 1) / (nv - 1));
+}
+
 // BndLib_AddSurface::Add(surface, tol, *box) (see model.h). Where the face's UV bounds run past a
 // B-spline surface's own (pcurves often overshoot them by a hair), BndLib bounds the
 // face by a grid of surface points in row order, and the evaluator, which caches one
@@ -670,12 +684,8 @@ void AddSurfaceToBox(const BRepAdaptor_Surface& surface, double tol, Bnd_Box* bo
     BndLib_AddSurface::Add(surface, tol, *box);  // the poles of the spans covered
     return;
   }
-  // BndLib's sample counts: twice the points of a span's basis per span, 50 at most.
-  const int nu = std::min(50, 2 * (spline->UDegree() + 1) * (spline->NbUKnots() - 1));
-  const int nv = std::min(50, 2 * (spline->VDegree() + 1) * (spline->NbVKnots() - 1));
-  std::vector<double> us(nu), vs(nv);
-  for (int i = 1; i <= nu; ++i) us[i - 1] = u0 + ((u1 - u0) * (i - 1) / (nu - 1));
-  for (int j = 1; j <= nv; ++j) vs[j - 1] = v0 + ((v1 - v0) * (j - 1) / (nv - 1));
+  std::vector<double> us, vs;
+  BndLibGrid(*spline, u0, u1, v0, v1, &us, &vs);
   // Runs of consecutive samples in one knot span (any grouping gives the same box; this
   // one keeps the evaluator's cache).
   auto runs = [](const std::vector<double>& params, const TColStd_Array1OfReal& knots) {
@@ -707,6 +717,73 @@ void AddSurfaceToBox(const BRepAdaptor_Surface& surface, double tol, Bnd_Box* bo
     }
   }
   box->Enlarge(tol);
+}
+
+// Whether AddSurfaceToBox(surface, tol, box) would leave `box` as it is, known without
+// bounding the whole face. A box is the min/max of the points added and the largest gap,
+// so a face adds nothing when every point it would add lies within the box's extent (its
+// gap aside) and tol within its gap. A B-spline face within its surface's own bounds is
+// bounded by BndLib by the poles of the knot spans it covers (a subset of the surface's
+// poles, moved by the face's location as BRepAdaptor_Surface::BSpline() moves them).
+// One whose UV bounds run past the surface's is bounded by a grid of surface points: those
+// at parameters inside the surface's bounds lie in the poles' convex hull (a B-spline
+// point is a convex combination of its poles, weights being positive), so within the
+// poles' box up to the evaluation's rounding, which the margin covers (1e-10 of the
+// coordinates, some 1e5 times any rounding); those outside are evaluated as the grid
+// evaluates them (the same parameters, the same call) and compared exactly. Any other
+// face answers false (it has to be bounded).
+bool BSplineHullWithinBox(const BRepAdaptor_Surface& surface, double tol, const Bnd_Box& box) {
+  if (box.IsVoid() || box.IsOpen() || tol > box.GetGap()) return false;
+  if (surface.GetType() != GeomAbs_BSplineSurface) return false;
+  const double u0 = surface.FirstUParameter(), u1 = surface.LastUParameter();
+  const double v0 = surface.FirstVParameter(), v1 = surface.LastVParameter();
+  if (Precision::IsInfinite(u0) || Precision::IsInfinite(u1) || Precision::IsInfinite(v0) ||
+      Precision::IsInfinite(v1)) {
+    return false;
+  }
+  const Handle(Geom_BSplineSurface) spline = surface.Surface().BSpline();
+  double su0, su1, sv0, sv1;
+  spline->Bounds(su0, su1, sv0, sv1);
+  const double ptol = Precision::Parametric(Precision::Confusion());
+  const bool grid =
+      (u0 - su0) < -ptol || (v0 - sv0) < -ptol || (u1 - su1) > ptol || (v1 - sv1) > ptol;
+  // The extent without the gap: Get() returns it widened by the gap.
+  Bnd_Box extent = box;
+  extent.SetGap(0.0);
+  double x0, y0, z0, x1, y1, z1;
+  extent.Get(x0, y0, z0, x1, y1, z1);
+  auto within = [&](const gp_Pnt& p, double margin) {
+    return x0 + margin <= p.X() && p.X() <= x1 - margin && y0 + margin <= p.Y() &&
+           p.Y() <= y1 - margin && z0 + margin <= p.Z() && p.Z() <= z1 - margin;
+  };
+  double margin = 0;
+  if (grid) {
+    const double reach = std::max({std::abs(x0), std::abs(x1), std::abs(y0), std::abs(y1),
+                                   std::abs(z0), std::abs(z1), x1 - x0, y1 - y0, z1 - z0});
+    margin = 1e-10 * reach;
+  }
+  const gp_Trsf& trsf = surface.Trsf();
+  const bool moved = trsf.Form() != gp_Identity;
+  const TColgp_Array2OfPnt& poles = spline->Poles();
+  for (int i = poles.LowerRow(); i <= poles.UpperRow(); ++i) {
+    for (int j = poles.LowerCol(); j <= poles.UpperCol(); ++j) {
+      if (!within(moved ? poles(i, j).Transformed(trsf) : poles(i, j), margin)) return false;
+    }
+  }
+  if (!grid) return true;
+  std::vector<double> us, vs;
+  BndLibGrid(*spline, u0, u1, v0, v1, &us, &vs);
+  auto inside = [](double t, double lo, double hi) { return lo <= t && t <= hi; };
+  gp_Pnt p;
+  for (double u : us) {
+    const bool u_inside = inside(u, su0, su1);
+    for (double v : vs) {
+      if (u_inside && inside(v, sv0, sv1)) continue;  // in the poles' hull
+      surface.D0(u, v, p);
+      if (!within(p, 0.0)) return false;
+    }
+  }
+  return true;
 }
 
 // Builds a Model in phases; a friend of Model so the result stays immutable to users.
@@ -792,6 +869,7 @@ class ModelBuilder {
   void AddExactBox(Bnd_Box* box) {
     BRepAdaptor_Surface surface;
     BRepAdaptor_Curve curve;
+    std::vector<int> hull_faces;  // B-spline faces, bounded after everything else
     for (int fi = 0; fi < static_cast<int>(model_->occ_faces_.size()); ++fi) {
       const TopoDS_Face& face = model_->occ_faces_[fi];
       TopLoc_Location triangulation_location, surface_location;
@@ -820,7 +898,11 @@ class ModelBuilder {
         info.u_max = surface.LastUParameter();
         info.v_min = surface.FirstVParameter();
         info.v_max = surface.LastVParameter();
-        AddSurfaceToBox(surface, BRep_Tool::Tolerance(face), box);
+        if (surface.GetType() == GeomAbs_BSplineSurface) {
+          hull_faces.push_back(fi);  // bounded last, when it most likely adds nothing
+        } else {
+          AddSurfaceToBox(surface, BRep_Tool::Tolerance(face), box);
+        }
         continue;
       }
       // A plane is bounded by its edges' 3D curves.
@@ -852,6 +934,20 @@ class ModelBuilder {
       const TopoDS_Vertex& vertex = TopoDS::Vertex(ex.Current());
       box->Add(BRep_Tool::Pnt(vertex));
       box->Enlarge(BRep_Tool::Tolerance(vertex));
+    }
+    // The B-spline faces last (a box is the same in any order): most lie inside the box
+    // of the rest, and their poles show it without BndLib's copy of the surface or its
+    // grid of surface points.
+    for (int fi : hull_faces) {
+      const TopoDS_Face& face = model_->occ_faces_[fi];
+      const FaceInfo& info = model_->faces_[fi];
+      TopLoc_Location surface_location;
+      const Handle(Geom_Surface)& geometry = BRep_Tool::Surface(face, surface_location);
+      surface.Initialize(face, /*Restriction=*/false);
+      surface.ChangeSurface().Load(geometry, info.u_min, info.u_max, info.v_min, info.v_max);
+      const double tol = BRep_Tool::Tolerance(face);
+      if (BSplineHullWithinBox(surface, tol, *box)) continue;
+      AddSurfaceToBox(surface, tol, box);
     }
   }
 
@@ -1056,29 +1152,32 @@ class ModelBuilder {
     // (the angle, the winning side and hence the verdicts are the same).
     const bool uniform = plane0 && plane1 && curve.GetType() == GeomAbs_Line;
     const int n = uniform ? 1 : std::max(1, params_.edge_samples);
-    double max_angle = 0, convex_votes = 0, concave_votes = 0;
     const double first = curve.FirstParameter(), last = curve.LastParameter();
-    for (int k = 0; k < n; ++k) {
+    // Sample k at t = first + (last - first) (k + 0.5) / n.
+    using Sample = DihedralSample;
+    samples_.assign(n, Sample{});
+    auto measure = [&](int k) {
+      Sample& out = samples_[k];
       const double t = first + (last - first) * (k + 0.5) / n;
       gp_Pnt p;
       gp_Vec tangent;
       curve.D1(t, p, tangent);
-      if (tangent.Magnitude() < 1e-12) continue;
+      if (tangent.Magnitude() < 1e-12) return;
       // The pcurves share the 3D curve's parameter (SameParameter edges).
       Vec3 n0 = plane_normal0, n1 = plane_normal1;
       if (plane0) {
-        if (!plane_ok0) continue;
+        if (!plane_ok0) return;
       } else {
         const gp_Pnt2d uv0 = pc0->Value(a0 + (b0 - a0) * (t - first) / (last - first));
         gp_Pnt q0;
-        if (!OutwardNormal(s0, rev0, uv0.X(), uv0.Y(), &q0, &n0)) continue;
+        if (!OutwardNormal(s0, rev0, uv0.X(), uv0.Y(), &q0, &n0)) return;
       }
       if (plane1) {
-        if (!plane_ok1) continue;
+        if (!plane_ok1) return;
       } else {
         const gp_Pnt2d uv1 = pc1->Value(a1 + (b1 - a1) * (t - first) / (last - first));
         gp_Pnt q1;
-        if (!OutwardNormal(s1, rev1, uv1.X(), uv1.Y(), &q1, &n1)) continue;
+        if (!OutwardNormal(s1, rev1, uv1.X(), uv1.Y(), &q1, &n1)) return;
       }
       Vec3 t0 = ToVec(tangent).Normalized();
       if (edge_rev0) t0 = -t0;
@@ -1086,12 +1185,42 @@ class ModelBuilder {
       // Two faces of a valid solid never fold back onto each other across an edge: a
       // near-opposite pair of normals is a failed evaluation (a singular point of an
       // offset surface, a pcurve run off its face), not a measurement.
-      if (angle > 175.0) continue;
-      max_angle = std::max(max_angle, angle);
-      if (angle < params_.smooth_angle_deg) continue;
-      const double s = n1.Dot(n0.Cross(t0));
+      if (angle > 175.0) return;
+      out.measured = true;
+      out.angle = angle;
+      out.side = n1.Dot(n0.Cross(t0));
+    };
+    // Every other sample first (both ends and the middle for five). Where those agree on
+    // the verdict and either measure the same angle (to 1e-6 degree: a plane or a cone
+    // met along a line or a circle, the usual case) or all lie within a quarter of the
+    // smooth angle (a tangent join), the samples between them would not change it: the
+    // angle of a real edge does not jump between neighbouring samples. Only then are
+    // they skipped; the votes are summed in sample order either way.
+    auto verdict = [&](const Sample& x) {
+      return x.angle < params_.smooth_angle_deg ? 0 : (x.side < 0 ? 1 : 2);
+    };
+    for (int k = 0; k < n; k += 2) measure(k);
+    bool settled = n >= 5;
+    double coarse_min = std::numeric_limits<double>::max(), coarse_max = 0;
+    for (int k = 0; k < n && settled; k += 2) {
+      const Sample& x = samples_[k];
+      settled = x.measured && verdict(x) == verdict(samples_[0]);
+      coarse_min = std::min(coarse_min, x.angle);
+      coarse_max = std::max(coarse_max, x.angle);
+    }
+    settled = settled && (coarse_max - coarse_min <= 1e-6 ||
+                          (verdict(samples_[0]) == 0 &&
+                           coarse_max < 0.25 * params_.smooth_angle_deg));
+    if (!settled) {
+      for (int k = 1; k < n; k += 2) measure(k);
+    }
+    double max_angle = 0, convex_votes = 0, concave_votes = 0;
+    for (const Sample& x : samples_) {
+      if (!x.measured) continue;
+      max_angle = std::max(max_angle, x.angle);
+      if (x.angle < params_.smooth_angle_deg) continue;
       // Weight by the angle so near-tangent samples (noise) count little.
-      if (s < 0) convex_votes += angle; else concave_votes += angle;
+      if (x.side < 0) convex_votes += x.angle; else concave_votes += x.angle;
     }
     info.normal_angle_deg = max_angle;
     if (max_angle < params_.smooth_angle_deg) {
@@ -1568,6 +1697,12 @@ class ModelBuilder {
   std::vector<std::vector<std::pair<int, TopAbs_Orientation>>> edge_orientation_;
   std::vector<TopAbs_Orientation> orientation_in_face0_;  // per edge, see BuildEdges
   std::vector<std::unique_ptr<BRepAdaptor_Surface>> adaptors_;
+  // Scratch of MeasureDihedral, kept between edges for its capacity.
+  struct DihedralSample {
+    bool measured = false;
+    double angle = 0, side = 0;  // angle between the normals; face1's side across face0
+  };
+  std::vector<DihedralSample> samples_;
   // Scratch of ChooseSamples, kept between faces for its capacity.
   SpreadSet spread_;
   std::vector<double> spread_dist_;

@@ -108,6 +108,13 @@ TopoDS_Wire OuterWireOf(const TopoDS_Face& face, bool* from_edges = nullptr);
 // faces whose UV bounds run past the surface's (the part box's costliest case).
 void AddSurfaceToBox(const BRepAdaptor_Surface& surface, double tolerance, Bnd_Box* box);
 
+// Whether AddSurfaceToBox(surface, tolerance, box) would leave `box` unchanged, known from
+// the surface's poles (and, for UV bounds past the surface's, the few grid points outside
+// them): true only for a B-spline face whose every pole lies within the box's extent,
+// with the tolerance within its gap.
+bool BSplineHullWithinBox(const BRepAdaptor_Surface& surface, double tolerance,
+                          const Bnd_Box& box);
+
 class Model {
  public:
   // Builds the databases and the tessellation of `shape` (one solid, mm). Meshes

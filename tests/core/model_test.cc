@@ -407,13 +407,31 @@ void ExpectOcctBoxAndUVBounds(const Model& model, const TopoDS_Shape& shape,
 // Every curved face of `shape` bounded by AddSurfaceToBox and by BndLib: the same box,
 // gap included, bit for bit (the B-spline faces with pcurves past the surface's bounds
 // take the span-by-span grid, the others BndLib itself). Adds to the face counts.
+// A face BSplineHullWithinBox says adds nothing to the part's box (the model bounds such
+// faces last and skips them) must leave a copy of that box exactly as it was when BndLib
+// bounds it; counts them in *hull_skips.
 void ExpectBndLibFaceBoxes(const TopoDS_Shape& shape, const std::string& name, int* faces,
-                           int* grid_faces) {
+                           int* grid_faces, int* hull_skips) {
+  Bnd_Box part_box;
+  BRepBndLib::Add(shape, part_box, /*useTriangulation=*/false);
   for (TopExp_Explorer ex(shape, TopAbs_FACE); ex.More(); ex.Next()) {
     const TopoDS_Face& face = TopoDS::Face(ex.Current());
     const BRepAdaptor_Surface surface(face);
     if (surface.GetType() == GeomAbs_Plane) continue;
     const double tol = BRep_Tool::Tolerance(face);
+    if (BSplineHullWithinBox(surface, tol, part_box)) {
+      Bnd_Box grown = part_box;
+      BndLib_AddSurface::Add(surface, tol, grown);
+      Bnd_Box extent = part_box, grown_extent = grown;
+      extent.SetGap(0.0);
+      grown_extent.SetGap(0.0);
+      double a[6], b[6];
+      extent.Get(a[0], a[1], a[2], a[3], a[4], a[5]);
+      grown_extent.Get(b[0], b[1], b[2], b[3], b[4], b[5]);
+      for (int k = 0; k < 6; ++k) EXPECT_EQ(a[k], b[k]) << name << " hull coordinate " << k;
+      EXPECT_EQ(part_box.GetGap(), grown.GetGap()) << name;
+      ++*hull_skips;
+    }
     Bnd_Box ours, occt;
     AddSurfaceToBox(surface, tol, &ours);
     BndLib_AddSurface::Add(surface, tol, occt);
@@ -440,12 +458,13 @@ void ExpectBndLibFaceBoxes(const TopoDS_Shape& shape, const std::string& name, i
 TEST(ModelTest, ExactBoxAndUVBoundsMatchOcctOnTheCorpus) {
   const std::vector<std::filesystem::path> files = corpus::CorpusFiles();
   ASSERT_FALSE(files.empty()) << "no corpus at " << corpus::CorpusDir();
-  int curved = 0, faces = 0, grid_faces = 0;
+  int curved = 0, faces = 0, grid_faces = 0, hull_skips = 0;
   for (const auto& file : files) {
     auto loaded = LoadStep(corpus::ReadBytes(file));
     ASSERT_TRUE(loaded.ok()) << file << ": " << loaded.status();
     for (const Part& part : loaded->parts) {
-      ExpectBndLibFaceBoxes(part.shape, file.filename().string(), &faces, &grid_faces);
+      ExpectBndLibFaceBoxes(part.shape, file.filename().string(), &faces, &grid_faces,
+                            &hull_skips);
       const std::unique_ptr<Model> model = BuildOrDie(part.shape);
       ASSERT_NE(model, nullptr) << file;
       ExpectOcctBoxAndUVBounds(*model, part.shape, file.filename().string());
@@ -455,6 +474,7 @@ TEST(ModelTest, ExactBoxAndUVBoundsMatchOcctOnTheCorpus) {
   EXPECT_GT(curved, 1000);
   EXPECT_EQ(faces, curved);
   EXPECT_GT(grid_faces, 100);
+  EXPECT_GT(hull_skips, 100);
 }
 
 // FaceInfo::vertices is filled from the face's wire walk (each edge's vertices looked up
