@@ -1192,10 +1192,12 @@ class ModelBuilder {
     };
     // Every other sample first (both ends and the middle for five). Where those agree on
     // the verdict and either measure the same angle (to 1e-6 degree: a plane or a cone
-    // met along a line or a circle, the usual case) or all lie within a quarter of the
-    // smooth angle (a tangent join), the samples between them would not change it: the
-    // angle of a real edge does not jump between neighbouring samples. Only then are
-    // they skipped; the votes are summed in sample order either way.
+    // met along a line or a circle, the usual case), or all lie within a quarter of the
+    // smooth angle (a tangent join), or all lie 5 degrees or more past the inclined
+    // angle and below 170 (a sharp edge: the measured angle is read only against the
+    // smooth and inclined angles and the 175-degree cut), the samples between them would
+    // not change it: the angle of a real edge does not jump between neighbouring
+    // samples. Only then are they skipped; the votes are summed in sample order either way.
     auto verdict = [&](const Sample& x) {
       return x.angle < params_.smooth_angle_deg ? 0 : (x.side < 0 ? 1 : 2);
     };
@@ -1208,9 +1210,13 @@ class ModelBuilder {
       coarse_min = std::min(coarse_min, x.angle);
       coarse_max = std::max(coarse_max, x.angle);
     }
+    const bool sharp_far_from_thresholds =
+        verdict(samples_[0]) != 0 && coarse_min >= params_.inclined_angle_deg + 5.0 &&
+        coarse_max <= 170.0;
     settled = settled && (coarse_max - coarse_min <= 1e-6 ||
                           (verdict(samples_[0]) == 0 &&
-                           coarse_max < 0.25 * params_.smooth_angle_deg));
+                           coarse_max < 0.25 * params_.smooth_angle_deg) ||
+                          sharp_far_from_thresholds);
     if (!settled) {
       for (int k = 1; k < n; k += 2) measure(k);
     }
