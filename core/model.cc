@@ -1679,14 +1679,16 @@ class ModelBuilder {
     }
   }
 
-  // Lines and circles exactly; other curves by a 16-segment polyline (the edge's
+  // Lines and circles exactly; other curves by an 8-segment polyline (the edge's
   // length only weighs rules, so 1e-3 relative accuracy is plenty and numerical
-  // integration over B-splines is not worth its cost).
+  // integration over B-splines is not worth its cost: n chords of an arc turning by
+  // theta fall short by about theta^2 / (24 n^2), 1e-3 at 70 degrees for 8; 16 segments
+  // gave the same results over the corpus, the grids and the evaluation's families).
   static double CurveLength(const BRepAdaptor_Curve& c) {
     const double a = c.FirstParameter(), b = c.LastParameter();
     if (c.GetType() == GeomAbs_Line) return c.Value(a).Distance(c.Value(b));
     if (c.GetType() == GeomAbs_Circle) return c.Circle().Radius() * std::abs(b - a);
-    constexpr int kSegments = 16;
+    constexpr int kSegments = 8;
     double len = 0;
     gp_Pnt prev = c.Value(a);
     for (int i = 1; i <= kSegments; ++i) {
