@@ -962,23 +962,31 @@ OuterResult RecognizeOuterFaces(const StageContext& ctx, const SeparationResult&
   const int n = ctx.FaceCount();
   OuterState s{ctx, sep, transition, std::vector<std::optional<FaceType>>(n),
                std::vector<bool>(n, false), {}};
-  std::vector<double> pl_length(n, 0.0);
+  std::vector<double> pl_length(n, 0.0), pl_length_onto_transition(n, 0.0);
   for (int e : sep.parting_line) {
     const EdgeInfo& ei = ctx.edge(e);
     for (int f : {ei.face0, ei.face1}) {
-      if (f >= 0 && s.Outer(f)) pl_length[f] += ei.length;
+      if (f < 0 || !s.Outer(f)) continue;
+      pl_length[f] += ei.length;
+      const int g = ei.Other(f);
+      if (g >= 0 && g < n && transition.is_transition[g]) pl_length_onto_transition[f] += ei.length;
     }
   }
   // A face that faces down (the bottom) and meets the parting line over a small share
   // of its boundary only (where an inner face runs down to it through a notch in the
   // outline, as the inner floor reaches the outer wall through a slot in 4.2) is not on
   // it: it keeps its Region II type instead of becoming a wall by step 1 (4.4.1 (1)).
+  // Only its edges onto transition faces count: 4.4.1 (1) makes walls of the faces that
+  // hang from the transition, and the far end of a part open at both ends meets the
+  // parting line also where the bore (an inner wall, no transition: core/transition.cc
+  // MeetsPartingLineOnlyAtItsFoot) stands on it, when a slit runs the parting line down
+  // to it (families_compartments.h).
   for (int f = 0; f < n; ++f) {
     if (pl_length[f] <= 0) continue;
     double perimeter = 0;
     for (int e : ctx.face(f).edges) perimeter += ctx.edge(e).length;
     const bool faces_down = ctx.Theta(f) >= ctx.params.facing_down_angle_deg;
-    s.on_parting_line[f] = !faces_down || pl_length[f] >= 0.1 * perimeter;
+    s.on_parting_line[f] = !faces_down || pl_length_onto_transition[f] >= 0.1 * perimeter;
   }
   OuterResult r;
   InitialWallBottom(s);

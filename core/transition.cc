@@ -90,6 +90,24 @@ bool SpansThicknessBehindRimFillets(const StageContext& ctx, const SeparationRes
   return false;
 }
 
+// Whether every parting-line edge of the near-vertical inner face f runs along its foot
+// (within a quarter of its height of its lowest point) onto an outer face that faces away
+// from the opening (θ_f > 90° + θ_t: the outer bottom), so f rises from the outer bottom
+// and its top lies elsewhere.
+bool MeetsPartingLineOnlyAtItsFoot(const StageContext& ctx, const SeparationResult& sep, int f) {
+  const Box3& b = ctx.face(f).box;
+  bool any = false;
+  for (int e : sep.parting_line) {
+    const EdgeInfo& ei = ctx.edge(e);
+    if (ei.face0 != f && ei.face1 != f) continue;
+    const int g = ei.Other(f);
+    if (g < 0 || ei.midpoint.z > b.min.z + 0.25 * b.Size().z) return false;
+    if (ctx.Theta(g) <= 90.0 + ctx.params.inclined_angle_deg) return false;
+    any = true;
+  }
+  return any;
+}
+
 // Faces of a simple transition: G_dtr plus the fillets that blend them (4.2.4), and
 // the across-thickness face behind a fillet that alone touches the parting line.
 std::set<int> SimpleTransitionFaces(const StageContext& ctx, const SeparationResult& sep,
@@ -909,8 +927,15 @@ TransitionResult ClassifyTransition(const StageContext& ctx, const SeparationRes
       // The same holds for an inner wall at an open side: it meets the parting line only
       // along its end (the end face of the wall is the transition), and reaches far.
       if (ctx.face(f).box.max.z > pl_top - deep) {
-        if (reaches_far && pl_length[f] < 0.1 * perimeter &&
-            std::abs(ctx.Theta(f) - 90.0) <= ctx.params.inclined_angle_deg) {
+        const bool wall_like = std::abs(ctx.Theta(f) - 90.0) <= ctx.params.inclined_angle_deg;
+        if (reaches_far && pl_length[f] < 0.1 * perimeter && wall_like) {
+          on_pl[f] = false;
+        } else if (reaches_far && wall_like && MeetsPartingLineOnlyAtItsFoot(ctx, sep, f)) {
+          // The bore of a part open at both ends whose parting line runs down a slit to
+          // the far end: the bore meets the far end's ring (the outer bottom) along its
+          // foot, yet connects to no outer wall there (paper 3: a transition face
+          // connects to the inner and the outer wall); its transition is the rim at the
+          // open end (families_compartments.h).
           on_pl[f] = false;
         }
         continue;

@@ -42,6 +42,10 @@ absl::StatusOr<LabeledPart> BuildSleeves(int variant, uint32_t seed);
 // families_contoured_rim.cc (non-planar parting lines: sloped, stepped, cylindrical and
 // saddle rims, cable dips, a domed bottom; plan and labels in families_contoured_rim.h)
 absl::StatusOr<LabeledPart> BuildContouredRim(int variant, uint32_t seed);
+// families_compartments.cc (trays divided by full-height partitions, a compartment open at
+// the bottom, a tube through a slotted collar, partitions mixed with low ribs; plan and
+// labels in families_compartments.h; on the block kit of families_outer.cc)
+absl::StatusOr<LabeledPart> BuildCompartments(int variant, uint32_t seed);
 
 // GEN-B (families_outer.cc: compiled when it exists, SHELLSEG_GEN_HAS_OUTER)
 absl::StatusOr<LabeledPart> BuildOuterSparse(int variant, uint32_t seed);

@@ -51,6 +51,7 @@ const std::vector<Family>& Families() {
 #ifdef SHELLSEG_GEN_HAS_OUTER  // vents builds on the block kit of families_outer.cc
       {"vents", &BuildVents},
       {"sleeves", &BuildSleeves},  // also on the block kit
+      {"compartments", &BuildCompartments},  // also on the block kit
 #endif
   };
   return *kFamilies;
