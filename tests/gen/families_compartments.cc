@@ -131,6 +131,16 @@ CompartmentsPlan PlanCompartments(int variant, uint32_t seed) {
         wx = max_wx;
       }
       wx = std::max(wx, 3.0);
+      auto perimeter = [&](double x, double y) {
+        return 4 * (x + y) - (r > shell_blocks::kMinRadius ? (8 - 2 * M_PI) * r : 0.0);
+      };
+      if (perimeter(wx, wy) < 1.3 * p.l_max && perimeter(wx, wy) > 0.7 * p.l_max) {
+        // The tray has no room for a large window: a small one (0.6 l_max) instead.
+        const double scale = std::max(0.0, 0.6 * p.l_max + (8 - 2 * M_PI) * r) /
+                             (4 * (wx + wy));
+        wx = std::max(2.5, wx * scale);
+        wy = std::max(2.5, wy * scale);
+      }
       c.half_x = wx + c.wall + d.height * tan_p;
       c.half_y = wy + c.wall + d.height * tan_p;
       const double x_room = hx - c.half_x - 2 * d.height * tan_p - corner_room;
@@ -162,7 +172,11 @@ CompartmentsPlan PlanCompartments(int variant, uint32_t seed) {
       p.has_tube = true;
       SlottedTube& tb = p.tube;
       tb.thickness = t;
-      tb.tube.draft_rad = d.plan.draft_rad;
+      // Drafted 1-2.5°, within ε (Params::draft_angle_deg): a tube widening going up
+      // over a plate at its foot is an undercut for the half that forms its outside,
+      // and drafted past ε its outside falls in Region II of 4.1.1, where the -Z line of
+      // C5 meets the plate below it (the part is then no longer one the paper reads).
+      tb.tube.draft_rad = std::min(d.plan.draft_rad, 2.5 * kDeg);
       tb.tube.half_x = rng.Uniform(8, 20);
       tb.tube.half_y = rng.Uniform(std::max(4.0, 2 * t + 1.5), std::min(10.0, tb.tube.half_x));
       // The bore keeps a corner fillet (radius above the thickness).

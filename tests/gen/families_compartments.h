@@ -17,10 +17,13 @@
 //    one face with the rim (CAD merges coplanar faces): TRANSITION, the rim running across
 //    the tray (4.2: the faces on the parting line's side of the shell). Foot fillets and
 //    fillets to the side walls are INNER_PROTRUSION (4.3 intro: protrusion > bottom >
-//    wall), rim fillets along its top TRANSITION (4.2.4). Partitions joined to one
-//    another (a cross) are one protrusion group, separate ones a group each (4.3.4).
+//    wall), rim fillets along its top TRANSITION (4.2.4). Protrusion groups go by
+//    adjacency (4.3.4 (1)): with its top in the rim nothing joins a partition's two
+//    sides, so each side, with the partition and rib sides it meets, rings one
+//    compartment and is a group of its own.
 //  - A partition lower than the rim is a rib (3: "the remaining faces"): INNER_PROTRUSION,
-//    foot fillets too; a rib crossing or running into a full partition joins its group.
+//    foot fillets too; a rib crossing or running into a full partition joins the group of
+//    the partition side it meets.
 //  - A compartment open at the bottom (a chimney: four drafted partitions of full height
 //    round a window cut through the floor, tied to the ±Y walls by partitions or free):
 //    a tube standing on the floor round a through opening, as the collar round a ball
@@ -44,7 +47,8 @@
 //    paper 3: a face that directly connects the inner and the outer faces); each is one
 //    face through tube wall and collar (one cut).
 //
-// Every wall is drafted (outer skin 1-4°, partitions 0.5-1.5° on each side, widening
+// Every wall is drafted (outer skin 1-4°, the slotted tube's 1-2.5° (within ε, see
+// PlanCompartments), partitions 0.5-1.5° on each side, widening
 // going down so the core releases along +Z), thickness 1.2-3 mm; partitions, ribs and the
 // chimney are clipped to the shell's mid-surface before they are fused, so their feet and
 // ends are buried in the floor and the walls and no face of theirs is coplanar with a

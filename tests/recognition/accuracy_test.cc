@@ -115,6 +115,31 @@ TEST(SleevesAccuracyTest, EveryKindOfPartOpenAtBothEndsIsRight) {
   }
 }
 
+// Trays and housings with several cavities (families_compartments.h), every kind on two
+// seeds: full-height partitions (protrusions whose tops are the rim, 4.3.1 (3) and
+// 4.3.4 (2)(a)), a chimney round a window through the floor (a through hole or a large
+// opening by its perimeter), a slotted tube on a foot collar (the collar top a ledge
+// outside the outer skin, core/separation.cc LedgesOutsideTheOuterSkin; the bore no
+// transition although the parting line runs down the slit to its foot, core/transition.cc
+// MeetsPartingLineOnlyAtItsFoot; the far end the bottom, core/outer_faces.cc), and
+// partitions mixed with low ribs.
+TEST(CompartmentsAccuracyTest, EveryKindOfCompartmentedPartIsRight) {
+  for (uint32_t seed : {7u, 1u}) {
+    for (int v = 0; v < 4; ++v) {
+      auto part = gen::Generate("compartments", v, seed);
+      ASSERT_TRUE(part.ok()) << part.status();
+      auto r = Recognize(part->part, Params{});
+      ASSERT_TRUE(r.ok()) << part->name << ": " << r.status();
+      const eval::PartScore score = eval::ScorePart(*part, *r, 0);
+      for (const std::string& m : score.mismatches) std::cerr << part->name << " " << m << "\n";
+      EXPECT_EQ(score.failed, 0) << part->name << " seed " << seed << ": " << score.failed
+                                 << " of " << score.faces << " faces wrong";
+      EXPECT_TRUE(score.transition_ok) << part->name << " seed " << seed;
+      EXPECT_TRUE(score.bottom_type_ok && score.wall_type_ok) << part->name << " seed " << seed;
+    }
+  }
+}
+
 // A rim stepped in height (contoured_rim variant 1): the riser joining the two rim
 // levels crosses the wall and is TRANSITION, whether it stands behind rim fillets (seed 7,
 // 4.2.4 rim face behind the fillets) or leans bare over the lower level and sees out
