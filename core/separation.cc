@@ -601,58 +601,54 @@ std::vector<int> RimRisersAcrossTheWall(const StageContext& ctx, const Separatio
 // 4.1.4 extension for a base standing out at the foot of the outer skin (a collar plate
 // round a tube open at both ends, families_sleeves.h / families_compartments.h): its top
 // faces up (and sees the sky unless the drafted wall overhangs it), so 4.1.1 makes it a
-// candidate inner face, and 4.1.2 (1)
-// turns it into a candidate wall only while it does not look at its own group. A slit
-// cut down through the tube and the plate joins it to the bore's group across the
-// slit's sides, and the whole group then passes 4.1.4 as inner. Such a face is a ledge
-// on the outside of the outer skin: the outer wall stands on it (every concave join, by
-// length, onto a face the split put on the outer side: the wall or its root fillet,
-// with a shell-sized outer face among them) and its free edges drop convexly onto the
-// outer skin again (most of its convex length onto outer faces: the plate's rim). A
-// floor meets the inner walls concavely, a rim the outer walls convexly only, a
-// ledge of a stepped wall the wall above it (inner); none of them is one.
+// candidate inner face, and 4.1.2 (1) turns it into a candidate wall only while it does
+// not look at its own group. A slit cut down through the tube and the plate joins it to
+// the bore's group across the slit's sides, and the whole group then passes 4.1.4 as
+// inner. Such a face is a ledge on the outside of the outer skin: the outer wall stands
+// on it (its concave joins are a quarter of its boundary at least, and 90 % of them, by
+// length, are onto shell-sized near-vertical faces the split put on the outer side, or
+// onto their root fillets) and its free edges drop convexly onto the outer skin again
+// (most of its convex length onto outer faces: the plate's rim). A floor meets the
+// inner walls concavely, a rim the outer walls convexly only, a ledge of a stepped wall
+// the wall above it (inner), the lower face of a stepped free edge a short riser (a
+// transition feature, 4.2); none of them is one.
 std::vector<int> LedgesOutsideTheOuterSkin(const StageContext& ctx, const std::vector<Side>& side) {
   const Model& m = ctx.model;
   const double part_height = m.box().Size().z;
   const double shell_sized = std::min(ctx.params.ridge_max_width_mm, 0.2 * part_height);
+  // An outer wall of the shell: outer, no fillet, near-vertical, shell-sized (a short
+  // riser of a stepped edge is a transition feature, 4.2, and stands on no ledge here).
+  auto outer_wall_like = [&](int g) {
+    return side[g] == Side::kOuter && !ctx.IsFillet(g) &&
+           ctx.Theta(g) > 90.0 - ctx.params.inclined_angle_deg &&
+           ctx.face(g).box.Size().z >= shell_sized;
+  };
   std::vector<int> out;
   for (int f = 0; f < m.FaceCount(); ++f) {
     if (side[f] != Side::kInner || ctx.IsFillet(f)) continue;
     if (ctx.Theta(f) > ctx.params.draft_angle_deg) continue;
-    double concave = 0, concave_outer = 0, convex = 0, convex_outer = 0;
+    double concave = 0, concave_on_walls = 0, convex = 0, convex_outer = 0;
     for (int e : m.face(f).edges) {
       const EdgeInfo& ei = m.edge(e);
       if (!IsTwoFaceEdge(ei)) continue;
       const int g = ei.Other(f);
-      const bool outer = side[g] == Side::kOuter;
       if (ei.convexity == EdgeConvexity::kConvex) {
         convex += ei.length;
-        if (outer) convex_outer += ei.length;
-      } else {
-        concave += ei.length;
-        if (outer) concave_outer += ei.length;
+        if (side[g] == Side::kOuter) convex_outer += ei.length;
+        continue;
       }
-    }
-    if (concave <= 0 || convex <= 0) continue;
-    if (concave_outer < 0.9 * concave || convex_outer < 0.5 * convex) continue;
-    bool stands_on_it = false;
-    for (int g : ctx.across_fillets[f]) {
-      stands_on_it = stands_on_it || (side[g] == Side::kOuter && !ctx.IsFillet(g) &&
-                                      ctx.Theta(g) > 90.0 - ctx.params.inclined_angle_deg &&
-                                      ctx.face(g).box.Size().z >= shell_sized &&
-                                      AnyEdgeBetween(m, f, g, EdgeConvexity::kConcave));
-    }
-    for (int g : ctx.face(f).adjacent) {
-      // Across a root fillet: the fillet is concave onto f, the wall beyond it.
-      if (!ctx.IsFillet(g) || side[g] != Side::kOuter) continue;
-      for (int w : ctx.fillets.Of(g).joins) {
-        stands_on_it = stands_on_it ||
-                       (w != f && side[w] == Side::kOuter && !ctx.IsFillet(w) &&
-                        ctx.Theta(w) > 90.0 - ctx.params.inclined_angle_deg &&
-                        ctx.face(w).box.Size().z >= shell_sized);
+      concave += ei.length;
+      // The wall itself, or its root fillet (or a corner blend of the wall) onto f.
+      bool wall = outer_wall_like(g);
+      if (!wall && ctx.IsFillet(g) && side[g] == Side::kOuter) {
+        for (int w : ctx.fillets.Of(g).joins) wall = wall || (w != f && outer_wall_like(w));
       }
+      if (wall) concave_on_walls += ei.length;
     }
-    if (stands_on_it) out.push_back(f);
+    // The wall stands along a good share of it (its whole inner edge, for a plate round
+    // a tube): a face that only touches a wall at one end is no ledge at its foot.
+    if (concave < 0.25 * (concave + convex) || convex <= 0) continue;
+    if (concave_on_walls >= 0.9 * concave && convex_outer >= 0.5 * convex) out.push_back(f);
   }
   return out;
 }

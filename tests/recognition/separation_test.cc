@@ -123,6 +123,35 @@ TEST(SeparationOnUOutline, NotchWallsDraftedWithinEpsilonAreOuter) {
   EXPECT_EQ(parts, 3) << "fewer U outlines drafted within ε than expected in 60 seeds";
 }
 
+// A rectangular tube open at both ends on a foot collar plate, slit down one end wall
+// through tube and plate (compartments variant 2, the corpus' Shapr3D connector housing).
+// The slit's sides join the collar top to the bore's candidate inner group, which passes
+// 4.1.4; the collar top is a ledge outside the outer skin (the tube's outside stands on
+// it, its free edges drop onto the plate's rim) and goes to the outer side
+// (core/separation.cc LedgesOutsideTheOuterSkin). The parting line then runs round the
+// rim, down the slit and round the bore's foot: one closed loop whose edges all join the
+// two sides; the bore walls are on it only at their foot and are no transition faces
+// (core/transition.cc MeetsPartingLineOnlyAtItsFoot), the slit's sides are.
+TEST(SeparationOnSlottedTube, CollarTopIsALedgeOutsideTheOuterSkin) {
+  for (uint32_t seed : {1u, 3u, 7u}) {
+    auto staged = stage_test::RunGenerated("compartments", 2, seed);
+    ASSERT_TRUE(staged.ok()) << staged.status();
+    const StagedPart& s = **staged;
+    ExpectSidesMatchLabels(s);
+    const std::vector<int> collar_top = stage_test::FacesWithOriginPrefix(s.labeled, "collar top");
+    ASSERT_EQ(collar_top.size(), 1u) << s.labeled.name;
+    EXPECT_EQ(s.sep.side[collar_top[0]], Side::kOuter) << s.Describe(collar_top[0]);
+    EXPECT_TRUE(s.sep.parting_line_closed) << s.labeled.name;
+    ExpectPartingLineJoinsInnerAndOuter(s);
+    const std::vector<int> bore = stage_test::FacesWithOriginPrefix(s.labeled, "bore wall");
+    ASSERT_GE(bore.size(), 4u);
+    for (int f : bore) EXPECT_FALSE(s.transition.is_transition[f]) << s.Describe(f);
+    const std::vector<int> slit = stage_test::FacesWithOriginPrefix(s.labeled, "slit side");
+    ASSERT_EQ(slit.size(), 2u);
+    for (int f : slit) EXPECT_TRUE(s.transition.is_transition[f]) << s.Describe(f);
+  }
+}
+
 // The hand-built box shell: every face's side known from where it lies; the parting
 // line is the rim's outer edge loop, 4 edges, closed.
 TEST(SeparationOnBoxShell, SidesAndPartingLine) {
