@@ -969,7 +969,9 @@ OuterResult RecognizeOuterFaces(const StageContext& ctx, const SeparationResult&
       if (f < 0 || !s.Outer(f)) continue;
       pl_length[f] += ei.length;
       const int g = ei.Other(f);
-      if (g >= 0 && g < n && transition.is_transition[g]) pl_length_onto_transition[f] += ei.length;
+      if (g >= 0 && g < n && transition.is_transition[g]) {
+        pl_length_onto_transition[f] += ei.length;
+      }
     }
   }
   // A face that faces down (the bottom) and meets the parting line over a small share

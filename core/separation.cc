@@ -612,7 +612,10 @@ std::vector<int> RimRisersAcrossTheWall(const StageContext& ctx, const Separatio
 // inner walls concavely, a rim the outer walls convexly only, a ledge of a stepped wall
 // the wall above it (inner), the lower face of a stepped free edge a short riser (a
 // transition feature, 4.2); none of them is one.
-std::vector<int> LedgesOutsideTheOuterSkin(const StageContext& ctx, const std::vector<Side>& side) {
+namespace {
+
+std::vector<int> LedgesOutsideTheOuterSkin(const StageContext& ctx,
+                                           const std::vector<Side>& side) {
   const Model& m = ctx.model;
   const double part_height = m.box().Size().z;
   const double shell_sized = std::min(ctx.params.ridge_max_width_mm, 0.2 * part_height);
@@ -652,6 +655,8 @@ std::vector<int> LedgesOutsideTheOuterSkin(const StageContext& ctx, const std::v
   }
   return out;
 }
+
+}  // namespace
 
 SeparationResult SeparateInnerOuter(const StageContext& ctx) {
   const Model& m = ctx.model;

@@ -308,7 +308,8 @@ absl::StatusOr<LabeledShape> WallSolid(const CompartmentsPlan& p, const Compartm
 absl::StatusOr<LabeledShape> FuseWalls(const CompartmentsPlan& p, LabeledShape part) {
   if (p.walls.empty()) return part;
   absl::StatusOr<LabeledShape> mid =
-      MidSolid(p.dims, Role(FaceType::kInnerProtrusion, "partition end at the mid-surface (buried)"));
+      MidSolid(p.dims,
+               Role(FaceType::kInnerProtrusion, "partition end at the mid-surface (buried)"));
   if (!mid.ok()) return mid.status();
   // One boolean per wall: crossing walls may not share a compound.
   for (size_t i = 0; i < p.walls.size(); ++i) {
