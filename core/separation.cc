@@ -598,6 +598,66 @@ std::vector<int> RimRisersAcrossTheWall(const StageContext& ctx, const Separatio
 
 }  // namespace
 
+// 4.1.4 extension for a base standing out at the foot of the outer skin (a collar plate
+// round a tube open at both ends, families_sleeves.h / families_compartments.h): its top
+// faces up (and sees the sky unless the drafted wall overhangs it), so 4.1.1 makes it a
+// candidate inner face, and 4.1.2 (1) turns it into a candidate wall only while it does
+// not look at its own group. A slit cut down through the tube and the plate joins it to
+// the bore's group across the slit's sides, and the whole group then passes 4.1.4 as
+// inner. Such a face is a ledge on the outside of the outer skin: the outer wall stands
+// on it (its concave joins are a quarter of its boundary at least, and 90 % of them, by
+// length, are onto shell-sized near-vertical faces the split put on the outer side, or
+// onto their root fillets) and its free edges drop convexly onto the outer skin again
+// (most of its convex length onto outer faces: the plate's rim). A floor meets the
+// inner walls concavely, a rim the outer walls convexly only, a ledge of a stepped wall
+// the wall above it (inner), the lower face of a stepped free edge a short riser (a
+// transition feature, 4.2); none of them is one.
+namespace {
+
+std::vector<int> LedgesOutsideTheOuterSkin(const StageContext& ctx,
+                                           const std::vector<Side>& side) {
+  const Model& m = ctx.model;
+  const double part_height = m.box().Size().z;
+  const double shell_sized = std::min(ctx.params.ridge_max_width_mm, 0.2 * part_height);
+  // An outer wall of the shell: outer, no fillet, near-vertical, shell-sized (a short
+  // riser of a stepped edge is a transition feature, 4.2, and stands on no ledge here).
+  auto outer_wall_like = [&](int g) {
+    return side[g] == Side::kOuter && !ctx.IsFillet(g) &&
+           ctx.Theta(g) > 90.0 - ctx.params.inclined_angle_deg &&
+           ctx.face(g).box.Size().z >= shell_sized;
+  };
+  std::vector<int> out;
+  for (int f = 0; f < m.FaceCount(); ++f) {
+    if (side[f] != Side::kInner || ctx.IsFillet(f)) continue;
+    if (ctx.Theta(f) > ctx.params.draft_angle_deg) continue;
+    double concave = 0, concave_on_walls = 0, convex = 0, convex_outer = 0;
+    for (int e : m.face(f).edges) {
+      const EdgeInfo& ei = m.edge(e);
+      if (!IsTwoFaceEdge(ei)) continue;
+      const int g = ei.Other(f);
+      if (ei.convexity == EdgeConvexity::kConvex) {
+        convex += ei.length;
+        if (side[g] == Side::kOuter) convex_outer += ei.length;
+        continue;
+      }
+      concave += ei.length;
+      // The wall itself, or its root fillet (or a corner blend of the wall) onto f.
+      bool wall = outer_wall_like(g);
+      if (!wall && ctx.IsFillet(g) && side[g] == Side::kOuter) {
+        for (int w : ctx.fillets.Of(g).joins) wall = wall || (w != f && outer_wall_like(w));
+      }
+      if (wall) concave_on_walls += ei.length;
+    }
+    // The wall stands along a good share of it (its whole inner edge, for a plate round
+    // a tube): a face that only touches a wall at one end is no ledge at its foot.
+    if (concave < 0.25 * (concave + convex) || convex <= 0) continue;
+    if (concave_on_walls >= 0.9 * concave && convex_outer >= 0.5 * convex) out.push_back(f);
+  }
+  return out;
+}
+
+}  // namespace
+
 SeparationResult SeparateInnerOuter(const StageContext& ctx) {
   const Model& m = ctx.model;
   SeparationResult r;
@@ -608,6 +668,7 @@ SeparationResult SeparateInnerOuter(const StageContext& ctx) {
   for (bool relaxed : {false, true}) {
     const std::vector<bool> te = CandidateTransitionEdges(ctx, r.candidate, r.marked, relaxed);
     r.side = SplitInnerOuter(ctx, te, r.candidate, &groups);
+    for (int f : LedgesOutsideTheOuterSkin(ctx, r.side)) r.side[f] = Side::kOuter;
     r.transition_edges = InnerOuterEdges(m, r.side);
     // 4.1.5 (a): no loop at all means ambiguous transition edges; retry step 3
     // with condition (1').
