@@ -92,12 +92,15 @@ void RecognizeWalls(InnerState& s) {
   }
   // (3a) a wall has the outer shell right behind it: the ray along -n_f must meet an
   // outer face first. Near the rim the shell's outside may be a transition face: the
-  // inner face of an open step's tongue has the tongue's riser behind it (Fig. 2c).
+  // inner face of an open step's tongue has the tongue's riser behind it (Fig. 2c). A
+  // large opening's lining is not the shell's outside: the face in front of it is the
+  // outside of a chimney standing round the opening, a protrusion.
   std::map<int, std::vector<std::pair<double, int>>> by_outer;
   for (int f : rw) {
     double d = 0;
     const int fo = ctx.rays.ClosestFace(f, RayDir::kAntiNormal, &d);
-    if (s.Outer(fo) || (fo >= 0 && fo != f && s.Is(fo, FaceType::kTransition))) {
+    if (s.Outer(fo) ||
+        (fo >= 0 && fo != f && s.Is(fo, FaceType::kTransition) && !s.opening[fo])) {
       by_outer[fo].push_back({d, f});
     }
   }

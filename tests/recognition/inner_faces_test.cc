@@ -93,7 +93,11 @@ INSTANTIATE_TEST_SUITE_P(
                       InnerCase{{"contoured_rim", 0, 8}, FaceType::kInnerWall},
                       // Corner bosses rising to the rim, merged into both walls: solid
                       // cores, protrusions, not walls (4.3.1 (3b), 4.3.4 (2)).
-                      InnerCase{{"wall_features", 2, 4}, FaceType::kInnerProtrusion}),
+                      InnerCase{{"wall_features", 2, 4}, FaceType::kInnerProtrusion},
+                      // A free-standing chimney round a large window cut through the
+                      // floor: its outside has the window's lining behind it, which is
+                      // no shell outside (4.3.1 (3a)); a protrusion.
+                      InnerCase{{"compartments", 1, 8}, FaceType::kInnerProtrusion}),
     [](const ::testing::TestParamInfo<InnerCase>& info) { return SpecName(info.param.part); });
 
 // rim_details variant 1: one notch cut down to the floor. The floor then runs out
