@@ -15,15 +15,12 @@
 
 #include "core/model.h"
 #include "gtest/gtest.h"
+#include "tests/core/model_fixture.h"
 
 namespace shellseg {
 namespace {
 
-std::unique_ptr<Model> BuildOrDie(const TopoDS_Shape& shape) {
-  auto model = Model::Build(shape, Params{});
-  EXPECT_TRUE(model.ok()) << model.status();
-  return model.ok() ? std::move(*model) : nullptr;
-}
+using model_test::BuildOrDie;
 
 // A 40 x 30 x 10 block with a 10 x 10 x 4 pocket sunk into its top: the cut makes
 // REVERSED faces (the pocket's walls and floor) and an inner wire on the top face.

@@ -35,16 +35,13 @@
 
 #include "core/step_loader.h"
 #include "gtest/gtest.h"
+#include "tests/core/model_fixture.h"
 #include "tests/core/corpus.h"
 
 namespace shellseg {
 namespace {
 
-std::unique_ptr<Model> BuildOrDie(const TopoDS_Shape& shape) {
-  auto model = Model::Build(shape, Params{});
-  EXPECT_TRUE(model.ok()) << model.status();
-  return model.ok() ? std::move(*model) : nullptr;
-}
+using model_test::BuildOrDie;
 
 int CountConvexity(const Model& m, EdgeConvexity c) {
   int n = 0;

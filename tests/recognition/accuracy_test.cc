@@ -92,17 +92,12 @@ TEST_P(FamilyAccuracyTest, MeetsFloorAndInvariants) {
   EXPECT_GE(accuracy, floor) << family << ": " << failed << " of " << faces << " faces wrong";
 }
 
-// Parts open at both ends (families_sleeves.h), every kind of the family on two seeds:
-// a keyed tube with bosses, a tube on a collar at its foot, one with a collar at
-// mid-height, a bezel. The paper assumes a bottom (4.1); with none the cavity is the
-// bore: its walls are INNER_WALL (not a large opening's TRANSITION lining, 4.1.5 (c)),
-// a foot collar's faces the outer skin and its underside the bottom (not a protrusion,
-// 4.4.5.2), and under a mid-height collar the tube's outside stays OUTER_WALL (the far
-// end ring is the main bottom, 4.4.3.4).
-TEST(SleevesAccuracyTest, EveryKindOfPartOpenAtBothEndsIsRight) {
+// Every variant of `family` on seeds 7 and 1: no face wrong, the transition type right and,
+// with `types_too`, the outer bottom and wall types too.
+void ExpectEveryVariantRight(const std::string& family, bool types_too) {
   for (uint32_t seed : {7u, 1u}) {
     for (int v = 0; v < 4; ++v) {
-      auto part = gen::Generate("sleeves", v, seed);
+      auto part = gen::Generate(family, v, seed);
       ASSERT_TRUE(part.ok()) << part.status();
       auto r = Recognize(part->part, Params{});
       ASSERT_TRUE(r.ok()) << part->name << ": " << r.status();
@@ -111,8 +106,22 @@ TEST(SleevesAccuracyTest, EveryKindOfPartOpenAtBothEndsIsRight) {
       EXPECT_EQ(score.failed, 0) << part->name << " seed " << seed << ": " << score.failed
                                  << " of " << score.faces << " faces wrong";
       EXPECT_TRUE(score.transition_ok) << part->name << " seed " << seed;
+      if (types_too) {
+        EXPECT_TRUE(score.bottom_type_ok && score.wall_type_ok) << part->name << " seed " << seed;
+      }
     }
   }
+}
+
+// Parts open at both ends (families_sleeves.h), every kind of the family on two seeds:
+// a keyed tube with bosses, a tube on a collar at its foot, one with a collar at
+// mid-height, a bezel. The paper assumes a bottom (4.1); with none the cavity is the
+// bore: its walls are INNER_WALL (not a large opening's TRANSITION lining, 4.1.5 (c)),
+// a foot collar's faces the outer skin and its underside the bottom (not a protrusion,
+// 4.4.5.2), and under a mid-height collar the tube's outside stays OUTER_WALL (the far
+// end ring is the main bottom, 4.4.3.4).
+TEST(SleevesAccuracyTest, EveryKindOfPartOpenAtBothEndsIsRight) {
+  ExpectEveryVariantRight("sleeves", /*types_too=*/false);
 }
 
 // Trays and housings with several cavities (families_compartments.h), every kind on two
@@ -124,20 +133,7 @@ TEST(SleevesAccuracyTest, EveryKindOfPartOpenAtBothEndsIsRight) {
 // MeetsPartingLineOnlyAtItsFoot; the far end the bottom, core/outer_faces.cc), and
 // partitions mixed with low ribs.
 TEST(CompartmentsAccuracyTest, EveryKindOfCompartmentedPartIsRight) {
-  for (uint32_t seed : {7u, 1u}) {
-    for (int v = 0; v < 4; ++v) {
-      auto part = gen::Generate("compartments", v, seed);
-      ASSERT_TRUE(part.ok()) << part.status();
-      auto r = Recognize(part->part, Params{});
-      ASSERT_TRUE(r.ok()) << part->name << ": " << r.status();
-      const eval::PartScore score = eval::ScorePart(*part, *r, 0);
-      for (const std::string& m : score.mismatches) std::cerr << part->name << " " << m << "\n";
-      EXPECT_EQ(score.failed, 0) << part->name << " seed " << seed << ": " << score.failed
-                                 << " of " << score.faces << " faces wrong";
-      EXPECT_TRUE(score.transition_ok) << part->name << " seed " << seed;
-      EXPECT_TRUE(score.bottom_type_ok && score.wall_type_ok) << part->name << " seed " << seed;
-    }
-  }
+  ExpectEveryVariantRight("compartments", /*types_too=*/true);
 }
 
 // A rim stepped in height (contoured_rim variant 1): the riser joining the two rim
