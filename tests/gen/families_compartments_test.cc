@@ -21,6 +21,9 @@ namespace shellseg::gen {
 namespace {
 
 using testing::FaceMapOf;
+using testing::ExpectFeature;
+using testing::FacesWithPrefix;
+using testing::StartsWith;
 using testing::GeometryOf;
 using testing::IsExactly;
 using T = FaceType;
@@ -28,27 +31,6 @@ using T = FaceType;
 constexpr uint32_t kSeeds[] = {7, 1};
 constexpr int kVariants = 4;
 constexpr uint32_t kPlanSeeds = 40;
-
-bool StartsWith(const std::string& s, const std::string& prefix) {
-  return s.rfind(prefix, 0) == 0;
-}
-
-std::vector<int> FacesWithPrefix(const LabeledPart& part, const std::string& prefix) {
-  std::vector<int> out;
-  for (size_t i = 0; i < part.faces.size(); ++i) {
-    if (!part.faces[i].fillet && StartsWith(part.faces[i].origin, prefix)) {
-      out.push_back(static_cast<int>(i));
-    }
-  }
-  return out;
-}
-
-// The faces a feature's origin names, all of one exact type (and at least `min` of them).
-void ExpectFeature(const LabeledPart& part, const std::string& prefix, T type, size_t min) {
-  const std::vector<int> faces = FacesWithPrefix(part, prefix);
-  EXPECT_GE(faces.size(), min) << prefix;
-  for (int f : faces) EXPECT_TRUE(IsExactly(part.faces[f], type)) << "face " << f << " " << prefix;
-}
 
 // Protrusion groups are the edge-connected sets of protrusion faces (4.3.4 (1)). A
 // full-height partition's top is the rim's (TRANSITION), so nothing joins its two sides

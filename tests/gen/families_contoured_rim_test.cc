@@ -22,6 +22,7 @@ namespace shellseg::gen {
 namespace {
 
 using testing::FaceMapOf;
+using testing::StartsWith;
 using testing::GeometryOf;
 using testing::IsExactly;
 using T = FaceType;
@@ -30,9 +31,6 @@ constexpr uint32_t kSeeds[] = {7, 1};
 constexpr int kVariants = 4;
 constexpr uint32_t kPlanSeeds = 40;
 
-bool StartsWith(const std::string& s, const std::string& prefix) {
-  return s.rfind(prefix, 0) == 0;
-}
 // A face the rim tool or the cable dip left on the part (not a fillet).
 bool IsRimFace(const FaceLabel& l) {
   return !l.fillet && StartsWith(l.origin, std::string(kRimOrigin) + " ") &&
@@ -170,7 +168,7 @@ TEST(ContouredRimTest, PartsAreValidAndTheirRimIsThePlannedPartingSurface) {
           }
         }
         EXPECT_GE(z1 - z0, 0.5 * (hi - lo)) << "the rim is not contoured";
-        if (plan.cut == RimCut::kSloped) EXPECT_GE(tilted, 1);
+        if (plan.cut == RimCut::kSloped) { EXPECT_GE(tilted, 1); }
         EXPECT_EQ(risers, 0);
       }
       EXPECT_EQ(dips > 0, plan.dip.has_value());

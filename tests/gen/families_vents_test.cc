@@ -22,6 +22,8 @@ namespace shellseg::gen {
 namespace {
 
 using testing::FaceMapOf;
+using testing::ExpectFeature;
+using testing::FacesWithPrefix;
 using testing::GeometryOf;
 using testing::IsExactly;
 using T = FaceType;
@@ -29,16 +31,6 @@ using T = FaceType;
 constexpr uint32_t kSeeds[] = {7, 1};
 constexpr int kVariants = 4;
 constexpr uint32_t kPlanSeeds = 40;
-
-std::vector<int> FacesWithPrefix(const LabeledPart& part, const std::string& prefix) {
-  std::vector<int> out;
-  for (size_t i = 0; i < part.faces.size(); ++i) {
-    if (!part.faces[i].fillet && part.faces[i].origin.rfind(prefix, 0) == 0) {
-      out.push_back(static_cast<int>(i));
-    }
-  }
-  return out;
-}
 
 int Count(const std::vector<BottomRecess>& v, BottomRecess::Kind k) {
   return static_cast<int>(
@@ -63,10 +55,10 @@ TEST(VentsTest, PlansGiveEveryVariantItsFeaturesWithinTheLimits) {
       for (const VentSlot& s : plan.slots) {
         EXPECT_LT(s.Perimeter(), 0.75 * l_max);
         EXPECT_GT(s.length, s.width);
-        if (v == 0) EXPECT_EQ(s.shape, SlotShape::kObround);
-        if (v == 1) EXPECT_EQ(s.shape, SlotShape::kRectangular);
-        if (v == 0) EXPECT_EQ(s.surface, VentSurface::kBottom);
-        if (v == 1) EXPECT_NE(s.surface, VentSurface::kBottom);
+        if (v == 0) { EXPECT_EQ(s.shape, SlotShape::kObround); }
+        if (v == 1) { EXPECT_EQ(s.shape, SlotShape::kRectangular); }
+        if (v == 0) { EXPECT_EQ(s.surface, VentSurface::kBottom); }
+        if (v == 1) { EXPECT_NE(s.surface, VentSurface::kBottom); }
         if (v == 2) {
           EXPECT_EQ(s.shape, s.surface == VentSurface::kBottom ? SlotShape::kRectangular
                                                                : SlotShape::kObround);
@@ -80,7 +72,7 @@ TEST(VentsTest, PlansGiveEveryVariantItsFeaturesWithinTheLimits) {
       if (plan.WallSlots() >= 2) ++seen[k + "wall slots"];
       // Louvers: only on variants 1 and 3, the hood's root above the slot's top, its top
       // below the rim.
-      if (v == 0 || v == 2) EXPECT_TRUE(plan.louvers.empty());
+      if (v == 0 || v == 2) { EXPECT_TRUE(plan.louvers.empty()); }
       for (const Louver& l : plan.louvers) {
         EXPECT_EQ(l.slot.shape, SlotShape::kRectangular);
         EXPECT_NE(l.slot.surface, VentSurface::kBottom);
@@ -102,7 +94,7 @@ TEST(VentsTest, PlansGiveEveryVariantItsFeaturesWithinTheLimits) {
           EXPECT_EQ(h.head, ScrewHole::Head::kCounterbored);
           EXPECT_TRUE(h.boss);
         }
-        if (h.head == ScrewHole::Head::kCounterbored) EXPECT_GT(h.head_radius, h.radius + 0.9);
+        if (h.head == ScrewHole::Head::kCounterbored) { EXPECT_GT(h.head_radius, h.radius + 0.9); }
         if (!h.boss) {
           EXPECT_LT(h.head_depth, 0.65 * t);
         } else {
@@ -128,8 +120,8 @@ TEST(VentsTest, PlansGiveEveryVariantItsFeaturesWithinTheLimits) {
       EXPECT_TRUE(pockets == 0 || pockets == 4);
       EXPECT_TRUE(feet == 0 || feet == 4);
       EXPECT_FALSE(pockets > 0 && feet > 0) << "rubber feet in pockets or moulded feet";
-      if (v == 0 || v == 2) EXPECT_EQ(pockets, 0);
-      if (v == 1 || v == 2) EXPECT_EQ(feet, 0);
+      if (v == 0 || v == 2) { EXPECT_EQ(pockets, 0); }
+      if (v == 1 || v == 2) { EXPECT_EQ(feet, 0); }
       if (pockets > 0) ++seen[k + "pockets"];
       if (feet > 0) ++seen[k + "feet"];
       if (Count(plan.recesses, BottomRecess::Kind::kLogo) > 0) ++seen[k + "logo"];
@@ -155,13 +147,6 @@ TEST(VentsTest, PlansGiveEveryVariantItsFeaturesWithinTheLimits) {
   EXPECT_GT(seen["3:ramp"], 0);
   EXPECT_GT(seen["3:bars"], 0);
   EXPECT_GT(seen["3:pad"], 0);
-}
-
-// The faces a feature's origin names, all of one exact type (and at least `min` of them).
-void ExpectFeature(const LabeledPart& part, const std::string& prefix, T type, size_t min) {
-  const std::vector<int> faces = FacesWithPrefix(part, prefix);
-  EXPECT_GE(faces.size(), min) << prefix;
-  for (int f : faces) EXPECT_TRUE(IsExactly(part.faces[f], type)) << "face " << f << " " << prefix;
 }
 
 TEST(VentsTest, PartsAreValidLabeledSolidsWithEveryPlannedFeature) {

@@ -60,6 +60,30 @@ inline bool Accepts(const FaceLabel& l, FaceType t) {
 inline bool IsExactly(const FaceLabel& l, FaceType t) {
   return l.accepted.size() == 1 && l.accepted[0] == t;
 }
+// Whether `s` starts with `prefix`.
+inline bool StartsWith(const std::string& s, const std::string& prefix) {
+  return s.rfind(prefix, 0) == 0;
+}
+
+// The non-fillet faces whose origin starts with `prefix` (a feature's faces).
+inline std::vector<int> FacesWithPrefix(const LabeledPart& part, const std::string& prefix) {
+  std::vector<int> out;
+  for (size_t i = 0; i < part.faces.size(); ++i) {
+    if (!part.faces[i].fillet && StartsWith(part.faces[i].origin, prefix)) {
+      out.push_back(static_cast<int>(i));
+    }
+  }
+  return out;
+}
+
+// The faces a feature's origin names, all of one exact type (and at least `min` of them).
+inline void ExpectFeature(const LabeledPart& part, const std::string& prefix, FaceType type,
+                          size_t min) {
+  const std::vector<int> faces = FacesWithPrefix(part, prefix);
+  EXPECT_GE(faces.size(), min) << prefix;
+  for (int f : faces) EXPECT_TRUE(IsExactly(part.faces[f], type)) << "face " << f << " " << prefix;
+}
+
 inline int CountExactly(const LabeledPart& p, FaceType t, bool fillet_only = false) {
   int n = 0;
   for (const FaceLabel& l : p.faces) n += IsExactly(l, t) && (!fillet_only || l.fillet);
