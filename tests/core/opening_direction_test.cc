@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <string>
+#include <vector>
 #include <utility>
 
 #include <BRepAlgoAPI_Common.hxx>
@@ -229,16 +230,18 @@ TEST(ChooseOpeningDirectionTest, TiltedCupAndBowlFoundOffTheAxes) {
   }
 }
 
+// The turns the tube tests ask: none, and two off every model axis.
+std::vector<std::pair<const char*, gp_Trsf>> TubeTurns() {
+  return {{"upright", gp_Trsf()},
+          {"30 deg", Rotation(gp_Dir(1, 2, 3), 30)},
+          {"40 deg", Rotation(gp_Dir(-2, 1, 0.5), 40)}};
+}
+
 // A tube open at both ends turned off the model axes: its end rings are too small for
 // the plane candidates and the keys lean its principal axis, so the bore's axis comes
 // from the tube's own cones, where the bore and the outside share one axis.
 TEST(ChooseOpeningDirectionTest, TurnedRoundTubeOpensAlongItsConesAxis) {
-  const std::pair<const char*, gp_Trsf> turns[] = {
-      {"upright", gp_Trsf()},
-      {"30 deg", Rotation(gp_Dir(1, 2, 3), 30)},
-      {"40 deg", Rotation(gp_Dir(-2, 1, 0.5), 40)},
-  };
-  for (const auto& [name, turn] : turns) {
+  for (const auto& [name, turn] : TubeTurns()) {
     SCOPED_TRACE(name);
     const Chosen r = Choose(KeyedRoundTube().Moved(TopLoc_Location(turn)));
     ASSERT_NE(r.model, nullptr);
@@ -263,12 +266,7 @@ TEST(ChooseOpeningDirectionTest, TurnedRoundTubeOpensAlongItsConesAxis) {
 // A rectangular bore turned off the axes: no cone, and its end rings are not among the
 // largest planes (the walls are); the direction square to its walls' normals is the bore.
 TEST(ChooseOpeningDirectionTest, TurnedRectangularTubeOpensAlongItsWalls) {
-  const std::pair<const char*, gp_Trsf> turns[] = {
-      {"upright", gp_Trsf()},
-      {"30 deg", Rotation(gp_Dir(1, 2, 3), 30)},
-      {"40 deg", Rotation(gp_Dir(-2, 1, 0.5), 40)},
-  };
-  for (const auto& [name, turn] : turns) {
+  for (const auto& [name, turn] : TubeTurns()) {
     SCOPED_TRACE(name);
     const Chosen r = Choose(KeyedRectangularTube().Moved(TopLoc_Location(turn)));
     ASSERT_NE(r.model, nullptr);
