@@ -77,14 +77,20 @@ void RecognizeWalls(InnerState& s) {
     }
   }
   std::set<int> rw(g_rw.begin(), g_rw.end());
-  // (2) grow across convex edges to faces steeper than θ_t.
+  // (2) grow across convex edges to faces steeper than θ_t, and onto the other pieces
+  // of a wall's own surface (a CAD system that splits large faces cuts a wall across
+  // its height; the flat edge between the pieces is no convex edge, paper 4.3: "a smooth
+  // face is often partitioned into many pieces").
   std::vector<int> stack = g_rw;
   while (!stack.empty()) {
     const int f = stack.back();
     stack.pop_back();
+    const std::vector<int>& same = ctx.same_surface[f];
     for (int a : ctx.face(f).adjacent) {
       if (rw.count(a) || !s.Undetermined(a)) continue;
-      if (ConnectedConvexly(ctx, f, a) && ctx.Theta(a) > ctx.params.inclined_angle_deg) {
+      const bool piece = std::binary_search(same.begin(), same.end(), a);
+      if ((piece || ConnectedConvexly(ctx, f, a)) &&
+          ctx.Theta(a) > ctx.params.inclined_angle_deg) {
         rw.insert(a);
         stack.push_back(a);
       }

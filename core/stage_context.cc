@@ -212,4 +212,19 @@ bool ConnectedConcavely(const StageContext& ctx, int a, int b) {
   return ConnectedWith(ctx, a, b, EdgeConvexity::kConcave);
 }
 
+std::vector<int> AdjacentPiecesOfSurface(const StageContext& ctx, int f) {
+  std::vector<int> pieces{f};
+  const std::vector<int>& same = ctx.same_surface[f];
+  for (size_t i = 0; i < pieces.size(); ++i) {
+    for (int g : ctx.face(pieces[i]).adjacent) {
+      if (std::binary_search(same.begin(), same.end(), g) &&
+          std::find(pieces.begin(), pieces.end(), g) == pieces.end()) {
+        pieces.push_back(g);
+      }
+    }
+  }
+  std::sort(pieces.begin(), pieces.end());
+  return pieces;
+}
+
 }  // namespace shellseg

@@ -73,6 +73,10 @@ bool ConnectedConcavely(const StageContext& ctx, int a, int b);
 // face is often partitioned into many pieces"). Other surface kinds: none. Sorted.
 std::vector<std::vector<int>> SameSurfaceFaces(const Model& model);
 
+// Face f and the pieces of its surface (same_surface) reachable from it through
+// adjacent pieces: one wall that the CAD system wrote as several faces. Sorted.
+std::vector<int> AdjacentPiecesOfSurface(const StageContext& ctx, int f);
+
 }  // namespace shellseg
 
 #endif  // SHELLSEG_CORE_STAGE_CONTEXT_H_

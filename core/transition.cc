@@ -799,12 +799,18 @@ std::vector<bool> LargeOpeningFaces(const StageContext& ctx, const SeparationRes
                           std::abs(normal.z) * size.z;
     std::set<int> runs_to_rim;
     for (int f : lining) {
-      const double lining_deepest = DepthRangeOf(ctx, f, depth, true).hi;
+      // A CAD system may split the bore's wall into pieces along its length (Creo and
+      // others split large faces): the wall is the chain of adjacent pieces of its surface.
+      const std::vector<int> wall = AdjacentPiecesOfSurface(ctx, f);
+      double lining_deepest = -std::numeric_limits<double>::infinity();
+      for (int p : wall) lining_deepest = std::max(lining_deepest, DepthRangeOf(ctx, p, depth, true).hi);
       if (lining_deepest <= std::max(1.5 * t + tol, 0.5 * extent)) continue;
       double rim_depth = -std::numeric_limits<double>::infinity();
-      if (on_parting_line.count(f)) pl_edge_depth(f, &rim_depth);
-      for (int g : ctx.face(f).adjacent) {
-        if (IsInner(sep, g) && on_parting_line.count(g)) pl_edge_depth(g, &rim_depth);
+      for (int p : wall) {
+        if (on_parting_line.count(p)) pl_edge_depth(p, &rim_depth);
+        for (int g : ctx.face(p).adjacent) {
+          if (IsInner(sep, g) && on_parting_line.count(g)) pl_edge_depth(g, &rim_depth);
+        }
       }
       // The shell's own wall: its outer skin right behind it. A tube standing inside a
       // shell round an opening (a ball cage up to the rim) has its own outer side there.

@@ -28,7 +28,8 @@ constexpr uint32_t kSeed = 7;
 
 // Families chosen for what each dialect changes: holes and bosses (closed cylinders),
 // walls split by outer ribs (one surface in several faces, B-spline planes), revolved
-// and conical walls with boss fillets (split tori and cones).
+// and conical walls with boss fillets (split tori and cones), a part open at both ends
+// (its bore walls split into pieces).
 std::vector<DialectCase> Cases() {
   using gen::Dialect;
   return {
@@ -41,6 +42,9 @@ std::vector<DialectCase> Cases() {
       {Dialect::kSplitLarge, "through_holes", 0.99},
       {Dialect::kSplitLarge, "outer_ribs", 0.99},
       {Dialect::kSplitLarge, "curved", 0.99},
+      // A bore split across its height: the pieces below the rim are still the bore's
+      // walls (4.3.1 (2)), and the loop round the far end is no opening (4.1.5).
+      {Dialect::kSplitLarge, "sleeves", 0.99},
   };
 }
 
