@@ -46,6 +46,10 @@ absl::StatusOr<LabeledPart> BuildContouredRim(int variant, uint32_t seed);
 // the bottom, a tube through a slotted collar, partitions mixed with low ribs; plan and
 // labels in families_compartments.h; on the block kit of families_outer.cc)
 absl::StatusOr<LabeledPart> BuildCompartments(int variant, uint32_t seed);
+// families_housing_details.cc (mounting ears raised or flush with the base, hinge knuckles,
+// a cable gland boss, PCB card-guide rails, blends above r_max; plan and labels in
+// families_housing_details.h; on the block kit of families_outer.cc)
+absl::StatusOr<LabeledPart> BuildHousingDetails(int variant, uint32_t seed);
 
 // GEN-B (families_outer.cc: compiled when it exists, SHELLSEG_GEN_HAS_OUTER)
 absl::StatusOr<LabeledPart> BuildOuterSparse(int variant, uint32_t seed);

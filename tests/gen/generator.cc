@@ -52,6 +52,7 @@ const std::vector<Family>& Families() {
       {"vents", &BuildVents},
       {"sleeves", &BuildSleeves},  // also on the block kit
       {"compartments", &BuildCompartments},  // also on the block kit
+      {"housing_details", &BuildHousingDetails},  // also on the block kit
 #endif
   };
   return *kFamilies;
