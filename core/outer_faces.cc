@@ -879,6 +879,35 @@ bool RaysRunThroughTheBottomSlab(const OuterState& s, int f,
   return total > 0 && through > 0.5 * total;
 }
 
+// The face behind f along -n_f (4.4.5.2 (1)) seen through the bores of through holes:
+// a bore is air, not material behind f. A tube standing out of the wall round a bore
+// through tube and wall (a cable gland) has its side's ray cross the bore and meet the
+// tube's own far side; the bore (on neither side: it opens inside and outside) would
+// otherwise stop the ray and the tube would have no member in G1. `fc` is f's closest
+// face; only when it is such a bore is the primary ray followed on past it.
+int BehindThroughBores(const OuterState& s, int f, int fc, double* distance) {
+  const StageContext& ctx = s.ctx;
+  auto bore = [&](int g) { return g >= 0 && s.sep.side[g] == Side::kThroughHole; };
+  if (!bore(fc)) return fc;
+  const FaceSample& p = ctx.face(f).primary;
+  const Vec3 dir = p.normal * -1.0;
+  Vec3 origin = p.point;
+  int from = f;
+  double travelled = 0;
+  for (int crossing = 0; crossing < 8; ++crossing) {
+    const RayHit h = ctx.rays.Cast(origin, dir, from);
+    if (!h.hit()) return -1;
+    travelled += h.distance;
+    if (!bore(h.face)) {
+      if (distance != nullptr) *distance = travelled;
+      return h.face;
+    }
+    origin = origin + dir * h.distance;
+    from = h.face;
+  }
+  return fc;
+}
+
 // 4.4.5.2 Step 9-2 (non-concave wall type).
 void ProtrusionsNonConcaveWall(OuterState& s, const std::set<int>& max_gb) {
   const StageContext& ctx = s.ctx;
@@ -889,7 +918,7 @@ void ProtrusionsNonConcaveWall(OuterState& s, const std::set<int>& max_gb) {
     const bool outer_hole = s.Outer(f) && ctx.holes.IsHoleFace(f);
     if (!IsShellOuterType(s, f) && !outer_hole) continue;
     if (shell_surface[f]) continue;
-    const int fc = ctx.rays.ClosestFace(f, RayDir::kAntiNormal);
+    int fc = ctx.rays.ClosestFace(f, RayDir::kAntiNormal);
     if (outer_hole) {
       if (fc >= 0 && s.Outer(fc) && !s.SkirtPair(f, fc)) g2.insert(f);  // (d)
       continue;
@@ -904,6 +933,7 @@ void ProtrusionsNonConcaveWall(OuterState& s, const std::set<int>& max_gb) {
     const bool plate_top = fc >= 0 && main_bottom[fc] &&
                            ctx.Theta(f) <= ctx.params.draft_angle_deg;
     if (!s.sep.parting_line.empty() && (main_bottom[f] || plate_top)) continue;
+    fc = BehindThroughBores(s, f, fc, nullptr);
     if (fc >= 0 && (s.Outer(fc) || fc == f) && !s.SkirtPair(f, fc) &&
         !RaysRunThroughTheBottomSlab(s, f, main_bottom)) {
       g1.insert(f);  // (b), (c)
@@ -916,7 +946,8 @@ void ProtrusionsNonConcaveWall(OuterState& s, const std::set<int>& max_gb) {
   for (const std::set<int>* stack : {&g1, &g2}) {
     for (int f : *stack) {
       double distance = 0;
-      const int fc = ctx.rays.ClosestFace(f, RayDir::kAntiNormal, &distance);
+      int fc = ctx.rays.ClosestFace(f, RayDir::kAntiNormal, &distance);
+      if (stack == &g1) fc = BehindThroughBores(s, f, fc, &distance);
       if (fc >= 0 && (g1.count(fc) || g2.count(fc)) && !AcrossWholePart(ctx, f, distance)) {
         protrusion.insert(f);
       }

@@ -32,13 +32,11 @@ const std::map<std::string, double>& Floors() {
       // SpansThicknessBehindRimFillets, core/separation.cc RimRisersAcrossTheWall) are
       // what it checks.
       {"contoured_rim", 0.995},
-      // housing_details (seed 7, variants 0-1: 139 of 142 faces, 97.9 %): the cable gland
-      // boss (a tube out of the wall round a bore through boss and wall) stays outer wall:
-      // 4.4.5.2 (1) puts neither its side (its ray along -n_f meets the bore, a hole face
-      // on no side) nor its end (its ray runs through the wall to the inner skin) in G1,
-      // so (C) has no seed to grow from (core/outer_faces.cc ProtrusionsNonConcaveWall,
-      // reported to the lead). Every other face of the family is right.
-      {"housing_details", 0.975},
+      // housing_details (seed 7, variants 0-1: 142 of 142 faces): held above the default,
+      // since its cable gland boss (a tube out of the wall round a bore through tube and
+      // wall) checks that 4.4.5.2 (1) looks through a through hole's bore
+      // (core/outer_faces.cc BehindThroughBores; 139 of 142 without it).
+      {"housing_details", 0.995},
   };
   return *floors;
 }
