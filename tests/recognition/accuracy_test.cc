@@ -32,6 +32,11 @@ const std::map<std::string, double>& Floors() {
       // SpansThicknessBehindRimFillets, core/separation.cc RimRisersAcrossTheWall) are
       // what it checks.
       {"contoured_rim", 0.995},
+      // housing_details (seed 7, variants 0-1: 142 of 142 faces): held above the default,
+      // since its cable gland boss (a tube out of the wall round a bore through tube and
+      // wall) checks that 4.4.5.2 (1) looks through a through hole's bore
+      // (core/outer_faces.cc BehindThroughBores; 139 of 142 without it).
+      {"housing_details", 0.995},
   };
   return *floors;
 }
