@@ -561,7 +561,8 @@ absl::StatusOr<LabeledPart> BuildOuterSparse(int variant, uint32_t seed) {
 
 // ---- outer_ribs ---------------------------------------------------------------------
 // Paper 3 / Fig. 3a: outer protrusions "distributed continuously" that "partition the wall
-// faces into many regions": CONCAVE wall type. One or two girdle ribs run round all four
+// faces into many regions": CONCAVE wall type where two vertical ribs stand side by side on
+// a wall (see the label at the end). One or two girdle ribs run round all four
 // walls at constant height off the wall; vertical ribs cross them, and may wrap round
 // under the bottom. All rib faces (and root fillets, 4.4.5 (5)) are OUTER_PROTRUSION; the
 // ribs touch each other, so they form one connected protrusion group.
@@ -615,12 +616,14 @@ absl::StatusOr<LabeledPart> BuildOuterRibs(int variant, uint32_t seed) {
   if (!envelope.ok()) return envelope.status();
   const double big = 2 * (d.plan.half_x + rib_h + d.height);
   int rib_index = 0;
+  int most_ribs_on_a_wall = 0;
   for (int axis = 0; axis < 2; ++axis) {
     // axis 0: ribs at x = const; axis 1: ribs at y = const.
     const double half_along = axis == 0 ? d.plan.half_x : d.plan.half_y;
     const double room = half_along - d.plan.corner_radius - rib_w - 2;
     const int count = rng.UniformInt(axis == 0 ? 1 : 0, 3);
     if (room <= 0) continue;
+    most_ribs_on_a_wall = std::max(most_ribs_on_a_wall, count);
     for (int k = 0; k < count; ++k) {
       // Evenly spread with jitter so ribs never touch each other side by side.
       const double pitch = 2 * room / count;
@@ -660,8 +663,15 @@ absl::StatusOr<LabeledPart> BuildOuterRibs(int variant, uint32_t seed) {
   if (!part.ok()) return part.status();
   part = FilletRim(*part, 0, rng.Chance(0.5) ? rng.Uniform(0.2, 0.4) * t : 0);
   if (!part.ok()) return part.status();
+  // 4.4.3.5: the wall type is concave where the ribs enclose concave regions, whose
+  // faces look at each other (n_cif > 2) round a facing-up one: two vertical ribs side by
+  // side on a wall (each slab makes one on both opposite walls) face each other across
+  // the band above a girdle. Girdles and one vertical rib per wall leave bands that run
+  // round the part, open along it: only a girdle's top and the underside above it face
+  // each other, and the paper's test reads non-concave.
   PartTypes types;
-  types.outer_wall = ConcavityType::kConcave;
+  types.outer_wall = most_ribs_on_a_wall >= 2 ? ConcavityType::kConcave
+                                              : ConcavityType::kNonConcave;
   return FinishPart("outer_ribs", variant, seed, *part, types);
 }
 

@@ -299,8 +299,19 @@ TEST_P(GenBFamilyTest, LabelsMatchTheFamilyGeometry) {
     if (family == "outer_sparse") {
       EXPECT_EQ(p.outer_wall, ConcavityType::kNonConcave);
     } else {
+      // 4.4.3.5: concave where two vertical ribs stand side by side on a wall (each rib
+      // slab runs across two opposite walls, along X or along Y). One rib: never; four
+      // or more: two of them run along one axis.
+      std::set<std::string> vertical_ribs;
+      for (const FaceLabel& l : p.faces) {
+        if (absl::StartsWith(l.origin, "vertical rib ") &&
+            !absl::StartsWith(l.origin, "vertical rib envelope")) {
+          vertical_ribs.insert(l.origin);
+        }
+      }
+      if (vertical_ribs.size() <= 1) EXPECT_EQ(p.outer_wall, ConcavityType::kNonConcave);
+      if (vertical_ribs.size() >= 4) EXPECT_EQ(p.outer_wall, ConcavityType::kConcave);
       // Fig. 3a: the ribs are one continuous network that divides the outer walls.
-      EXPECT_EQ(p.outer_wall, ConcavityType::kConcave);
       EXPECT_EQ(p.protrusion_groups.size(), 1u);
       EXPECT_GE(Components(p, [](const FaceLabel& l) { return IsExactly(l, T::kOuterWall); }), 2)
           << "the ribs should split the outer walls into regions";

@@ -77,6 +77,9 @@ INSTANTIATE_TEST_SUITE_P(
                       // the bottom, not a large blend of the walls (4.4.1).
                       OuterCase{{"freeform", 0, 21}, FaceType::kOuterBottom, kNon, kNon},
                       OuterCase{{"outer_sparse", 0, 1}, FaceType::kOuterProtrusion, kNon, kNon},
+                      // Two girdles and one vertical rib per wall: the bands between them
+                      // run round the part, no concave region (4.4.3.5); 9-2 types it.
+                      OuterCase{{"outer_ribs", 1, 1}, FaceType::kOuterProtrusion, kNon, kNon},
                       // Draft 3.5° (above ε) and vertical corner rounds above r_max (no
                       // fillets) under a wide flange: C4 sees no inner face from the rounds'
                       // side rays (they run inside the walls), yet they are walls, read from
