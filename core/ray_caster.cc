@@ -282,28 +282,62 @@ absl::StatusOr<std::unique_ptr<RayCaster>> RayCaster::Build(const Mesh& mesh,
         triangle_count > std::numeric_limits<std::uint32_t>::max()) {
       return absl::InvalidArgumentError("mesh is too large for 32-bit indices");
     }
-    for (size_t i = 0; i < mesh.indices.size(); ++i) {
-      if (mesh.indices[i] >= vertex_count) {
-        return absl::InvalidArgumentError(absl::StrCat(
-            "triangle ", i / 3, " refers to vertex ", mesh.indices[i], " of ", vertex_count));
+    // The checks first reduce over the whole array without a branch per element (the
+    // compiler vectorizes these), and only a failed one looks for the first culprit.
+    std::uint32_t largest_index = 0;
+    for (const std::uint32_t i : mesh.indices) largest_index = std::max(largest_index, i);
+    if (largest_index >= vertex_count) {
+      for (size_t i = 0; i < mesh.indices.size(); ++i) {
+        if (mesh.indices[i] >= vertex_count) {
+          return absl::InvalidArgumentError(absl::StrCat(
+              "triangle ", i / 3, " refers to vertex ", mesh.indices[i], " of ", vertex_count));
+        }
       }
     }
-    for (size_t t = 0; t < triangle_count; ++t) {
-      if (mesh.triangle_face[t] < 0) {
-        return absl::InvalidArgumentError(
-            absl::StrCat("triangle ", t, " has face index ", mesh.triangle_face[t]));
+    int smallest_face = 0;
+    for (const int f : mesh.triangle_face) smallest_face = std::min(smallest_face, f);
+    if (smallest_face < 0) {
+      for (size_t t = 0; t < triangle_count; ++t) {
+        if (mesh.triangle_face[t] < 0) {
+          return absl::InvalidArgumentError(
+              absl::StrCat("triangle ", t, " has face index ", mesh.triangle_face[t]));
+        }
+      }
+    }
+    // Finite: x - x is 0 for every finite float and NaN for infinities and NaNs, so one
+    // sum of them is NaN exactly when some coordinate is not finite.
+    float non_finite = 0;
+    for (const float c : mesh.positions) non_finite += c - c;
+    if (non_finite != 0) {
+      for (size_t v = 0; v < vertex_count; ++v) {
+        for (int k = 0; k < 3; ++k) {
+          if (!std::isfinite(mesh.positions[3 * v + k])) {
+            return absl::InvalidArgumentError(absl::StrCat("mesh vertex ", v, " is not finite"));
+          }
+        }
+      }
+    }
+    // The box and the largest coordinate (a min/max, the same in any order) over floats:
+    // each converts to double exactly.
+    float lo[3] = {std::numeric_limits<float>::max(), std::numeric_limits<float>::max(),
+                   std::numeric_limits<float>::max()};
+    float hi[3] = {std::numeric_limits<float>::lowest(), std::numeric_limits<float>::lowest(),
+                   std::numeric_limits<float>::lowest()};
+    for (size_t v = 0; v < vertex_count; ++v) {
+      for (int k = 0; k < 3; ++k) {
+        const float c = mesh.positions[3 * v + k];
+        lo[k] = std::min(lo[k], c);
+        hi[k] = std::max(hi[k], c);
       }
     }
     Box3 box;
+    box.Add(Vec3{lo[0], lo[1], lo[2]});
+    box.Add(Vec3{hi[0], hi[1], hi[2]});
     double largest_coordinate = 0;
-    for (size_t v = 0; v < vertex_count; ++v) {
-      const Vec3 p{mesh.positions[3 * v], mesh.positions[3 * v + 1], mesh.positions[3 * v + 2]};
-      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
-        return absl::InvalidArgumentError(absl::StrCat("mesh vertex ", v, " is not finite"));
-      }
-      box.Add(p);
+    for (int k = 0; k < 3; ++k) {
       largest_coordinate =
-          std::max({largest_coordinate, std::abs(p.x), std::abs(p.y), std::abs(p.z)});
+          std::max({largest_coordinate, std::abs(static_cast<double>(lo[k])),
+                    std::abs(static_cast<double>(hi[k]))});
     }
     const double diagonal = box.Diagonal();
     if (!(diagonal > 0)) {
