@@ -107,8 +107,11 @@ SurfaceAxes AxesOfSurface(const Mesh& mesh) {
   // The normals' scatter, upper triangle (kept in scalars: this loop runs over every
   // triangle of the part).
   double sxx = 0, sxy = 0, sxz = 0, syy = 0, syz = 0, szz = 0;
-  std::vector<std::pair<Vec3, double>> centroids;
-  centroids.reserve(mesh.TriangleCount());
+  // Centroids and areas of the triangles with area, in plain arrays sized once (the
+  // second pass reads them back).
+  const size_t triangles = mesh.indices.size() / 3;
+  std::vector<double> cx(triangles), cy(triangles), cz(triangles), ca(triangles);
+  size_t kept = 0;
   for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
     const Vec3 a = vertex(mesh.indices[t]), b = vertex(mesh.indices[t + 1]),
                c = vertex(mesh.indices[t + 2]);
@@ -117,7 +120,11 @@ SurfaceAxes AxesOfSurface(const Mesh& mesh) {
     if (!(doubled_area > 0)) continue;
     const double area = 0.5 * doubled_area;
     const Vec3 centroid = (a + b + c) * (1.0 / 3.0);
-    centroids.push_back({centroid, area});
+    cx[kept] = centroid.x;
+    cy[kept] = centroid.y;
+    cz[kept] = centroid.z;
+    ca[kept] = area;
+    ++kept;
     mean = mean + centroid * area;
     total += area;
     // area * n n^T with n = N / |N|, |N| = 2 * area: N N^T / (2 |N|).
@@ -133,13 +140,24 @@ SurfaceAxes AxesOfSurface(const Mesh& mesh) {
   SurfaceAxes out;
   if (total <= 0) return out;
   mean = mean * (1.0 / total);
-  double cov[3][3] = {};
-  for (const auto& [p, w] : centroids) {
-    const Vec3 d = p - mean;
-    for (int i = 0; i < 3; ++i) {
-      for (int j = 0; j < 3; ++j) cov[i][j] += w * d[i] * d[j];
-    }
+  // cov[i][j] += (w d_i) d_j over the triangles in order, all nine entries (the two
+  // halves round apart, and the rotations read both).
+  double c00 = 0, c01 = 0, c02 = 0, c10 = 0, c11 = 0, c12 = 0, c20 = 0, c21 = 0, c22 = 0;
+  for (size_t k = 0; k < kept; ++k) {
+    const double w = ca[k];
+    const double dx = cx[k] - mean.x, dy = cy[k] - mean.y, dz = cz[k] - mean.z;
+    const double wx = w * dx, wy = w * dy, wz = w * dz;
+    c00 += wx * dx;
+    c01 += wx * dy;
+    c02 += wx * dz;
+    c10 += wy * dx;
+    c11 += wy * dy;
+    c12 += wy * dz;
+    c20 += wz * dx;
+    c21 += wz * dy;
+    c22 += wz * dz;
   }
+  double cov[3][3] = {{c00, c01, c02}, {c10, c11, c12}, {c20, c21, c22}};
   double vec[3][3];
   SymmetricEigenvectors(cov, vec);
   for (int k = 0; k < 3; ++k) {
