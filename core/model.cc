@@ -126,6 +126,7 @@ bool PeriodicInOverrun(double lo, double hi, double s0, double s1, const At& at)
   return true;
 }
 
+
 // BRepTools::UVBounds(face) as OCCT 7.6 computes it (BRepTools.cxx, UVBounds and
 // AddUVBounds of a face and of an edge), the same calls in the same order, with what is
 // the same for every edge of the face asked once: the surface, its bounds and
@@ -140,7 +141,7 @@ bool PeriodicInOverrun(double lo, double hi, double s0, double s1, const At& at)
 // ExactBoxAndUVBoundsMatchOcctOnTheCorpus compares every curved face's bounds with
 // BRepTools::UVBounds bit for bit.
 bool FaceUVBounds(const TopoDS_Face& face, double* u_min, double* u_max, double* v_min,
-                  double* v_max) {
+                  double* v_max, std::vector<TopoDS_Edge>* edges) {
   TopoDS_Face forward = face;
   forward.Orientation(TopAbs_FORWARD);
   TopLoc_Location location;
@@ -188,10 +189,10 @@ bool FaceUVBounds(const TopoDS_Face& face, double* u_min, double* u_max, double*
     return v_closed == 1;
   };
   Bnd_Box2d box;
-  for (TopExp_Explorer ex(forward, TopAbs_EDGE); ex.More(); ex.Next()) {
+  FaceEdges(forward, edges);  // the explorer's edges, orientations included (seams)
+  for (const TopoDS_Edge& edge : *edges) {
     double t1, t2;
-    const Handle(Geom2d_Curve) pcurve =
-        BRep_Tool::CurveOnSurface(TopoDS::Edge(ex.Current()), forward, t1, t2);
+    const Handle(Geom2d_Curve) pcurve = BRep_Tool::CurveOnSurface(edge, forward, t1, t2);
     if (pcurve.IsNull()) continue;
     Bnd_Box2d curve_box;
     BndLib_Add2dCurve::Add(pcurve, t1, t2, 0., curve_box);
@@ -569,6 +570,49 @@ struct Lanes {
     }
     return Merge(best, best_index, [](double a, double b) { return a < b; });
   }
+
+  // out[j] = NearestPoint(set, targets[j]) for j < M, in one pass over the points: each
+  // target keeps its own lanes, comparisons and merge, so every answer is NearestPoint's.
+  template <size_t M>
+  static SHELLSEG_LANES_INLINE void NearestPointsOf(const SpreadSet& set, const Vec3* targets,
+                                                    int* out) {
+    const D zero = All(0.0);
+    D tx[M], ty[M], tz[M], best[M];
+    I best_index[M];
+    for (size_t j = 0; j < M; ++j) {
+      tx[j] = All(targets[j].x);
+      ty[j] = All(targets[j].y);
+      tz[j] = All(targets[j].z);
+      best[j] = All(std::numeric_limits<double>::max());
+      best_index[j] = AllIndex(-1);
+    }
+    for (size_t i = 0; i < set.Padded(); i += N) {
+      const D x = Load(&set.x[i]), y = Load(&set.y[i]), z = Load(&set.z[i]);
+      const I positive = Load(&set.area[i]) > zero;
+      const I indices = Indices(i);
+      for (size_t j = 0; j < M; ++j) {
+        const D dx = x - tx[j], dy = y - ty[j], dz = z - tz[j];
+        const D d = dx * dx + dy * dy + dz * dz;
+        const I nearer = positive & (d < best[j]);
+        best[j] = Select(nearer, d, best[j]);
+        best_index[j] = Select(nearer, indices, best_index[j]);
+      }
+    }
+    for (size_t j = 0; j < M; ++j) {
+      out[j] = Merge(best[j], best_index[j], [](double a, double b) { return a < b; });
+    }
+  }
+  // NearestPoint of `count` targets, up to four per pass.
+  static SHELLSEG_LANES_INLINE void NearestPoints(const SpreadSet& set, const Vec3* targets,
+                                                  size_t count, int* out) {
+    for (; count >= 4; count -= 4, targets += 4, out += 4) NearestPointsOf<4>(set, targets, out);
+    switch (count) {
+      case 3: NearestPointsOf<3>(set, targets, out); break;
+      case 2: NearestPointsOf<2>(set, targets, out); break;
+      case 1: NearestPointsOf<1>(set, targets, out); break;
+      default: break;
+    }
+  }
 };
 static_assert(kPadLanes % 2 == 0 && kPadLanes % 4 == 0, "padding must fit every lane count");
 
@@ -577,6 +621,7 @@ struct SpreadKernels {
   int (*spread_step)(const SpreadSet&, const Vec3&, int64_t, bool, double*, int64_t*, double*);
   void (*nearest_centres)(const SpreadSet&, const Vec3*, size_t, int64_t*);
   int (*nearest_point)(const SpreadSet&, const Vec3&);
+  void (*nearest_points)(const SpreadSet&, const Vec3*, size_t, int*);
 };
 
 int SpreadStep2(const SpreadSet& set, const Vec3& c, int64_t centre, bool first, double* dist,
@@ -587,6 +632,9 @@ void NearestCentres2(const SpreadSet& set, const Vec3* centres, size_t count, in
   Lanes<Double2, Index2, 2>::NearestCentres(set, centres, count, label);
 }
 int NearestPoint2(const SpreadSet& set, const Vec3& t) { return Lanes<Double2, Index2, 2>::NearestPoint(set, t); }
+void NearestPoints2(const SpreadSet& set, const Vec3* targets, size_t count, int* out) {
+  Lanes<Double2, Index2, 2>::NearestPoints(set, targets, count, out);
+}
 
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
 #define SHELLSEG_HAVE_AVX2_KERNELS 1
@@ -602,16 +650,20 @@ __attribute__((target("avx2"))) void NearestCentres4(const SpreadSet& set, const
 __attribute__((target("avx2"))) int NearestPoint4(const SpreadSet& set, const Vec3& t) {
   return Lanes<Double4, Index4, 4>::NearestPoint(set, t);
 }
+__attribute__((target("avx2"))) void NearestPoints4(const SpreadSet& set, const Vec3* targets,
+                                                    size_t count, int* out) {
+  Lanes<Double4, Index4, 4>::NearestPoints(set, targets, count, out);
+}
 #endif
 
 const SpreadKernels& ChosenSpreadKernels() {
   static const SpreadKernels kernels = [] {
 #ifdef SHELLSEG_HAVE_AVX2_KERNELS
     if (__builtin_cpu_supports("avx2")) {
-      return SpreadKernels{SpreadStep4, NearestCentres4, NearestPoint4};
+      return SpreadKernels{SpreadStep4, NearestCentres4, NearestPoint4, NearestPoints4};
     }
 #endif
-    return SpreadKernels{SpreadStep2, NearestCentres2, NearestPoint2};
+    return SpreadKernels{SpreadStep2, NearestCentres2, NearestPoint2, NearestPoints2};
   }();
   return kernels;
 }
@@ -883,11 +935,13 @@ class ModelBuilder {
         continue;
       }
       surface.Initialize(face, /*Restriction=*/false);
-      TopExp_Explorer edges(face, TopAbs_EDGE);
-      if (surface.GetType() != GeomAbs_Plane || !edges.More()) {
+      // A plane's edges (the explorer's, see FaceEdges); curved faces need none.
+      const bool plane = surface.GetType() == GeomAbs_Plane;
+      if (plane) FaceEdges(face, &face_edges_);
+      if (!plane || face_edges_.empty()) {
         // BRepAdaptor_Surface(face, true): the surface loaded with the face's UV bounds.
         double u0, u1, v0, v1;
-        if (FaceUVBounds(face, &u0, &u1, &v0, &v1)) {
+        if (FaceUVBounds(face, &u0, &u1, &v0, &v1, &face_edges_)) {
           surface.ChangeSurface().Load(geometry, u0, u1, v0, v1);
         } else {
           surface.Initialize(face);
@@ -906,8 +960,7 @@ class ModelBuilder {
         continue;
       }
       // A plane is bounded by its edges' 3D curves.
-      for (; edges.More(); edges.Next()) {
-        const TopoDS_Edge& edge = TopoDS::Edge(edges.Current());
+      for (const TopoDS_Edge& edge : face_edges_) {
         if (!BRep_Tool::IsGeometric(edge)) continue;
         curve.Initialize(edge);
         BndLib_Add3dCurve::Add(curve, BRep_Tool::Tolerance(edge), *box);
@@ -1399,8 +1452,10 @@ class ModelBuilder {
     nodes_.resize(node_count);
     mesh->positions.resize(first_position + 3 * static_cast<size_t>(node_count));
     float* position = mesh->positions.data() + first_position;
+    // gp_Pnt::Transform leaves a point alone under the identity, so the call is skipped.
+    const bool moved = trsf.Form() != gp_Identity;
     for (int i = 1; i <= node_count; ++i) {
-      const gp_Pnt p = tri->Node(i).Transformed(trsf);
+      const gp_Pnt p = moved ? tri->Node(i).Transformed(trsf) : tri->Node(i);
       nodes_[i - 1] = p.XYZ();
       box->Add(ToVec(p));
       *position++ = static_cast<float>(p.X());
@@ -1408,6 +1463,11 @@ class ModelBuilder {
       *position++ = static_cast<float>(p.Z());
     }
     const bool has_uv = tri->HasUVNodes();
+    // Each node's parameters read once (the triangles share their nodes).
+    if (has_uv) {
+      uv_nodes_.resize(node_count);
+      for (int i = 1; i <= node_count; ++i) uv_nodes_[i - 1] = tri->UVNode(i);
+    }
     const size_t first_index = mesh->indices.size();
     mesh->indices.resize(first_index + 3 * static_cast<size_t>(triangle_count));
     uint32_t* index = mesh->indices.data() + first_index;
@@ -1431,7 +1491,7 @@ class ModelBuilder {
       cand.area = 0.5 * (pb - pa).Crossed(pc - pa).Modulus();
       cand.point = ToVec((pa + pb + pc) / 3.0);
       if (has_uv) {
-        const gp_Pnt2d ua = tri->UVNode(a), ub = tri->UVNode(b), uc = tri->UVNode(c);
+        const gp_Pnt2d ua = uv_nodes_[a - 1], ub = uv_nodes_[b - 1], uc = uv_nodes_[c - 1];
         cand.u = (ua.X() + ub.X() + uc.X()) / 3.0;
         cand.v = (ua.Y() + ub.Y() + uc.Y()) / 3.0;
         cand.ua = ua.X(), cand.va = ua.Y();
@@ -1632,23 +1692,38 @@ class ModelBuilder {
     bool settled = false;
     std::vector<Vec3> sum(kc);
     std::vector<double> mass(kc);
+    std::vector<Vec3>& targets = lloyd_targets_;
+    std::vector<int>& target_of = lloyd_target_of_;
+    std::vector<int>& nearest = lloyd_nearest_;
     for (int step = 0; step < 2 && kc > 1; ++step) {
       if (step > 0) {
         if (settled) break;
         kernels.nearest_centres(spread, centres.data(), kc, label.data());
       }
-      std::fill(sum.begin(), sum.end(), Vec3{});
-      std::fill(mass.begin(), mass.end(), 0.0);
+      // Per centre, sum += p a and mass += a over its pieces in index order, the four
+      // as one vector (x, y, z, 1) a: the same products and sums (1 a is a exactly).
+      lloyd_sums_.assign(kc, Double4{0, 0, 0, 0});
+      Double4* acc = lloyd_sums_.data();
       for (size_t i = 0; i < n; ++i) {
-        const int64_t k = label[i];
-        sum[k] = sum[k] + spread.Point(i) * spread.area[i];
-        mass[k] += spread.area[i];
+        const Double4 p = {spread.x[i], spread.y[i], spread.z[i], 1.0};
+        acc[label[i]] += p * spread.area[i];
       }
+      for (size_t k = 0; k < kc; ++k) {
+        sum[k] = Vec3{acc[k][0], acc[k][1], acc[k][2]};
+        mass[k] = acc[k][3];
+      }
+      // The piece nearest to each centroid, every centroid in one pass over the pieces.
       std::vector<int> moved(kc, -1);
+      targets.clear();
+      target_of.clear();
       for (size_t k = 1; k < kc; ++k) {
         if (mass[k] <= 0) continue;
-        moved[k] = kernels.nearest_point(spread, sum[k] * (1.0 / mass[k]));
+        targets.push_back(sum[k] * (1.0 / mass[k]));
+        target_of.push_back(static_cast<int>(k));
       }
+      nearest.resize(targets.size());
+      kernels.nearest_points(spread, targets.data(), targets.size(), nearest.data());
+      for (size_t j = 0; j < targets.size(); ++j) moved[target_of[j]] = nearest[j];
       settled = true;
       for (size_t k = 1; k < kc; ++k) {
         if (moved[k] < 0) continue;
@@ -1716,9 +1791,14 @@ class ModelBuilder {
   std::vector<double> spread_dist_;
   std::vector<int64_t> spread_label_;
   std::vector<int> spread_cuts_;
+  std::vector<Double4> lloyd_sums_;  // per centre (sum of p a, sum of a) of a Lloyd step
+  std::vector<Vec3> lloyd_targets_;  // the Lloyd step's centroids, their centres, answers
+  std::vector<int> lloyd_target_of_, lloyd_nearest_;
   // Scratch of AppendTriangles and ChooseSamples, kept between faces; it only grows.
   std::vector<Candidate> candidates_;
   std::vector<gp_XYZ> nodes_;
+  std::vector<gp_Pnt2d> uv_nodes_;
+  std::vector<TopoDS_Edge> face_edges_;  // scratch of AddExactBox (FaceEdges)
   TopTools_IndexedMapOfShape face_map_, edge_map_, vertex_map_;
   double diag_ = 1;
   int bad_edges_ = 0, bad_faces_ = 0, unmeshed_faces_ = 0;
@@ -1913,6 +1993,32 @@ bool PlanarWireBounds(const TopoDS_Wire& wire, const Handle(Geom_Surface)& surfa
 }
 
 }  // namespace
+
+// For a face of wires of edges (every face read from STEP) the two-level TopoDS_Iterator
+// walk composes locations and orientations as the explorer does, without its stack
+// allocation per face (a tenth of the part box's cost before this).
+void FaceEdges(const TopoDS_Face& face, std::vector<TopoDS_Edge>* out) {
+  out->clear();
+  bool plain = true;
+  for (TopoDS_Iterator wit(face); wit.More() && plain; wit.Next()) {
+    if (wit.Value().ShapeType() != TopAbs_WIRE) {
+      plain = false;
+      break;
+    }
+    for (TopoDS_Iterator eit(wit.Value()); eit.More(); eit.Next()) {
+      if (eit.Value().ShapeType() != TopAbs_EDGE) {
+        plain = false;
+        break;
+      }
+      out->push_back(TopoDS::Edge(eit.Value()));
+    }
+  }
+  if (plain) return;
+  out->clear();
+  for (TopExp_Explorer ex(face, TopAbs_EDGE); ex.More(); ex.Next()) {
+    out->push_back(TopoDS::Edge(ex.Current()));
+  }
+}
 
 TopoDS_Wire OuterWireOf(const TopoDS_Face& face, bool* from_edges) {
   if (from_edges != nullptr) *from_edges = false;

@@ -104,6 +104,12 @@ struct Mesh {
 // `from_edges` (optional) tells whether a multi-wire face was settled the first way.
 TopoDS_Wire OuterWireOf(const TopoDS_Face& face, bool* from_edges = nullptr);
 
+// The edges TopExp_Explorer(face, TopAbs_EDGE) visits, in its order and with its
+// composed locations and orientations, into *out (cleared first): a walk of the face's
+// wires with TopoDS_Iterator when the face holds wires of edges only, the explorer
+// otherwise.
+void FaceEdges(const TopoDS_Face& face, std::vector<TopoDS_Edge>* out);
+
 // BndLib_AddSurface::Add(surface, tolerance, *box), the same box, faster on B-spline
 // faces whose UV bounds run past the surface's (the part box's costliest case).
 void AddSurfaceToBox(const BRepAdaptor_Surface& surface, double tolerance, Bnd_Box* box);

@@ -19,6 +19,7 @@
 #include <BRepBuilderAPI_MakeFace.hxx>
 #include <BRepBuilderAPI_MakeWire.hxx>
 #include <BRepTools.hxx>
+#include <BRep_Builder.hxx>
 #include <BRep_Tool.hxx>
 #include <ElSLib.hxx>
 #include <Geom_BSplineCurve.hxx>
@@ -522,6 +523,55 @@ TEST(ModelTest, FaceVerticesFollowTheExplorerOrder) {
       ExpectExplorerVertexOrder(*model, files[i].filename().string());
     }
   }
+}
+
+// FaceEdges lists TopExp_Explorer(face, TopAbs_EDGE)'s edges: the same shapes (TShape,
+// composed location and orientation) in the same order, on every face of the corpus and
+// of a moved, reversed face, and on a face holding a shape other than a wire of edges
+// (where it falls back to the explorer).
+void ExpectExplorerEdges(const TopoDS_Face& face, const std::string& what) {
+  std::vector<TopoDS_Edge> want;
+  for (TopExp_Explorer ex(face, TopAbs_EDGE); ex.More(); ex.Next()) {
+    want.push_back(TopoDS::Edge(ex.Current()));
+  }
+  std::vector<TopoDS_Edge> got = {TopoDS_Edge()};  // not empty: FaceEdges clears it
+  FaceEdges(face, &got);
+  ASSERT_EQ(got.size(), want.size()) << what;
+  for (size_t i = 0; i < want.size(); ++i) {
+    EXPECT_TRUE(got[i].IsEqual(want[i])) << what << " edge " << i;
+  }
+}
+
+TEST(ModelTest, FaceEdgesFollowTheExplorer) {
+  const std::vector<std::filesystem::path> files = corpus::CorpusFiles();
+  ASSERT_FALSE(files.empty()) << "no corpus at " << corpus::CorpusDir();
+  int faces = 0;
+  for (const std::filesystem::path& file : files) {
+    auto loaded = LoadStep(corpus::ReadBytes(file));
+    ASSERT_TRUE(loaded.ok()) << file << ": " << loaded.status();
+    for (const Part& part : loaded->parts) {
+      for (TopExp_Explorer ex(part.shape, TopAbs_FACE); ex.More(); ex.Next(), ++faces) {
+        ExpectExplorerEdges(TopoDS::Face(ex.Current()), file.filename().string());
+      }
+    }
+  }
+  EXPECT_GT(faces, 1000);
+  // A moved and reversed face: the iterators compose both as the explorer does.
+  TopoDS_Shape box = BRepPrimAPI_MakeBox(40, 30, 20).Shape();
+  gp_Trsf turn;
+  turn.SetRotation(gp_Ax1(gp_Pnt(1, 2, 3), gp_Dir(1, 1, 0)), 0.7);
+  TopoDS_Face face = TopoDS::Face(TopExp_Explorer(box, TopAbs_FACE).Current());
+  ExpectExplorerEdges(TopoDS::Face(face.Moved(TopLoc_Location(turn)).Reversed()), "moved face");
+  // A vertex directly under the face beside its wire (an internal vertex): the walk
+  // gives way to the explorer.
+  TopoDS_Face odd = TopoDS::Face(face.EmptyCopied());
+  BRep_Builder builder;
+  builder.Add(odd, TopExp_Explorer(face, TopAbs_WIRE).Current());
+  builder.Add(odd, TopExp_Explorer(box, TopAbs_VERTEX).Current().Oriented(TopAbs_INTERNAL));
+  std::vector<TopoDS_Edge> got;
+  FaceEdges(odd, &got);
+  EXPECT_EQ(got.size(), 4u);
+  ExpectExplorerEdges(odd, "face with an internal vertex");
 }
 
 TEST(ModelTest, UVBoundsSurviveTurningTheModel) {
