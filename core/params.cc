@@ -26,6 +26,7 @@ absl::Status Params::Validate() const {
       {"draft_angle_deg", draft_angle_deg, 0.0, 30.0},
       {"inclined_angle_deg", inclined_angle_deg, 0.0, 45.0},
       {"facing_down_angle_deg", facing_down_angle_deg, 90.0, 180.0},
+      {"gap_tilt_deg", gap_tilt_deg, 0.1, 45.0},
       {"fillet_max_radius_mm", fillet_max_radius_mm, 0.0, 1e6},
       {"hole_max_perimeter_mm", hole_max_perimeter_mm, 0.0, 1e7},
       {"ridge_max_width_mm", ridge_max_width_mm, 0.0, 1e6},

@@ -18,6 +18,11 @@ struct Params {
   // θ_f above which a face counts as facing down (candidate outer, outer bottom).
   // Paper 4.1.1 (1), 4.4.1, 4.4.3: 170°.
   double facing_down_angle_deg = 170.0;
+  // Degrees: a line from a face that escapes sees out only through a gap in the part (a
+  // slit or window in the far wall of a cavity, not the open outside) when tilted by this
+  // either way in one plane it meets the part both times. Extends 4.1.1's C2 (a cavity's
+  // end wall facing a slit down the opposite wall is no candidate wall). Default 10°.
+  double gap_tilt_deg = 10.0;
   // r_max, mm: largest fillet radius recognized as an edge/vertex blend. Paper 5: 6.5 mm.
   double fillet_max_radius_mm = 6.5;
   // l_max, mm: largest perimeter of a hole or pocket recognized as a hole. Paper 5: 100 mm.

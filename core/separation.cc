@@ -32,6 +32,50 @@ double SampleVote(const StageContext& ctx, int f, Pred pred) {
   return total > 0 ? yes / total : 0.0;
 }
 
+// A ray from sample s of face f along `dir` that escapes may still see out only through
+// a gap in the part's own wall: a slit or window in the far wall of a cavity, seen from
+// the cavity's end wall (a bore wall facing a slit cut down the tube, the Shapr3D
+// connector housing). Tilted by Params::gap_tilt_deg either way in one plane (about the
+// vertical, or about the horizontal across `dir`), both rays then meet the part; a face
+// on the outer skin sees out past at least one side (a rib's side past its free edge).
+bool SeesOutOnlyThroughAGap(const StageContext& ctx, int f, size_t s, const Vec3& dir) {
+  const FaceSample& fs = ctx.face(f).samples[s];
+  const Vec3 up{0, 0, 1};
+  Vec3 across = dir.Cross(up);
+  if (across.Norm() < 1e-6) across = dir.Cross(Vec3{1, 0, 0});
+  across = across.Normalized();
+  const Vec3 along = across.Cross(dir).Normalized();
+  const double tilt = ctx.params.gap_tilt_deg * M_PI / 180.0;
+  const double c = std::cos(tilt), sn = std::sin(tilt);
+  for (const Vec3& axis : {across, along}) {
+    if (ctx.rays.Cast(fs.point, dir * c + axis * sn, f).hit() &&
+        ctx.rays.Cast(fs.point, dir * c - axis * sn, f).hit()) {
+      return true;
+    }
+  }
+  return false;
+}
+
+// Whether the face right behind sample s of f, across the shell (the first face along
+// -n within a tenth of the part's diagonal), looks out along its own Max(n_b): both
+// skins of the wall then see out. An outer wall has the inner skin behind it, which
+// looks into the cavity (4.1 definition: inner faces are invisible from outside).
+bool SkinBehindSeesOut(const StageContext& ctx, int f, size_t s) {
+  const RayHit& back = ctx.rays.SampleHit(f, RayDir::kAntiNormal, s);
+  if (!back.hit() || back.face == f || back.distance > 0.1 * ctx.model.Diagonal()) return false;
+  const int g = back.face;
+  return !ctx.rays.Hits(g, ClosestAxis(ctx.face(g).primary.normal));
+}
+
+// 4.1.1 Region I, C2 for sample s of f along its Max(n_b) `axis`: a line that escapes
+// counts as meeting the part when the wall behind f sees out as well and f itself sees
+// out only through a gap (a cavity's end wall facing a slit in the opposite wall: it is
+// invisible from outside but for the slit).
+bool C2Hits(const StageContext& ctx, int f, size_t s, RayDir axis) {
+  if (ctx.rays.SampleHit(f, axis, s).hit()) return true;
+  return SkinBehindSeesOut(ctx, f, s) && SeesOutOnlyThroughAGap(ctx, f, s, AxisVector(axis));
+}
+
 }  // namespace
 
 bool IsOuterSkinByVisibility(const StageContext& ctx, int f) {
@@ -85,7 +129,13 @@ bool IsOuterSkinByVisibility(const StageContext& ctx, int f) {
   const int behind = ctx.rays.ClosestFace(f, RayDir::kAntiNormal, &d);
   if (behind < 0 || behind == f || d > 0.1 * ctx.model.Diagonal()) return false;
   const int across = ctx.rays.ClosestFace(behind, RayDir::kNormal);
-  return across >= 0 && across != f;
+  if (across >= 0) return across != f;
+  // The far side sees out, but only through a gap in the wall opposite it (a slit down
+  // a tube seen from the bore's end wall): it still looks into a cavity.
+  return SampleVote(ctx, behind, [&](size_t s) {
+           return ctx.rays.SampleHit(behind, RayDir::kNormal, s).hit() ||
+                  SeesOutOnlyThroughAGap(ctx, behind, s, ctx.face(behind).samples[s].normal);
+         }) > 0.5;
 }
 
 std::vector<Candidate> ClassifyCandidates(const StageContext& ctx, std::vector<bool>* marked) {
@@ -144,10 +194,26 @@ std::vector<Candidate> ClassifyCandidates(const StageContext& ctx, std::vector<b
     const bool shell_sized = ctx.face(f).box.Size().z >=
                              std::min(ctx.params.ridge_max_width_mm, 0.2 * part_height);
     if (!touches_outer && !ctx.IsFillet(f) && shell_sized) {
+      const RayDir f_axis = ClosestAxis(ctx.face(f).primary.normal);
+      const bool sideways = f_axis != RayDir::kPosZ && f_axis != RayDir::kNegZ;
       for (int g : ctx.face(f).adjacent) {
-        if (cand[g] == Candidate::kWall &&
-            !AnyEdgeBetween(ctx.model, f, g, EdgeConvexity::kConcave)) {
-          touches_outer = true;
+        if (AnyEdgeBetween(ctx.model, f, g, EdgeConvexity::kConcave)) continue;
+        if (cand[g] == Candidate::kWall) touches_outer = true;
+        // Round a convex corner of the outline (a blend between two sideways-facing
+        // skin faces, no concave join, of about one height), the outer skin runs on: the
+        // end of a tube wall beside a slit, rounded onto the tube's side, is outer skin
+        // as the side is. A rim step's riser, rounded onto the outer wall below the rim,
+        // is a fraction of its height (a transition feature, 4.2).
+        if (sideways && ctx.IsFillet(g) && ctx.fillets.Of(g).convex) {
+          for (int j : ctx.fillets.Of(g).joins) {
+            if (j == f || cand[j] != Candidate::kWall || ctx.IsFillet(j)) continue;
+            if (ctx.face(f).box.Size().z < 0.5 * ctx.face(j).box.Size().z) continue;
+            const RayDir j_axis = ClosestAxis(ctx.face(j).primary.normal);
+            if (j_axis != RayDir::kPosZ && j_axis != RayDir::kNegZ &&
+                !AnyEdgeBetween(ctx.model, g, j, EdgeConvexity::kConcave)) {
+              touches_outer = true;
+            }
+          }
         }
       }
       if (!touches_outer && region_one) touches_outer = IsOuterSkinByVisibility(ctx, f);
@@ -167,7 +233,7 @@ std::vector<Candidate> ClassifyCandidates(const StageContext& ctx, std::vector<b
         // Region I: C2 is the ray towards Max(n_b).
         if (!touches_outer) continue;  // (1) candidate inner
         const RayDir axis = ClosestAxis(fs.normal);
-        const bool c2 = ctx.rays.SampleHit(f, axis, s).hit();
+        const bool c2 = C2Hits(ctx, f, s, axis);
         // A face that leans down within the draft allowance (90° < θ_f <= 90° + ε) and
         // sees nothing below it is on the outer skin even where C2 meets a face across
         // a gap (the walls of a notch cut into the outline, drafted at most ε, see each
@@ -608,10 +674,10 @@ std::vector<int> RimRisersAcrossTheWall(const StageContext& ctx, const Separatio
 // on it (its concave joins are a quarter of its boundary at least, and 90 % of them, by
 // length, are onto shell-sized near-vertical faces the split put on the outer side, or
 // onto their root fillets) and its free edges drop convexly onto the outer skin again
-// (most of its convex length onto outer faces: the plate's rim). A floor meets the
-// inner walls concavely, a rim the outer walls convexly only, a ledge of a stepped wall
-// the wall above it (inner), the lower face of a stepped free edge a short riser (a
-// transition feature, 4.2); none of them is one.
+// (most of its convex length onto outer faces, or onto convex blends rounding it onto
+// them: the plate's rim). A floor meets the inner walls concavely, a rim the outer walls
+// convexly only, a ledge of a stepped wall the wall above it (inner), the lower face of a
+// stepped free edge a short riser (a transition feature, 4.2); none of them is one.
 namespace {
 
 std::vector<int> LedgesOutsideTheOuterSkin(const StageContext& ctx,
@@ -635,9 +701,19 @@ std::vector<int> LedgesOutsideTheOuterSkin(const StageContext& ctx,
       const EdgeInfo& ei = m.edge(e);
       if (!IsTwoFaceEdge(ei)) continue;
       const int g = ei.Other(f);
-      if (ei.convexity == EdgeConvexity::kConvex) {
+      // A free edge rounded by a convex blend drops onto the skin as a sharp one does:
+      // it lands where the blend's other faces are.
+      const bool rounded_free_edge = ctx.IsFillet(g) && ctx.fillets.Of(g).convex;
+      if (ei.convexity == EdgeConvexity::kConvex || rounded_free_edge) {
         convex += ei.length;
-        if (side[g] == Side::kOuter) convex_outer += ei.length;
+        bool lands_outer = side[g] == Side::kOuter;
+        if (rounded_free_edge) {
+          lands_outer = false;
+          for (int j : ctx.fillets.Of(g).joins) {
+            lands_outer = lands_outer || (j != f && side[j] == Side::kOuter);
+          }
+        }
+        if (lands_outer) convex_outer += ei.length;
         continue;
       }
       concave += ei.length;
@@ -668,7 +744,29 @@ SeparationResult SeparateInnerOuter(const StageContext& ctx) {
   for (bool relaxed : {false, true}) {
     const std::vector<bool> te = CandidateTransitionEdges(ctx, r.candidate, r.marked, relaxed);
     r.side = SplitInnerOuter(ctx, te, r.candidate, &groups);
-    for (int f : LedgesOutsideTheOuterSkin(ctx, r.side)) r.side[f] = Side::kOuter;
+    for (int f : LedgesOutsideTheOuterSkin(ctx, r.side)) {
+      r.side[f] = Side::kOuter;
+      // The blends rounding its free edges onto the outer skin go with it, the corner
+      // (vertex) blends between them too: every convex blend reached from it through
+      // blends whose faces are all outer now.
+      std::vector<int> stack = {f};
+      while (!stack.empty()) {
+        const int a = stack.back();
+        stack.pop_back();
+        for (int b : m.face(a).adjacent) {
+          if (!ctx.IsFillet(b) || !ctx.fillets.Of(b).convex || r.side[b] != Side::kInner) {
+            continue;
+          }
+          bool all_outer = true;
+          for (int j : ctx.fillets.Of(b).joins) {
+            all_outer = all_outer && r.side[j] == Side::kOuter;
+          }
+          if (!all_outer) continue;
+          r.side[b] = Side::kOuter;
+          stack.push_back(b);
+        }
+      }
+    }
     r.transition_edges = InnerOuterEdges(m, r.side);
     // 4.1.5 (a): no loop at all means ambiguous transition edges; retry step 3
     // with condition (1').

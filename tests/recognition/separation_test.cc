@@ -10,6 +10,7 @@
 #include <TopExp_Explorer.hxx>
 #include <TopoDS.hxx>
 
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -150,6 +151,77 @@ TEST(SeparationOnSlottedTube, CollarTopIsALedgeOutsideTheOuterSkin) {
     ASSERT_EQ(slit.size(), 2u);
     for (int f : slit) EXPECT_TRUE(s.transition.is_transition[f]) << s.Describe(f);
   }
+}
+
+// The same situation where the generator's slit lies on the samples' line: seeds whose
+// bore end wall facing the slit has every sample on the slit's line (seeds 9-11, 14). Its
+// Max(n_b) line escapes through the slit, and before 4.1.1 read that as a view out only
+// through a gap (core/separation.cc C2Hits) the wall was a candidate outer wall, the
+// tube's outside behind it inner, and the part read inside out.
+TEST(SeparationOnSlottedTube, BoreWallFacingTheSlitIsNoOuterWall) {
+  for (uint32_t seed : {9u, 10u, 11u, 14u}) {
+    auto staged = stage_test::RunGenerated("compartments", 2, seed);
+    ASSERT_TRUE(staged.ok()) << staged.status();
+    const StagedPart& s = **staged;
+    ExpectSidesMatchLabels(s);
+    for (int f : stage_test::FacesWithOriginPrefix(s.labeled, "bore wall")) {
+      EXPECT_NE(s.sep.candidate[f], Candidate::kWall) << s.Describe(f);
+    }
+    EXPECT_TRUE(s.sep.parting_line_closed) << s.labeled.name;
+    ExpectPartingLineJoinsInnerAndOuter(s);
+  }
+}
+
+// The corpus' Shapr3D connector housing remodelled (stage_fixture.h SlottedHousing): a
+// stepped bore (a pocket over a narrower slot), a slit narrower than the slot down the
+// +X end, rounded tube corners and collar top edges. The bore's -X end wall sees out
+// through the slit only (4.1.1: no candidate wall), so the tube's -X outside, with that
+// wall behind it, is the outer skin by what it sees; the +X end beside the slit (the end
+// of the thick side walls below the pocket, solid behind it) is outer skin as the side
+// it is rounded onto; the collar top is a ledge outside the skin though its free edges
+// are rounded. Every plane's side follows from where it lies, every blend is outer.
+TEST(SeparationOnSlottedHousing, TubeOutsideIsOuterAndThePartingLineRunsDownTheSlit) {
+  const stage_test::SlottedHousingDims d;
+  const TopoDS_Shape part = stage_test::SlottedHousing(d);
+  ASSERT_FALSE(part.IsNull());
+  auto staged = stage_test::RunStages(part);
+  ASSERT_TRUE(staged.ok()) << staged.status();
+  const StagedPart& s = **staged;
+  const double tol = 1e-3;
+  int outer_checked = 0, inner_checked = 0, bore_end = -1, tube_end = -1;
+  for (int f = 0; f < s.FaceCount(); ++f) {
+    const FaceInfo& fi = s.model->face(f);
+    const Vec3& n = fi.primary.normal;
+    const Vec3& p = fi.primary.point;
+    std::optional<Side> want;
+    if (s.fillets.IsFillet(f)) {
+      want = Side::kOuter;  // tube corner rounds and collar top rounds
+    } else if (std::abs(n.z) > 0.99) {
+      if (std::abs(p.z - d.height) < tol || std::abs(p.z - d.ledge_z) < tol) want = Side::kInner;
+      if (std::abs(p.z - d.collar_top) < tol || std::abs(p.z) < tol) want = Side::kOuter;
+    } else if (std::abs(n.x) > 0.99) {
+      if (std::abs(p.x) > d.tube_hx - tol) want = Side::kOuter;
+      if (std::abs(std::abs(p.x) - d.bore_hx) < tol) want = Side::kInner;
+      if (std::abs(p.x + d.bore_hx) < tol) bore_end = f;
+      if (std::abs(p.x + d.tube_hx) < tol) tube_end = f;
+    } else if (std::abs(n.y) > 0.99) {
+      if (std::abs(p.y) > d.tube_hy - tol) want = Side::kOuter;
+      if (std::abs(p.y) < d.pocket_hy + tol) want = Side::kInner;
+    }
+    ASSERT_TRUE(want.has_value()) << "face " << f << " is none of the housing's faces";
+    EXPECT_EQ(s.sep.side[f], *want) << "face " << f << " at (" << p.x << ", " << p.y << ", "
+                                    << p.z << ") normal (" << n.x << ", " << n.y << ", " << n.z
+                                    << ")";
+    (*want == Side::kOuter ? outer_checked : inner_checked)++;
+  }
+  EXPECT_GE(outer_checked, 15);
+  EXPECT_GE(inner_checked, 10);
+  ASSERT_GE(bore_end, 0);
+  ASSERT_GE(tube_end, 0);
+  EXPECT_NE(s.sep.candidate[bore_end], Candidate::kWall) << "bore's -X end wall, face " << bore_end;
+  EXPECT_EQ(s.sep.candidate[tube_end], Candidate::kWall) << "tube's -X outside, face " << tube_end;
+  EXPECT_TRUE(s.sep.parting_line_closed);
+  ExpectPartingLineJoinsInnerAndOuter(s);
 }
 
 // The hand-built box shell: every face's side known from where it lies; the parting

@@ -20,6 +20,7 @@
 #include <BRepAlgoAPI_Fuse.hxx>
 #include <BRepBndLib.hxx>
 #include <BRepFilletAPI_MakeChamfer.hxx>
+#include <BRepFilletAPI_MakeFillet.hxx>
 #include <BRepPrimAPI_MakeBox.hxx>
 #include <BRepPrimAPI_MakeCylinder.hxx>
 #include <Bnd_Box.hxx>
@@ -315,6 +316,64 @@ TopoDS_Shape ChamferEdges(const TopoDS_Shape& part, double distance, Pick pick) 
   }
   chamfer.Build();
   return chamfer.IsDone() ? chamfer.Shape() : TopoDS_Shape();
+}
+
+// The connector housing of the corpus (connectinator-housing-shapr3d.step) remodelled: a
+// rectangular tube (x ±tube_hx, y ±tube_hy, z 0..height) on a foot collar plate (z 0..
+// collar_top, its top edges rounded by collar_round), the tube's vertical corners rounded
+// by corner_round. The bore is stepped: a pocket (y ±pocket_hy) from ledge_z to the top
+// over a narrower slot (y ±slot_hy) through to the bottom, both x ±bore_hx, so below the
+// ledge the side walls are thick and the tube's +X end beside the slit is the end of
+// those walls. A slit (y ±slit_hy, narrower than the slot) runs down the +X end wall and
+// through the collar over the whole height. From the bore's -X end wall the +X ray sees
+// out through the slit only; the tube's -X outside has that wall behind it.
+struct SlottedHousingDims {
+  double tube_hx = 6, tube_hy = 2.3, height = 22;
+  double collar_hx = 6.8, collar_hy = 3.1, collar_top = 2, collar_round = 0.25;
+  double corner_round = 0.25;
+  double bore_hx = 5.2, pocket_hy = 1.5, slot_hy = 0.75, ledge_z = 16;
+  double slit_hy = 0.5;
+};
+inline TopoDS_Shape SlottedHousing(const SlottedHousingDims& d) {
+  auto box = [](double x0, double y0, double z0, double x1, double y1, double z1) {
+    return BRepPrimAPI_MakeBox(gp_Pnt(x0, y0, z0), gp_Pnt(x1, y1, z1)).Shape();
+  };
+  auto round_edges = [](const TopoDS_Shape& part, double r, auto pick) {
+    BRepFilletAPI_MakeFillet round(part);
+    for (TopExp_Explorer ex(part, TopAbs_EDGE); ex.More(); ex.Next()) {
+      Bnd_Box b;
+      BRepBndLib::Add(ex.Current(), b);
+      double x0, y0, z0, x1, y1, z1;
+      b.Get(x0, y0, z0, x1, y1, z1);
+      if (pick(x0, y0, z0, x1, y1, z1)) round.Add(r, TopoDS::Edge(ex.Current()));
+    }
+    round.Build();
+    return round.IsDone() ? round.Shape() : TopoDS_Shape();
+  };
+  const double eps = 1e-6;
+  // The tube's vertical edges and the collar's top edges, rounded before the fuse.
+  const TopoDS_Shape tube = round_edges(
+      box(-d.tube_hx, -d.tube_hy, 0, d.tube_hx, d.tube_hy, d.height), d.corner_round,
+      [&](double x0, double, double z0, double x1, double, double z1) {
+        return std::abs(x1 - x0) < eps && z1 - z0 > d.height - eps;
+      });
+  const TopoDS_Shape collar = round_edges(
+      box(-d.collar_hx, -d.collar_hy, 0, d.collar_hx, d.collar_hy, d.collar_top),
+      d.collar_round, [&](double, double, double z0, double, double, double z1) {
+        return z0 > d.collar_top - eps && z1 > d.collar_top - eps;
+      });
+  if (tube.IsNull() || collar.IsNull()) return TopoDS_Shape();
+  TopoDS_Shape part = BRepAlgoAPI_Fuse(tube, collar).Shape();
+  part = BRepAlgoAPI_Cut(part, box(-d.bore_hx, -d.pocket_hy, d.ledge_z, d.bore_hx, d.pocket_hy,
+                                   d.height + 1))
+             .Shape();
+  part = BRepAlgoAPI_Cut(part, box(-d.bore_hx, -d.slot_hy, -1, d.bore_hx, d.slot_hy,
+                                   d.ledge_z + 0.5))
+             .Shape();
+  part = BRepAlgoAPI_Cut(part, box(d.bore_hx - 0.5, -d.slit_hy, -1, d.collar_hx + 1, d.slit_hy,
+                                   d.height + 1))
+             .Shape();
+  return Unified(part);
 }
 
 }  // namespace stage_test
