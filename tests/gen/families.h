@@ -50,6 +50,10 @@ absl::StatusOr<LabeledPart> BuildCompartments(int variant, uint32_t seed);
 // a cable gland boss, PCB card-guide rails, blends above r_max; plan and labels in
 // families_housing_details.h; on the block kit of families_outer.cc)
 absl::StatusOr<LabeledPart> BuildHousingDetails(int variant, uint32_t seed);
+// families_battery_bay.cc (a battery bay walled off by a partition lower than the rim with
+// spring-contact slots, hex-pocket standoffs, snap-fit windows below the rim; plan and
+// labels in families_battery_bay.h; on the block kit of families_outer.cc)
+absl::StatusOr<LabeledPart> BuildBatteryBay(int variant, uint32_t seed);
 
 // GEN-B (families_outer.cc: compiled when it exists, SHELLSEG_GEN_HAS_OUTER)
 absl::StatusOr<LabeledPart> BuildOuterSparse(int variant, uint32_t seed);

@@ -53,6 +53,7 @@ const std::vector<Family>& Families() {
       {"sleeves", &BuildSleeves},  // also on the block kit
       {"compartments", &BuildCompartments},  // also on the block kit
       {"housing_details", &BuildHousingDetails},  // also on the block kit
+      {"battery_bay", &BuildBatteryBay},  // also on the block kit
 #endif
   };
   return *kFamilies;
