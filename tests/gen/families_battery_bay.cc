@@ -17,6 +17,7 @@
 #include <gp_Ax2.hxx>
 #include <gp_Pln.hxx>
 
+#include "absl/strings/match.h"
 #include "absl/strings/str_cat.h"
 #include "tests/gen/families.h"
 #include "tests/gen/labeled_shape.h"
@@ -122,6 +123,7 @@ BatteryBayPlan PlanBatteryBay(int variant, uint32_t seed) {
       }
     }
   }
+  plan.foot_fillet = rng.Chance(0.5) ? rng.Uniform(0.3, 0.6) : 0;
   return plan;
 }
 
@@ -223,6 +225,21 @@ absl::StatusOr<LabeledShape> BuildShape(const BatteryBayPlan& plan) {
   if (!bosses.empty()) {
     part = Fuse(*part, MakeCompound(bosses));
     if (!part.ok()) return part.status();
+  }
+
+  // Foot fillets on the floor (INNER_PROTRUSION, 4.3 intro: protrusion > bottom): if OCCT
+  // cannot build them the part goes on without (same input, same outcome).
+  {
+    absl::StatusOr<LabeledShape> filleted = shell_blocks::FilletSelected(
+        *part,
+        [](const FaceRole& a, const FaceRole& b) {
+          return !a.fillet &&
+                 (absl::StartsWith(a.origin, "battery bay") ||
+                  absl::StartsWith(a.origin, "hex standoff")) &&
+                 shell_blocks::OriginIs(b, "inner bottom");
+        },
+        plan.foot_fillet);
+    if (filleted.ok()) part = *std::move(filleted);
   }
 
   // Cuts: spring slots, hex pockets, snap windows.

@@ -18,6 +18,10 @@
 //  - snap-fit windows: small rectangular openings through both ±Y walls just below the
 //    rim (a lid's snap hooks latch into them). Their perimeter stays below half of l_max
 //    (Params::hole_max_perimeter_mm): THROUGH_HOLE (paper 3, holes).
+// Foot fillets of the partition, divider and standoffs on the floor by chance:
+// INNER_PROTRUSION (4.3 intro: protrusion > bottom), left out if OCCT cannot build them.
+// A partition's foot fillet runs on (tangent chain) round the bottom blend and up its
+// roots on the ±Y walls: INNER_PROTRUSION there too (protrusion > wall).
 // Partitions, dividers and standoffs are clipped to the shell's mid-surface solid so their
 // roots are buried in the walls and the floor. A rim fillet on the cavity side by chance
 // (TRANSITION, 4.2.4). Sparse features: NON_CONCAVE wall (3, Fig. 3b) and bottom (4.4.2).
@@ -79,6 +83,7 @@ struct BatteryBayPlan {
   std::vector<HexStandoff> standoffs;
   std::vector<SnapWindow> windows;
   double rim_inner_fillet = 0;  // rim / inner wall (TRANSITION, 4.2.4)
+  double foot_fillet = 0;       // rib and standoff feet on the floor (0 = none)
   // Protrusion groups: the partition with its divider and slots, and one per standoff.
   int ExpectedGroups() const { return 1 + static_cast<int>(standoffs.size()); }
 };

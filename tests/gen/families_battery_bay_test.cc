@@ -96,6 +96,7 @@ TEST(BatteryBayTest, PlansGiveEveryVariantItsFeaturesWithinTheLimits) {
 }
 
 TEST(BatteryBayTest, PartsAreValidLabeledSolidsWithEveryPlannedFeature) {
+  int feet_seen = 0;
   for (uint32_t seed : kSeeds) {
     for (int v = 0; v < kVariants; ++v) {
       const BatteryBayPlan plan = PlanBatteryBay(v, seed);
@@ -133,6 +134,16 @@ TEST(BatteryBayTest, PartsAreValidLabeledSolidsWithEveryPlannedFeature) {
               << "face " << f << " in the wall";
         }
       }
+      // Foot fillets, when built, take the protrusion's type (4.3 intro).
+      int foot_fillets = 0;
+      for (const FaceLabel& l : part->faces) {
+        if (l.fillet && testing::Accepts(l, T::kInnerProtrusion)) {
+          EXPECT_TRUE(testing::IsExactly(l, T::kInnerProtrusion)) << l.origin;
+          ++foot_fillets;
+        }
+      }
+      if (plan.foot_fillet == 0) EXPECT_EQ(foot_fillets, 0);
+      if (foot_fillets > 0) ++feet_seen;
       EXPECT_EQ(static_cast<int>(part->protrusion_groups.size()), plan.ExpectedGroups());
       // Nothing else is a through hole or a protrusion.
       for (size_t i = 0; i < part->faces.size(); ++i) {
@@ -149,6 +160,7 @@ TEST(BatteryBayTest, PartsAreValidLabeledSolidsWithEveryPlannedFeature) {
       }
     }
   }
+  EXPECT_GT(feet_seen, 0) << "some part has foot fillets";
 }
 
 TEST(BatteryBayTest, SameSeedGivesTheSamePart) {

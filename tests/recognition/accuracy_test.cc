@@ -37,8 +37,8 @@ const std::map<std::string, double>& Floors() {
       // wall) checks that 4.4.5.2 (1) looks through a through hole's bore
       // (core/outer_faces.cc BehindThroughBores; 139 of 142 without it).
       {"housing_details", 0.995},
-      // battery_bay (seed 7, variants 0-1: 125 of 125 faces; seeds 1, 2, 3, 7 x4: 1209 of
-      // 1209): held above the default, since its bay partition (a rib below the rim tied
+      // battery_bay (seed 7, variants 0-1: 144 of 144 faces; seeds 1, 2, 3, 7 x4: 1338 of
+      // 1338): held above the default, since its bay partition (a rib below the rim tied
       // to both walls, 4.3.1 (3) / 4.3.4) and its snap windows just under the rim (small
       // wall openings, 4.1.5) are what it checks.
       {"battery_bay", 0.995},
