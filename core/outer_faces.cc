@@ -659,19 +659,30 @@ void FinalWallBottom(OuterState& s, const std::set<int>& max_gb) {
   }
 }
 
+// Smallest area of a concave region of the concave wall type, in shell thicknesses
+// squared (4.4.3.5: "substantial protrusions ... divide wall faces into many regions"):
+// a region five wall thicknesses square. A latch pocket sunk into the wall's foot or an
+// engraved letter also has faces looking at each other round a facing-up one, but it is
+// a detail a few thicknesses across, not a region between protrusions.
+constexpr double kMinConcaveRegionAreaT2 = 25.0;
+
 // 4.4.3.5 (E) Step 7: concave wall type from the candidate inner groups left outside.
 ConcavityType WallType(const OuterState& s) {
   const StageContext& ctx = s.ctx;
+  const double min_area =
+      kMinConcaveRegionAreaT2 * s.sep.shell_thickness * s.sep.shell_thickness;
   for (const auto& g : s.sep.outer_candidate_inner_groups) {
     std::set<int> members(g.begin(), g.end());
     bool facing_up = false;
     int n_cif = 0;
+    double area = 0;
     for (int f : g) {
+      area += ctx.face(f).area;
       facing_up |= ctx.Theta(f) <= ctx.params.draft_angle_deg;
       const int hit = ctx.rays.ClosestFace(f, RayDir::kNormal);
       if (hit >= 0 && hit != f && members.count(hit)) ++n_cif;
     }
-    if (facing_up && n_cif > 2) return ConcavityType::kConcave;
+    if (facing_up && n_cif > 2 && area >= min_area) return ConcavityType::kConcave;
   }
   return ConcavityType::kNonConcave;
 }
@@ -908,11 +919,104 @@ int BehindThroughBores(const OuterState& s, int f, int fc, double* distance) {
   return fc;
 }
 
+// Whether f is the shell's outer skin: some of it has the inner skin right behind it
+// along -n_f, about one wall thickness away (section 3: the outer face of a thin shell
+// has an inner face one thickness behind; where something is moulded onto the inside
+// the wall is thicker, so not all of it need). A protrusion stands wholly outside the
+// skin: behind its top (a boss's end, a rib's crest) lies its own height of material too.
+bool IsSkin(const OuterState& s, int f) {
+  const StageContext& ctx = s.ctx;
+  const double reach = 1.5 * s.sep.shell_thickness;
+  for (size_t i = 0; i < ctx.face(f).samples.size(); ++i) {
+    const RayHit& h = ctx.rays.SampleHit(f, RayDir::kAntiNormal, i);
+    if (h.hit() && h.distance <= reach && s.IsInnerFace(h.face)) return true;
+  }
+  return false;
+}
+
+// Whether most of f's rays along -n_f run inside the shell's own wall: halfway along,
+// a shell face next to f (across fillets) lies right outside along its normal, and the
+// inner side right inside. The sides of an engraving in a wall see each other through
+// the wall's material, as RaysRunThroughTheBottomSlab finds for the bottom; halfway
+// through a rib on the wall, the face outside is the rib's crest, no shell face.
+bool RaysRunInsideTheWall(const OuterState& s, int f, const std::vector<bool>& shell) {
+  const StageContext& ctx = s.ctx;
+  const double reach = 1.5 * s.sep.shell_thickness;
+  const FaceInfo& fi = ctx.face(f);
+  std::vector<Vec3> outward;
+  for (int a : ctx.across_fillets[f]) {
+    // The skin the ray runs along: its normal across f's.
+    const Vec3& n = ctx.face(a).primary.normal;
+    if (shell[a] && !ctx.IsFillet(a) && std::abs(n.Dot(fi.primary.normal)) < 0.5) {
+      outward.push_back(n);
+    }
+  }
+  if (outward.empty()) return false;
+  double inside = 0, total = 0;
+  for (size_t i = 0; i < fi.samples.size(); ++i) {
+    const FaceSample& fs = fi.samples[i];
+    total += fs.weight;
+    const RayHit& behind = ctx.rays.SampleHit(f, RayDir::kAntiNormal, i);
+    if (!behind.hit()) continue;
+    const Vec3 halfway = fs.point - fs.normal * (0.5 * behind.distance);
+    for (const Vec3& u : outward) {
+      const RayHit out = ctx.rays.Cast(halfway, u, -1);
+      if (!out.hit() || out.distance > reach || !shell[out.face]) continue;
+      const RayHit in = ctx.rays.Cast(halfway, -u, -1);
+      if (in.hit() && in.distance <= reach && s.IsInnerFace(in.face)) {
+        inside += fs.weight;
+        break;
+      }
+    }
+  }
+  return total > 0 && inside > 0.5 * total;
+}
+
 // 4.4.5.2 Step 9-2 (non-concave wall type).
 void ProtrusionsNonConcaveWall(OuterState& s, const std::set<int>& max_gb) {
   const StageContext& ctx = s.ctx;
   const std::vector<bool> shell_surface = ShellWallSurfaces(s);
   const std::vector<bool> main_bottom = MainBottomFaces(ctx, max_gb);
+  // The shell's own faces: the skin, the main bottom, the faces on the parting line.
+  // The skin runs on from the parting line or the main bottom through faces with the
+  // inner side one wall behind them. A low raised feature (a logo's letter, a pad on
+  // the wall) has less than half a wall of material above the skin, so its top passes
+  // the thickness test, but its own sides cut it off from the skin (section 3). The skin
+  // never runs on across a concave edge: that is the foot of something standing on it
+  // (a gusset under a mounting ear, whose slope passes the test near the wall). Convex
+  // fillets pass it on without the test: a large round on the skin's edge has its inner
+  // corner more than 1.5 t behind it (the carrying case's back, rounded all round).
+  const int n = ctx.FaceCount();
+  std::vector<bool> shell(n, false), thin(n, false), skin(n, false);
+  std::vector<int> reach;
+  for (int f = 0; f < n; ++f) {
+    thin[f] = s.Outer(f) && IsSkin(s, f);
+    if (s.Outer(f) && (main_bottom[f] || s.on_parting_line[f])) {
+      skin[f] = thin[f];
+      reach.push_back(f);
+    }
+  }
+  std::vector<bool> reached(n, false);
+  for (int f : reach) reached[f] = true;
+  while (!reach.empty()) {
+    const int f = reach.back();
+    reach.pop_back();
+    for (int a : ctx.face(f).adjacent) {
+      if (reached[a] || !s.Outer(a) || ConnectedConcavely(ctx, f, a)) continue;
+      const bool fillet = ctx.IsFillet(a);
+      if (fillet ? !ctx.fillets.Of(a).convex : !thin[a]) continue;
+      reached[a] = true;
+      skin[a] = thin[a];
+      reach.push_back(a);
+    }
+  }
+  for (int f = 0; f < n; ++f) {
+    // A piece of a skin face's surface is the skin too (4.3: "a smooth face is often
+    // partitioned into many pieces"), as the island inside an engraved letter.
+    bool on_skin = skin[f];
+    for (int o : ctx.same_surface[f]) on_skin = on_skin || skin[o];
+    shell[f] = s.Outer(f) && (main_bottom[f] || s.on_parting_line[f] || on_skin);
+  }
   std::set<int> g1, g2;
   for (int f = 0; f < ctx.FaceCount(); ++f) {
     const bool outer_hole = s.Outer(f) && ctx.holes.IsHoleFace(f);
@@ -935,33 +1039,47 @@ void ProtrusionsNonConcaveWall(OuterState& s, const std::set<int>& max_gb) {
     if (!s.sep.parting_line.empty() && (main_bottom[f] || plate_top)) continue;
     fc = BehindThroughBores(s, f, fc, nullptr);
     if (fc >= 0 && (s.Outer(fc) || fc == f) && !s.SkirtPair(f, fc) &&
-        !RaysRunThroughTheBottomSlab(s, f, main_bottom)) {
+        !RaysRunThroughTheBottomSlab(s, f, main_bottom) && !RaysRunInsideTheWall(s, f, shell)) {
       g1.insert(f);  // (b), (c)
     }
   }
   // (B) members whose ray meets another member are protrusion faces.
   // A boss with a blind hole: its outer side sees the hole (G2) behind it and the hole
   // sees the side (G1), so each stack is checked against both.
+  // The member met must stand out of the skin together with f, as 9-1 (11) asks the
+  // line to meet a face of the same protrusion group: both in one connected set of outer
+  // faces that are not the shell's own. Pockets and engraved letters sunk into a wall or
+  // the bottom see each other's sides through the shell's material, with skin between.
+  std::vector<int> standing(ctx.FaceCount(), -1);
+  {
+    const auto sets = ConnectedGroups(
+        ctx.model, [&](int f) { return s.Outer(f) && !shell[f]; }, [](int) { return true; });
+    for (size_t i = 0; i < sets.size(); ++i) {
+      for (int f : sets[i]) standing[f] = static_cast<int>(i);
+    }
+  }
   std::set<int> protrusion;
   for (const std::set<int>* stack : {&g1, &g2}) {
     for (int f : *stack) {
       double distance = 0;
       int fc = ctx.rays.ClosestFace(f, RayDir::kAntiNormal, &distance);
       if (stack == &g1) fc = BehindThroughBores(s, f, fc, &distance);
-      if (fc >= 0 && (g1.count(fc) || g2.count(fc)) && !AcrossWholePart(ctx, f, distance)) {
+      if (fc >= 0 && (g1.count(fc) || g2.count(fc)) && !AcrossWholePart(ctx, f, distance) &&
+          standing[f] >= 0 && standing[f] == standing[fc]) {
         protrusion.insert(f);
       }
     }
   }
   for (int f : protrusion) s.type[f] = FaceType::kOuterProtrusion;
-  // (C) grow across convex connections (a boss's top from its side). The main
-  // bottom and faces on the parting line are shell faces and never grow in.
+  // (C) grow across convex connections (a boss's top from its side). The shell's own
+  // faces never grow in: the outer walls of a box meet each other convexly, so from one
+  // wrong protrusion face the growth would run over the whole skin.
   std::vector<int> stack(protrusion.begin(), protrusion.end());
   while (!stack.empty()) {
     const int f = stack.back();
     stack.pop_back();
     for (int a : ctx.face(f).adjacent) {
-      if (!IsShellOuterType(s, a) || max_gb.count(a) || s.on_parting_line[a]) continue;
+      if (!IsShellOuterType(s, a) || max_gb.count(a) || shell[a]) continue;
       if (!ConnectedConvexly(ctx, f, a)) continue;
       s.type[a] = FaceType::kOuterProtrusion;
       stack.push_back(a);

@@ -109,6 +109,38 @@ TEST(CorpusPloopyBase, DraftedWallsOnThePartingLineStayOuterWall) {
   EXPECT_GE(large_walls, 4);
 }
 
+// The Endgame trackball carrying case body (Onshape, solid 2): a box opening along +Y,
+// the word ENDGAME engraved into its back, two clip tabs and a large round window on its
+// front. The letters are a detail, no concave region between substantial protrusions
+// (4.4.3.5): the wall type is NON_CONCAVE; their sides see each other through the wall,
+// which is no protrusion (4.4.5.2 (B)), so the large front and back faces stay outer
+// wall (tests/recognition/outer_faces_test.cc builds engraved grooves in a box shell).
+TEST(CorpusCarryingCase, EngravedLettersLeaveTheWallsOuterWall) {
+  const std::string bytes = ReadCorpusFile("endgame-trackball-carrying-case-onshape.step");
+  ASSERT_FALSE(bytes.empty());
+  auto loaded = LoadStep(bytes);
+  ASSERT_TRUE(loaded.ok()) << loaded.status();
+  ASSERT_GT(loaded->parts.size(), 2u);
+  const Part& part = loaded->parts[2];
+  auto r = Recognize(part, Params{});
+  ASSERT_TRUE(r.ok()) << r.status();
+  EXPECT_EQ(r->outer_wall, ConcavityType::kNonConcave);
+  TopTools_IndexedMapOfShape faces;
+  TopExp::MapShapes(part.shape, TopAbs_FACE, faces);
+  ASSERT_EQ(faces.Extent(), static_cast<int>(r->faces.size()));
+  int large = 0;
+  for (int i = 1; i <= faces.Extent(); ++i) {
+    GProp_GProps props;
+    BRepGProp::SurfaceProperties(faces(i), props);
+    const FaceResult& fr = r->faces[i - 1];
+    if (fr.side != Side::kOuter || props.Mass() < 1000) continue;  // mm²
+    ++large;
+    EXPECT_TRUE(fr.type == FaceType::kOuterWall || fr.type == FaceType::kOuterBottom)
+        << "face " << i - 1 << " (" << props.Mass() << " mm²): " << FaceTypeName(fr.type);
+  }
+  EXPECT_GE(large, 2);  // the front and the back
+}
+
 INSTANTIATE_TEST_SUITE_P(RealParts, CorpusTest, ::testing::ValuesIn(CorpusFiles()),
                          [](const auto& info) {
                            std::string n = info.param;

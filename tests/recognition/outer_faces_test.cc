@@ -386,5 +386,85 @@ TEST(OuterFacesOnBoxShell, PocketsSunkIntoTheBottomAreNoProtrusion) {
   EXPECT_GE(sunk, 1 + 4 * 2 + 3);
 }
 
+// The box shell with two small U-shaped grooves engraved side by side into one side
+// wall, half a wall deep (a pocket with a tongue rising from its lower side: a detail
+// like the lettering of the corpus' trackball carrying case). Each groove is a candidate
+// inner group on the outer side with four sides looking at each other next to its
+// facing-up faces, as 4.4.3.5 asks, but it is a detail a few wall thicknesses across,
+// no region divided out by substantial protrusions: the wall type is NON_CONCAVE. In
+// 9-2 the grooves' sides see each other through the wall between them, with the skin
+// in between: no protrusion, and the growth across convex edges (C) never spreads over
+// the walls.
+TEST(OuterFacesOnBoxShell, SmallGroovesEngravedInAWallAreNoConcaveWall) {
+  const stage_test::BoxShellDims dims;
+  const double t = dims.thickness, hy = dims.width / 2, z0 = 0.5 * dims.height - t;
+  TopoDS_Shape part = stage_test::BoxShell(dims);
+  for (double x : {-10.0, 0.0}) {
+    const TopoDS_Shape pocket =
+        BRepPrimAPI_MakeBox(gp_Pnt(x, -hy - 1, z0), gp_Pnt(x + 4 * t, -hy + 0.5 * t, z0 + 2 * t))
+            .Shape();
+    const TopoDS_Shape tongue =
+        BRepPrimAPI_MakeBox(gp_Pnt(x + 1.5 * t, -hy - 2, z0 - 1),
+                            gp_Pnt(x + 2.5 * t, -hy + t, z0 + 1.5 * t))
+            .Shape();
+    part = BRepAlgoAPI_Cut(part, BRepAlgoAPI_Cut(pocket, tongue).Shape()).Shape();
+  }
+  auto staged = stage_test::RunStages(part);
+  ASSERT_TRUE(staged.ok()) << staged.status();
+  const StagedPart& s = **staged;
+  EXPECT_EQ(s.outer.wall_type, ConcavityType::kNonConcave);
+  EXPECT_FALSE(s.sep.outer_candidate_inner_groups.empty())
+      << "the pockets should be candidate inner groups left outside (4.4.3.5)";
+  int walls = 0;
+  for (int f = 0; f < s.FaceCount(); ++f) {
+    if (s.outer.type[f].has_value()) {
+      EXPECT_NE(*s.outer.type[f], FaceType::kOuterProtrusion) << "face " << f;
+    }
+    const std::optional<FaceType> type = stage_test::BoxShellFaceType(*s.model, f, dims);
+    if (!type.has_value() || SideOf(*type) != Side::kOuter) continue;
+    ASSERT_TRUE(s.outer.type[f].has_value()) << "face " << f;
+    EXPECT_EQ(*s.outer.type[f], *type) << "face " << f;
+    walls += *type == FaceType::kOuterWall ? 1 : 0;
+  }
+  EXPECT_EQ(walls, 4);
+}
+
+// The box shell with two low pads raised on one side wall, less than half a wall high
+// (the letters of a raised logo, the short wall pads of the outer_sparse family). The
+// pads' tops have the inner side within 1.5 wall thicknesses behind them, as the skin
+// has, but their sides cut them off from the skin running on from the parting line:
+// they are protrusions (4.4.5.2 (B), (C)), and the walls stay outer wall.
+TEST(OuterFacesOnBoxShell, LowPadsRaisedOnAWallAreProtrusions) {
+  const stage_test::BoxShellDims dims;
+  const double t = dims.thickness, hy = dims.width / 2, z0 = 0.5 * dims.height - t;
+  TopoDS_Shape part = stage_test::BoxShell(dims);
+  for (double x : {-15.0, 5.0}) {
+    const TopoDS_Shape pad = BRepPrimAPI_MakeBox(gp_Pnt(x, -hy - 0.45 * t, z0),
+                                                 gp_Pnt(x + 3 * t, -hy + 0.5 * t, z0 + 4 * t))
+                                 .Shape();
+    part = BRepAlgoAPI_Fuse(part, pad).Shape();
+  }
+  auto staged = stage_test::RunStages(part);
+  ASSERT_TRUE(staged.ok()) << staged.status();
+  const StagedPart& s = **staged;
+  EXPECT_EQ(s.outer.wall_type, ConcavityType::kNonConcave);
+  int walls = 0, pad_faces = 0;
+  for (int f = 0; f < s.FaceCount(); ++f) {
+    const std::optional<FaceType> type = stage_test::BoxShellFaceType(*s.model, f, dims);
+    if (!s.outer.type[f].has_value()) continue;
+    if (!type.has_value()) {
+      // A pad's face: its top or one of its four sides.
+      EXPECT_EQ(*s.outer.type[f], FaceType::kOuterProtrusion) << "pad face " << f;
+      ++pad_faces;
+      continue;
+    }
+    if (SideOf(*type) != Side::kOuter) continue;
+    EXPECT_EQ(*s.outer.type[f], *type) << "face " << f;
+    walls += *type == FaceType::kOuterWall ? 1 : 0;
+  }
+  EXPECT_EQ(walls, 4);
+  EXPECT_EQ(pad_faces, 2 * 5);
+}
+
 }  // namespace
 }  // namespace shellseg
