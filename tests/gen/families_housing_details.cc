@@ -502,13 +502,7 @@ absl::StatusOr<LabeledShape> BuildShape(const HousingDetailsPlan& plan) {
   }
 
   // Rim fillet on the cavity side (TRANSITION, 4.2.4).
-  return shell_blocks::FilletSelected(
-      *part,
-      [](const FaceRole& a, const FaceRole& b) {
-        return !a.fillet && shell_blocks::Accepts(a, FaceType::kTransition) &&
-               shell_blocks::Accepts(b, FaceType::kInnerWall);
-      },
-      plan.rim_inner_fillet);
+  return shell_blocks::FilletRimInside(*part, plan.rim_inner_fillet);
 }
 
 }  // namespace

@@ -152,6 +152,15 @@ absl::StatusOr<LabeledShape> FilletSelected(const LabeledShape& s, const EdgePre
   return FilletEdges(s, fillets);
 }
 
+absl::StatusOr<LabeledShape> FilletRimInside(const LabeledShape& s, double radius) {
+  return FilletSelected(
+      s,
+      [](const FaceRole& a, const FaceRole& b) {
+        return !a.fillet && Accepts(a, FaceType::kTransition) && Accepts(b, FaceType::kInnerWall);
+      },
+      radius);
+}
+
 bool OriginIs(const FaceRole& r, std::string_view origin) {
   return !r.fillet && r.origin == origin;
 }

@@ -58,6 +58,9 @@ std::vector<TopoDS_Edge> SelectEdges(const LabeledShape& s, const EdgePredicate&
 // Fillets every edge SelectEdges finds with `radius` (no-op for none or a tiny radius).
 absl::StatusOr<LabeledShape> FilletSelected(const LabeledShape& s, const EdgePredicate& between,
                                             double radius);
+// Rounds the rim's cavity-side edge (rim face onto an inner wall) with `radius`; the
+// fillet is TRANSITION (4.2.4).
+absl::StatusOr<LabeledShape> FilletRimInside(const LabeledShape& s, double radius);
 // Non-fillet face made with exactly this origin.
 bool OriginIs(const FaceRole& r, std::string_view origin);
 bool Accepts(const FaceRole& r, FaceType t);
