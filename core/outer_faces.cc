@@ -2,6 +2,7 @@
 
 #include <limits>
 #include <algorithm>
+#include <functional>
 #include <cmath>
 #include <map>
 #include <set>
@@ -870,24 +871,32 @@ std::vector<bool> MainBottomFaces(const StageContext& ctx, const std::set<int>& 
 // see each other through the rib (4.4.5.2 (B)); but what lies between them is the shell,
 // not something standing out of it. Halfway through a rib on the bottom, the face below
 // is the rib's own tip, never the main bottom.
-bool RaysRunThroughTheBottomSlab(const OuterState& s, int f,
-                                 const std::vector<bool>& main_bottom) {
-  const StageContext& ctx = s.ctx;
-  const double reach = 1.5 * s.sep.shell_thickness;
+// Whether over half of f's samples (by weight) pass `probe` at the point halfway along
+// their ray behind f (-n_f): where that ray runs through material.
+bool MostHalfwayPointsPass(const StageContext& ctx, int f,
+                           const std::function<bool(const Vec3& halfway)>& probe) {
   const FaceInfo& fi = ctx.face(f);
-  double through = 0, total = 0;
+  double passed = 0, total = 0;
   for (size_t i = 0; i < fi.samples.size(); ++i) {
     const FaceSample& fs = fi.samples[i];
     total += fs.weight;
     const RayHit& behind = ctx.rays.SampleHit(f, RayDir::kAntiNormal, i);
     if (!behind.hit()) continue;
-    const Vec3 halfway = fs.point - fs.normal * (0.5 * behind.distance);
-    const RayHit below = ctx.rays.Cast(halfway, Vec3{0, 0, -1}, -1);
-    if (!below.hit() || below.distance > reach || !main_bottom[below.face]) continue;
-    const RayHit above = ctx.rays.Cast(halfway, Vec3{0, 0, 1}, -1);
-    if (above.hit() && above.distance <= reach && s.IsInnerFace(above.face)) through += fs.weight;
+    if (probe(fs.point - fs.normal * (0.5 * behind.distance))) passed += fs.weight;
   }
-  return total > 0 && through > 0.5 * total;
+  return total > 0 && passed > 0.5 * total;
+}
+
+bool RaysRunThroughTheBottomSlab(const OuterState& s, int f,
+                                 const std::vector<bool>& main_bottom) {
+  const StageContext& ctx = s.ctx;
+  const double reach = 1.5 * s.sep.shell_thickness;
+  return MostHalfwayPointsPass(ctx, f, [&](const Vec3& halfway) {
+    const RayHit below = ctx.rays.Cast(halfway, Vec3{0, 0, -1}, -1);
+    if (!below.hit() || below.distance > reach || !main_bottom[below.face]) return false;
+    const RayHit above = ctx.rays.Cast(halfway, Vec3{0, 0, 1}, -1);
+    return above.hit() && above.distance <= reach && s.IsInnerFace(above.face);
+  });
 }
 
 // The face behind f along -n_f (4.4.5.2 (1)) seen through the bores of through holes:
@@ -952,24 +961,15 @@ bool RaysRunInsideTheWall(const OuterState& s, int f, const std::vector<bool>& s
     }
   }
   if (outward.empty()) return false;
-  double inside = 0, total = 0;
-  for (size_t i = 0; i < fi.samples.size(); ++i) {
-    const FaceSample& fs = fi.samples[i];
-    total += fs.weight;
-    const RayHit& behind = ctx.rays.SampleHit(f, RayDir::kAntiNormal, i);
-    if (!behind.hit()) continue;
-    const Vec3 halfway = fs.point - fs.normal * (0.5 * behind.distance);
+  return MostHalfwayPointsPass(ctx, f, [&](const Vec3& halfway) {
     for (const Vec3& u : outward) {
       const RayHit out = ctx.rays.Cast(halfway, u, -1);
       if (!out.hit() || out.distance > reach || !shell[out.face]) continue;
       const RayHit in = ctx.rays.Cast(halfway, -u, -1);
-      if (in.hit() && in.distance <= reach && s.IsInnerFace(in.face)) {
-        inside += fs.weight;
-        break;
-      }
+      if (in.hit() && in.distance <= reach && s.IsInnerFace(in.face)) return true;
     }
-  }
-  return total > 0 && inside > 0.5 * total;
+    return false;
+  });
 }
 
 // 4.4.5.2 Step 9-2 (non-concave wall type).
