@@ -304,18 +304,30 @@ inline TopoDS_Shape VerticalCylinder(double cx, double cy, double r, double z0, 
 
 // `part` with a 45° chamfer of `distance` on every edge whose bounding box `pick` accepts
 // (the box as Bnd_Box::Get gives it: x0, y0, z0, x1, y1, z1). Null when OCCT fails.
-template <typename Pick>
-TopoDS_Shape ChamferEdges(const TopoDS_Shape& part, double distance, Pick pick) {
-  BRepFilletAPI_MakeChamfer chamfer(part);
+// `maker` (a BRepFilletAPI_MakeChamfer or _MakeFillet on `part`) given `size` on every
+// edge whose bounding box `pick` accepts; its shape, or null when OCCT fails.
+template <typename Maker, typename Pick>
+TopoDS_Shape BlendPickedEdges(Maker& maker, const TopoDS_Shape& part, double size, Pick pick) {
   for (TopExp_Explorer ex(part, TopAbs_EDGE); ex.More(); ex.Next()) {
     Bnd_Box b;
     BRepBndLib::Add(ex.Current(), b);
     double x0, y0, z0, x1, y1, z1;
     b.Get(x0, y0, z0, x1, y1, z1);
-    if (pick(x0, y0, z0, x1, y1, z1)) chamfer.Add(distance, TopoDS::Edge(ex.Current()));
+    if (pick(x0, y0, z0, x1, y1, z1)) maker.Add(size, TopoDS::Edge(ex.Current()));
   }
-  chamfer.Build();
-  return chamfer.IsDone() ? chamfer.Shape() : TopoDS_Shape();
+  maker.Build();
+  return maker.IsDone() ? maker.Shape() : TopoDS_Shape();
+}
+template <typename Pick>
+TopoDS_Shape ChamferEdges(const TopoDS_Shape& part, double distance, Pick pick) {
+  BRepFilletAPI_MakeChamfer chamfer(part);
+  return BlendPickedEdges(chamfer, part, distance, pick);
+}
+// The same with a round of radius `r`.
+template <typename Pick>
+TopoDS_Shape RoundEdges(const TopoDS_Shape& part, double r, Pick pick) {
+  BRepFilletAPI_MakeFillet round(part);
+  return BlendPickedEdges(round, part, r, pick);
 }
 
 // The connector housing of the corpus (connectinator-housing-shapr3d.step) remodelled: a
@@ -338,26 +350,14 @@ inline TopoDS_Shape SlottedHousing(const SlottedHousingDims& d) {
   auto box = [](double x0, double y0, double z0, double x1, double y1, double z1) {
     return BRepPrimAPI_MakeBox(gp_Pnt(x0, y0, z0), gp_Pnt(x1, y1, z1)).Shape();
   };
-  auto round_edges = [](const TopoDS_Shape& part, double r, auto pick) {
-    BRepFilletAPI_MakeFillet round(part);
-    for (TopExp_Explorer ex(part, TopAbs_EDGE); ex.More(); ex.Next()) {
-      Bnd_Box b;
-      BRepBndLib::Add(ex.Current(), b);
-      double x0, y0, z0, x1, y1, z1;
-      b.Get(x0, y0, z0, x1, y1, z1);
-      if (pick(x0, y0, z0, x1, y1, z1)) round.Add(r, TopoDS::Edge(ex.Current()));
-    }
-    round.Build();
-    return round.IsDone() ? round.Shape() : TopoDS_Shape();
-  };
   const double eps = 1e-6;
   // The tube's vertical edges and the collar's top edges, rounded before the fuse.
-  const TopoDS_Shape tube = round_edges(
+  const TopoDS_Shape tube = RoundEdges(
       box(-d.tube_hx, -d.tube_hy, 0, d.tube_hx, d.tube_hy, d.height), d.corner_round,
       [&](double x0, double, double z0, double x1, double, double z1) {
         return std::abs(x1 - x0) < eps && z1 - z0 > d.height - eps;
       });
-  const TopoDS_Shape collar = round_edges(
+  const TopoDS_Shape collar = RoundEdges(
       box(-d.collar_hx, -d.collar_hy, 0, d.collar_hx, d.collar_hy, d.collar_top),
       d.collar_round, [&](double, double, double z0, double, double, double z1) {
         return z0 > d.collar_top - eps && z1 > d.collar_top - eps;
