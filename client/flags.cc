@@ -89,6 +89,9 @@ ABSL_FLAG(std::optional<double>, opening_tie_margin, std::nullopt,
 ABSL_FLAG(std::optional<double>, opening_min_confidence, std::nullopt,
           "automatic opening direction: a choice below this confidence carries a warning "
           "[0, 1].");
+ABSL_FLAG(std::optional<double>, gap_tilt_deg, std::nullopt,
+          "degrees [0.1, 45]: a line that escapes sees out only through a gap in the part "
+          "when, tilted this far either way, it meets the part both times (4.1.1, C2).");
 
 namespace shellseg::cli {
 namespace {
@@ -110,7 +113,7 @@ const std::vector<FlagGroup>& FlagGroups() {
         "hole_max_perimeter_mm", "ridge_max_width_mm", "opening_direction", "linear_deflection_rel",
         "angular_deflection_deg", "samples_per_face", "smooth_angle_deg", "edge_samples",
         "auto_opening_direction", "opening_grid_lines", "opening_merge_angle_deg",
-        "opening_min_score", "opening_tie_margin", "opening_min_confidence"}},
+        "opening_min_score", "opening_tie_margin", "opening_min_confidence", "gap_tilt_deg"}},
   };
   return *groups;
 }
@@ -151,6 +154,7 @@ std::string ParamDefault(absl::string_view name) {
   if (name == "opening_min_score") return absl::StrCat(p.opening_min_score);
   if (name == "opening_tie_margin") return absl::StrCat(p.opening_tie_margin);
   if (name == "opening_min_confidence") return absl::StrCat(p.opening_min_confidence);
+  if (name == "gap_tilt_deg") return absl::StrCat(p.gap_tilt_deg);
   return "";
 }
 

@@ -53,6 +53,7 @@ ABSL_DECLARE_FLAG(std::optional<double>, opening_merge_angle_deg);
 ABSL_DECLARE_FLAG(std::optional<double>, opening_min_score);
 ABSL_DECLARE_FLAG(std::optional<double>, opening_tie_margin);
 ABSL_DECLARE_FLAG(std::optional<double>, opening_min_confidence);
+ABSL_DECLARE_FLAG(std::optional<double>, gap_tilt_deg);
 
 namespace shellseg::cli {
 

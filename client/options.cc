@@ -74,6 +74,7 @@ absl::StatusOr<v1::RecognizeOptions> OptionsFromFlags() {
   SHELLSEG_SET_IF_GIVEN(opening_min_score);
   SHELLSEG_SET_IF_GIVEN(opening_tie_margin);
   SHELLSEG_SET_IF_GIVEN(opening_min_confidence);
+  SHELLSEG_SET_IF_GIVEN(gap_tilt_deg);
 #undef SHELLSEG_SET_IF_GIVEN
 
   // The server's own validation, run here too so that a bad parameter is a usage

@@ -45,6 +45,7 @@ absl::StatusOr<Params> ParamsFromOptions(const v1::RecognizeOptions& options) {
   SHELLSEG_TAKE(opening_min_score);
   SHELLSEG_TAKE(opening_tie_margin);
   SHELLSEG_TAKE(opening_min_confidence);
+  SHELLSEG_TAKE(gap_tilt_deg);
 #undef SHELLSEG_TAKE
   // Unset: automatic unless the client named a direction, so clients written before
   // the field existed keep the direction they pass (the contract in the .proto).
@@ -84,6 +85,7 @@ void SetParamsInOptions(const Params& params, v1::RecognizeOptions* options) {
   options->set_opening_min_score(params.opening_min_score);
   options->set_opening_tie_margin(params.opening_tie_margin);
   options->set_opening_min_confidence(params.opening_min_confidence);
+  options->set_gap_tilt_deg(params.gap_tilt_deg);
   // auto_opening_direction is always explicit, so its meaning never depends on whether
   // opening_direction is present; the direction is sent only when it is not the
   // default, so that options -> Params -> options keeps an unset direction unset.

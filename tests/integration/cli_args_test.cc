@@ -29,6 +29,7 @@ class FlagReset : public ::testing::Test {
     absl::SetFlag(&FLAGS_out, "");
     absl::SetFlag(&FLAGS_solids, {});
     absl::SetFlag(&FLAGS_draft_angle_deg, std::nullopt);
+    absl::SetFlag(&FLAGS_gap_tilt_deg, std::nullopt);
     absl::SetFlag(&FLAGS_opening_direction, std::nullopt);
     absl::SetFlag(&FLAGS_auto_opening_direction, std::nullopt);
     absl::SetFlag(&FLAGS_opening_grid_lines, std::nullopt);
@@ -87,6 +88,7 @@ TEST_F(FlagReset, HelpAndVersion) {
   EXPECT_THAT(help, HasSubstr("--auto_opening_direction (default on unless "
                               "--opening_direction is given)"));
   EXPECT_THAT(help, HasSubstr("--opening_grid_lines (default 576)"));
+  EXPECT_THAT(help, HasSubstr("--gap_tilt_deg (default 10)"));
   EXPECT_THAT(help, HasSubstr("Exit codes:"));
 }
 
@@ -105,6 +107,14 @@ TEST_F(FlagReset, OptionsCarryOnlyTheGivenParameters) {
   ASSERT_TRUE(Parse({"recognize", "--draft_angle_deg=31"}).ok());
   EXPECT_THAT(std::string(OptionsFromFlags().status().message()),
               HasSubstr("draft_angle_deg = 31 is out of range"));
+
+  // Parse leaves earlier flags set: clear the bad draft angle first.
+  absl::SetFlag(&FLAGS_draft_angle_deg, std::nullopt);
+  ASSERT_TRUE(Parse({"recognize", "--gap_tilt_deg=5"}).ok());
+  options = OptionsFromFlags();
+  ASSERT_TRUE(options.ok()) << options.status();
+  ASSERT_TRUE(options->has_gap_tilt_deg());
+  EXPECT_EQ(options->gap_tilt_deg(), 5);
 }
 
 // --auto_opening_direction is tri-state: unset leaves the field unset (the server's

@@ -42,6 +42,28 @@ TEST(ParamsFromOptionsTest, NothingSetMeansAutomaticFromPlusZ) {
   EXPECT_EQ(p->opening_min_score, defaults.opening_min_score);
   EXPECT_EQ(p->opening_tie_margin, defaults.opening_tie_margin);
   EXPECT_EQ(p->opening_min_confidence, defaults.opening_min_confidence);
+  EXPECT_EQ(p->gap_tilt_deg, defaults.gap_tilt_deg);
+}
+
+// 4.1.1's narrow-gap tilt travels like the paper's thresholds: taken when set, range
+// checked by Params::Validate, and kept by a round trip.
+TEST(ParamsFromOptionsTest, GapTiltIsTakenRangeCheckedAndRoundTrips) {
+  v1::RecognizeOptions options;
+  options.set_gap_tilt_deg(4.5);
+  absl::StatusOr<Params> p = ParamsFromOptions(options);
+  ASSERT_TRUE(p.ok()) << p.status();
+  EXPECT_EQ(p->gap_tilt_deg, 4.5);
+  v1::RecognizeOptions back;
+  SetParamsInOptions(*p, &back);
+  EXPECT_EQ(back.gap_tilt_deg(), 4.5);
+
+  for (const double bad : {0.0, 60.0, static_cast<double>(NAN)}) {
+    options.set_gap_tilt_deg(bad);
+    absl::StatusOr<Params> r = ParamsFromOptions(options);
+    ASSERT_FALSE(r.ok()) << bad;
+    EXPECT_EQ(r.status().code(), absl::StatusCode::kInvalidArgument);
+    EXPECT_THAT(std::string(r.status().message()), HasSubstr("gap_tilt_deg"));
+  }
 }
 
 // Clients written before auto_opening_direction existed pass a direction and must

@@ -100,6 +100,7 @@ TEST_F(ServerErrorsTest, BadParameterNamesTheField) {
       {"draft_angle_deg", [](v1::RecognizeOptions* o) { o->set_draft_angle_deg(-1); }},
       {"facing_down_angle_deg", [](v1::RecognizeOptions* o) { o->set_facing_down_angle_deg(200); }},
       {"samples_per_face", [](v1::RecognizeOptions* o) { o->set_samples_per_face(0); }},
+      {"gap_tilt_deg", [](v1::RecognizeOptions* o) { o->set_gap_tilt_deg(90); }},
       {"linear_deflection_rel",
        [](v1::RecognizeOptions* o) { o->set_linear_deflection_rel(std::nan("")); }},
       {"opening_direction", [](v1::RecognizeOptions* o) { o->mutable_opening_direction(); }},
