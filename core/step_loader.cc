@@ -1,5 +1,6 @@
 #include "core/step_loader.h"
 
+#include <algorithm>
 #include <chrono>
 #include <mutex>
 #include <sstream>
@@ -10,7 +11,9 @@
 #include <Message.hxx>
 #include <Message_Messenger.hxx>
 #include <Message_PrinterOStream.hxx>
+#include <Interface_InterfaceModel.hxx>
 #include <STEPControl_Reader.hxx>
+#include <StepBasic_DocumentFile.hxx>
 #include <STEPControl_Writer.hxx>
 #include <ShapeFix_Solid.hxx>
 #include <Standard_Failure.hxx>
@@ -68,6 +71,35 @@ absl::Status CheckLooksLikeStep(std::string_view bytes) {
         "STEP file is truncated (no END-ISO-10303-21; terminator)");
   }
   return absl::OkStatus();
+}
+
+// An assembly exported with its parts in separate files (CATIA V5, Creo "multiple
+// files") holds no geometry, only DOCUMENT_FILE references to the part files. Names them
+// so the error says what to send instead; empty when the file has no such reference.
+absl::Status NoGeometryError(const Handle(Interface_InterfaceModel)& model,
+                             absl::string_view what) {
+  std::vector<std::string> files;
+  if (!model.IsNull()) {
+    for (int i = 1; i <= model->NbEntities(); ++i) {
+      Handle(StepBasic_DocumentFile) doc =
+          Handle(StepBasic_DocumentFile)::DownCast(model->Value(i));
+      if (doc.IsNull() || doc->Id().IsNull()) continue;
+      // An assembly that places one part twice may name its file twice.
+      std::string file = doc->Id()->ToCString();
+      if (std::find(files.begin(), files.end(), file) == files.end()) files.push_back(file);
+    }
+  }
+  if (files.empty()) return absl::InvalidArgumentError(what);
+  constexpr size_t kNamed = 5;
+  std::string names;
+  for (size_t i = 0; i < files.size() && i < kNamed; ++i) {
+    absl::StrAppend(&names, i > 0 ? ", " : "", files[i]);
+  }
+  if (files.size() > kNamed) absl::StrAppend(&names, ", ...");
+  return absl::InvalidArgumentError(absl::StrCat(
+      what, ": it is an assembly that refers to ", files.size(), " external part file",
+      files.size() == 1 ? "" : "s", " (", names,
+      "); send each part file, or export the assembly with its parts embedded"));
 }
 
 // Adds, after the file's solids, a solid for every closed shell that belongs to no solid
@@ -131,11 +163,11 @@ absl::StatusOr<LoadedStep> LoadStep(std::string_view bytes) {
 
     t0 = std::chrono::steady_clock::now();
     const int roots = reader.NbRootsForTransfer();
-    if (roots == 0) return absl::InvalidArgumentError("STEP file has no shape to transfer");
+    if (roots == 0) return NoGeometryError(reader.Model(), "STEP file has no shape to transfer");
     reader.TransferRoots();
     TopoDS_Shape all = reader.OneShape();
     out.transfer_ms = MsSince(t0);
-    if (all.IsNull()) return absl::InvalidArgumentError("STEP file contains no shape");
+    if (all.IsNull()) return NoGeometryError(reader.Model(), "STEP file contains no shape");
 
     TopTools_IndexedMapOfShape solids, all_faces;
     TopExp::MapShapes(all, TopAbs_SOLID, solids);
@@ -145,6 +177,9 @@ absl::StatusOr<LoadedStep> LoadStep(std::string_view bytes) {
     // solid around it: a closed one bounds a solid all the same. Its faces stay the
     // file's own, so the face index contract holds.
     AddClosedShellsAsSolids(all, &solids);
+    if (solids.IsEmpty() && all_faces.IsEmpty()) {
+      return NoGeometryError(reader.Model(), "STEP file contains no solid and no face");
+    }
     if (solids.IsEmpty()) {
       return absl::InvalidArgumentError(absl::StrCat(
           "STEP file contains no solid and no closed shell (", all_faces.Extent(),

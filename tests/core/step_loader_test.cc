@@ -75,6 +75,32 @@ TEST(StepLoaderTest, FileWithoutSolidIsInvalidArgument) {
   EXPECT_THAT(loaded.status().message(), HasSubstr("no"));
 }
 
+// CATIA V5 and Creo export an assembly as one file of references plus one file per
+// part; the reference file alone has no geometry, and the error says which files to send.
+TEST(StepLoaderTest, AssemblyOfExternalReferencesNamesThePartFiles) {
+  const std::string step = R"(ISO-10303-21;
+HEADER;
+FILE_DESCRIPTION((''),'2;1');
+FILE_NAME('asm.stp','2026-12-14T00:00:00',(''),(''),'','','');
+FILE_SCHEMA(('AUTOMOTIVE_DESIGN { 1 0 10303 214 1 1 1 1 }'));
+ENDSEC;
+DATA;
+#1=DOCUMENT_TYPE('');
+#2=DOCUMENT_FILE('lid_part.stp','','',#1,'',$);
+#3=DOCUMENT_FILE('base_part.stp','','',#1,'',$);
+#4=DOCUMENT_FILE('lid_part.stp','','',#1,'',$);
+ENDSEC;
+END-ISO-10303-21;
+)";
+  auto loaded = LoadStep(step);
+  ASSERT_FALSE(loaded.ok());
+  EXPECT_EQ(loaded.status().code(), absl::StatusCode::kInvalidArgument);
+  const std::string message(loaded.status().message());
+  EXPECT_THAT(message, HasSubstr("refers to 2 external part files"));
+  EXPECT_THAT(message, HasSubstr("lid_part.stp"));
+  EXPECT_THAT(message, HasSubstr("base_part.stp"));
+}
+
 TEST(StepLoaderTest, GarbageAfterHeaderIsInvalidArgumentNotACrash) {
   std::string step = BoxStep(10, 10, 10);
   const size_t data = step.find("DATA;");
