@@ -509,6 +509,22 @@ void ModifyBottomAndWall(OuterState& s, std::set<int>* max_gb) {
   }
 }
 
+// θ_f of face f near point q: the angle of the sample closest to q (a plane's samples
+// all share the face's angle; a curved face's differ).
+double ThetaNear(const StageContext& ctx, int f, const Vec3& q) {
+  const std::vector<FaceSample>& samples = ctx.face(f).samples;
+  double best = std::numeric_limits<double>::infinity(), theta = ctx.Theta(f);
+  for (const FaceSample& fs : samples) {
+    const Vec3 d = fs.point - q;
+    const double d2 = d.Dot(d);
+    if (d2 < best) {
+      best = d2;
+      theta = fs.theta_deg;
+    }
+  }
+  return theta;
+}
+
 // 4.4.3.3 (C) Step 5: flange faces seen from transition faces (-Z rays) and from
 // outer bottoms (+Z rays towards transition faces).
 void RecognizeFlanges(OuterState& s, const std::set<int>& max_gb) {
@@ -538,7 +554,10 @@ void RecognizeFlanges(OuterState& s, const std::set<int>& max_gb) {
       // above it.
       if (max_gb.count(fc)) continue;
       if (hits[i].distance >= d_z) continue;
-      const double th = ctx.Theta(fc);
+      // θ_f of f_c where the line meets it: a dish's spherical underside faces down at
+      // its centre but leans up to the rim where the rim's line lands (no flange there).
+      const Vec3& p = ctx.face(t).samples[i].point;
+      const double th = ThetaNear(ctx, fc, Vec3{p.x, p.y, p.z - hits[i].distance});
       if (th >= ctx.params.facing_down_angle_deg) {
         flange.insert(fc);
       } else if (th > 100.0) {

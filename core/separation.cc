@@ -150,6 +150,42 @@ std::vector<Candidate> ClassifyCandidates(const StageContext& ctx, std::vector<b
     } else if (SampleVote(ctx, f, [&](size_t s) { return SampleIsCandidateOuter(ctx, f, s); }) >
                0.5) {
       cand[f] = Candidate::kOuter;
+    } else if (ctx.Theta(f) > p.facing_down_angle_deg &&
+               SampleVote(ctx, f, [&](size_t s) {
+                 return !ctx.rays.SampleHit(f, RayDir::kNormal, s).hit();
+               }) > 0.5) {
+      // (1) is the paper's θ_f, the normal at the face's centroid: a domed or spherical
+      // bottom faces down there though most of its samples lean further than 10° (a
+      // round-bottomed bowl has no other face that faces down). (2) stays a vote.
+      cand[f] = Candidate::kOuter;
+    }
+  }
+  // The same for a round bottom an exporter split into pieces (a hemisphere in two
+  // halves at its seam, each facing 45° off down at its own centroid): θ_f of the whole,
+  // the area-weighted mean normal of the facing-down pieces joined by tangent edges
+  // (no blends: a fillet is no piece of a bottom), and (2) voted over all their samples.
+  auto down_piece = [&](int f) {
+    return cand[f] == Candidate::kInner && !ctx.IsFillet(f) &&
+           ctx.Theta(f) > 90.0 + p.draft_angle_deg;
+  };
+  auto tangent = [&](int e) { return ctx.model.edge(e).convexity == EdgeConvexity::kSmooth; };
+  for (const std::vector<int>& patch : ConnectedGroups(ctx.model, down_piece, tangent)) {
+    if (patch.size() < 2) continue;
+    Vec3 mean{0, 0, 0};
+    double escaping = 0, total = 0;
+    for (int f : patch) {
+      const std::vector<FaceSample>& samples = ctx.face(f).samples;
+      for (size_t i = 0; i < samples.size(); ++i) {
+        const double w = samples[i].weight * ctx.face(f).area;
+        mean = mean + samples[i].normal * w;
+        total += w;
+        if (!ctx.rays.SampleHit(f, RayDir::kNormal, i).hit()) escaping += w;
+      }
+    }
+    if (total <= 0 || mean.Norm() <= 0) continue;
+    const double theta = std::acos(std::clamp(mean.z / mean.Norm(), -1.0, 1.0)) * 180.0 / M_PI;
+    if (theta > p.facing_down_angle_deg && escaping / total > 0.5) {
+      for (int f : patch) cand[f] = Candidate::kOuter;
     }
   }
   // Region II first (C5 needs no neighbours), then Region I, which asks whether the
@@ -321,6 +357,24 @@ void ModifyCandidates(const StageContext& ctx, std::vector<Candidate>* cand) {
       const size_t samples = ctx.face(f).samples.size();
       for (size_t s = 0; s < samples && m_ci < kSelfViewRays; ++s) {
         const RayHit& h = ctx.rays.SampleHit(f, RayDir::kNormal, s);
+        m_ci += (h.hit() && group_of[h.face] == static_cast<int>(g)) ? 1 : 0;
+      }
+    }
+    // A concave face that slopes up towards the opening (a bowl's or dish's spherical
+    // inside) looks along its normal past the centre of curvature and out of the
+    // opening; sideways, along its normal's horizontal part, it meets its own far side.
+    // Counted only for samples that slope between θ_t and 90° - θ_t (a vertical face's
+    // normal ray is already horizontal, a floor's horizontal part is noise).
+    const double slope_lo = ctx.params.inclined_angle_deg;
+    const double slope_hi = 90.0 - ctx.params.inclined_angle_deg;
+    for (size_t k = 0; k < inner_groups[g].size() && m_ci < kSelfViewRays; ++k) {
+      const int f = inner_groups[g][k];
+      const std::vector<FaceSample>& samples = ctx.face(f).samples;
+      for (size_t s = 0; s < samples.size() && m_ci < kSelfViewRays; ++s) {
+        const FaceSample& fs = samples[s];
+        if (fs.theta_deg < slope_lo || fs.theta_deg > slope_hi) continue;
+        const Vec3 sideways = Vec3{fs.normal.x, fs.normal.y, 0}.Normalized();
+        const RayHit h = ctx.rays.Cast(fs.point, sideways, f);
         m_ci += (h.hit() && group_of[h.face] == static_cast<int>(g)) ? 1 : 0;
       }
     }
