@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <map>
 #include <optional>
 #include <set>
@@ -362,12 +363,27 @@ void RecognizeStepWalls(InnerState& s) {
   // settled by the priority rule.
   // A blind hole's faces are never a wall layer: they join their protrusion (4.3.4),
   // although the skin lies right behind the bore of a screw boss merged into a corner.
+  // A layer is a wall of the shell: a near-vertical face with the outer skin behind
+  // it (deeper layers sit further in, so no distance bound).
+  auto is_layer_wall = [&](int f) {
+    if (ctx.IsFillet(f) || std::abs(ctx.Theta(f) - 90.0) > ctx.params.inclined_angle_deg) {
+      return false;
+    }
+    if (IsEndOfAThinWall(ctx, f, 3.0 * thickness)) return false;
+    return s.Outer(ctx.rays.ClosestFace(f, RayDir::kAntiNormal));
+  };
   std::set<int> refs;
   for (int f = 0; f < n; ++f) {
     if (!s.Undetermined(f) || ctx.IsFillet(f) || ctx.holes.IsHoleFace(f)) continue;
     for (int a : ctx.across_fillets[f]) {
       if (s.Is(a, FaceType::kInnerWall)) refs.insert(f);
     }
+  }
+  // A reference face is what a wall stands on (Fig. 1b: the ledge at its foot). A face
+  // that is itself a layer wall meets a wall side by side, in a vertical corner (a bore's
+  // end wall running past a ledge): it is a layer to test, no reference.
+  for (auto it = refs.begin(); it != refs.end();) {
+    it = is_layer_wall(*it) ? refs.erase(it) : std::next(it);
   }
   if (refs.empty()) return;
   double h_r = -std::numeric_limits<double>::infinity();
@@ -398,15 +414,6 @@ void RecognizeStepWalls(InnerState& s) {
       }
     }
   }
-  // A layer is a wall of the shell: a near-vertical face with the outer skin behind
-  // it (deeper layers sit further in, so no distance bound).
-  auto is_layer_wall = [&](int f) {
-    if (ctx.IsFillet(f) || std::abs(ctx.Theta(f) - 90.0) > ctx.params.inclined_angle_deg) {
-      return false;
-    }
-    if (IsEndOfAThinWall(ctx, f, 3.0 * thickness)) return false;
-    return s.Outer(ctx.rays.ClosestFace(f, RayDir::kAntiNormal));
-  };
   // Groups qualify outward from the reference faces: the first layer below the wall
   // touches a reference face, the next one touches the first (across fillets), and so
   // on; a rib or boss top hanging off a rib side never joins the chain.

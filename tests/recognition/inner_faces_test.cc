@@ -469,6 +469,95 @@ TEST(InnerFacesOnBoxShell, ThickWallWithASlotFromTheRimIsInnerWall) {
   EXPECT_EQ(slot_backs, 1);
 }
 
+// The corpus' connector housing remodelled (stage_fixture.h SlottedHousing): a sleeve
+// open at both ends whose bore steps in at a ledge (a pocket over a narrower slot). The
+// slot's side walls are a lower layer of the bore's lining (section 3, Fig. 1b): the
+// outer skin right behind them, the ledge above. Their ends meet the bore's end walls,
+// which run the full height, side by side in a vertical corner; that makes them no
+// reference face (4.3.3 (1): the ledge under a wall is) and no protrusion (4.3.4).
+TEST(InnerFacesOnSlottedHousing, SlotWallsBelowTheLedgeAreStepWalls) {
+  const stage_test::SlottedHousingDims d;
+  const TopoDS_Shape part = stage_test::SlottedHousing(d);
+  ASSERT_FALSE(part.IsNull());
+  auto staged = stage_test::RunStages(part);
+  ASSERT_TRUE(staged.ok()) << staged.status();
+  const StagedPart& s = **staged;
+  const double tol = 1e-3;
+  int slot_walls = 0, ledges = 0, pocket_walls = 0;
+  for (int f = 0; f < s.FaceCount(); ++f) {
+    const FaceInfo& fi = s.model->face(f);
+    if (fi.surface != SurfaceKind::kPlane || s.sep.side[f] != Side::kInner) continue;
+    const Vec3& n = fi.primary.normal;
+    const Vec3& p = fi.primary.point;
+    std::optional<FaceType> want;
+    if (std::abs(n.y) > 0.99 && std::abs(std::abs(p.y) - d.slot_hy) < tol &&
+        fi.box.max.z < d.ledge_z + tol) {
+      want = FaceType::kInnerStepWall;  // the slot's sides, below the ledge
+      ++slot_walls;
+    } else if (n.z > 0.99 && std::abs(p.z - d.ledge_z) < tol) {
+      want = FaceType::kInnerStepWall;  // the ledges: the lower layer's (Fig. 1b)
+      ++ledges;
+    } else if (std::abs(n.y) > 0.99 && std::abs(std::abs(p.y) - d.pocket_hy) < tol) {
+      want = FaceType::kInnerWall;  // the pocket's sides, hanging from the rim
+      ++pocket_walls;
+    }
+    if (!want) continue;
+    ASSERT_TRUE(s.inner.type[f].has_value()) << s.Describe(f);
+    EXPECT_EQ(*s.inner.type[f], *want) << s.Describe(f);
+  }
+  EXPECT_EQ(slot_walls, 2);
+  EXPECT_EQ(ledges, 2);
+  EXPECT_EQ(pocket_walls, 2);
+}
+
+// A deck: a plate spanning the cavity at mid-height, joined to all four walls, an opening
+// through it (the corpus' Ploopy tops have one round the ball socket). Its top meets the
+// walls concavely all round, like a floor, but the outer skin is not behind it: its own
+// underside is, over a hollow. It is no bottom of the thin shell (4.3.2, the skin about
+// one thickness under a bottom) and no wall layer (4.3.3); the inner face right behind
+// makes it a protrusion (4.3.4 (2)(a)). The walls above it and the floor stay.
+TEST(InnerFacesOnBoxShell, DeckOverAHollowIsAProtrusion) {
+  const stage_test::BoxShellDims dims;
+  const double t = dims.thickness, hx = dims.length / 2, hy = dims.width / 2;
+  const double deck_z = dims.height / 2;
+  TopoDS_Shape part = BRepAlgoAPI_Fuse(stage_test::BoxShell(dims),
+                                       BRepPrimAPI_MakeBox(gp_Pnt(-hx + t, -hy + t, deck_z),
+                                                           gp_Pnt(hx - t, hy - t, deck_z + t))
+                                           .Shape())
+                          .Shape();
+  // The opening is wider than a hole (perimeter above l_max), as the ball socket's is.
+  part = BRepAlgoAPI_Cut(part, BRepPrimAPI_MakeBox(gp_Pnt(-20, -15, deck_z - 1),
+                                                   gp_Pnt(20, 15, deck_z + t + 1))
+                                   .Shape())
+             .Shape();
+  auto staged = stage_test::RunStages(stage_test::Unified(part));
+  ASSERT_TRUE(staged.ok()) << staged.status();
+  const StagedPart& s = **staged;
+  int deck_tops = 0, upper_walls = 0, floors = 0;
+  for (int f = 0; f < s.FaceCount(); ++f) {
+    const FaceInfo& fi = s.model->face(f);
+    if (fi.surface != SurfaceKind::kPlane || s.sep.side[f] != Side::kInner) continue;
+    const Vec3& n = fi.primary.normal;
+    std::optional<FaceType> want;
+    if (n.z > 0.99 && std::abs(fi.centroid.z - (deck_z + t)) < 1e-6) {
+      want = FaceType::kInnerProtrusion;
+      ++deck_tops;
+    } else if (n.z > 0.99 && std::abs(fi.centroid.z - t) < 1e-6) {
+      want = FaceType::kInnerBottom;
+      ++floors;
+    } else if (std::abs(n.z) < 1e-6 && fi.box.min.z > deck_z + t - 1e-6) {
+      want = FaceType::kInnerWall;
+      ++upper_walls;
+    }
+    if (!want) continue;
+    ASSERT_TRUE(s.inner.type[f].has_value()) << s.Describe(f);
+    EXPECT_EQ(*s.inner.type[f], *want) << s.Describe(f);
+  }
+  EXPECT_EQ(deck_tops, 1);
+  EXPECT_EQ(floors, 1);
+  EXPECT_EQ(upper_walls, 4);
+}
+
 
 // A screw boss in a corner, merged into both walls and rising to the rim, with a blind
 // hole from its top: a solid core, not the thin shell. Its round side hangs from the rim
