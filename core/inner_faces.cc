@@ -380,10 +380,16 @@ void RecognizeStepWalls(InnerState& s) {
     }
   }
   // A reference face is what a wall stands on (Fig. 1b: the ledge at its foot). A face
-  // that is itself a layer wall meets a wall side by side, in a vertical corner (a bore's
-  // end wall running past a ledge): it is a layer to test, no reference.
+  // that is itself a layer of the thin shell (a layer wall with the skin within three
+  // thicknesses, as a bottom's in 4.3.2) meets a wall side by side, in a vertical corner
+  // (a bore's end wall running past a ledge): it is a layer to test, no reference.
+  auto shell_layer = [&](int f) {
+    double d = 0;
+    ctx.rays.ClosestFace(f, RayDir::kAntiNormal, &d);
+    return is_layer_wall(f) && d <= 3.0 * thickness;
+  };
   for (auto it = refs.begin(); it != refs.end();) {
-    it = is_layer_wall(*it) ? refs.erase(it) : std::next(it);
+    it = shell_layer(*it) ? refs.erase(it) : std::next(it);
   }
   if (refs.empty()) return;
   double h_r = -std::numeric_limits<double>::infinity();

@@ -558,6 +558,38 @@ TEST(InnerFacesOnBoxShell, DeckOverAHollowIsAProtrusion) {
   EXPECT_EQ(upper_walls, 4);
 }
 
+// A solid block in a corner, merged into both walls and lower than the rim (a bearing
+// seat): its faces towards the cavity meet the walls side by side and see the corner's
+// skin behind them, but through the block, many shell thicknesses deep. They line a solid
+// core, not a layer of the shell (4.3.3; the skin about one thickness behind a shell face,
+// as under a bottom in 4.3.2): they and the block's top are its protrusion (4.3.4).
+TEST(InnerFacesOnBoxShell, CornerBlockBelowTheRimIsAProtrusion) {
+  const stage_test::BoxShellDims dims;
+  const double t = dims.thickness, hx = dims.length / 2, hy = dims.width / 2;
+  const double block = 12, top = dims.height / 2;
+  TopoDS_Shape part = BRepAlgoAPI_Fuse(stage_test::BoxShell(dims),
+                                       BRepPrimAPI_MakeBox(gp_Pnt(hx - t - block, hy - t - block, t / 2),
+                                                           gp_Pnt(hx - t / 2, hy - t / 2, top))
+                                           .Shape())
+                          .Shape();
+  auto staged = stage_test::RunStages(stage_test::Unified(part));
+  ASSERT_TRUE(staged.ok()) << staged.status();
+  const StagedPart& s = **staged;
+  int block_faces = 0;
+  for (int f = 0; f < s.FaceCount(); ++f) {
+    const FaceInfo& fi = s.model->face(f);
+    const Vec3& n = fi.primary.normal;
+    const bool front = (n.x < -0.99 && std::abs(fi.centroid.x - (hx - t - block)) < 1e-6) ||
+                       (n.y < -0.99 && std::abs(fi.centroid.y - (hy - t - block)) < 1e-6);
+    const bool block_top = n.z > 0.99 && std::abs(fi.centroid.z - top) < 1e-6;
+    if (!front && !block_top) continue;
+    ++block_faces;
+    ASSERT_TRUE(s.inner.type[f].has_value()) << s.Describe(f);
+    EXPECT_EQ(*s.inner.type[f], FaceType::kInnerProtrusion) << s.Describe(f);
+  }
+  EXPECT_EQ(block_faces, 3);
+}
+
 
 // A screw boss in a corner, merged into both walls and rising to the rim, with a blind
 // hole from its top: a solid core, not the thin shell. Its round side hangs from the rim
