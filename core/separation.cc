@@ -162,11 +162,15 @@ std::vector<Candidate> ClassifyCandidates(const StageContext& ctx, std::vector<b
   }
   // The same for a round bottom an exporter split into pieces (a hemisphere in two
   // halves at its seam, each facing 45° off down at its own centroid): θ_f of the whole,
-  // the area-weighted mean normal of the facing-down pieces joined by tangent edges
-  // (no blends: a fillet is no piece of a bottom), and (2) voted over all their samples.
+  // the area-weighted mean normal of the facing-down curved pieces joined by tangent
+  // edges (no blends: a fillet is no piece of a bottom), and (2) voted over all their
+  // samples. The mean must be a bottom's, not what is left of a loop of drafted walls
+  // whose sideways parts cancel: at least kBottomMeanCosine of the pieces' area
+  // (a hemisphere's mean is 1/2, a loop of walls drafted 10° gives 0.17).
+  constexpr double kBottomMeanCosine = 0.35;
   auto down_piece = [&](int f) {
     return cand[f] == Candidate::kInner && !ctx.IsFillet(f) &&
-           ctx.Theta(f) > 90.0 + p.draft_angle_deg;
+           ctx.face(f).surface != SurfaceKind::kPlane && ctx.Theta(f) > 90.0 + p.draft_angle_deg;
   };
   auto tangent = [&](int e) { return ctx.model.edge(e).convexity == EdgeConvexity::kSmooth; };
   for (const std::vector<int>& patch : ConnectedGroups(ctx.model, down_piece, tangent)) {
@@ -182,7 +186,7 @@ std::vector<Candidate> ClassifyCandidates(const StageContext& ctx, std::vector<b
         if (!ctx.rays.SampleHit(f, RayDir::kNormal, i).hit()) escaping += w;
       }
     }
-    if (total <= 0 || mean.Norm() <= 0) continue;
+    if (total <= 0 || mean.Norm() < kBottomMeanCosine * total) continue;
     const double theta = std::acos(std::clamp(mean.z / mean.Norm(), -1.0, 1.0)) * 180.0 / M_PI;
     if (theta > p.facing_down_angle_deg && escaping / total > 0.5) {
       for (int f : patch) cand[f] = Candidate::kOuter;
