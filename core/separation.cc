@@ -175,6 +175,13 @@ std::vector<Candidate> ClassifyCandidates(const StageContext& ctx, std::vector<b
   auto tangent = [&](int e) { return ctx.model.edge(e).convexity == EdgeConvexity::kSmooth; };
   for (const std::vector<int>& patch : ConnectedGroups(ctx.model, down_piece, tangent)) {
     if (patch.size() < 2) continue;
+    // Next to a face that faces down by itself, the pieces are the blends or walls of
+    // that bottom (a box's large bottom blends and drafted corners), not the bottom.
+    bool beside_a_bottom = false;
+    for (int f : patch) {
+      for (int g : ctx.face(f).adjacent) beside_a_bottom |= cand[g] == Candidate::kOuter;
+    }
+    if (beside_a_bottom) continue;
     Vec3 mean{0, 0, 0};
     double escaping = 0, total = 0;
     for (int f : patch) {
