@@ -509,6 +509,48 @@ void ModifyBottomAndWall(OuterState& s, std::set<int>* max_gb) {
   }
 }
 
+// The faces f meets across a convex edge, directly or across a convex blend (not blends).
+std::set<int> ConvexNeighbours(const StageContext& ctx, int f) {
+  std::set<int> out;
+  for (int a : ctx.face(f).adjacent) {
+    if (ctx.IsFillet(a)) {
+      if (!ctx.fillets.Of(a).convex) continue;
+      for (int j : ctx.fillets.Of(a).joins) {
+        if (j != f && !ctx.IsFillet(j)) out.insert(j);
+      }
+    } else if (ConnectedConvexly(ctx, f, a)) {
+      out.insert(a);
+    }
+  }
+  return out;
+}
+
+// Whether a face that looks down is the roof of a groove sunk into an outer wall rather
+// than a lip's underside. Flange faces lie between the outer wall and the transition
+// (section 3): a lip stands out of the wall, with open space under it. A groove is cut
+// into the wall: right under its roof lies its floor, facing up, and the wall runs on
+// past both, meeting each across a convex edge (the groove's mouth). A tab's underside
+// may meet a side wall convexly too, where the tab's end is flush with it, but under the
+// tab is open space.
+bool RoofOfAGrooveInTheWall(const OuterState& s, int f, double reach) {
+  const StageContext& ctx = s.ctx;
+  double distance = 0;
+  const int floor = ctx.rays.ClosestFace(f, RayDir::kNormal, &distance);
+  if (floor < 0 || floor == f || !s.Outer(floor) || distance >= reach ||
+      ctx.Theta(floor) >= 90.0 - ctx.params.draft_angle_deg) {
+    return false;
+  }
+  const std::set<int> under = ConvexNeighbours(ctx, floor);
+  for (int w : ConvexNeighbours(ctx, f)) {
+    // The wall the groove is cut into: outer wall, facing sideways, on both sides.
+    if (s.Outer(w) && s.Is(w, FaceType::kOuterWall) && std::abs(ctx.Theta(w) - 90.0) < 45.0 &&
+        under.count(w)) {
+      return true;
+    }
+  }
+  return false;
+}
+
 // 4.4.3.3 (C) Step 5: flange faces seen from transition faces (-Z rays) and from
 // outer bottoms (+Z rays towards transition faces).
 void RecognizeFlanges(OuterState& s, const std::set<int>& max_gb) {
@@ -559,6 +601,12 @@ void RecognizeFlanges(OuterState& s, const std::set<int>& max_gb) {
       } else if (th > 100.0) {
         candidate.insert(b);
       }
+    }
+  }
+  // Grooves sunk into an outer wall are the wall's (section 3), whichever line found them.
+  for (std::set<int>* found : {&flange, &candidate}) {
+    for (auto it = found->begin(); it != found->end();) {
+      it = RoofOfAGrooveInTheWall(s, *it, d_z) ? found->erase(it) : std::next(it);
     }
   }
   for (int f : flange) s.type[f] = FaceType::kFlange;
@@ -667,12 +715,57 @@ void FinalWallBottom(OuterState& s, const std::set<int>& max_gb) {
 // a detail a few thicknesses across, not a region between protrusions.
 constexpr double kMinConcaveRegionAreaT2 = 25.0;
 
+// 4.4.3.5 (1)-(2): "if it [the line from f's centroid along n_f] intersects with any
+// face in G_cif" -- any face along the line, not only the closest (the paper says
+// "closest" where it means it, e.g. 4.4.5.1 (1)): a girdle rib's top sees the underside
+// of the rib above first (a candidate wall, 4.1.1 Region II) and that rib's own top,
+// the same pocket system's face, right behind it.
+bool LineMeetsGroupBeyond(const StageContext& ctx, int f, const std::set<int>& members) {
+  constexpr int kMaxCrossings = 16;
+  const FaceSample& p = ctx.face(f).primary;
+  Vec3 origin = p.point;
+  int from = f;
+  for (int crossing = 0; crossing < kMaxCrossings; ++crossing) {
+    const RayHit h = ctx.rays.Cast(origin, p.normal, from);
+    if (!h.hit()) return false;
+    if (h.face != f && members.count(h.face)) return true;
+    origin = origin + p.normal * h.distance;
+    from = h.face;
+  }
+  return false;
+}
+
 // 4.4.3.5 (E) Step 7: concave wall type from the candidate inner groups left outside.
 ConcavityType WallType(const OuterState& s) {
   const StageContext& ctx = s.ctx;
   const double min_area =
       kMinConcaveRegionAreaT2 * s.sep.shell_thickness * s.sep.shell_thickness;
-  for (const auto& g : s.sep.outer_candidate_inner_groups) {
+  // Groups holding pieces of one surface are checked as one (4.3: "a smooth face is
+  // often partitioned into many pieces"): a vertical rib crossing the part is cut by it
+  // into a rib on each of two opposite walls whose sides are pieces of one plane; the
+  // regions between two such ribs, one on each wall, are one group of the same ribs.
+  const std::vector<std::vector<int>>& cif = s.sep.outer_candidate_inner_groups;
+  const int n = static_cast<int>(cif.size());
+  std::map<int, int> group_of;
+  for (int g = 0; g < n; ++g) {
+    for (int f : cif[g]) group_of[f] = g;
+  }
+  UnionFind sharing(n);
+  for (int g = 0; g < n; ++g) {
+    for (int f : cif[g]) {
+      if (ctx.IsFillet(f)) continue;
+      for (int o : ctx.same_surface[f]) {
+        const auto it = group_of.find(o);
+        if (it != group_of.end() && !ctx.IsFillet(o)) sharing.Union(it->second, g);
+      }
+    }
+  }
+  std::map<int, std::vector<int>> merged;
+  for (int g = 0; g < n; ++g) {
+    std::vector<int>& m = merged[sharing.Find(g)];
+    m.insert(m.end(), cif[g].begin(), cif[g].end());
+  }
+  for (const auto& [root, g] : merged) {
     std::set<int> members(g.begin(), g.end());
     bool facing_up = false;
     int n_cif = 0;
@@ -681,7 +774,9 @@ ConcavityType WallType(const OuterState& s) {
       area += ctx.face(f).area;
       facing_up |= ctx.Theta(f) <= ctx.params.draft_angle_deg;
       const int hit = ctx.rays.ClosestFace(f, RayDir::kNormal);
-      if (hit >= 0 && hit != f && members.count(hit)) ++n_cif;
+      if ((hit >= 0 && hit != f && members.count(hit)) || LineMeetsGroupBeyond(ctx, f, members)) {
+        ++n_cif;
+      }
     }
     if (facing_up && n_cif > 2 && area >= min_area) return ConcavityType::kConcave;
   }

@@ -820,6 +820,21 @@ SeparationResult SeparateInnerOuter(const StageContext& ctx) {
   if (const std::vector<int> risers = RimRisersAcrossTheWall(ctx, r, r.shell_thickness);
       !risers.empty()) {
     for (int f : risers) r.side[f] = Side::kInner;
+    // The blends rounding a riser onto the outer skin go with it: a transition holds its
+    // face and the fillets next to it (4.2, simple transition), and a fillet takes the
+    // type of the faces it joins (4.3.4). Its own samples cannot say it: whether most of
+    // them lean below the draft angle (Region II, 4.1.1) turns on where they fall, which
+    // differs between an analytic blend and a B-spline copy of it.
+    const std::set<int> moved(risers.begin(), risers.end());
+    for (int f = 0; f < m.FaceCount(); ++f) {
+      if (r.side[f] != Side::kOuter || !ctx.IsFillet(f)) continue;
+      bool joins_riser = false, onto_outer = true;
+      for (int j : ctx.fillets.Of(f).joins) {
+        joins_riser = joins_riser || moved.count(j) > 0;
+        onto_outer = onto_outer && (moved.count(j) > 0 || r.side[j] == Side::kOuter);
+      }
+      if (joins_riser && onto_outer) r.side[f] = Side::kInner;
+    }
     r.transition_edges = InnerOuterEdges(m, r.side);
     r.loops = EdgeLoops(m, r.transition_edges, &r.loop_closed);
     r.shell_thickness = EstimateShellThickness(ctx, r.side);

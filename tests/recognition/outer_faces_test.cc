@@ -12,6 +12,7 @@
 #include <gp_Vec.hxx>
 
 #include "gtest/gtest.h"
+#include "tests/gen/dialect.h"
 #include "tests/recognition/stage_fixture.h"
 
 namespace shellseg {
@@ -86,7 +87,18 @@ INSTANTIATE_TEST_SUITE_P(
                       // the walls along their straight sides (4.4.1), so the flange's
                       // underside does not join the bottom's group.
                       OuterCase{{"flange", 0, 35}, FaceType::kFlange, kNon, kNon},
-                      OuterCase{{"outer_ribs", 1, 35}, FaceType::kOuterProtrusion, kNon, kConcave}),
+                      OuterCase{{"outer_ribs", 1, 35}, FaceType::kOuterProtrusion, kNon, kConcave},
+                      // Two vertical ribs side by side on a wall, each region between them
+                      // its own candidate inner group (4.4.3.5). 1 of seed 3 and 1 of seed
+                      // 22: one girdle, the regions open at the top; only the ribs' sides
+                      // see each other (n_cif = 2 each), but the ribs' sides on opposite
+                      // walls are pieces of one plane, so the groups count as one. 2 of
+                      // seed 21: the ribs wrap under the bottom, one region, closed by an
+                      // upper girdle whose underside (a candidate wall) the lower girdle's
+                      // top meets first, its own top right behind.
+                      OuterCase{{"outer_ribs", 1, 3}, FaceType::kOuterProtrusion, kNon, kConcave},
+                      OuterCase{{"outer_ribs", 1, 22}, FaceType::kOuterProtrusion, kNon, kConcave},
+                      OuterCase{{"outer_ribs", 2, 21}, FaceType::kOuterProtrusion, kNon, kConcave}),
     [](const ::testing::TestParamInfo<OuterCase>& info) { return SpecName(info.param.part); });
 
 // flange variant 1, mounting tabs: lips along part of the rim only. The tabs' edges and
@@ -464,6 +476,108 @@ TEST(OuterFacesOnBoxShell, LowPadsRaisedOnAWallAreProtrusions) {
   }
   EXPECT_EQ(walls, 4);
   EXPECT_EQ(pad_faces, 2 * 5);
+}
+
+// The box shell with a rail groove sunk along the outside of one side wall, just under
+// the rim (the corpus' Framework expansion card shell: the card slides into its bay on
+// such rails). The groove runs as deep as most of the wall, so the rim's -Z lines (4.4.3.3
+// (A)) meet its roof a wall thickness down, as they meet a lip's underside. But a flange
+// lies between the outer wall and the transition (section 3): a lip stands out of the
+// wall, while the groove is cut into it, the wall running on above and below it. Its
+// faces are the wall's: no face of the part is FLANGE, and the roof is OUTER_WALL.
+TEST(OuterFacesOnBoxShell, RailGrooveSunkInAWallUnderTheRimIsNoFlange) {
+  const stage_test::BoxShellDims dims;
+  const double t = dims.thickness, hx = dims.length / 2, hy = dims.width / 2;
+  const double roof = dims.height - 1.25 * t, floor = roof - 0.4 * t;
+  const TopoDS_Shape groove = BRepPrimAPI_MakeBox(gp_Pnt(-0.4 * hx, -hy - 1, floor),
+                                                  gp_Pnt(0.4 * hx, -hy + 0.75 * t, roof))
+                                  .Shape();
+  auto staged =
+      stage_test::RunStages(BRepAlgoAPI_Cut(stage_test::BoxShell(dims), groove).Shape());
+  ASSERT_TRUE(staged.ok()) << staged.status();
+  const StagedPart& s = **staged;
+  int roofs = 0, walls = 0;
+  for (int f = 0; f < s.FaceCount(); ++f) {
+    if (s.outer.type[f].has_value()) {
+      EXPECT_NE(*s.outer.type[f], FaceType::kFlange) << "face " << f;
+    }
+    const FaceInfo& fi = s.model->face(f);
+    if (fi.primary.normal.z < -0.99 && std::abs(fi.centroid.z - roof) < 1e-6) {
+      ++roofs;
+      ASSERT_TRUE(s.outer.type[f].has_value()) << "groove roof " << f;
+      EXPECT_EQ(*s.outer.type[f], FaceType::kOuterWall) << "groove roof " << f;
+    }
+    const std::optional<FaceType> type = stage_test::BoxShellFaceType(*s.model, f, dims);
+    if (!type.has_value() || SideOf(*type) != Side::kOuter) continue;
+    ASSERT_TRUE(s.outer.type[f].has_value()) << "face " << f;
+    EXPECT_EQ(*s.outer.type[f], *type) << "face " << f;
+    walls += *type == FaceType::kOuterWall ? 1 : 0;
+  }
+  EXPECT_EQ(roofs, 1);
+  EXPECT_EQ(walls, 4);
+}
+
+// The box shell with a mounting tab along the whole rim of one long wall, its ends
+// flush with the two end walls and merged into them, as a CAD system writes it (the
+// corpus' gp-bench display box). The tab's underside meets those end walls across a
+// convex edge, as a groove's roof meets the wall it is cut into, and they run on down
+// to the bottom; but under the tab is open space, no groove floor: it is a lip, FLANGE
+// (Fig. 1c), and the end walls stay OUTER_WALL.
+TEST(OuterFacesOnBoxShell, TabFlushWithTheEndWallsIsFlange) {
+  const stage_test::BoxShellDims dims;
+  const double t = dims.thickness, hx = dims.length / 2, hy = dims.width / 2;
+  const double underside = dims.height - 1.5 * t;
+  const TopoDS_Shape tab =
+      BRepPrimAPI_MakeBox(gp_Pnt(-hx, -hy - 5 * t, underside), gp_Pnt(hx, -hy, dims.height))
+          .Shape();
+  auto staged = stage_test::RunStages(
+      stage_test::Unified(BRepAlgoAPI_Fuse(stage_test::BoxShell(dims), tab).Shape()));
+  ASSERT_TRUE(staged.ok()) << staged.status();
+  const StagedPart& s = **staged;
+  int undersides = 0, end_walls = 0;
+  for (int f = 0; f < s.FaceCount(); ++f) {
+    const FaceInfo& fi = s.model->face(f);
+    const Vec3& n = fi.primary.normal;
+    if (n.z < -0.99 && std::abs(fi.centroid.z - underside) < 1e-6) {
+      ++undersides;
+      ASSERT_TRUE(s.outer.type[f].has_value()) << "tab underside " << f;
+      EXPECT_EQ(*s.outer.type[f], FaceType::kFlange) << "tab underside " << f;
+    }
+    if (std::abs(n.x) > 0.99 && std::abs(std::abs(fi.centroid.x) - hx) < 1e-6) {
+      ++end_walls;
+      ASSERT_TRUE(s.outer.type[f].has_value()) << "end wall " << f;
+      EXPECT_EQ(*s.outer.type[f], FaceType::kOuterWall) << "end wall " << f;
+      EXPECT_LT(fi.centroid.y, 0) << "end wall " << f << " should reach along the tab";
+    }
+  }
+  EXPECT_EQ(undersides, 1);
+  EXPECT_EQ(end_walls, 2);
+}
+
+// contoured_rim variant 1 of seed 7: a rim stepped in height, its risers crossing the
+// wall rounded onto the outer side walls. The blends are the transition's (4.2: a face
+// and its neighbouring fillets), never outer wall, also when the exporter writes them as
+// B-splines (the nurbs dialect): there their samples lean below the draft angle in
+// another share than on the analytic blend (4.1.1 Region II), which must not decide it.
+TEST(OuterFacesOnContouredRim, RiserBlendsOntoTheOuterWallStayTransitionInEveryDialect) {
+  for (gen::Dialect dialect : {gen::Dialect::kNative, gen::Dialect::kNurbs}) {
+    auto part = gen::GenerateInDialect("contoured_rim", 1, 7, dialect);
+    ASSERT_TRUE(part.ok()) << part.status();
+    auto staged = stage_test::RunStages(part->part.shape);
+    ASSERT_TRUE(staged.ok()) << staged.status();
+    const StagedPart& s = **staged;
+    ASSERT_EQ(s.FaceCount(), static_cast<int>(part->faces.size())) << part->name;
+    const std::vector<int> blends =
+        stage_test::FacesWithOriginPrefix(*part, "fillet between rim step riser and outer");
+    EXPECT_GE(blends.size(), 2u) << part->name;
+    for (int f : blends) {
+      const std::string what = absl::StrCat(part->name, " ", std::string(gen::DialectName(dialect)),
+                                            " face ", f, " ", part->faces[f].origin);
+      EXPECT_EQ(s.sep.side[f], Side::kInner) << what;
+      EXPECT_TRUE(s.transition.is_transition[f]) << what;
+      EXPECT_FALSE(s.outer.type[f].has_value()) << what;
+    }
+  }
 }
 
 }  // namespace
