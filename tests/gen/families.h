@@ -54,6 +54,12 @@ absl::StatusOr<LabeledPart> BuildHousingDetails(int variant, uint32_t seed);
 // spring-contact slots, hex-pocket standoffs, snap-fit windows below the rim; plan and
 // labels in families_battery_bay.h; on the block kit of families_outer.cc)
 absl::StatusOr<LabeledPart> BuildBatteryBay(int variant, uint32_t seed);
+// families_handheld.cc (consumer handheld housings: a pillowed, fully rounded blank hollowed
+// with MakeThickSolid, a tongue / groove / step rim, drafted ribs with rounded tops, conical
+// screw bosses merged into the walls, a recessed battery door, chamfered button holes and
+// a display window; plan and labels in families_handheld.h; on the block kit of
+// families_outer.cc)
+absl::StatusOr<LabeledPart> BuildHandheld(int variant, uint32_t seed);
 
 // GEN-B (families_outer.cc: compiled when it exists, SHELLSEG_GEN_HAS_OUTER)
 absl::StatusOr<LabeledPart> BuildOuterSparse(int variant, uint32_t seed);

@@ -54,6 +54,7 @@ const std::vector<Family>& Families() {
       {"compartments", &BuildCompartments},  // also on the block kit
       {"housing_details", &BuildHousingDetails},  // also on the block kit
       {"battery_bay", &BuildBatteryBay},  // also on the block kit
+      {"handheld", &BuildHandheld},  // also on the block kit
 #endif
   };
   return *kFamilies;
