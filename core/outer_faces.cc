@@ -294,9 +294,17 @@ std::vector<int> DetectConcaveBottom(OuterState& s, std::set<int>* g_cb_out) {
   }
   // The sunken region has a bottom of its own: a facing-down face above the ring.
   // It must be a real bottom, not a small pocket: at least 5% of the ring's area.
+  // A bottom is a region, not a strip: a facing-down strip about a wall thickness wide
+  // (the ledge a battery door rests on, round its opening) is a seat in the bottom, not
+  // the sunken bottom of Fig. 3c (its mean width, twice its area over its perimeter,
+  // stays under two wall thicknesses).
   double sunken_area = 0, ring_area = 0;
   for (int f : g_cw) {
-    if (ctx.Theta(f) > ctx.params.facing_down_angle_deg) sunken_area += ctx.face(f).area;
+    if (ctx.Theta(f) <= ctx.params.facing_down_angle_deg) continue;
+    double perimeter = 0;
+    for (int e : ctx.face(f).edges) perimeter += ctx.edge(e).length;
+    if (perimeter > 0 && 2 * ctx.face(f).area / perimeter < 2 * s.sep.shell_thickness) continue;
+    sunken_area += ctx.face(f).area;
   }
   for (int f : g_cb) ring_area += ctx.face(f).area;
   if (sunken_area < 0.05 * ring_area) return {};
