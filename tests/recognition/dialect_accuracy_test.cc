@@ -45,6 +45,10 @@ std::vector<DialectCase> Cases() {
       // A bore split across its height: the pieces below the rim are still the bore's
       // walls (4.3.1 (2)), and the loop round the far end is no opening (4.1.5).
       {Dialect::kSplitLarge, "sleeves", 0.99},
+      // A hollowed, fully rounded blank: its pillowed dome and the offset blends of the
+      // inner skin as B-splines, its conical bosses and button holes split in two.
+      {Dialect::kNurbs, "handheld", 0.99},
+      {Dialect::kSplitClosed, "handheld", 0.99},
   };
 }
 
