@@ -42,13 +42,13 @@ const std::map<std::string, double>& Floors() {
       // to both walls, 4.3.1 (3) / 4.3.4) and its snap windows just under the rim (small
       // wall openings, 4.1.5) are what it checks.
       {"battery_bay", 0.995},
-      // handheld (seed 7, variants 0-1: 269 of 269 faces; seeds 1-5, 7 x4: 2690 of 2736):
+      // handheld (seed 7, variants 0-1: 269 of 269 faces; seeds 1-5, 7 x4: 2730 of 2736):
       // held above the default, since its MakeThickSolid inner skin (offset blends, some
       // vanished), tongue / groove rims (4.2.2, 4.2.3), conical bosses merged into the
-      // walls and large openings through a domed bottom are what it checks. Variant 2
-      // (recessed battery door, large blends) fails elsewhere: the door recess makes 4.4.2
-      // call the bottom CONCAVE on 5 of 6 seeds (8 faces each), and on seed 7 root fillets
-      // of a boss on the inner bottom blend pull that blend into the protrusion (6 faces).
+      // walls, a recessed battery door (4.4.2, core/outer_faces.cc) and large openings
+      // through a domed bottom are what it checks. The 6 wrong faces (seed 7 variant 2):
+      // root fillets of a boss standing on the large inner bottom blend pull that blend
+      // and its corner blends into the protrusion (fillet joins, reported to the lead).
       {"handheld", 0.995},
   };
   return *floors;
