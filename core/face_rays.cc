@@ -1,6 +1,7 @@
 #include "core/face_rays.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -257,6 +258,37 @@ int FaceRays::ClosestFace(int f, RayDir d, double* distance) const {
 RayHit FaceRays::Cast(const Vec3& origin, const Vec3& dir, int from_face) const {
   ++rays_cast_;
   return rays_.FirstHit(Ray{origin, dir, from_face});
+}
+
+bool FaceRays::TiltedPairsHit(int f, RayDir d, size_t s, double tilt_rad) const {
+  if (tilted_.empty()) {
+    tilted_.resize(model_.FaceCount());
+    tilt_rad_ = tilt_rad;
+  }
+  assert(tilt_rad == tilt_rad_);
+  std::vector<signed char>& known = tilted_[f][static_cast<int>(d)];
+  if (known.empty()) known.assign(model_.face(f).samples.size(), -1);
+  if (known[s] >= 0) return known[s] == 1;
+  const FaceSample& fs = model_.face(f).samples[s];
+  const Vec3 dir = d == RayDir::kNormal       ? fs.normal
+                   : d == RayDir::kAntiNormal ? -fs.normal
+                                              : AxisVector(d);
+  const Vec3 up{0, 0, 1};
+  Vec3 across = dir.Cross(up);
+  if (across.Norm() < 1e-6) across = dir.Cross(Vec3{1, 0, 0});
+  across = across.Normalized();
+  const Vec3 along = across.Cross(dir).Normalized();
+  const double c = std::cos(tilt_rad), sn = std::sin(tilt_rad);
+  bool both = false;
+  for (const Vec3& axis : {across, along}) {
+    if (Cast(fs.point, dir * c + axis * sn, f).hit() &&
+        Cast(fs.point, dir * c - axis * sn, f).hit()) {
+      both = true;
+      break;
+    }
+  }
+  known[s] = both ? 1 : 0;
+  return both;
 }
 
 }  // namespace shellseg

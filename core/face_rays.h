@@ -71,6 +71,16 @@ class FaceRays {
   // A ray from an arbitrary point (not cached).
   RayHit Cast(const Vec3& origin, const Vec3& dir, int from_face) const;
 
+  // Whether, from sample s of face f, both rays tilted by `tilt_rad` either way off its
+  // direction along d (kNormal: the sample's normal, kAntiNormal its reverse, an axis:
+  // that axis) in one plane meet the part, for one of two planes through it: the one
+  // holding the horizontal across it (first), or the one across that. The rays start at
+  // the sample
+  // point itself (no lift). Memoised per (face, direction, sample): the narrow-gap check
+  // of 4.1.1 asks it for every face that has one face behind it; `tilt_rad` must be the
+  // same on every call of one FaceRays.
+  bool TiltedPairsHit(int f, RayDir d, size_t s, double tilt_rad) const;
+
   const Model& model() const { return model_; }
   size_t rays_cast() const { return rays_cast_; }
 
@@ -100,6 +110,10 @@ class FaceRays {
   // True once every sample of (face, direction) has been cast.
   mutable std::vector<std::array<bool, kRayDirCount>> cached_;
   mutable size_t rays_cast_ = 0;
+  // TiltedPairsHit's answers per face and direction, one per sample: -1 not asked yet,
+  // else 0 / 1 (an empty vector: none asked; the outer vector is sized on first use).
+  mutable std::vector<std::array<std::vector<signed char>, kRayDirCount>> tilted_;
+  mutable double tilt_rad_ = 0;
   double lift_ = 0;
 };
 

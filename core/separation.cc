@@ -32,28 +32,16 @@ double SampleVote(const StageContext& ctx, int f, Pred pred) {
   return total > 0 ? yes / total : 0.0;
 }
 
-// A ray from sample s of face f along `dir` that escapes may still see out only through
-// a gap in the part's own wall: a slit or window in the far wall of a cavity, seen from
-// the cavity's end wall (a bore wall facing a slit cut down the tube, the Shapr3D
-// connector housing). Tilted by Params::gap_tilt_deg either way in one plane (about the
-// vertical, or about the horizontal across `dir`), both rays then meet the part; a face
-// on the outer skin sees out past at least one side (a rib's side past its free edge).
-bool SeesOutOnlyThroughAGap(const StageContext& ctx, int f, size_t s, const Vec3& dir) {
-  const FaceSample& fs = ctx.face(f).samples[s];
-  const Vec3 up{0, 0, 1};
-  Vec3 across = dir.Cross(up);
-  if (across.Norm() < 1e-6) across = dir.Cross(Vec3{1, 0, 0});
-  across = across.Normalized();
-  const Vec3 along = across.Cross(dir).Normalized();
-  const double tilt = ctx.params.gap_tilt_deg * M_PI / 180.0;
-  const double c = std::cos(tilt), sn = std::sin(tilt);
-  for (const Vec3& axis : {across, along}) {
-    if (ctx.rays.Cast(fs.point, dir * c + axis * sn, f).hit() &&
-        ctx.rays.Cast(fs.point, dir * c - axis * sn, f).hit()) {
-      return true;
-    }
-  }
-  return false;
+// A ray from sample s of face f along `dir` (an axis, or kNormal: the sample's normal)
+// that escapes may still see out only through a gap in the part's own wall: a slit or
+// window in the far wall of a cavity, seen from the cavity's end wall (a bore wall facing
+// a slit cut down the tube, the Shapr3D connector housing). Tilted by
+// Params::gap_tilt_deg either way in one plane (about the vertical, or about the
+// horizontal across `dir`), both rays then meet the part; a face on the outer skin sees
+// out past at least one side (a rib's side past its free edge). Memoised by FaceRays:
+// every face with this one behind it asks again (4.1.1, IsOuterSkinByVisibility).
+bool SeesOutOnlyThroughAGap(const StageContext& ctx, int f, size_t s, RayDir dir) {
+  return ctx.rays.TiltedPairsHit(f, dir, s, ctx.params.gap_tilt_deg * M_PI / 180.0);
 }
 
 // Whether the face right behind sample s of f, across the shell (the first face along
@@ -73,7 +61,7 @@ bool SkinBehindSeesOut(const StageContext& ctx, int f, size_t s) {
 // invisible from outside but for the slit).
 bool C2Hits(const StageContext& ctx, int f, size_t s, RayDir axis) {
   if (ctx.rays.SampleHit(f, axis, s).hit()) return true;
-  return SkinBehindSeesOut(ctx, f, s) && SeesOutOnlyThroughAGap(ctx, f, s, AxisVector(axis));
+  return SkinBehindSeesOut(ctx, f, s) && SeesOutOnlyThroughAGap(ctx, f, s, axis);
 }
 
 }  // namespace
@@ -134,7 +122,7 @@ bool IsOuterSkinByVisibility(const StageContext& ctx, int f) {
   // a tube seen from the bore's end wall): it still looks into a cavity.
   return SampleVote(ctx, behind, [&](size_t s) {
            return ctx.rays.SampleHit(behind, RayDir::kNormal, s).hit() ||
-                  SeesOutOnlyThroughAGap(ctx, behind, s, ctx.face(behind).samples[s].normal);
+                  SeesOutOnlyThroughAGap(ctx, behind, s, RayDir::kNormal);
          }) > 0.5;
 }
 

@@ -222,5 +222,44 @@ TEST(FaceRaysTest, ClosestFaceStopsWhenDecidedAndAnswersAsTheFullVote) {
   }
 }
 
+// The narrow-gap check's tilted pairs (4.1.1): the answer of the four rays cast directly
+// (either plane, both of its rays meeting the part), and asked again, no ray cast.
+TEST(FaceRaysTest, TiltedPairsAreCastOnceAndAnswerAsTheRays) {
+  const Built b = Build(Tray());
+  ASSERT_NE(b.caster, nullptr);
+  const double lift = Params{}.grazing_ray_lift_rel * b.model->Diagonal();
+  const double tilt = Params{}.gap_tilt_deg * M_PI / 180.0;
+  const FaceRays rays(*b.model, *b.caster, lift);
+  int yes = 0, no = 0;
+  for (int f = 0; f < b.model->FaceCount(); ++f) {
+    const std::vector<FaceSample>& samples = b.model->face(f).samples;
+    for (size_t s = 0; s < samples.size(); ++s) {
+      for (RayDir d : {RayDir::kNormal, ClosestAxis(samples[s].normal), RayDir::kPosX}) {
+        const Vec3 dir = d == RayDir::kNormal ? samples[s].normal : AxisVector(d);
+        Vec3 across = dir.Cross(Vec3{0, 0, 1});
+        if (across.Norm() < 1e-6) across = dir.Cross(Vec3{1, 0, 0});
+        across = across.Normalized();
+        const Vec3 along = across.Cross(dir).Normalized();
+        const Vec3& p = samples[s].point;
+        const double c = std::cos(tilt), sn = std::sin(tilt);
+        bool want = false;
+        for (const Vec3& axis : {across, along}) {
+          want = want || (rays.Cast(p, dir * c + axis * sn, f).hit() &&
+                          rays.Cast(p, dir * c - axis * sn, f).hit());
+        }
+        const bool got = rays.TiltedPairsHit(f, d, s, tilt);
+        EXPECT_EQ(got, want) << "face " << f << " sample " << s;
+        const size_t cast = rays.rays_cast();
+        EXPECT_EQ(rays.TiltedPairsHit(f, d, s, tilt), got);
+        EXPECT_EQ(rays.rays_cast(), cast) << "face " << f << " sample " << s;
+        ++(got ? yes : no);
+      }
+    }
+  }
+  // Inside the tray the walls see the opposite wall either way; up and out, rays escape.
+  EXPECT_GT(yes, 0);
+  EXPECT_GT(no, 0);
+}
+
 }  // namespace
 }  // namespace shellseg
