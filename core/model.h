@@ -18,17 +18,9 @@
 #include "absl/status/statusor.h"
 #include "core/geom.h"
 #include "core/params.h"
-
-class BRepAdaptor_Surface;
-class Bnd_Box;
+#include "core/surface_fit.h"
 
 namespace shellseg {
-
-enum class SurfaceKind {
-  kPlane, kCylinder, kCone, kSphere, kTorus, kBSpline, kBezier,
-  kRevolution, kExtrusion, kOffset, kOther
-};
-const char* SurfaceKindName(SurfaceKind k);
 
 enum class Continuity { kG0, kG1, kG2 };
 enum class EdgeConvexity { kConvex, kConcave, kSmooth };
@@ -95,31 +87,6 @@ struct Mesh {
   std::vector<int> triangle_face;     // face index per triangle
   size_t TriangleCount() const { return triangle_face.size(); }
 };
-
-// The face's outer wire, the one BRepTools::OuterWire returns (the last wire, in the
-// face's order, whose UV box contains the boxes of those before it). On a plane whose
-// wires are lines and circles without stored pcurves, a wire whose UV box provably
-// contains every other wire's strictly is that wire, found from the edges' 3D curves;
-// anything else asks BRepTools::OuterWire, which projects every edge onto the plane.
-// `from_edges` (optional) tells whether a multi-wire face was settled the first way.
-TopoDS_Wire OuterWireOf(const TopoDS_Face& face, bool* from_edges = nullptr);
-
-// The edges TopExp_Explorer(face, TopAbs_EDGE) visits, in its order and with its
-// composed locations and orientations, into *out (cleared first): a walk of the face's
-// wires with TopoDS_Iterator when the face holds wires of edges only, the explorer
-// otherwise.
-void FaceEdges(const TopoDS_Face& face, std::vector<TopoDS_Edge>* out);
-
-// BndLib_AddSurface::Add(surface, tolerance, *box), the same box, faster on B-spline
-// faces whose UV bounds run past the surface's (the part box's costliest case).
-void AddSurfaceToBox(const BRepAdaptor_Surface& surface, double tolerance, Bnd_Box* box);
-
-// Whether AddSurfaceToBox(surface, tolerance, box) would leave `box` unchanged, known from
-// the surface's poles (and, for UV bounds past the surface's, the few grid points outside
-// them): true only for a B-spline face whose every pole lies within the box's extent,
-// with the tolerance within its gap.
-bool BSplineHullWithinBox(const BRepAdaptor_Surface& surface, double tolerance,
-                          const Bnd_Box& box);
 
 class Model {
  public:

@@ -34,6 +34,8 @@
 #include <gp_Ax1.hxx>
 #include <gp_Trsf.hxx>
 
+#include "core/face_bounds.h"
+#include "core/face_wires.h"
 #include "core/step_loader.h"
 #include "gtest/gtest.h"
 #include "tests/core/model_fixture.h"

@@ -1,0 +1,182 @@
+#include "core/surface_fit.h"
+
+#include <cmath>
+#include <vector>
+
+#include <BRepAdaptor_Surface.hxx>
+#include <GeomLib_IsPlanarSurface.hxx>
+#include <Precision.hxx>
+#include <gp_Ax1.hxx>
+#include <gp_Pnt.hxx>
+#include <gp_Vec.hxx>
+
+#include "core/occt_vec.h"
+
+namespace shellseg {
+namespace {
+
+SurfaceKind KindOf(GeomAbs_SurfaceType t) {
+  switch (t) {
+    case GeomAbs_Plane: return SurfaceKind::kPlane;
+    case GeomAbs_Cylinder: return SurfaceKind::kCylinder;
+    case GeomAbs_Cone: return SurfaceKind::kCone;
+    case GeomAbs_Sphere: return SurfaceKind::kSphere;
+    case GeomAbs_Torus: return SurfaceKind::kTorus;
+    case GeomAbs_BSplineSurface: return SurfaceKind::kBSpline;
+    case GeomAbs_BezierSurface: return SurfaceKind::kBezier;
+    case GeomAbs_SurfaceOfRevolution: return SurfaceKind::kRevolution;
+    case GeomAbs_SurfaceOfExtrusion: return SurfaceKind::kExtrusion;
+    case GeomAbs_OffsetSurface: return SurfaceKind::kOffset;
+    default: return SurfaceKind::kOther;
+  }
+}
+
+// Forms a file may use for a surface whose canonical type it does not say.
+bool IsGeneralForm(SurfaceKind kind) {
+  return kind == SurfaceKind::kBSpline || kind == SurfaceKind::kBezier ||
+         kind == SurfaceKind::kExtrusion || kind == SurfaceKind::kOffset;
+}
+}  // namespace
+
+const char* SurfaceKindName(SurfaceKind k) {
+  switch (k) {
+    case SurfaceKind::kPlane: return "PLANE";
+    case SurfaceKind::kCylinder: return "CYLINDER";
+    case SurfaceKind::kCone: return "CONE";
+    case SurfaceKind::kSphere: return "SPHERE";
+    case SurfaceKind::kTorus: return "TORUS";
+    case SurfaceKind::kBSpline: return "BSPLINE";
+    case SurfaceKind::kBezier: return "BEZIER";
+    case SurfaceKind::kRevolution: return "REVOLUTION";
+    case SurfaceKind::kExtrusion: return "EXTRUSION";
+    case SurfaceKind::kOffset: return "OFFSET";
+    case SurfaceKind::kOther: return "OTHER";
+  }
+  return "OTHER";
+}
+bool FitCylinder(const BRepAdaptor_Surface& surf, double tol, gp_Ax1* axis, double* radius) {
+  constexpr int kGrid = 5;
+  const double u0 = surf.FirstUParameter(), u1 = surf.LastUParameter();
+  const double v0 = surf.FirstVParameter(), v1 = surf.LastVParameter();
+  if (Precision::IsInfinite(u0) || Precision::IsInfinite(u1) || Precision::IsInfinite(v0) ||
+      Precision::IsInfinite(v1)) {
+    return false;
+  }
+  std::vector<Vec3> points, normals;
+  for (int i = 0; i < kGrid; ++i) {
+    for (int j = 0; j < kGrid; ++j) {
+      gp_Pnt p;
+      gp_Vec du, dv;
+      surf.D1(u0 + (u1 - u0) * i / (kGrid - 1), v0 + (v1 - v0) * j / (kGrid - 1), p, du, dv);
+      const gp_Vec n = du.Crossed(dv);
+      if (n.Magnitude() < 1e-12) continue;
+      points.push_back(ToVec(p));
+      normals.push_back(ToVec(n.Normalized()));
+      // Early rejection, the same verdict without the rest of the grid (B-spline D1
+      // near the patch's bounds and across its spans costs thousands of instructions a
+      // point, and most general-form faces are not cylinders). Accepting needs every
+      // unit normal within 1e-5 of the plane across the unit axis; then the triple
+      // product of any three of them is at most 3e-5 in magnitude (each normal is its
+      // component in that plane, whose triple product is 0, plus at most 1e-5 along
+      // the axis, and the determinant is linear in each column). Three normals with a
+      // triple product above 1e-3 (rounding is ~1e-15) therefore mean the full fit
+      // would fail. Checked among the first kTripleChecked normals only, so that a
+      // true cylinder pays a bounded number of determinants.
+      constexpr size_t kTripleChecked = 10;
+      const size_t k = normals.size() - 1;
+      if (k >= 2 && k < kTripleChecked) {
+        for (size_t a = 0; a + 1 < k; ++a) {
+          for (size_t b = a + 1; b < k; ++b) {
+            if (std::abs(normals[a].Cross(normals[b]).Dot(normals[k])) > 1e-3) return false;
+          }
+        }
+      }
+    }
+  }
+  if (points.size() < 9) return false;
+  // The axis: across the first normal and the one most unlike it.
+  Vec3 dir;
+  for (const Vec3& n : normals) {
+    const Vec3 c = normals[0].Cross(n);
+    if (c.Norm() > dir.Norm()) dir = c;
+  }
+  if (dir.Norm() < 1e-3) return false;  // normals all alike: flat, no axis
+  dir = dir.Normalized();
+  for (const Vec3& n : normals) {
+    if (std::abs(n.Dot(dir)) > 1e-5) return false;
+  }
+  const Vec3 e1 = normals[0];
+  const Vec3 e2 = dir.Cross(e1);
+  // p_i = c + r n_i in the (e1, e2) plane: normal equations for (cx, cy, r).
+  double a[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}}, b[3] = {0, 0, 0};
+  for (size_t i = 0; i < points.size(); ++i) {
+    const double px = points[i].Dot(e1), py = points[i].Dot(e2);
+    const double nx = normals[i].Dot(e1), ny = normals[i].Dot(e2);
+    const double rows[2][3] = {{1, 0, nx}, {0, 1, ny}};
+    const double rhs[2] = {px, py};
+    for (int r = 0; r < 2; ++r) {
+      for (int x = 0; x < 3; ++x) {
+        for (int y = 0; y < 3; ++y) a[x][y] += rows[r][x] * rows[r][y];
+        b[x] += rows[r][x] * rhs[r];
+      }
+    }
+  }
+  const auto det3 = [](const double m[3][3]) {
+    return m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
+           m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+           m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+  };
+  const double det = det3(a);
+  if (std::abs(det) < 1e-12) return false;
+  double x[3];
+  for (int k = 0; k < 3; ++k) {
+    double m[3][3];
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) m[r][c] = c == k ? b[r] : a[r][c];
+    }
+    x[k] = det3(m) / det;
+  }
+  const double r = x[2];
+  if (!(std::abs(r) > tol)) return false;
+  const Vec3 centre = e1 * x[0] + e2 * x[1];
+  for (size_t i = 0; i < points.size(); ++i) {
+    const Vec3 across = points[i] - normals[i] * r - centre;
+    if (std::abs(across.Dot(e1)) > tol || std::abs(across.Dot(e2)) > tol) return false;
+  }
+  *axis = gp_Ax1(gp_Pnt(centre.x, centre.y, centre.z), gp_Dir(dir.x, dir.y, dir.z));
+  *radius = std::abs(r);
+  return true;
+}
+
+SurfaceKind KindOfGeometry(const BRepAdaptor_Surface& surf, double tol, gp_Ax1* axis,
+                           double* radius) {
+  const SurfaceKind kind = KindOf(surf.GetType());
+  if (!IsGeneralForm(kind)) return kind;
+  if (GeomLib_IsPlanarSurface(surf.Surface().Surface(), tol).IsPlanar()) {
+    return SurfaceKind::kPlane;
+  }
+  if (FitCylinder(surf, tol, axis, radius)) return SurfaceKind::kCylinder;
+  return kind;
+}
+
+bool OutwardNormal(const BRepAdaptor_Surface& surf, bool reversed, double u, double v,
+                   gp_Pnt* p, Vec3* n) {
+  gp_Vec du, dv;
+  surf.D1(u, v, *p, du, dv);
+  gp_Vec nv = du.Crossed(dv);
+  if (nv.Magnitude() < 1e-12) {
+    // Singular point (cone apex, sphere pole): take the normal slightly inside.
+    const double eu = 1e-4 * (surf.LastUParameter() - surf.FirstUParameter());
+    const double ev = 1e-4 * (surf.LastVParameter() - surf.FirstVParameter());
+    gp_Pnt q;
+    surf.D1(u + eu, v + ev, q, du, dv);
+    nv = du.Crossed(dv);
+    if (nv.Magnitude() < 1e-12) return false;
+  }
+  nv.Normalize();
+  if (reversed) nv.Reverse();
+  *n = ToVec(nv);
+  return true;
+}
+
+}  // namespace shellseg

@@ -1,0 +1,45 @@
+// What a face's surface is, read from its geometry: its kind (a plane or cylinder that
+// the file wrote as a B-spline is still one), the axis and radius of a fitted cylinder,
+// and the outward normal at a parameter point.
+#ifndef SHELLSEG_CORE_SURFACE_FIT_H_
+#define SHELLSEG_CORE_SURFACE_FIT_H_
+
+#include "core/geom.h"
+
+class BRepAdaptor_Surface;
+class gp_Ax1;
+class gp_Pnt;
+
+namespace shellseg {
+
+enum class SurfaceKind {
+  kPlane, kCylinder, kCone, kSphere, kTorus, kBSpline, kBezier,
+  kRevolution, kExtrusion, kOffset, kOther
+};
+const char* SurfaceKindName(SurfaceKind k);
+
+// A general-form surface that is a piece of a circular cylinder, by its geometry: on a
+// cylinder every normal is perpendicular to the axis and every point lies at the
+// radius from it along its normal. A 5 x 5 grid over the face's parameter range is
+// fitted (least squares for the axis point and the radius in the plane across the
+// axis) and accepted when every sample is within `tol`.
+bool FitCylinder(const BRepAdaptor_Surface& surf, double tol, gp_Ax1* axis, double* radius);
+
+// The kind of a face's surface by its geometry where the file's type hides it:
+// exporters that write every surface as a B-spline (NURBS-only systems, IGES round
+// trips) turn planes and cylinders into B-spline patches, and the rules that ask for a
+// plane or an axis (pieces of one wall, SameSurfaceFaces; holes; fillet radii;
+// tangent-edge convexity) must still see one. Planes: GeomLib_IsPlanarSurface (a
+// B-spline's poles against a plane within `tol`); cylinders: FitCylinder, which also
+// gives the axis and radius (*axis and *radius are set only then).
+SurfaceKind KindOfGeometry(const BRepAdaptor_Surface& surf, double tol, gp_Ax1* axis,
+                           double* radius);
+
+// Outward unit normal of a face at (u, v): the surface normal, flipped for a
+// REVERSED face so it points out of the material. Returns false where undefined.
+bool OutwardNormal(const BRepAdaptor_Surface& surf, bool reversed, double u, double v,
+                   gp_Pnt* p, Vec3* n);
+
+}  // namespace shellseg
+
+#endif  // SHELLSEG_CORE_SURFACE_FIT_H_
