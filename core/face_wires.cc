@@ -231,9 +231,12 @@ void FaceEdges(const TopoDS_Face& face, std::vector<TopoDS_Edge>* out) {
 
 TopoDS_Wire OuterWireOf(const TopoDS_Face& face, bool* from_edges) {
   if (from_edges != nullptr) *from_edges = false;
+  // The wires TopExp_Explorer(face, TopAbs_WIRE) finds: the face's children that are
+  // wires, in order, with composed locations and orientations (nothing else a face
+  // holds, an edge or a vertex, holds a wire), without the explorer's stack per face.
   std::vector<TopoDS_Wire> wires;
-  for (TopExp_Explorer ex(face, TopAbs_WIRE); ex.More(); ex.Next()) {
-    wires.push_back(TopoDS::Wire(ex.Current()));
+  for (TopoDS_Iterator it(face); it.More(); it.Next()) {
+    if (it.Value().ShapeType() == TopAbs_WIRE) wires.push_back(TopoDS::Wire(it.Value()));
   }
   if (wires.size() < 2) return wires.empty() ? TopoDS_Wire() : wires[0];
   TopLoc_Location surface_location;

@@ -109,23 +109,32 @@ class ModelBuilder {
   // walk with composed orientations and locations, filtered by type), which walks the
   // shape three times. An edge met again (its second face) adds no new vertex, so it is
   // not descended into; the maps keep the first occurrence of each shape either way.
-  void MapSubShapes(const TopoDS_Shape& shape) {
+  // The same walk keeps the edges outside faces and the vertices outside edges that the
+  // exact box adds (TopExp_Explorer(shape, EDGE, FACE) and (shape, VERTEX, EDGE) find
+  // them, in another order, which a box does not depend on).
+  void MapSubShapes(const TopoDS_Shape& shape, bool in_face = false, bool in_edge = false) {
     switch (shape.ShapeType()) {
       case TopAbs_FACE:
         face_map_.Add(shape);
+        in_face = true;
         break;
       case TopAbs_EDGE: {
+        if (!in_face) loose_edges_.push_back(TopoDS::Edge(shape));
         const int before = edge_map_.Extent();
         if (edge_map_.Add(shape) <= before) return;
+        in_edge = true;
         break;
       }
       case TopAbs_VERTEX:
+        if (!in_edge) loose_vertices_.push_back(TopoDS::Vertex(shape));
         vertex_map_.Add(shape);
         return;
       default:
         break;
     }
-    for (TopoDS_Iterator it(shape); it.More(); it.Next()) MapSubShapes(it.Value());
+    for (TopoDS_Iterator it(shape); it.More(); it.Next()) {
+      MapSubShapes(it.Value(), in_face, in_edge);
+    }
   }
 
   // BRepBndLib::Add(shape, box, /*useTriangulation=*/false), the same OCCT calls on the
@@ -183,8 +192,7 @@ class ModelBuilder {
       box->Enlarge(BRep_Tool::Tolerance(face));
     }
     // Edges outside faces and vertices outside edges (none in a solid read from STEP).
-    for (TopExp_Explorer ex(model_->shape_, TopAbs_EDGE, TopAbs_FACE); ex.More(); ex.Next()) {
-      const TopoDS_Edge& edge = TopoDS::Edge(ex.Current());
+    for (const TopoDS_Edge& edge : loose_edges_) {
       TopLoc_Location location;
       const Handle(Poly_Polygon3D) polygon = BRep_Tool::Polygon3D(edge, location);
       if (!polygon.IsNull() && polygon->NbNodes() > 0) {
@@ -198,8 +206,7 @@ class ModelBuilder {
         BndLib_Add3dCurve::Add(curve, BRep_Tool::Tolerance(edge), *box);
       }
     }
-    for (TopExp_Explorer ex(model_->shape_, TopAbs_VERTEX, TopAbs_EDGE); ex.More(); ex.Next()) {
-      const TopoDS_Vertex& vertex = TopoDS::Vertex(ex.Current());
+    for (const TopoDS_Vertex& vertex : loose_vertices_) {
       box->Add(BRep_Tool::Pnt(vertex));
       box->Enlarge(BRep_Tool::Tolerance(vertex));
     }
@@ -742,6 +749,9 @@ class ModelBuilder {
   std::vector<gp_Pnt2d> uv_nodes_;
   std::vector<TopoDS_Edge> face_edges_;  // scratch of AddExactBox (FaceEdges)
   TopTools_IndexedMapOfShape face_map_, edge_map_, vertex_map_;
+  // Edges outside faces, vertices outside edges (MapSubShapes; none in a solid from STEP).
+  std::vector<TopoDS_Edge> loose_edges_;
+  std::vector<TopoDS_Vertex> loose_vertices_;
   double diag_ = 1;
   int bad_edges_ = 0, bad_faces_ = 0, unmeshed_faces_ = 0;
 };

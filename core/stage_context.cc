@@ -76,8 +76,13 @@ double EstimateShellThickness(const StageContext& ctx, const std::vector<Side>& 
 }
 
 bool AnyEdgeBetween(const Model& model, int a, int b, EdgeConvexity c) {
-  for (int e : model.EdgesBetween(a, b)) {
-    if (model.edge(e).convexity == c) return true;
+  // Model::EdgesBetween's scan without its vector (the separation asks per neighbour).
+  for (int e : model.face(a).edges) {
+    const EdgeInfo& ei = model.edge(e);
+    if (((ei.face0 == a && ei.face1 == b) || (ei.face0 == b && ei.face1 == a)) &&
+        ei.convexity == c) {
+      return true;
+    }
   }
   return false;
 }
