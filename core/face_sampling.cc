@@ -173,7 +173,10 @@ struct Lanes {
     const I centre_lanes = AllIndex(centre);
     D far_value = zero;
     I far_index = AllIndex(-1);
-    for (size_t i = 0; i < set.Padded(); i += N) {
+    // Indices(i), kept by adding N each step.
+    I indices = Indices(0);
+    const I step = AllIndex(static_cast<int64_t>(N));
+    for (size_t i = 0; i < set.Padded(); i += N, indices += step) {
       const D d = SquaredDistances(set, i, cx, cy, cz);
       D nearest = d;
       I nearest_label = centre_lanes;
@@ -187,7 +190,7 @@ struct Lanes {
       Store(nearest_label, &label[i]);
       const I farther = (Load(&set.area[i]) > zero) & (nearest > far_value);
       far_value = Select(farther, nearest, far_value);
-      far_index = Select(farther, Indices(i), far_index);
+      far_index = Select(farther, indices, far_index);
     }
     const int far = Merge(far_value, far_index, [](double a, double b) { return a > b; });
     *far_d = far < 0 ? 0 : dist[far];
@@ -195,9 +198,37 @@ struct Lanes {
   }
 
   // label[i]: the first of the centres nearest to p_i (every point, whatever its area).
+  // The centres are broadcast once and each point block loaded once (up to kHoisted
+  // centres; Params caps samples_per_face at 64): the same differences, products and
+  // sums per lane as SquaredDistances.
   static SHELLSEG_LANES_INLINE void NearestCentres(const SpreadSet& set, const Vec3* centres,
                                                    size_t count, int64_t* label) {
     const D none = All(std::numeric_limits<double>::max());
+    constexpr size_t kHoisted = 64;
+    if (count <= kHoisted) {
+      D cx[kHoisted], cy[kHoisted], cz[kHoisted];
+      I ks[kHoisted];
+      for (size_t k = 0; k < count; ++k) {
+        cx[k] = All(centres[k].x);
+        cy[k] = All(centres[k].y);
+        cz[k] = All(centres[k].z);
+        ks[k] = AllIndex(static_cast<int64_t>(k));
+      }
+      for (size_t i = 0; i < set.Padded(); i += N) {
+        const D x = Load(&set.x[i]), y = Load(&set.y[i]), z = Load(&set.z[i]);
+        D best = none;
+        I best_label = AllIndex(0);
+        for (size_t k = 0; k < count; ++k) {
+          const D dx = x - cx[k], dy = y - cy[k], dz = z - cz[k];
+          const D d = dx * dx + dy * dy + dz * dz;
+          const I closer = d < best;
+          best = Select(closer, d, best);
+          best_label = Select(closer, ks[k], best_label);
+        }
+        Store(best_label, &label[i]);
+      }
+      return;
+    }
     for (size_t i = 0; i < set.Padded(); i += N) {
       D best = none;
       I best_label = AllIndex(0);
@@ -219,11 +250,13 @@ struct Lanes {
     const D zero = All(0.0);
     D best = All(std::numeric_limits<double>::max());
     I best_index = AllIndex(-1);
-    for (size_t i = 0; i < set.Padded(); i += N) {
+    I indices = Indices(0);
+    const I step = AllIndex(static_cast<int64_t>(N));
+    for (size_t i = 0; i < set.Padded(); i += N, indices += step) {
       const D d = SquaredDistances(set, i, tx, ty, tz);
       const I nearer = (Load(&set.area[i]) > zero) & (d < best);
       best = Select(nearer, d, best);
-      best_index = Select(nearer, Indices(i), best_index);
+      best_index = Select(nearer, indices, best_index);
     }
     return Merge(best, best_index, [](double a, double b) { return a < b; });
   }
@@ -243,10 +276,11 @@ struct Lanes {
       best[j] = All(std::numeric_limits<double>::max());
       best_index[j] = AllIndex(-1);
     }
-    for (size_t i = 0; i < set.Padded(); i += N) {
+    I indices = Indices(0);
+    const I step = AllIndex(static_cast<int64_t>(N));
+    for (size_t i = 0; i < set.Padded(); i += N, indices += step) {
       const D x = Load(&set.x[i]), y = Load(&set.y[i]), z = Load(&set.z[i]);
       const I positive = Load(&set.area[i]) > zero;
-      const I indices = Indices(i);
       for (size_t j = 0; j < M; ++j) {
         const D dx = x - tx[j], dy = y - ty[j], dz = z - tz[j];
         const D d = dx * dx + dy * dy + dz * dz;

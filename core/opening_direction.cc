@@ -441,21 +441,23 @@ void ScoreCandidate(const Model& model, const RayCaster& rays, const Params& par
   candidate->air_volume = sum * (lu / nu) * (lv / nv);
 }
 
-// Area of the part's shadow on a plane across `axis` (half the projected area of the
-// closed surface). A shell's footprint along its opening is its bottom; across, only its
-// walls' edges.
-double Footprint(const Model& model, const Vec3& axis) {
+// Area of the part's shadow on a plane across each of `axes` (half the projected area of
+// the closed surface), into *out. A shell's footprint along its opening is its bottom;
+// across, only its walls' edges. One pass over the triangles for every axis: each sum
+// adds the same terms in the same order as a pass of its own.
+void Footprints(const Model& model, const std::vector<Vec3>& axes, std::vector<double>* out) {
   const Mesh& mesh = model.mesh();
-  double sum = 0;
+  std::vector<double>& sums = *out;
+  sums.assign(axes.size(), 0.0);
   for (size_t t = 0; t < mesh.TriangleCount(); ++t) {
     auto p = [&](int k) {
       const uint32_t i = mesh.indices[3 * t + k];
       return Vec3{mesh.positions[3 * i], mesh.positions[3 * i + 1], mesh.positions[3 * i + 2]};
     };
     const Vec3 n = (p(1) - p(0)).Cross(p(2) - p(0));  // twice the triangle's area
-    sum += std::abs(n.Dot(axis));
+    for (size_t k = 0; k < axes.size(); ++k) sums[k] += std::abs(n.Dot(axes[k]));
   }
-  return 0.25 * sum;
+  for (double& sum : sums) sum = 0.25 * sum;
 }
 
 }  // namespace
@@ -540,8 +542,10 @@ OpeningChoice ChooseOpeningDirection(const Model& model, const RayCaster& rays,
       if (!same_mouth) tied.push_back(i);
     }
     if (tied.size() > 1) {
-      std::vector<double> fp(tied.size());
-      for (size_t k = 0; k < tied.size(); ++k) fp[k] = Footprint(model, choice.candidates[tied[k]].axis);
+      std::vector<Vec3> tied_axes;
+      for (size_t k : tied) tied_axes.push_back(choice.candidates[k].axis);
+      std::vector<double> fp;
+      Footprints(model, tied_axes, &fp);
       size_t widest = 0;
       for (size_t k = 1; k < tied.size(); ++k) {
         if (fp[k] > fp[widest]) widest = k;
