@@ -471,10 +471,29 @@ RimSides PairSides(const StageContext& ctx, const std::set<int>& zone, double mi
 // its ledge; a groove side whose top meets an up-facing land convexly.
 bool HasUpFacingNeighbour(const StageContext& ctx, const std::set<int>& zone, int side,
                           bool below, bool concave) {
+  const Model& m = ctx.model;
+  const double sz = ctx.face(side).centroid.z;
   for (int n : ctx.across_fillets[side]) {
     if (!zone.count(n) || ctx.IsFillet(n) || !FacingUp(ctx, n)) continue;
-    const double nz = ctx.face(n).primary.point.z;
-    const double sz = ctx.face(side).centroid.z;
+    // Where the ledge meets the side (their edge, or the side's edge onto a fillet
+    // joining them): a local height, unlike the ledge's own centroid, which may lie
+    // across the part, where a tilt of a degree (an opening direction found on a turned
+    // part) lifts it by more than a low tongue's height.
+    double nz = 0, along = 0;
+    for (int e : m.face(side).edges) {
+      const EdgeInfo& ei = m.edge(e);
+      if (ei.is_seam || ei.face1 < 0) continue;
+      const int o = ei.Other(side);
+      bool meets = o == n;
+      if (!meets && ctx.IsFillet(o)) {
+        const std::vector<int>& joins = ctx.fillets.Of(o).joins;
+        meets = std::find(joins.begin(), joins.end(), n) != joins.end();
+      }
+      if (!meets) continue;
+      nz += ei.midpoint.z * ei.length;
+      along += ei.length;
+    }
+    nz = along > 0 ? nz / along : ctx.face(n).primary.point.z;
     if (below != (nz < sz)) continue;
     const bool c = concave ? !ConnectedConvexly(ctx, side, n) : !ConnectedConcavely(ctx, side, n);
     if (c) return true;
