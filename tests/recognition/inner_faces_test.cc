@@ -477,9 +477,7 @@ TEST(InnerFacesOnBoxShell, ThickWallWithASlotFromTheRimIsInnerWall) {
 // reference face (4.3.3 (1): the ledge under a wall is) and no protrusion (4.3.4).
 TEST(InnerFacesOnSlottedHousing, SlotWallsBelowTheLedgeAreStepWalls) {
   const stage_test::SlottedHousingDims d;
-  const TopoDS_Shape part = stage_test::SlottedHousing(d);
-  ASSERT_FALSE(part.IsNull());
-  auto staged = stage_test::RunStages(part);
+  auto staged = stage_test::RunSlottedHousing(d);
   ASSERT_TRUE(staged.ok()) << staged.status();
   const StagedPart& s = **staged;
   const double tol = 1e-3;

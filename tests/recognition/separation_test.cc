@@ -182,9 +182,7 @@ TEST(SeparationOnSlottedTube, BoreWallFacingTheSlitIsNoOuterWall) {
 // are rounded. Every plane's side follows from where it lies, every blend is outer.
 TEST(SeparationOnSlottedHousing, TubeOutsideIsOuterAndThePartingLineRunsDownTheSlit) {
   const stage_test::SlottedHousingDims d;
-  const TopoDS_Shape part = stage_test::SlottedHousing(d);
-  ASSERT_FALSE(part.IsNull());
-  auto staged = stage_test::RunStages(part);
+  auto staged = stage_test::RunSlottedHousing(d);
   ASSERT_TRUE(staged.ok()) << staged.status();
   const StagedPart& s = **staged;
   const double tol = 1e-3;

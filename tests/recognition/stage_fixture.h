@@ -376,6 +376,14 @@ inline TopoDS_Shape SlottedHousing(const SlottedHousingDims& d) {
   return Unified(part);
 }
 
+// SlottedHousing(d) run through every stage; an error if the modelling failed.
+inline absl::StatusOr<std::unique_ptr<StagedPart>> RunSlottedHousing(
+    const SlottedHousingDims& d) {
+  const TopoDS_Shape part = SlottedHousing(d);
+  if (part.IsNull()) return absl::InternalError("SlottedHousing: modelling failed");
+  return RunStages(part);
+}
+
 }  // namespace stage_test
 }  // namespace shellseg
 
