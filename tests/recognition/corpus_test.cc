@@ -2,6 +2,8 @@
 // every face gets one type and the counts add up; sane structure (a parting line on
 // shells, groups that are connected protrusion sets).
 #include <fstream>
+#include <string>
+#include <vector>
 #include <sstream>
 
 #include <BRepGProp.hxx>
@@ -10,6 +12,7 @@
 #include <TopExp.hxx>
 #include <TopTools_IndexedMapOfShape.hxx>
 
+#include "absl/status/statusor.h"
 #include "core/recognition.h"
 #include "core/step_loader.h"
 #include "gtest/gtest.h"
@@ -33,6 +36,40 @@ std::string ReadCorpusFile(const std::string& name) {
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
+}
+
+// Solid `solid` of corpus file `name`, recognized with the default Params.
+struct RecognizedSolid {
+  Part part;
+  Recognition recognition;
+};
+absl::StatusOr<RecognizedSolid> RecognizeCorpusSolid(const std::string& name, size_t solid) {
+  const std::string bytes = ReadCorpusFile(name);
+  if (bytes.empty()) return absl::NotFoundError("cannot read corpus file " + name);
+  auto loaded = LoadStep(bytes);
+  if (!loaded.ok()) return loaded.status();
+  if (loaded->parts.size() <= solid) {
+    return absl::NotFoundError(name + " has " + std::to_string(loaded->parts.size()) +
+                               " solids");
+  }
+  RecognizedSolid out{loaded->parts[solid], {}};
+  auto r = Recognize(out.part, Params{});
+  if (!r.ok()) return r.status();
+  out.recognition = *std::move(r);
+  return out;
+}
+
+// Each face's area (mm²), in face index order.
+std::vector<double> FaceAreas(const Part& part) {
+  TopTools_IndexedMapOfShape faces;
+  TopExp::MapShapes(part.shape, TopAbs_FACE, faces);
+  std::vector<double> areas;
+  for (int i = 1; i <= faces.Extent(); ++i) {
+    GProp_GProps props;
+    BRepGProp::SurfaceProperties(faces(i), props);
+    areas.push_back(props.Mass());
+  }
+  return areas;
 }
 
 class CorpusTest : public ::testing::TestWithParam<std::string> {};
@@ -85,25 +122,17 @@ TEST(CorpusBatteryCover, OuterSkinHasNoProtrusion) {
 // drafted walls run up to the parting line: every large outer face is outer skin (wall or
 // bottom), never the top of a protrusion (4.4.5.1 (2), as 9-2 (a)).
 TEST(CorpusPloopyBase, DraftedWallsOnThePartingLineStayOuterWall) {
-  const std::string bytes = ReadCorpusFile("ploopy-adept-trackball-rev3-solidworks.step");
-  ASSERT_FALSE(bytes.empty());
-  auto loaded = LoadStep(bytes);
-  ASSERT_TRUE(loaded.ok()) << loaded.status();
-  ASSERT_GT(loaded->parts.size(), 5u);
-  const Part& part = loaded->parts[5];
-  auto r = Recognize(part, Params{});
-  ASSERT_TRUE(r.ok()) << r.status();
-  TopTools_IndexedMapOfShape faces;
-  TopExp::MapShapes(part.shape, TopAbs_FACE, faces);
-  ASSERT_EQ(faces.Extent(), static_cast<int>(r->faces.size()));
+  auto solid = RecognizeCorpusSolid("ploopy-adept-trackball-rev3-solidworks.step", 5);
+  ASSERT_TRUE(solid.ok()) << solid.status();
+  const Recognition& r = solid->recognition;
+  const std::vector<double> areas = FaceAreas(solid->part);
+  ASSERT_EQ(areas.size(), r.faces.size());
   int large_walls = 0;
-  for (int i = 1; i <= faces.Extent(); ++i) {
-    GProp_GProps props;
-    BRepGProp::SurfaceProperties(faces(i), props);
-    const FaceResult& fr = r->faces[i - 1];
-    if (fr.side != Side::kOuter || props.Mass() < 200) continue;  // mm²
+  for (size_t f = 0; f < areas.size(); ++f) {
+    const FaceResult& fr = r.faces[f];
+    if (fr.side != Side::kOuter || areas[f] < 200) continue;  // mm²
     EXPECT_TRUE(fr.type == FaceType::kOuterWall || fr.type == FaceType::kOuterBottom)
-        << "face " << i - 1 << " (" << props.Mass() << " mm²): " << FaceTypeName(fr.type);
+        << "face " << f << " (" << areas[f] << " mm²): " << FaceTypeName(fr.type);
     large_walls += fr.type == FaceType::kOuterWall ? 1 : 0;
   }
   EXPECT_GE(large_walls, 4);
@@ -116,27 +145,19 @@ TEST(CorpusPloopyBase, DraftedWallsOnThePartingLineStayOuterWall) {
 // which is no protrusion (4.4.5.2 (B)), so the large front and back faces stay outer
 // wall (tests/recognition/outer_faces_test.cc builds engraved grooves in a box shell).
 TEST(CorpusCarryingCase, EngravedLettersLeaveTheWallsOuterWall) {
-  const std::string bytes = ReadCorpusFile("endgame-trackball-carrying-case-onshape.step");
-  ASSERT_FALSE(bytes.empty());
-  auto loaded = LoadStep(bytes);
-  ASSERT_TRUE(loaded.ok()) << loaded.status();
-  ASSERT_GT(loaded->parts.size(), 2u);
-  const Part& part = loaded->parts[2];
-  auto r = Recognize(part, Params{});
-  ASSERT_TRUE(r.ok()) << r.status();
-  EXPECT_EQ(r->outer_wall, ConcavityType::kNonConcave);
-  TopTools_IndexedMapOfShape faces;
-  TopExp::MapShapes(part.shape, TopAbs_FACE, faces);
-  ASSERT_EQ(faces.Extent(), static_cast<int>(r->faces.size()));
+  auto solid = RecognizeCorpusSolid("endgame-trackball-carrying-case-onshape.step", 2);
+  ASSERT_TRUE(solid.ok()) << solid.status();
+  const Recognition& r = solid->recognition;
+  EXPECT_EQ(r.outer_wall, ConcavityType::kNonConcave);
+  const std::vector<double> areas = FaceAreas(solid->part);
+  ASSERT_EQ(areas.size(), r.faces.size());
   int large = 0;
-  for (int i = 1; i <= faces.Extent(); ++i) {
-    GProp_GProps props;
-    BRepGProp::SurfaceProperties(faces(i), props);
-    const FaceResult& fr = r->faces[i - 1];
-    if (fr.side != Side::kOuter || props.Mass() < 1000) continue;  // mm²
+  for (size_t f = 0; f < areas.size(); ++f) {
+    const FaceResult& fr = r.faces[f];
+    if (fr.side != Side::kOuter || areas[f] < 1000) continue;  // mm²
     ++large;
     EXPECT_TRUE(fr.type == FaceType::kOuterWall || fr.type == FaceType::kOuterBottom)
-        << "face " << i - 1 << " (" << props.Mass() << " mm²): " << FaceTypeName(fr.type);
+        << "face " << f << " (" << areas[f] << " mm²): " << FaceTypeName(fr.type);
   }
   EXPECT_GE(large, 2);  // the front and the back
 }
