@@ -893,9 +893,36 @@ std::vector<bool> LargeOpeningFaces(const StageContext& ctx, const SeparationRes
       continue;
     }
     // And it runs from the skin into the material, not out of it: a loop round tabs or
-    // bosses standing out of the skin has them on the other side.
+    // bosses standing out of the skin has them on the other side. Measured from the skin
+    // next to each point (the loop's nearest edge on it), not from the loop's mean: a
+    // skin that slopes or sags across the opening (an opening in a domed bottom's recess,
+    // within the flatness allowed above) lowers the lining's far end with it.
+    std::vector<Vec3> skin_points;
+    for (int e : loop) {
+      const EdgeInfo& ei = ctx.edge(e);
+      for (int f : {ei.face0, ei.face1}) {
+        if (f >= 0 && sep.side[f] == Side::kOuter && skin_face(f)) {
+          skin_points.push_back(ei.midpoint);
+          break;
+        }
+      }
+    }
+    auto skin_depth_near = [&](const Vec3& p) {
+      double best = std::numeric_limits<double>::infinity(), d = 0;
+      for (const Vec3& q : skin_points) {
+        if ((q - p).Norm() < best) {
+          best = (q - p).Norm();
+          d = depth(q);
+        }
+      }
+      return d;
+    };
     bool outside = false;
-    for (int f : lining) outside |= DepthRangeOf(ctx, f, depth, false).lo < -0.5 * t - tol;
+    for (int f : lining) {
+      for (const FaceSample& q : ctx.face(f).samples) {
+        outside |= depth(q.point) - skin_depth_near(q.point) < -0.5 * t - tol;
+      }
+    }
     if (outside) {
       rejected(li, "its lining stands out of the skin");
       continue;
