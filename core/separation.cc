@@ -805,6 +805,46 @@ std::vector<int> LedgesOutsideTheOuterSkin(const StageContext& ctx,
 
 }  // namespace
 
+namespace {
+
+// 4.1.5 (c) takes the longest loop for the parting line, in a shell with a bottom. A loop
+// whose outer side is the bottom all along (candidate outer faces, 4.1.1: facing down and
+// seen from below) is where the inner side meets the bottom, an opening through it (the
+// "large through hole" of 4.1.5 (c)), never the free edge the mould parts at: the far
+// end of a tube open at both ends, whose keys' feet make it the longer loop, or a
+// bezel's window. Such loops yield the parting line to the longest other loop, when there
+// is one; the parting loop is moved to the front (index 0) and the rest keep their order.
+void PartingLoopFirst(const Model& m, const std::vector<Candidate>& candidate,
+                      const std::vector<Side>& side, std::vector<std::vector<int>>* loops,
+                      std::vector<bool>* closed) {
+  if (loops->size() < 2) return;
+  auto through_the_bottom = [&](const std::vector<int>& loop) {
+    double on_bottom = 0, length = 0;
+    for (int e : loop) {
+      const EdgeInfo& ei = m.edge(e);
+      length += ei.length;
+      for (int f : {ei.face0, ei.face1}) {
+        if (f >= 0 && side[f] == Side::kOuter && candidate[f] == Candidate::kOuter) {
+          on_bottom += ei.length;
+          break;
+        }
+      }
+    }
+    return length > 0 && on_bottom >= 0.9 * length;
+  };
+  if (!through_the_bottom((*loops)[0])) return;
+  for (size_t li = 1; li < loops->size(); ++li) {
+    if (through_the_bottom((*loops)[li])) continue;
+    std::rotate(loops->begin(), loops->begin() + li, loops->begin() + li + 1);
+    const bool c = (*closed)[li];
+    closed->erase(closed->begin() + li);
+    closed->insert(closed->begin(), c);
+    return;
+  }
+}
+
+}  // namespace
+
 SeparationResult SeparateInnerOuter(const StageContext& ctx) {
   const Model& m = ctx.model;
   SeparationResult r;
@@ -849,6 +889,7 @@ SeparationResult SeparateInnerOuter(const StageContext& ctx) {
   // large opening or pocket and stays.
   for (int round = 0; round < 4; ++round) {
     r.loops = EdgeLoops(m, r.transition_edges, &r.loop_closed);
+    PartingLoopFirst(m, r.candidate, r.side, &r.loops, &r.loop_closed);
     if (r.loops.size() <= 1) break;
     std::vector<bool> is_te(m.EdgeCount(), false);
     for (int e : r.transition_edges) is_te[e] = true;
@@ -886,7 +927,10 @@ SeparationResult SeparateInnerOuter(const StageContext& ctx) {
     if (!changed) break;
     r.transition_edges = InnerOuterEdges(m, r.side);
   }
-  if (r.loops.empty()) r.loops = EdgeLoops(m, r.transition_edges, &r.loop_closed);
+  if (r.loops.empty()) {
+    r.loops = EdgeLoops(m, r.transition_edges, &r.loop_closed);
+    PartingLoopFirst(m, r.candidate, r.side, &r.loops, &r.loop_closed);
+  }
   r.shell_thickness = EstimateShellThickness(ctx, r.side);
   if (const std::vector<int> risers = RimRisersAcrossTheWall(ctx, r, r.shell_thickness);
       !risers.empty()) {
@@ -908,11 +952,12 @@ SeparationResult SeparateInnerOuter(const StageContext& ctx) {
     }
     r.transition_edges = InnerOuterEdges(m, r.side);
     r.loops = EdgeLoops(m, r.transition_edges, &r.loop_closed);
+    PartingLoopFirst(m, r.candidate, r.side, &r.loops, &r.loop_closed);
     r.shell_thickness = EstimateShellThickness(ctx, r.side);
   }
 
   if (!r.loops.empty()) {
-    r.parting_loop = 0;  // the longest
+    r.parting_loop = 0;  // the longest, unless through the bottom (PartingLoopFirst)
     r.parting_line = r.loops[0];
     r.parting_line_closed = r.loop_closed[0];
     if (!r.parting_line_closed) {
