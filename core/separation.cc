@@ -447,6 +447,13 @@ std::vector<bool> CandidateTransitionEdges(const StageContext& ctx,
       const bool convex = ei.convexity == EdgeConvexity::kConvex;
       if (cand[g] == Candidate::kOuter && convex && (marked[f] || relaxed)) {
         te[e] = true;  // (1) / (1')
+      } else if (cand[g] == Candidate::kOuter && ei.convexity == EdgeConvexity::kSmooth &&
+                 (ctx.IsFillet(f) || ctx.IsFillet(g))) {
+        // (3) for a candidate outer face: a blend running tangentially into a face
+        // seen from below (the top of a window through a drafted wall, whose outer part
+        // overhangs the skin below) is where inner meets outer, as a blend into a
+        // candidate wall is; (1) asks for a convex edge and never sees a tangent one.
+        te[e] = true;
       } else if (cand[g] == Candidate::kWall) {
         if (convex) {
           te[e] = true;  // (2)

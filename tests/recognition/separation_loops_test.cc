@@ -1,7 +1,8 @@
-// Stage 4.1.5 on generated parts whose loops of transition edges other seeds exposed: which
-// loop is the parting line (4.1.5 (c)) and a kept loop's opening through a sloping skin.
-// Both parts come from the generator (no smaller hand-built part reproduces them: the
-// keys' feet and the dome's slope are what make them fail).
+// Stage 4.1 on generated parts whose loops of transition edges other seeds exposed: which
+// loop is the parting line (4.1.5 (c)), a kept loop's opening through a sloping skin, and
+// a loop at all when a window's top is seen from below (4.1.3). The parts come from the
+// generator (no smaller hand-built part reproduces them: the keys' feet, the dome's slope
+// and the draft under a tall window are what make them fail).
 #include <set>
 #include <string>
 
@@ -65,6 +66,26 @@ TEST(SeparationLoops, OpeningThroughASlopingRecessKeepsItsLining) {
     EXPECT_EQ(types[f], FaceType::kTransition) << s.Describe(f);
   }
   EXPECT_GT(lining, 0) << "the part was meant to have a battery door";
+  for (int f = 0; f < s.FaceCount(); ++f) {
+    EXPECT_TRUE(stage_test::Accepts(s.labeled.faces[f], types[f]))
+        << s.Describe(f) << ": got " << FaceTypeName(types[f]);
+  }
+}
+
+// A drafted box with chamfered windows through the bottom and a tall window through a
+// wall (families_large_openings.h variant 3). The wall leans out going up, so the outer
+// part of the window's top face overhangs the skin below: seen from below, a candidate
+// outer face (4.1.1). The fillet rounding the window's inner edge runs into it
+// tangentially; without a candidate transition edge there the cavity and the outside were
+// one group, which 4.1.4 cannot split (every face outer, no parting line).
+TEST(SeparationLoops, WindowTopSeenFromBelowStillSplitsInnerFromOuter) {
+  auto staged = stage_test::RunGenerated("large_openings", 3, 20);
+  ASSERT_TRUE(staged.ok()) << staged.status();
+  const StagedPart& s = **staged;
+  ASSERT_TRUE(s.HasLabels());
+  EXPECT_FALSE(s.sep.parting_line.empty());
+  EXPECT_TRUE(s.sep.parting_line_closed);
+  const std::vector<FaceType> types = s.CombinedTypes();
   for (int f = 0; f < s.FaceCount(); ++f) {
     EXPECT_TRUE(stage_test::Accepts(s.labeled.faces[f], types[f]))
         << s.Describe(f) << ": got " << FaceTypeName(types[f]);
