@@ -509,9 +509,11 @@ std::vector<Side> SplitInnerOuter(const StageContext& ctx, const std::vector<boo
   struct GroupScore {
     bool qualifies = false;
     double enclosed_area = 0;
+    double outer_area = 0;
   };
   std::vector<GroupScore> score(groups->size());
   bool any_enclosed = false;
+  double part_outer_area = 0;
   for (size_t gi = 0; gi < groups->size(); ++gi) {
     double open_up_area = 0, outer_area = 0;
     for (int f : (*groups)[gi]) {
@@ -527,6 +529,8 @@ std::vector<Side> SplitInnerOuter(const StageContext& ctx, const std::vector<boo
       if (cand[f] == Candidate::kOuter) outer_area += ctx.face(f).area;
     }
     score[gi].qualifies = open_up_area > 0 && open_up_area > outer_area;
+    score[gi].outer_area = outer_area;
+    part_outer_area += outer_area;
     any_enclosed = any_enclosed || (score[gi].qualifies && score[gi].enclosed_area > 0);
   }
   // 4.1.4 (2) makes a group inner when it faces up into the open; a group holding every
@@ -534,9 +538,14 @@ std::vector<Side> SplitInnerOuter(const StageContext& ctx, const std::vector<boo
   // outside: a solid with no cavity. For such a part the up-facing area open to the sky
   // equals the candidate outer area below (one projection), so the test above is a tie
   // that tessellation noise decides: one bolt read inner here and outer there.
+  // The same holds for a group with most of the part's candidate outer area in it (the
+  // plate of a lid or bracket, with only a pocket or a counterbore cut off from it by
+  // transition edges): it is the part's outside; the cavity side has no face seen from
+  // below (4.1.1).
   const bool one_group = groups->size() == 1;
   for (size_t gi = 0; gi < groups->size(); ++gi) {
-    const bool inner = !one_group && score[gi].qualifies &&
+    const bool holds_outside = score[gi].outer_area > 0.5 * part_outer_area;
+    const bool inner = !one_group && !holds_outside && score[gi].qualifies &&
                        (!any_enclosed || score[gi].enclosed_area > 0);
     if (inner) {
       for (int f : (*groups)[gi]) side[f] = Side::kInner;

@@ -5,14 +5,17 @@
 #include "core/separation.h"
 
 #include <BRepBndLib.hxx>
+#include <BRepAlgoAPI_Cut.hxx>
 #include <BRepAlgoAPI_Fuse.hxx>
 #include <BRepBuilderAPI_Transform.hxx>
 #include <BRepFilletAPI_MakeFillet.hxx>
+#include <BRepPrimAPI_MakeBox.hxx>
 #include <BRepPrimAPI_MakeCylinder.hxx>
 #include <Bnd_Box.hxx>
 #include <TopExp_Explorer.hxx>
 #include <TopoDS.hxx>
 
+#include <cmath>
 #include <optional>
 #include <set>
 #include <string>
@@ -379,6 +382,52 @@ TEST(SeparationOnASolidWithNoCavity, EveryFaceIsOuterWhereverItStands) {
     }
   }
   EXPECT_EQ(runs, 10);
+}
+
+// A lid that is a plate with a lip along one edge (the fw16 enclosure lid, FreeCAD) has
+// no cavity by 4.1.2 (1): neither the plate's top nor the lip's inside looks at itself.
+// Two blind pockets in the lip's inside are cut off from the rest by transition edges,
+// so the part is no longer one group, and the rest, plate and underside together, then
+// passed 4.1.4 as inner (its open top outweighs its underside by the lip's top): the
+// whole lid read INNER_PROTRUSION. The group holding the part's underside, seen from
+// below (4.1.1), is its outside.
+TEST(SeparationOnALippedPlate, TheGroupHoldingTheUndersideIsNotInner) {
+  const double t = 0.8;
+  TopoDS_Shape lid = BRepAlgoAPI_Fuse(BRepPrimAPI_MakeBox(gp_Pnt(0, 0, 0), 85, 34, t).Shape(),
+                                      BRepPrimAPI_MakeBox(gp_Pnt(0, 31, 0), 85, 3, 6.7).Shape())
+                         .Shape();
+  {
+    // A 45° chamfer, 0.5 mm, along the plate's free bottom edge (y = 0): the underside is
+    // then smaller than the plate's top and the lip's top together, as on the fw16 lid.
+    const double half = 0.5 / std::sqrt(2.0);
+    gp_Trsf turn;
+    turn.SetRotation(gp_Ax1(gp_Pnt(0, 0, 0), gp_Dir(1, 0, 0)), M_PI / 4);
+    const TopoDS_Shape wedge = BRepBuilderAPI_Transform(
+        BRepPrimAPI_MakeBox(gp_Pnt(-1, -half, -half), 87, 2 * half, 2 * half).Shape(), turn,
+        /*copy=*/true).Shape();
+    lid = BRepAlgoAPI_Cut(lid, wedge).Shape();
+  }
+  for (double x : {30.0, 64.0}) {
+    // Blind round pockets, 1.75 deep, in the lip's inside face (y = 31).
+    const TopoDS_Shape pocket =
+        BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(x, 31 - 1e-3, 3.35), gp_Dir(0, 1, 0)), 1.75, 1.75)
+            .Shape();
+    lid = BRepAlgoAPI_Cut(lid, pocket).Shape();
+  }
+  Params params;
+  params.auto_opening_direction = false;  // the lip rises along +Z, the default opening
+  auto staged = stage_test::RunStages(lid, params);
+  ASSERT_TRUE(staged.ok()) << staged.status();
+  const StagedPart& s = **staged;
+  int down = 0, inner = 0;
+  for (int f = 0; f < s.FaceCount(); ++f) {
+    if (s.sep.side[f] == Side::kInner) ++inner;
+    if (s.model->face(f).primary.theta_deg < 179.0) continue;
+    ++down;
+    EXPECT_NE(s.sep.side[f], Side::kInner) << "underside face " << f;
+  }
+  EXPECT_GE(down, 1);
+  EXPECT_LT(inner, s.FaceCount() / 2);
 }
 
 }  // namespace
