@@ -89,6 +89,47 @@ void InitialWallBottom(OuterState& s) {
     }
     s.type[f] = bottom ? FaceType::kOuterBottom : FaceType::kOuterWall;
   }
+  // A round bottom an exporter split into pieces (the CAx-IF s1 main body front: CATIA V5
+  // cuts its dome in four, the "tu" export in two) is judged as a whole, as 4.1.1 does
+  // it in the separation: θ_f and C4 of one piece depend on where the cuts run (a
+  // quarter's inward ±X/±Y rays meet the inner side, a half's mostly escape). The
+  // patch's area-weighted mean normal must face down (θ above the 170° angle) and be a
+  // bottom's, not what is left of a loop of drafted walls (the same 0.35 as 4.1.1). A
+  // patch beside a larger flat bottom is that bottom's blends, not a bottom of its own.
+  constexpr double kBottomMeanCosine = 0.35;
+  auto down_piece = [&](int f) {
+    return s.Outer(f) && !s.on_parting_line[f] && !ctx.IsFillet(f) &&
+           ctx.face(f).surface != SurfaceKind::kPlane && ctx.Theta(f) > 90.0 + eps;
+  };
+  auto tangent = [&](int e) { return ctx.model.edge(e).convexity == EdgeConvexity::kSmooth; };
+  for (const std::vector<int>& patch : ConnectedGroups(ctx.model, down_piece, tangent)) {
+    if (patch.size() < 2) continue;
+    double patch_area = 0, flat_bottom_beside = 0;
+    std::set<int> beside;
+    for (int f : patch) {
+      patch_area += ctx.face(f).area;
+      for (int g : ctx.face(f).adjacent) {
+        if (s.Outer(g) && ctx.face(g).surface == SurfaceKind::kPlane &&
+            ctx.Theta(g) > ctx.params.facing_down_angle_deg && beside.insert(g).second) {
+          flat_bottom_beside += ctx.face(g).area;
+        }
+      }
+    }
+    if (flat_bottom_beside >= patch_area) continue;
+    Vec3 mean{0, 0, 0};
+    double total = 0;
+    for (int f : patch) {
+      for (const FaceSample& fs : ctx.face(f).samples) {
+        const double w = fs.weight * ctx.face(f).area;
+        mean = mean + fs.normal * w;
+        total += w;
+      }
+    }
+    if (total <= 0 || mean.Norm() < kBottomMeanCosine * total) continue;
+    const double theta = std::acos(std::clamp(mean.z / mean.Norm(), -1.0, 1.0)) * 180.0 / M_PI;
+    if (theta <= ctx.params.facing_down_angle_deg) continue;
+    for (int f : patch) s.type[f] = FaceType::kOuterBottom;
+  }
   // A blend whose faces all got one type is that type (fillet priority, 4.3 and
   // 4.4.5 (5)): a rounded vertical corner of two outer walls is wall, although its
   // ±X/±Y lines run inside the walls and meet no inner face (C4 = 0).

@@ -6,9 +6,15 @@
 #include <string>
 #include <vector>
 
+#include <BRepAlgoAPI_Common.hxx>
+#include <BRepAlgoAPI_Cut.hxx>
+#include <BRepAlgoAPI_Fuse.hxx>
 #include <BRepBuilderAPI_MakePolygon.hxx>
 #include <BRepBuilderAPI_MakeFace.hxx>
+#include <BRepPrimAPI_MakeBox.hxx>
+#include <BRepPrimAPI_MakeCylinder.hxx>
 #include <BRepPrimAPI_MakePrism.hxx>
+#include <BRepPrimAPI_MakeSphere.hxx>
 #include <gp_Vec.hxx>
 
 #include "gtest/gtest.h"
@@ -581,6 +587,60 @@ TEST(OuterFacesOnContouredRim, RiserBlendsOntoTheOuterWallStayTransitionInEveryD
       EXPECT_TRUE(s.transition.is_transition[f]) << what;
       EXPECT_FALSE(s.outer.type[f].has_value()) << what;
     }
+  }
+}
+
+// A cup on a round bottom (a cylinder wall on a hemisphere, the CAx-IF s1 main body
+// front) with its faces cut along vertical planes, as exporters write it: CATIA V5 cuts
+// the dome in four, the "tu" export in two. 4.4.3.1's θ_f and C4 of one piece depend on
+// where the cuts run: each quarter's inward ±X/±Y lines meet the inner side and its
+// centroid leans 45° off down, so the quarters read OUTER_WALL where the halves read
+// OUTER_BOTTOM. The dome is one bottom however it is cut.
+TEST(OuterFacesOnRoundBottomedCup, DomeIsTheBottomHoweverTheExporterCutsIt) {
+  constexpr double kR = 40.0, kT = 1.5, kH = 40.0;
+  auto solid_cup = [&](double r, double top) {
+    return BRepAlgoAPI_Fuse(
+               BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(0, 0, 0), gp_Dir(0, 0, 1)), r, top).Shape(),
+               BRepAlgoAPI_Common(BRepPrimAPI_MakeSphere(r).Shape(),
+                                  BRepPrimAPI_MakeBox(gp_Pnt(-100, -100, -100), 200, 200, 100)
+                                      .Shape())
+                   .Shape())
+        .Shape();
+  };
+  const TopoDS_Shape cup = BRepAlgoAPI_Cut(solid_cup(kR, kH), solid_cup(kR - kT, kH + 1)).Shape();
+  for (int pieces : {2, 4}) {
+    SCOPED_TRACE(absl::StrCat(pieces, " pieces"));
+    // Cut along x = 0 (and y = 0 for four), then fused again: the faces stay cut.
+    std::vector<TopoDS_Shape> parts;
+    for (int q = 0; q < pieces; ++q) {
+      const double x0 = q % 2 == 0 ? -100 : 0;
+      const double y0 = pieces == 2 ? -100 : (q / 2 == 0 ? -100 : 0);
+      const double dy = pieces == 2 ? 200 : 100;
+      parts.push_back(
+          BRepAlgoAPI_Common(cup, BRepPrimAPI_MakeBox(gp_Pnt(x0, y0, -100), 100, dy, 200).Shape())
+              .Shape());
+    }
+    TopoDS_Shape cut_cup = parts[0];
+    for (size_t i = 1; i < parts.size(); ++i) cut_cup = BRepAlgoAPI_Fuse(cut_cup, parts[i]).Shape();
+    Params params;
+    params.auto_opening_direction = false;  // opening +Z
+    auto staged = stage_test::RunStages(cut_cup, params);
+    ASSERT_TRUE(staged.ok()) << staged.status();
+    const StagedPart& s = **staged;
+    const std::vector<FaceType> types = s.CombinedTypes();
+    int dome = 0;
+    for (int f = 0; f < s.FaceCount(); ++f) {
+      const FaceInfo& fi = s.model->face(f);
+      // The outer dome's pieces: on the sphere of radius kR, below the equator.
+      if (fi.surface != SurfaceKind::kSphere || std::abs(fi.primary.point.Norm() - kR) > 0.05) {
+        continue;
+      }
+      ++dome;
+      EXPECT_EQ(types[f], FaceType::kOuterBottom)
+          << "dome piece " << f << " theta " << fi.primary.theta_deg << ": "
+          << FaceTypeName(types[f]);
+    }
+    EXPECT_GE(dome, pieces);
   }
 }
 
