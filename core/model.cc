@@ -374,9 +374,9 @@ class ModelBuilder {
       if (info.is_degenerate) continue;
       try {
         BRepAdaptor_Curve curve(edge);
-        info.length = CurveLength(curve);
-        const double mid = 0.5 * (curve.FirstParameter() + curve.LastParameter());
-        info.midpoint = ToVec(curve.Value(mid));
+        gp_Pnt midpoint;
+        info.length = CurveLength(curve, &midpoint);
+        info.midpoint = ToVec(midpoint);
         if (info.face0 >= 0 && info.face1 >= 0 && !info.is_seam) MeasureDihedral(ei, curve);
       } catch (const Standard_Failure&) {
         // Leave the edge as G0/smooth with zero length; the recognizer treats it as
@@ -719,24 +719,29 @@ class ModelBuilder {
     return out;
   }
 
-  // Lines and circles exactly; other curves by an 8-segment polyline (the edge's
-  // length only weighs rules, so 1e-3 relative accuracy is plenty and numerical
-  // integration over B-splines is not worth its cost: n chords of an arc turning by
-  // theta fall short by about theta^2 / (24 n^2), 1e-3 at 70 degrees for 8; 16 segments
-  // gave the same results over the corpus, the grids and the evaluation's families).
-  static double CurveLength(const BRepAdaptor_Curve& c) {
+  // Lines and circles exactly; other curves by the 4- and 2-segment polylines through
+  // five points, extrapolated (Richardson: n chords of a smooth arc fall short by
+  // c / n^2 + O(1 / n^4), so (4 L4 - L2) / 3 cancels the 1 / n^2 term; for a circular arc
+  // turning by theta the rest is ~8e-6 theta^4, 2e-5 at 70 degrees, where the former
+  // 8-segment polyline fell 1e-3 short). The result is never below the 4-segment
+  // polyline (L4 >= L2), so never below the chord; a straight curve gives its chord. The
+  // edge's length only weighs rules, and numerical integration over B-splines is not
+  // worth its cost. `midpoint` gets the curve's point at the middle parameter, which the
+  // five points include (one evaluation fewer per edge).
+  static double CurveLength(const BRepAdaptor_Curve& c, gp_Pnt* midpoint) {
     const double a = c.FirstParameter(), b = c.LastParameter();
-    if (c.GetType() == GeomAbs_Line) return c.Value(a).Distance(c.Value(b));
-    if (c.GetType() == GeomAbs_Circle) return c.Circle().Radius() * std::abs(b - a);
-    constexpr int kSegments = 8;
-    double len = 0;
-    gp_Pnt prev = c.Value(a);
-    for (int i = 1; i <= kSegments; ++i) {
-      const gp_Pnt p = c.Value(a + (b - a) * i / kSegments);
-      len += prev.Distance(p);
-      prev = p;
+    const double mid = 0.5 * (a + b);
+    if (c.GetType() == GeomAbs_Line || c.GetType() == GeomAbs_Circle) {
+      *midpoint = c.Value(mid);
+      if (c.GetType() == GeomAbs_Circle) return c.Circle().Radius() * std::abs(b - a);
+      return c.Value(a).Distance(c.Value(b));
     }
-    return len;
+    const gp_Pnt p0 = c.Value(a), p1 = c.Value(a + 0.25 * (b - a)), p2 = c.Value(mid),
+                 p3 = c.Value(a + 0.75 * (b - a)), p4 = c.Value(b);
+    *midpoint = p2;
+    const double l4 = p0.Distance(p1) + p1.Distance(p2) + p2.Distance(p3) + p3.Distance(p4);
+    const double l2 = p0.Distance(p2) + p2.Distance(p4);
+    return l4 + (l4 - l2) / 3.0;
   }
 
   const Params& params_;
