@@ -444,6 +444,11 @@ struct FaceSampler::Scratch {
   std::vector<Double4> lloyd_sums;  // per centre (sum of p a, sum of a) of a Lloyd step
   std::vector<Vec3> lloyd_targets;  // the Lloyd step's centroids, their centres, answers
   std::vector<int> lloyd_target_of, lloyd_nearest;
+  // Per face (each ~7 allocations a face when local): the chosen spread indices, the
+  // centres, a Lloyd step's sums, masses and moves, the area shares.
+  std::vector<int> chosen, moved;
+  std::vector<Vec3> centres, sum;
+  std::vector<double> mass, share;
 };
 
 FaceSampler::FaceSampler(int samples_per_face, double diagonal)
@@ -529,7 +534,8 @@ void FaceSampler::Choose(const TopoDS_Face& face, const BRepAdaptor_Surface& sur
     const gp_Pnt2d uv = uv_of(spread.Point(i));
     return sample_at(uv.X(), uv.Y(), weight, s);
   };
-  std::vector<int> chosen;  // spread index of every centre after the first
+  std::vector<int>& chosen = sc.chosen;  // spread index of every centre after the first
+  chosen.clear();
   Vec3 seed_point = info->centroid;
   if (!have_primary) {
     int best = -1;
@@ -567,7 +573,8 @@ void FaceSampler::Choose(const TopoDS_Face& face, const BRepAdaptor_Surface& sur
   int far = kernels.spread_step(spread, seed_point, 0, /*first=*/true, dist.data(),
                                 label.data(), &far_d);
   const double min_spread = 1e-6 * diag_;
-  std::vector<Vec3> centres = {seed_point};
+  std::vector<Vec3>& centres = sc.centres;
+  centres.assign(1, seed_point);
   while (static_cast<int>(centres.size()) < want) {
     if (far < 0 || far_d < min_spread * min_spread) break;
     const Vec3 centre = spread.Point(far);
@@ -587,8 +594,10 @@ void FaceSampler::Choose(const TopoDS_Face& face, const BRepAdaptor_Surface& sur
   // assign, sum and move exactly as the one before, and the final assignment would
   // repeat the last one: both are skipped, with the same labels, centres and shares.
   bool settled = false;
-  std::vector<Vec3> sum(kc);
-  std::vector<double> mass(kc);
+  std::vector<Vec3>& sum = sc.sum;
+  std::vector<double>& mass = sc.mass;
+  sum.resize(kc);  // every entry is written before it is read
+  mass.resize(kc);
   std::vector<Vec3>& targets = sc.lloyd_targets;
   std::vector<int>& target_of = sc.lloyd_target_of;
   std::vector<int>& nearest = sc.lloyd_nearest;
@@ -610,7 +619,8 @@ void FaceSampler::Choose(const TopoDS_Face& face, const BRepAdaptor_Surface& sur
       mass[k] = acc[k][3];
     }
     // The piece nearest to each centroid, every centroid in one pass over the pieces.
-    std::vector<int> moved(kc, -1);
+    std::vector<int>& moved = sc.moved;
+    moved.assign(kc, -1);
     targets.clear();
     target_of.clear();
     for (size_t k = 1; k < kc; ++k) {
@@ -631,7 +641,8 @@ void FaceSampler::Choose(const TopoDS_Face& face, const BRepAdaptor_Surface& sur
   }
   // Area share of each centre (nearest-centre assignment of triangles).
   if (kc > 1 && !settled) kernels.nearest_centres(spread, centres.data(), kc, label.data());
-  std::vector<double> share(kc, 0.0);
+  std::vector<double>& share = sc.share;
+  share.assign(kc, 0.0);
   for (size_t i = 0; i < n; ++i) share[kc > 1 ? label[i] : 0] += spread.area[i];
   const double denom = total_area > 0 ? total_area : 1.0;
   info->primary.weight = share[0] / denom;
