@@ -1,5 +1,6 @@
 #include "core/surface_fit.h"
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -62,36 +63,59 @@ bool FitCylinder(const BRepAdaptor_Surface& surf, double tol, gp_Ax1* axis, doub
       Precision::IsInfinite(v1)) {
     return false;
   }
-  std::vector<Vec3> points, normals;
-  for (int i = 0; i < kGrid; ++i) {
-    for (int j = 0; j < kGrid; ++j) {
-      gp_Pnt p;
-      gp_Vec du, dv;
-      surf.D1(u0 + (u1 - u0) * i / (kGrid - 1), v0 + (v1 - v0) * j / (kGrid - 1), p, du, dv);
-      const gp_Vec n = du.Crossed(dv);
-      if (n.Magnitude() < 1e-12) continue;
-      points.push_back(ToVec(p));
-      normals.push_back(ToVec(n.Normalized()));
-      // Early rejection, the same verdict without the rest of the grid (B-spline D1
-      // near the patch's bounds and across its spans costs thousands of instructions a
-      // point, and most general-form faces are not cylinders). Accepting needs every
-      // unit normal within 1e-5 of the plane across the unit axis; then the triple
-      // product of any three of them is at most 3e-5 in magnitude (each normal is its
-      // component in that plane, whose triple product is 0, plus at most 1e-5 along
-      // the axis, and the determinant is linear in each column). Three normals with a
-      // triple product above 1e-3 (rounding is ~1e-15) therefore mean the full fit
-      // would fail. Checked among the first kTripleChecked normals only, so that a
-      // true cylinder pays a bounded number of determinants.
-      constexpr size_t kTripleChecked = 10;
-      const size_t k = normals.size() - 1;
-      if (k >= 2 && k < kTripleChecked) {
-        for (size_t a = 0; a + 1 < k; ++a) {
-          for (size_t b = a + 1; b < k; ++b) {
-            if (std::abs(normals[a].Cross(normals[b]).Dot(normals[k])) > 1e-3) return false;
-          }
+  // The grid's points and unit normals by grid index (i kGrid + j), evaluated corners
+  // and centre first: on a doubly curved patch those normals are the least alike, so the
+  // early rejection below needs fewest evaluations. The fit reads them in grid order
+  // afterwards, so an accepted face gets the same axis and radius as a row-by-row walk.
+  constexpr int kCount = kGrid * kGrid;
+  constexpr int kFirst[5] = {0, kCount - 1, kGrid - 1, kCount - kGrid, kCount / 2};
+  int order[kCount];
+  int filled = 0;
+  for (int k : kFirst) order[filled++] = k;
+  for (int k = 0; k < kCount; ++k) {
+    if (std::find(kFirst, kFirst + 5, k) == kFirst + 5) order[filled++] = k;
+  }
+  Vec3 grid_points[kCount], grid_normals[kCount];
+  bool valid[kCount] = {};
+  Vec3 checked[10];
+  size_t checked_count = 0;
+  for (int k : order) {
+    const int i = k / kGrid, j = k % kGrid;
+    gp_Pnt p;
+    gp_Vec du, dv;
+    surf.D1(u0 + (u1 - u0) * i / (kGrid - 1), v0 + (v1 - v0) * j / (kGrid - 1), p, du, dv);
+    const gp_Vec n = du.Crossed(dv);
+    if (n.Magnitude() < 1e-12) continue;
+    grid_points[k] = ToVec(p);
+    grid_normals[k] = ToVec(n.Normalized());
+    valid[k] = true;
+    // Early rejection, the same verdict without the rest of the grid (B-spline D1
+    // near the patch's bounds and across its spans costs thousands of instructions a
+    // point, and most general-form faces are not cylinders). Accepting needs every
+    // unit normal within 1e-5 of the plane across the unit axis; then the triple
+    // product of any three of them is at most 3e-5 in magnitude (each normal is its
+    // component in that plane, whose triple product is 0, plus at most 1e-5 along
+    // the axis, and the determinant is linear in each column). Three normals with a
+    // triple product above 1e-3 (rounding is ~1e-15) therefore mean the full fit
+    // would fail, whichever three they are. Checked among the first 10 normals
+    // evaluated only, so that a true cylinder pays a bounded number of determinants.
+    if (checked_count < 10) {
+      const Vec3& nk = grid_normals[k];
+      for (size_t a = 0; a + 1 < checked_count; ++a) {
+        for (size_t b = a + 1; b < checked_count; ++b) {
+          if (std::abs(checked[a].Cross(checked[b]).Dot(nk)) > 1e-3) return false;
         }
       }
+      checked[checked_count++] = nk;
     }
+  }
+  std::vector<Vec3> points, normals;
+  points.reserve(kCount);
+  normals.reserve(kCount);
+  for (int k = 0; k < kCount; ++k) {
+    if (!valid[k]) continue;
+    points.push_back(grid_points[k]);
+    normals.push_back(grid_normals[k]);
   }
   if (points.size() < 9) return false;
   // The axis: across the first normal and the one most unlike it.
