@@ -8,7 +8,13 @@
 #include <TopAbs_Orientation.hxx>
 #include <TopExp_Explorer.hxx>
 #include <TopoDS.hxx>
+#include <gp_Ax1.hxx>
+#include <gp_Circ.hxx>
+#include <gp_Cone.hxx>
+#include <gp_Cylinder.hxx>
+#include <gp_Lin.hxx>
 #include <gp_Pnt.hxx>
+#include <gp_Torus.hxx>
 #include <gp_Pnt2d.hxx>
 #include <gp_Vec.hxx>
 
@@ -56,6 +62,29 @@ std::optional<Vec3> IntoFaceFromEdge(const Model& model, int f, int e) {
   } catch (const Standard_Failure&) {
     return std::nullopt;
   }
+}
+
+bool ConstantAngleAlong(const BRepAdaptor_Curve& curve, const BRepAdaptor_Surface& surface,
+                        double part_size) {
+  const GeomAbs_SurfaceType s = surface.GetType();
+  if (curve.GetType() == GeomAbs_Line) {
+    return s == GeomAbs_Plane || s == GeomAbs_Cylinder || s == GeomAbs_Cone;
+  }
+  if (curve.GetType() != GeomAbs_Circle) return false;
+  if (s == GeomAbs_Plane || s == GeomAbs_Sphere) return true;
+  gp_Ax1 axis;
+  if (s == GeomAbs_Cylinder) {
+    axis = surface.Cylinder().Axis();
+  } else if (s == GeomAbs_Cone) {
+    axis = surface.Cone().Axis();
+  } else if (s == GeomAbs_Torus) {
+    axis = surface.Torus().Axis();
+  } else {
+    return false;
+  }
+  const gp_Ax1 circle_axis = curve.Circle().Axis();
+  if (!axis.Direction().IsParallel(circle_axis.Direction(), 1e-9)) return false;
+  return gp_Lin(axis).Distance(circle_axis.Location()) <= 1e-9 * part_size;
 }
 
 }  // namespace shellseg

@@ -37,6 +37,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "absl/types/span.h"
+#include "core/edge_geometry.h"
 #include "core/face_bounds.h"
 #include "core/face_sampling.h"
 #include "core/face_wires.h"
@@ -439,11 +440,12 @@ class ModelBuilder {
       plane_ok1 = OutwardNormal(s1, rev1, 0, 0, &unused, &plane_normal1);
     }
     const bool edge_rev0 = orientation_in_face0_[ei] == TopAbs_REVERSED;
-    // A straight edge between two planes has the same normals and tangent at every
-    // point (a line's D1 is its direction wherever it is evaluated), so every sample
-    // below would measure the same angle and vote the same way: one stands for all
-    // (the angle, the winning side and hence the verdicts are the same).
-    const bool uniform = plane0 && plane1 && curve.GetType() == GeomAbs_Line;
+    // Where both faces meet the edge at the same angle all along it, every sample below
+    // would measure the same angle and vote the same way: one (the middle one, also
+    // the middle of five) stands for all (the angle, the winning side and hence the
+    // verdicts are the same).
+    const bool uniform =
+        ConstantAngleAlong(curve, s0, diag_) && ConstantAngleAlong(curve, s1, diag_);
     const int n = uniform ? 1 : std::max(1, params_.edge_samples);
     const double first = curve.FirstParameter(), last = curve.LastParameter();
     // Sample k at t = first + (last - first) (k + 0.5) / n.

@@ -3,7 +3,17 @@
 // on curved faces) and turn with the model.
 #include "core/edge_geometry.h"
 
+#include <BRepAdaptor_Curve.hxx>
+#include <BRepAdaptor_Surface.hxx>
 #include <BRepAlgoAPI_Cut.hxx>
+#include <BRepBuilderAPI_NurbsConvert.hxx>
+#include <BRepFilletAPI_MakeFillet.hxx>
+#include <BRepPrimAPI_MakeCone.hxx>
+#include <BRepPrimAPI_MakeTorus.hxx>
+#include <BRep_Tool.hxx>
+#include <Geom2d_Curve.hxx>
+#include <TopExp_Explorer.hxx>
+#include <TopoDS.hxx>
 #include <BRepPrimAPI_MakeBox.hxx>
 #include <BRepPrimAPI_MakeCylinder.hxx>
 #include <gp_Ax1.hxx>
@@ -12,6 +22,7 @@
 
 #include <cmath>
 #include <memory>
+#include <vector>
 
 #include "core/model.h"
 #include "gtest/gtest.h"
@@ -90,6 +101,88 @@ TEST(IntoFaceFromEdgeTest, CurvedFaceAndTurnedModel) {
   }
   EXPECT_EQ(circles, 2);
   EXPECT_FALSE(IntoFaceFromEdge(*m, 0, m->EdgeCount()).has_value());
+}
+
+// The angle between the two faces' outward normals at `count` points along edge `e`
+// (by its faces' pcurves, as the model measures it), and the sign of face1's side.
+std::vector<double> AnglesAlong(const Model& m, int e, int count, std::vector<int>* sides) {
+  std::vector<double> out;
+  const EdgeInfo& info = m.edge(e);
+  const TopoDS_Edge& edge = m.occ_edge(e);
+  BRepAdaptor_Curve curve(edge);
+  const double a = curve.FirstParameter(), b = curve.LastParameter();
+  for (int k = 0; k < count; ++k) {
+    const double t = a + (b - a) * (k + 0.5) / count;
+    gp_Pnt p;
+    gp_Vec tangent;
+    curve.D1(t, p, tangent);
+    gp_Vec normals[2];
+    for (int side = 0; side < 2; ++side) {
+      const TopoDS_Face& face = m.occ_face(side == 0 ? info.face0 : info.face1);
+      double f = 0, l = 0;
+      const Handle(Geom2d_Curve) pcurve = BRep_Tool::CurveOnSurface(edge, face, f, l);
+      const gp_Pnt2d uv = pcurve->Value(f + (l - f) * (t - a) / (b - a));
+      BRepAdaptor_Surface surface(face, false);
+      gp_Pnt q;
+      gp_Vec du, dv;
+      surface.D1(uv.X(), uv.Y(), q, du, dv);
+      normals[side] = du.Crossed(dv).Normalized();
+      if (face.Orientation() == TopAbs_REVERSED) normals[side].Reverse();
+    }
+    out.push_back(normals[0].Angle(normals[1]) * 180 / M_PI);
+    sides->push_back(normals[1].Dot(normals[0].Crossed(tangent)) < 0 ? -1 : 1);
+  }
+  return out;
+}
+
+// ConstantAngleAlong lets the model measure an edge at one point instead of five: where
+// it holds on both faces, the two faces must meet at one angle, on one side, all along
+// the edge. Checked on a box with every edge rounded (lines on cylinders and planes,
+// circle arcs on cylinders, planes and the corner spheres), a cone frustum (circles on
+// a cone and planes, its ruling seam excluded), a quarter torus (its parallels hold,
+// its meridians against the end caps do not: not coaxial) and the rounded box converted
+// to B-splines (none).
+TEST(ConstantAngleAlongTest, HoldsOnlyWhereTheAngleIsTheSameAllAlong) {
+  const TopoDS_Shape box = BRepPrimAPI_MakeBox(40, 30, 10).Shape();
+  BRepFilletAPI_MakeFillet fillet(box);
+  for (TopExp_Explorer it(box, TopAbs_EDGE); it.More(); it.Next()) {
+    fillet.Add(3.0, TopoDS::Edge(it.Current()));
+  }
+  fillet.Build();
+  ASSERT_TRUE(fillet.IsDone());
+  BRepBuilderAPI_NurbsConvert nurbs(fillet.Shape(), Standard_True);
+  const TopoDS_Shape shapes[] = {
+      fillet.Shape(), BRepPrimAPI_MakeCone(8, 3, 10).Shape(),
+      BRepPrimAPI_MakeTorus(20, 4, M_PI / 2).Shape(), nurbs.Shape()};
+  int constant = 0, not_constant = 0;
+  for (const TopoDS_Shape& shape : shapes) {
+    const std::unique_ptr<Model> m = BuildOrDie(shape);
+    ASSERT_NE(m, nullptr);
+    const double size = m->box().Diagonal();
+    for (int e = 0; e < m->EdgeCount(); ++e) {
+      const EdgeInfo& info = m->edge(e);
+      if (info.is_seam || info.is_degenerate || info.face0 < 0 || info.face1 < 0) continue;
+      BRepAdaptor_Curve curve(m->occ_edge(e));
+      const bool holds =
+          ConstantAngleAlong(curve, BRepAdaptor_Surface(m->occ_face(info.face0), false), size) &&
+          ConstantAngleAlong(curve, BRepAdaptor_Surface(m->occ_face(info.face1), false), size);
+      if (!holds) {
+        ++not_constant;
+        continue;
+      }
+      ++constant;
+      std::vector<int> sides;
+      const std::vector<double> angles = AnglesAlong(*m, e, 9, &sides);
+      for (size_t k = 1; k < angles.size(); ++k) {
+        EXPECT_NEAR(angles[k], angles[0], 1e-6) << "edge " << e << " sample " << k;
+        if (angles[0] > 1e-3) EXPECT_EQ(sides[k], sides[0]) << "edge " << e;
+      }
+    }
+  }
+  // The rounded box's 48 edges between its planes, rounds and corner spheres and the
+  // frustum's two circles hold; the torus's meridians and the B-spline box's edges not.
+  EXPECT_GE(constant, 48);
+  EXPECT_GE(not_constant, 48);
 }
 
 }  // namespace
