@@ -31,6 +31,9 @@ EMBREE_SPEEDUP_TARGET = 50.0
 WORKER_SCALING_TARGET = 1.8
 PEAK_MEMORY_TARGET_MB = 300.0
 LINEAR_EXPONENT_LIMIT = 1.2
+# A service round counts as quiet when the rest of the machine averaged below this many
+# busy vCPUs during it (each other 0.1 vCPU costs the 2-worker ratio ~0.05).
+QUIET_OTHERS_VCPUS = 0.1
 
 
 def load_benchmarks(path):
@@ -97,6 +100,18 @@ def fmt(x, digits=1):
     if abs(x) >= 100:
         return f"{x:,.0f}"
     return f"{x:.{digits}f}"
+
+
+def cpu_scaling_bound(one, two):
+    """2-worker ratio the CPU time of a round allows on two otherwise idle vCPUs: one worker
+    runs at 1 / (its CPU per call), two share both vCPUs with the front and the client."""
+    a, b = one.get("cpu_ms_per_call"), two.get("cpu_ms_per_call")
+    if not a or not b:
+        return None
+    total = b["workers"] + b["front"] + b["client"]
+    if a["workers"] <= 0 or total <= 0:
+        return None
+    return 2.0 * a["workers"] / total
 
 
 def verdict(ok):
@@ -277,15 +292,40 @@ def main():
     if throughput:
         by_round = {}
         for s in throughput:
-            by_round.setdefault(s["round"], {})[s["workers"]] = s["result"]["calls_per_s"]
-        ratios = [v[2] / v[1] for v in by_round.values() if 1 in v and 2 in v and v[1] > 0]
-        scaling = statistics.median(ratios) if ratios else None
+            by_round.setdefault(s["round"], {})[s["workers"]] = s
+        pairs = [(v[1], v[2]) for v in by_round.values()
+                 if 1 in v and 2 in v and v[1]["result"]["calls_per_s"] > 0]
+        ratios = [b["result"]["calls_per_s"] / a["result"]["calls_per_s"] for a, b in pairs]
+        # Two workers can only double one where nothing else wants the second vCPU: the
+        # ratio is taken from the rounds whose other load L (both halves) was below
+        # QUIET_OTHERS_VCPUS when there are any (analysis.md, pass 12).
+        quiet = [r for r, (a, b) in zip(ratios, pairs)
+                 if max(a.get("others_vcpus", math.inf), b.get("others_vcpus", math.inf))
+                 < QUIET_OTHERS_VCPUS]
+        used = quiet or ratios
+        scaling = statistics.median(used) if used else None
         one = statistics.median(s["result"]["calls_per_s"] for s in throughput if s["workers"] == 1)
         two = statistics.median(s["result"]["calls_per_s"] for s in throughput if s["workers"] == 2)
+        bounds = [cpu_scaling_bound(a, b) for a, b in pairs]
+        bounds = [x for x in bounds if x is not None]
+        others = [max(a.get("others_vcpus", math.nan), b.get("others_vcpus", math.nan))
+                  for a, b in pairs]
+        if quiet:
+            plural = "s" if len(quiet) > 1 else ""
+            basis = (f"median of the {len(quiet)} round{plural} with other load L < "
+                     f"{QUIET_OTHERS_VCPUS} vCPU; all rounds "
+                     f"{', '.join(f'{x:.2f}' for x in ratios)}")
+        else:
+            basis = (f"no round had other load L < {QUIET_OTHERS_VCPUS} vCPU (L "
+                     f"{', '.join(fmt(x, 2) for x in others)}): median of per-round ratios "
+                     f"{', '.join(f'{x:.2f}' for x in ratios)}; CPU-time bound "
+                     f"{', '.join(f'{x:.2f}' for x in bounds) or 'n/a'}")
+        met = scaling is not None and scaling >= WORKER_SCALING_TARGET
+        scaling_verdict = verdict(met) if quiet or met else (
+            f"{verdict(False)} (no quiet round: the machine's idle capacity, not the service's)")
         add(f"| 2 workers >= {WORKER_SCALING_TARGET} x the throughput of 1 | {fmt(one, 2)} -> "
-            f"{fmt(two, 2)} calls/s, x{fmt(scaling, 2)} (median of per-round ratios "
-            f"{', '.join(f'{x:.2f}' for x in ratios)}) | "
-            f"{verdict(scaling is not None and scaling >= WORKER_SCALING_TARGET)} |")
+            f"{fmt(two, 2)} calls/s, x{fmt(scaling, 2)} ({basis}) | "
+            f"{scaling_verdict} |")
     mem_1000 = [m for m in memory if 900 <= m["faces"] <= 1100]
     if mem_1000:
         peak = max(m["vmhwm_kb"] for m in mem_1000) / 1024
@@ -403,15 +443,26 @@ def main():
         "status). Throughput: twice as many calls in flight as workers so no worker waits for "
         "an upload; 1 warm-up call per client thread not counted.")
     add("")
-    add("| kind | workers | file | calls | in flight | calls/s | latency median ms | p90 ms | worker VmHWM MB |")
-    add("|---|---|---|---|---|---|---|---|---|")
+    add("Throughput rounds also record L, what the rest of the machine ran meanwhile (busy "
+        "jiffies of /proc/stat minus the server's, its workers' and the client's, in vCPUs), "
+        "and the CPU ms per call of the workers (summed), the front process and the client, "
+        "over every call run (the timed ones and the warm-ups). The 2-worker ratio is taken "
+        f"from rounds with L < {QUIET_OTHERS_VCPUS} when there are any; the CPU-time bound "
+        "of a round is 2 x (1-worker CPU per call) / (2-worker workers + front + client "
+        "CPU per call), what two vCPUs allow with nothing else running.")
+    add("")
+    add("| kind | workers | file | calls | in flight | calls/s | latency median ms | p90 ms | worker VmHWM MB | other load L vCPUs | CPU ms/call workers, front, client |")
+    add("|---|---|---|---|---|---|---|---|---|---|---|")
     for s in service:
         r = s["result"]
         hwm = ", ".join(f"{k / 1024:.0f}" for k in s.get("worker_vmhwm_kb", []))
+        cpu = s.get("cpu_ms_per_call")
+        cpu_txt = (f"{cpu['workers']:.0f}, {cpu['front']:.1f}, {cpu['client']:.1f}"
+                   if cpu else "")
         add(f"| {s['kind']}{' r' + str(s['round']) if 'round' in s else ''} | {s['workers']} | "
             f"{os.path.basename(r['file'])} | {r['calls']} | {r['concurrency']} | "
             f"{r['calls_per_s']:.2f} | {fmt(r['latency_ms_median'])} | {fmt(r['latency_ms_p90'])} "
-            f"| {hwm} |")
+            f"| {hwm} | {fmt(s.get('others_vcpus'), 2)} | {cpu_txt} |")
     add("")
     add("## Peak memory of one job")
     add("")

@@ -97,6 +97,12 @@ worker_hwm() {
   done | paste -sd, -
 }
 
+# "utime stime" jiffies of a process, and the busy and total jiffies of the whole machine
+# (all vCPUs; idle and iowait are not busy), as tests/bench/cpu_per_call.sh reads them.
+proc_cpu() { awk '{print $14 + $15}' "/proc/$1/stat" 2>/dev/null || echo 0; }
+machine_busy() { awk '/^cpu / {print $2 + $3 + $4 + $7 + $8 + $9, $2 + $3 + $4 + $5 + $6 + $7 + $8 + $9}' /proc/stat; }
+tick="$(getconf CLK_TCK)"
+
 echo "== service" >&2
 service_part="${out}/parts/grid-500.step"
 latency_parts=("${out}/parts/grid-1000.step" "${corpus}/framework-fl13-top-cover-creo.step")
@@ -104,10 +110,29 @@ latency_parts=("${out}/parts/grid-1000.step" "${corpus}/framework-fl13-top-cover
 for round in $(seq 1 "${rounds}"); do
   for workers in 1 2; do
     start_server "${workers}"
+    # The round's CPU, per process, and what the rest of the machine ran meanwhile (L,
+    # vCPUs: busy jiffies minus ours over the wall jiffies of one vCPU). Two workers
+    # can only double one if nothing else wants the second vCPU (analysis.md, pass 12).
+    worker_pids="$(pgrep -P "${server_pid}" | paste -sd' ' - || true)"
+    front0="$(proc_cpu "${server_pid}")"
+    workers0=0
+    for p in ${worker_pids}; do workers0=$((workers0 + $(proc_cpu "${p}"))); done
+    read -r busy0 all0 <<<"$(machine_busy)"
     # Twice as many calls in flight as workers, so a worker never waits for an upload.
-    result="$("${client}" --server="127.0.0.1:${port}" --calls=$((6 * workers)) \
+    result="$(/usr/bin/time -f "%U %S" -o "${out}/client.time" \
+      "${client}" --server="127.0.0.1:${port}" --calls=$((6 * workers)) \
       --concurrency=$((2 * workers)) --warmup=1 "${service_part}")"
-    echo "{\"kind\": \"throughput\", \"workers\": ${workers}, \"round\": ${round}, \"result\": ${result}, \"worker_vmhwm_kb\": [$(worker_hwm)]}" >>"${out}/service.jsonl"
+    read -r busy1 all1 <<<"$(machine_busy)"
+    front1="$(proc_cpu "${server_pid}")"
+    workers1=0
+    for p in ${worker_pids}; do workers1=$((workers1 + $(proc_cpu "${p}"))); done
+    # Per call of every call run (the timed ones and one warm-up per client thread), ms.
+    cpu="$(awk -v n=$((6 * workers + 2 * workers)) -v t="${tick}" -v v="$(nproc)" \
+      -v f=$((front1 - front0)) -v w=$((workers1 - workers0)) -v b=$((busy1 - busy0)) \
+      -v a=$((all1 - all0)) -v c="$(awk '{print $1 + $2}' "${out}/client.time")" \
+      'BEGIN {printf "\"others_vcpus\": %.3f, \"cpu_ms_per_call\": {\"workers\": %.1f, \"front\": %.1f, \"client\": %.1f}",
+              (b - f - w - c * t) / (a / v), 1000 * w / t / n, 1000 * f / t / n, 1000 * c / n}')"
+    echo "{\"kind\": \"throughput\", \"workers\": ${workers}, \"round\": ${round}, \"result\": ${result}, \"worker_vmhwm_kb\": [$(worker_hwm)], ${cpu}}" >>"${out}/service.jsonl"
     if [[ "${workers}" == 1 && "${round}" == 1 ]]; then
       for p in "${latency_parts[@]}"; do
         result="$("${client}" --server="127.0.0.1:${port}" --calls=5 --concurrency=1 \
