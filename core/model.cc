@@ -37,6 +37,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "absl/types/span.h"
+#include "core/edge_geometry.h"
 #include "core/face_bounds.h"
 #include "core/face_sampling.h"
 #include "core/face_wires.h"
@@ -374,9 +375,9 @@ class ModelBuilder {
       if (info.is_degenerate) continue;
       try {
         BRepAdaptor_Curve curve(edge);
-        info.length = CurveLength(curve);
-        const double mid = 0.5 * (curve.FirstParameter() + curve.LastParameter());
-        info.midpoint = ToVec(curve.Value(mid));
+        gp_Pnt midpoint;
+        info.length = CurveLength(curve, &midpoint);
+        info.midpoint = ToVec(midpoint);
         if (info.face0 >= 0 && info.face1 >= 0 && !info.is_seam) MeasureDihedral(ei, curve);
       } catch (const Standard_Failure&) {
         // Leave the edge as G0/smooth with zero length; the recognizer treats it as
@@ -384,7 +385,17 @@ class ModelBuilder {
         ++bad_edges_;
       }
     }
-    // Adjacency from the edge table (seams and free edges excluded).
+    // Adjacency from the edge table (seams and free edges excluded), each face's list
+    // reserved once (its growth was ~0.5e6 instructions on a 1000-face part).
+    std::vector<int> adjacent_count(model_->faces_.size(), 0);
+    for (const EdgeInfo& e : model_->edges_) {
+      if (e.face0 < 0 || e.face1 < 0 || e.face0 == e.face1) continue;
+      ++adjacent_count[e.face0];
+      ++adjacent_count[e.face1];
+    }
+    for (size_t f = 0; f < model_->faces_.size(); ++f) {
+      model_->faces_[f].adjacent.reserve(adjacent_count[f]);
+    }
     for (const EdgeInfo& e : model_->edges_) {
       if (e.face0 < 0 || e.face1 < 0 || e.face0 == e.face1) continue;
       model_->faces_[e.face0].adjacent.push_back(e.face1);
@@ -429,11 +440,12 @@ class ModelBuilder {
       plane_ok1 = OutwardNormal(s1, rev1, 0, 0, &unused, &plane_normal1);
     }
     const bool edge_rev0 = orientation_in_face0_[ei] == TopAbs_REVERSED;
-    // A straight edge between two planes has the same normals and tangent at every
-    // point (a line's D1 is its direction wherever it is evaluated), so every sample
-    // below would measure the same angle and vote the same way: one stands for all
-    // (the angle, the winning side and hence the verdicts are the same).
-    const bool uniform = plane0 && plane1 && curve.GetType() == GeomAbs_Line;
+    // Where both faces meet the edge at the same angle all along it, every sample below
+    // would measure the same angle and vote the same way: one (the middle one, also
+    // the middle of five) stands for all (the angle, the winning side and hence the
+    // verdicts are the same).
+    const bool uniform =
+        ConstantAngleAlong(curve, s0, diag_) && ConstantAngleAlong(curve, s1, diag_);
     const int n = uniform ? 1 : std::max(1, params_.edge_samples);
     const double first = curve.FirstParameter(), last = curve.LastParameter();
     // Sample k at t = first + (last - first) (k + 0.5) / n.
@@ -719,24 +731,29 @@ class ModelBuilder {
     return out;
   }
 
-  // Lines and circles exactly; other curves by an 8-segment polyline (the edge's
-  // length only weighs rules, so 1e-3 relative accuracy is plenty and numerical
-  // integration over B-splines is not worth its cost: n chords of an arc turning by
-  // theta fall short by about theta^2 / (24 n^2), 1e-3 at 70 degrees for 8; 16 segments
-  // gave the same results over the corpus, the grids and the evaluation's families).
-  static double CurveLength(const BRepAdaptor_Curve& c) {
+  // Lines and circles exactly; other curves by the 4- and 2-segment polylines through
+  // five points, extrapolated (Richardson: n chords of a smooth arc fall short by
+  // c / n^2 + O(1 / n^4), so (4 L4 - L2) / 3 cancels the 1 / n^2 term; for a circular arc
+  // turning by theta the rest is ~8e-6 theta^4, 2e-5 at 70 degrees, where the former
+  // 8-segment polyline fell 1e-3 short). The result is never below the 4-segment
+  // polyline (L4 >= L2), so never below the chord; a straight curve gives its chord. The
+  // edge's length only weighs rules, and numerical integration over B-splines is not
+  // worth its cost. `midpoint` gets the curve's point at the middle parameter, which the
+  // five points include (one evaluation fewer per edge).
+  static double CurveLength(const BRepAdaptor_Curve& c, gp_Pnt* midpoint) {
     const double a = c.FirstParameter(), b = c.LastParameter();
-    if (c.GetType() == GeomAbs_Line) return c.Value(a).Distance(c.Value(b));
-    if (c.GetType() == GeomAbs_Circle) return c.Circle().Radius() * std::abs(b - a);
-    constexpr int kSegments = 8;
-    double len = 0;
-    gp_Pnt prev = c.Value(a);
-    for (int i = 1; i <= kSegments; ++i) {
-      const gp_Pnt p = c.Value(a + (b - a) * i / kSegments);
-      len += prev.Distance(p);
-      prev = p;
+    const double mid = 0.5 * (a + b);
+    if (c.GetType() == GeomAbs_Line || c.GetType() == GeomAbs_Circle) {
+      *midpoint = c.Value(mid);
+      if (c.GetType() == GeomAbs_Circle) return c.Circle().Radius() * std::abs(b - a);
+      return c.Value(a).Distance(c.Value(b));
     }
-    return len;
+    const gp_Pnt p0 = c.Value(a), p1 = c.Value(a + 0.25 * (b - a)), p2 = c.Value(mid),
+                 p3 = c.Value(a + 0.75 * (b - a)), p4 = c.Value(b);
+    *midpoint = p2;
+    const double l4 = p0.Distance(p1) + p1.Distance(p2) + p2.Distance(p3) + p3.Distance(p4);
+    const double l2 = p0.Distance(p2) + p2.Distance(p4);
+    return l4 + (l4 - l2) / 3.0;
   }
 
   const Params& params_;
