@@ -65,6 +65,11 @@ absl::StatusOr<LabeledPart> BuildHandheld(int variant, uint32_t seed);
 // recess and a finger-pull notch; plan and labels in families_clips.h; on the block kit
 // of families_outer.cc)
 absl::StatusOr<LabeledPart> BuildClips(int variant, uint32_t seed);
+// families_revolved.cc (parts of revolution from a revolved wall profile: screw caps with
+// a helical thread, knurls and a plug seal; cups with a bead, a stacking shoulder, a foot
+// ring and handle lugs; bowls with a B-spline dish and knobs, both with a D-bored hub and
+// radial ribs; plan and labels in families_revolved.h)
+absl::StatusOr<LabeledPart> BuildRevolved(int variant, uint32_t seed);
 
 // GEN-B (families_outer.cc: compiled when it exists, SHELLSEG_GEN_HAS_OUTER)
 absl::StatusOr<LabeledPart> BuildOuterSparse(int variant, uint32_t seed);

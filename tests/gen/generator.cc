@@ -57,6 +57,7 @@ const std::vector<Family>& Families() {
       {"handheld", &BuildHandheld},  // also on the block kit
       {"clips", &BuildClips},  // also on the block kit
 #endif
+      {"revolved", &BuildRevolved},
   };
   return *kFamilies;
 }
