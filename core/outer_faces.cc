@@ -1408,6 +1408,9 @@ OuterResult RecognizeOuterFaces(const StageContext& ctx, const SeparationResult&
       if (s.Outer(f) && s.Is(f, FaceType::kOuterWall) && !ctx.IsFillet(f)) {
         // Outer walls connected to the parting line's walls.
         for (int a : ctx.across_fillets[f]) {
+          // A face meeting the skirt concavely stands on it (a handle lug on a cup's
+          // wall): a protrusion's face, not the skirt's (4.4.5).
+          if (ConnectedConcavely(ctx, f, a)) continue;
           if (s.skirt.count(a) && !g_cw.empty() &&
               std::find(g_cw.begin(), g_cw.end(), f) == g_cw.end()) {
             outer_walls.insert(f);
