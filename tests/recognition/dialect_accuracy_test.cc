@@ -56,6 +56,13 @@ std::vector<DialectCase> Cases() {
       // initial walls and walls within 25 % of the closest, core/inner_faces.cc).
       {Dialect::kNurbs, "clips", 0.985},
       {Dialect::kSplitClosed, "clips", 0.985},
+      // A screw cap of revolution: full-turn cones and surfaces of revolution, a helical
+      // thread and 24-40 knurl ribs on the skirt, as B-splines and split at their seams.
+      // 191 of 197 and 202 of 205: the thread's faces stay step walls (4.3.3 (2): its
+      // flanks' rays run into the skirt, no inner face met), and as B-splines the inner
+      // skirt is taken for bottom (reported to the lead).
+      {Dialect::kNurbs, "revolved", 0.965},
+      {Dialect::kSplitClosed, "revolved", 0.98},
   };
 }
 
