@@ -363,9 +363,13 @@ std::vector<CandidateFrame> CandidateFrames(const Model& model, const SurfaceAxe
 // The cavity score of +axis (see the header): along each grid line, the air depth seen
 // from above (+axis side) minus that seen from below, each weighted by how enclosed the
 // air is, over the extent along the axis. Enclosure: of four rays cast across the line
-// (±u, ±v) from the middle of the air segment, the share that hit the part. The cavity
-// of a shell is walled in all round; the air under a flange or outer rib and under a
-// dome's outer skin is open to the outside.
+// (±u, ±v), one from each quarter of the air segment's depth, the share that hit the
+// part: the share of the segment's air that is walled in. The cavity of a shell is
+// walled in all round up to its rim; the air under a flange or outer rib and under a
+// dome's outer skin is open to the outside, and so is the air above the rim among thin
+// protrusions standing on it (a shallow lid's snap hooks and pins, as tall above the
+// rim as the lid is deep, put the segment's middle there: a lone sample at the middle
+// found its cavity open).
 void ScoreCandidate(const Model& model, const RayCaster& rays, const Params& params,
                     const CandidateFrame& frame, OpeningCandidate* candidate) {
   const Vec3 d = frame.d, u = frame.u, v = frame.v;
@@ -419,8 +423,13 @@ void ScoreCandidate(const Model& model, const RayCaster& rays, const Params& par
     const auto add_segment = [&](const Ray& ray, double depth, bool from_above) {
       if (depth < min_depth) return;
       segments.push_back(Segment{l, from_above, depth});
-      const Vec3 middle = ray.origin + ray.direction * (margin + 0.5 * depth);
-      for (const Vec3& s : sideways) across.push_back(Ray{middle, s});
+      // One ray across at the middle of each quarter of the segment, in a different
+      // order on each line, so that over neighbouring lines every direction samples
+      // every height.
+      for (int k = 0; k < 4; ++k) {
+        const double at = (static_cast<double>((k + l) % 4) + 0.5) / 4.0;
+        across.push_back(Ray{ray.origin + ray.direction * (margin + at * depth), sideways[k]});
+      }
     };
     add_segment(down[l], depth_above, true);
     add_segment(up[l], depth_below, false);

@@ -7,7 +7,10 @@
 // parallel to d covers the part's projected footprint; along each line that meets the
 // part, the ray cast along -d from above the part and the ray cast along +d from below
 // it each travel some "air depth" before the first hit. Summed over the grid this is
-// the volume of air each side sees into the bounding slab. A shell open towards +d
+// the volume of air each side sees into the bounding slab, each depth counted by the
+// share of it that is walled in (rays cast across the line from each quarter of it hit
+// the part): air outside the shell, and above its rim among thin protrusions standing
+// on it (a shallow lid's snap hooks), is not cavity. A shell open towards +d
 // sees its cavity from +d (deep) and only its outer bottom from -d (shallow); along an
 // axis across the shell both sides hit a wall at once. score(+d) = mean(depth from +d
 // - depth from -d) / extent along d, in [-1, 1], and score(-d) = -score(+d), so each

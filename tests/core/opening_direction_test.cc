@@ -112,8 +112,9 @@ TopoDS_Shape KeyedRoundTube() {
 
 // A drafted rectangular frustum along +Z over the base [x0, x1] x [y0, y1] at z = z0, h
 // high, each side leaning out by tan(draft) per mm of height.
-TopoDS_Shape DraftedBlock(double x0, double y0, double x1, double y1, double z0, double h) {
-  const double grow = h * std::tan(kTubeDraftDeg * M_PI / 180);
+TopoDS_Shape DraftedBlock(double x0, double y0, double x1, double y1, double z0, double h,
+                          double draft_deg = kTubeDraftDeg) {
+  const double grow = h * std::tan(draft_deg * M_PI / 180);
   // MakeWedge builds along its local Y; the frame's Y is the world +Z (X stays X, local Z
   // is world -Y, so the local base spans y1 down to y0).
   const gp_Ax2 frame(gp_Pnt(x0, y1, z0), gp_Dir(0, -1, 0), gp_Dir(1, 0, 0));
@@ -131,6 +132,36 @@ TopoDS_Shape KeyedRectangularTube() {
   // Its back inside the wall over its height (the bore's -Y side reaches y = 0.64 at z = 26).
   const TopoDS_Shape key = BRepPrimAPI_MakeBox(gp_Pnt(20, 0.3, 0), gp_Pnt(23, 4.5, 26)).Shape();
   return BRepAlgoAPI_Fuse(tube, key).Shape();
+}
+
+// A shallow lid (the generator's clips lids): 100 x 70 outside, 10 deep, 2.5 mm walls
+// drafted 5 deg, open towards +Z, with two snap hooks 6 x 1.2 mm standing 9 mm on the
+// ±X rims and two locating pins 3 mm on the ±Y rims. The thin protrusions stand nearly
+// as high above the rim as the lid is deep, so the top half of the air over the cavity
+// is open air among them.
+TopoDS_Shape ShallowLidWithRimHooks() {
+  constexpr double kDraft = 5.0, t = 2.5, h = 10;
+  const double lean = std::tan(kDraft * M_PI / 180);
+  const TopoDS_Shape outer = DraftedBlock(0, 0, 100, 70, 0, h, kDraft);
+  // The cavity from the floor to 1 mm above the rim, its sides t inside the outer ones.
+  const double in = t - t * lean;
+  const TopoDS_Shape cavity = DraftedBlock(in, in, 100 - in, 70 - in, t, h + 1 - t, kDraft);
+  TopoDS_Shape lid = BRepAlgoAPI_Cut(outer, cavity).Shape();
+  const double rim_out = h * lean;  // the rim's outer edge lies this far out of the base
+  // Hooks on the middle of the rim, their roots 0.5 mm into it.
+  for (const double x : {-rim_out + 0.6, 100 + rim_out - 1.8}) {
+    lid = BRepAlgoAPI_Fuse(
+              lid, BRepPrimAPI_MakeBox(gp_Pnt(x, 32, h - 0.5), gp_Pnt(x + 1.2, 38, h + 9)).Shape())
+              .Shape();
+  }
+  for (const double y : {-rim_out + 1.2, 70 + rim_out - 1.2}) {
+    lid = BRepAlgoAPI_Fuse(lid, BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(30, y, h - 0.5),
+                                                                gp_Dir(0, 0, 1)),
+                                                         0.8, 3.5)
+                                    .Shape())
+              .Shape();
+  }
+  return lid;
 }
 
 struct Chosen {
@@ -281,6 +312,31 @@ TEST(ChooseOpeningDirectionTest, TurnedRectangularTubeOpensAlongItsWalls) {
   }
 }
 
+// Air among thin protrusions above the rim is open; the cavity below it is enclosed. The
+// lid's opening wins along its axis both ways up and turned on its side, and not the
+// drafted side wall's normal (which looks across the cavity through the slanted mouth).
+TEST(ChooseOpeningDirectionTest, ShallowLidWithTallRimHooksOpensAlongItsAxis) {
+  struct Case {
+    const char* name;
+    gp_Trsf turn;
+  };
+  const Case cases[] = {
+      {"+Z", gp_Trsf()},
+      {"-Z", Rotation(gp_Dir(1, 0, 0), 180)},
+      {"+Y", Rotation(gp_Dir(1, 0, 0), -90)},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    const Chosen r = Choose(ShallowLidWithRimHooks().Moved(TopLoc_Location(c.turn)));
+    ASSERT_NE(r.model, nullptr);
+    const Vec3 expected = Apply(c.turn, {0, 0, 1});
+    EXPECT_TRUE(r.choice.chosen) << r.choice.reason;
+    EXPECT_LT(AngleDeg(r.choice.direction, expected), 1e-9) << r.choice.reason;
+    EXPECT_GE(r.choice.confidence, 0.3) << r.choice.reason;
+    EXPECT_TRUE(r.choice.warnings.empty()) << r.choice.reason;
+  }
+}
+
 TEST(ChooseOpeningDirectionTest, FlatPlateKeepsDefaultWithWarning) {
   const Chosen r = Choose(BRepPrimAPI_MakeBox(100, 80, 2).Shape());
   ASSERT_NE(r.model, nullptr);
@@ -310,9 +366,10 @@ TEST(ChooseOpeningDirectionTest, TrayOpenOnOneSideOpensAlongItsPlateNormal) {
 
 // The corpus' Framework 13 top cover (Creo): a perforated plate 16 mm thick overall (its
 // lip, bosses and a rib) with a lip on three sides, 135 x 79 mm. Along its 135 mm length
-// the air over the plate, seen through the open side, is a long channel and scores twice
-// what the shallow tray does across the plate; both see about the same air volume, and
-// the plate's footprint, several times the channel's mouth, makes its normal the opening.
+// the air over the plate, seen through the open side, is a long channel and scores as
+// much as the shallow tray does across the plate (more, when the enclosure was sampled
+// at the air's middle only); both see about the same air volume, and the plate's
+// footprint, several times the channel's mouth, makes its normal the opening.
 TEST(ChooseOpeningDirectionTest, LippedPlateOpensAlongItsNormalNotAlongItsLength) {
   const std::filesystem::path file = corpus::CorpusDir() / "framework-fl13-top-cover-creo.step";
   ASSERT_TRUE(std::filesystem::exists(file)) << file;
@@ -325,12 +382,21 @@ TEST(ChooseOpeningDirectionTest, LippedPlateOpensAlongItsNormalNotAlongItsLength
   // The plate lies square to the file's Y axis (the box is 16 mm along Y only).
   EXPECT_LT(LineAngle(r.choice.direction, {0, 1, 0}), 1e-6) << r.choice.reason;
   EXPECT_NE(r.choice.reason.find("footprint"), std::string::npos) << r.choice.reason;
-  // A longer channel candidate scored higher: it is the footprint that decided.
-  bool higher_other = false;
+  // A channel candidate ties with the plate's normal, by score or by air volume: it is
+  // the footprint that decided.
+  const Params params;
+  const OpeningCandidate* plate = nullptr;
   for (const OpeningCandidate& c : r.choice.candidates) {
-    higher_other |= LineAngle(c.axis, {0, 1, 0}) > 30 && std::abs(c.score) > r.choice.score;
+    if (LineAngle(c.axis, {0, 1, 0}) < 1e-6) plate = &c;
   }
-  EXPECT_TRUE(higher_other) << r.choice.reason;
+  ASSERT_NE(plate, nullptr);
+  bool tied_other = false;
+  for (const OpeningCandidate& c : r.choice.candidates) {
+    if (LineAngle(c.axis, {0, 1, 0}) <= 30) continue;
+    tied_other |= std::abs(c.score) >= r.choice.score - params.opening_tie_margin ||
+                  std::abs(c.air_volume) >= 0.5 * std::abs(plate->air_volume);
+  }
+  EXPECT_TRUE(tied_other) << r.choice.reason;
 }
 
 TEST(ChooseOpeningDirectionTest, SymmetricShellKeepsDefault) {

@@ -151,6 +151,19 @@ TEST(TurnedSleevesTest, TubesOpenAtBothEndsFoundTurnedOffTheAxes) {
   }
 }
 
+// Shallow lids with snap hooks and locating pins standing on the rim (clips variants 1
+// and 3, seed 1): on variant 1 the hooks stand above the rim nearly as far as the lid is
+// deep, so the top half of the air over the cavity is open air among them, and the
+// drafted side wall's normal, looking across the cavity through the slanted mouth, had
+// won (core/opening_direction.cc, ScoreCandidate).
+TEST(TurnedLidsTest, ShallowLidsWithRimHooksFoundTurned) {
+  for (const int variant : {1, 3}) {
+    auto part = gen::Generate("clips", variant, kSeed);
+    ASSERT_TRUE(part.ok()) << part.status();
+    ExpectTurnsKeepOpeningAndTypes(*part);
+  }
+}
+
 // With the automatic choice off, the caller's direction is used as given, right or wrong.
 TEST(ExplicitOpeningTest, CallersDirectionIsRespectedWhenAutoIsOff) {
   auto part = gen::Generate("open_box", 0, kSeed);
