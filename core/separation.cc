@@ -510,6 +510,7 @@ std::vector<Side> SplitInnerOuter(const StageContext& ctx, const std::vector<boo
     bool qualifies = false;
     double enclosed_area = 0;
     double outer_area = 0;
+    bool cavity_face = false;  // a candidate inner face 4.1.2 kept: it looks at its group
   };
   std::vector<GroupScore> score(groups->size());
   bool any_enclosed = false;
@@ -527,6 +528,7 @@ std::vector<Side> SplitInnerOuter(const StageContext& ctx, const std::vector<boo
         if (walled) score[gi].enclosed_area += ctx.face(f).area;
       }
       if (cand[f] == Candidate::kOuter) outer_area += ctx.face(f).area;
+      score[gi].cavity_face = score[gi].cavity_face || cand[f] == Candidate::kInner;
     }
     score[gi].qualifies = open_up_area > 0 && open_up_area > outer_area;
     score[gi].outer_area = outer_area;
@@ -538,13 +540,15 @@ std::vector<Side> SplitInnerOuter(const StageContext& ctx, const std::vector<boo
   // outside: a solid with no cavity. For such a part the up-facing area open to the sky
   // equals the candidate outer area below (one projection), so the test above is a tie
   // that tessellation noise decides: one bolt read inner here and outer there.
-  // The same holds for a group with most of the part's candidate outer area in it (the
-  // plate of a lid or bracket, with only a pocket or a counterbore cut off from it by
-  // transition edges): it is the part's outside; the cavity side has no face seen from
-  // below (4.1.1).
+  // The same holds for a group with most of the part's candidate outer area in it and no
+  // face that looks at its group (4.1.2 (1)-(2) found no cavity there: the plate of a lid
+  // or bracket, with only a pocket or a counterbore cut off from it by transition edges):
+  // it is the part's outside, seen from below (4.1.1). A tube open at both ends keeps its
+  // bore, whose group holds the down-facing ends too.
   const bool one_group = groups->size() == 1;
   for (size_t gi = 0; gi < groups->size(); ++gi) {
-    const bool holds_outside = score[gi].outer_area > 0.5 * part_outer_area;
+    const bool holds_outside =
+        !score[gi].cavity_face && score[gi].outer_area > 0.5 * part_outer_area;
     const bool inner = !one_group && !holds_outside && score[gi].qualifies &&
                        (!any_enclosed || score[gi].enclosed_area > 0);
     if (inner) {
