@@ -560,6 +560,22 @@ class ModelBuilder {
         double fitted_radius = 0;
         info.surface = KindOfGeometry(surf, 1e-6 * diag_, &fitted_axis, &fitted_radius);
         FillAnalytic(surf, &info);
+        gp_Ax1 rev_axis;
+        double rev_radius = 0, rev_major = 0;
+        SurfaceKind rev_kind;
+        if (info.surface == SurfaceKind::kRevolution &&
+            RevolutionAsAnalytic(surf, 1e-6 * diag_, &rev_kind, &rev_axis, &rev_radius,
+                                 &rev_major)) {
+          // A revolved arc or line is the torus / sphere / cone / cylinder it sweeps:
+          // the same axis and radii as the native surface (4.3.1 (1) reads a tangent
+          // edge's convexity from them).
+          info.surface = rev_kind;
+          info.has_axis = true;
+          info.axis_origin = ToVec(rev_axis.Location());
+          info.axis_dir = ToVec(rev_axis.Direction());
+          info.radius = rev_radius;
+          info.major_radius = rev_major;
+        }
         if (info.surface == SurfaceKind::kCylinder && !info.has_axis) {
           info.has_axis = true;
           info.axis_origin = ToVec(fitted_axis.Location());

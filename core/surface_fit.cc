@@ -3,7 +3,10 @@
 #include <cmath>
 #include <vector>
 
+#include <Adaptor3d_Curve.hxx>
 #include <BRepAdaptor_Surface.hxx>
+#include <gp_Circ.hxx>
+#include <gp_Lin.hxx>
 #include <GeomLib_IsPlanarSurface.hxx>
 #include <Precision.hxx>
 #include <gp_Ax1.hxx>
@@ -157,6 +160,70 @@ SurfaceKind KindOfGeometry(const BRepAdaptor_Surface& surf, double tol, gp_Ax1* 
   }
   if (FitCylinder(surf, tol, axis, radius)) return SurfaceKind::kCylinder;
   return kind;
+}
+
+bool RevolutionAsAnalytic(const BRepAdaptor_Surface& surf, double tol, SurfaceKind* kind,
+                          gp_Ax1* axis, double* radius, double* major_radius) {
+  if (surf.GetType() != GeomAbs_SurfaceOfRevolution) return false;
+  const gp_Ax1 rev = surf.AxeOfRevolution();
+  const gp_Dir& a = rev.Direction();
+  const Handle(Adaptor3d_Curve) basis = surf.BasisCurve();
+  if (basis.IsNull()) return false;
+  // The foot of `p` on the revolution axis and its distance from it.
+  const auto foot = [&](const gp_Pnt& p) {
+    const gp_Vec d(rev.Location(), p);
+    return rev.Location().Translated(gp_Vec(a) * d.Dot(gp_Vec(a)));
+  };
+  switch (basis->GetType()) {
+    case GeomAbs_Circle: {
+      const gp_Circ c = basis->Circle();
+      // The circle's plane must hold the axis: its normal across the axis, the axis
+      // point in the plane (else the surface is not a torus).
+      const gp_Dir& n = c.Axis().Direction();
+      if (std::abs(n.Dot(a)) > 1e-9) return false;
+      if (std::abs(gp_Vec(c.Location(), rev.Location()).Dot(gp_Vec(n))) > tol) return false;
+      const gp_Pnt centre = foot(c.Location());
+      const double major = centre.Distance(c.Location());
+      *axis = gp_Ax1(centre, a);
+      *radius = c.Radius();
+      if (major <= tol) {
+        *kind = SurfaceKind::kSphere;
+        *major_radius = 0;
+      } else {
+        *kind = SurfaceKind::kTorus;
+        *major_radius = major;
+      }
+      return true;
+    }
+    case GeomAbs_Line: {
+      const gp_Lin l = basis->Line();
+      const gp_Dir& d = l.Direction();
+      const gp_Pnt p = l.Location();
+      const gp_Pnt f = foot(p);
+      const double r = f.Distance(p);
+      // Coplanar with the axis: the line's direction has no component across the plane
+      // of the axis and the point (a skew line sweeps a hyperboloid).
+      if (r > tol) {
+        const gp_Dir radial(gp_Vec(f, p));
+        const gp_Dir across = a.Crossed(radial);
+        if (std::abs(d.Dot(across)) > 1e-9) return false;
+      }
+      if (gp_Vec(a).Crossed(gp_Vec(d)).Magnitude() < 1e-9) {
+        if (r <= tol) return false;  // the axis itself
+        *kind = SurfaceKind::kCylinder;
+      } else if (std::abs(d.Dot(a)) < 1e-9) {
+        return false;  // across the axis: a plane (annulus), read as such elsewhere
+      } else {
+        *kind = SurfaceKind::kCone;
+      }
+      *axis = gp_Ax1(f, a);
+      *radius = r;
+      *major_radius = 0;
+      return true;
+    }
+    default:
+      return false;
+  }
 }
 
 bool OutwardNormal(const BRepAdaptor_Surface& surf, bool reversed, double u, double v,

@@ -35,6 +35,17 @@ bool FitCylinder(const BRepAdaptor_Surface& surf, double tol, gp_Ax1* axis, doub
 SurfaceKind KindOfGeometry(const BRepAdaptor_Surface& surf, double tol, gp_Ax1* axis,
                            double* radius);
 
+// A surface of revolution whose profile is a circle in a plane through the axis is a
+// torus (a sphere when the circle is centred on the axis); a line in such a plane is a
+// cylinder (parallel to the axis) or a cone. Exporters and modellers that revolve a
+// profile (BRepPrimAPI_MakeRevol, some CAD systems) write a rolled bead or a blend this
+// way, and the rules that read a torus's axis and tube (tangent-edge convexity, 4.3.1;
+// fillet radii) must see the same as for a Geom_ToroidalSurface. On success sets *kind,
+// *axis (torus / sphere centre, cone: the foot of the profile's point), *radius (minor /
+// sphere / cylinder radius, cone: radius at the axis origin) and *major_radius (torus).
+bool RevolutionAsAnalytic(const BRepAdaptor_Surface& surf, double tol, SurfaceKind* kind,
+                          gp_Ax1* axis, double* radius, double* major_radius);
+
 // Outward unit normal of a face at (u, v): the surface normal, flipped for a
 // REVERSED face so it points out of the material. Returns false where undefined.
 bool OutwardNormal(const BRepAdaptor_Surface& surf, bool reversed, double u, double v,

@@ -1,7 +1,8 @@
 // Model on B-reps written the way NURBS-only exporters write them (every surface a
 // B-spline): planes and cylinders are still recognised as such by their geometry, with
 // the cylinder's axis and radius, so the rules that ask for them (pieces of one wall,
-// holes, fillet radii) see what the native B-rep would give.
+// holes, fillet radii) see what the native B-rep would give. Likewise surfaces of
+// revolution of an arc or a line read as the torus or cone they sweep.
 #include <cmath>
 
 #include <BRepAlgoAPI_Cut.hxx>
@@ -9,9 +10,17 @@
 #include <BRepPrimAPI_MakeBox.hxx>
 #include <BRepPrimAPI_MakeCylinder.hxx>
 #include <BRepPrimAPI_MakeSphere.hxx>
+#include <BRepBuilderAPI_MakeFace.hxx>
+#include <Geom_Circle.hxx>
+#include <Geom_Line.hxx>
+#include <Geom_SurfaceOfRevolution.hxx>
+#include <Geom_ToroidalSurface.hxx>
+#include <Geom_TrimmedCurve.hxx>
 #include <gp_Ax2.hxx>
+#include <gp_Ax3.hxx>
 
 #include "core/model.h"
+#include "core/stage_context.h"
 #include "core/step_loader.h"
 #include "gtest/gtest.h"
 
@@ -72,6 +81,88 @@ TEST(ModelNurbsTest, CurvedBSplinesStayGeneral) {
     EXPECT_EQ((*model)->face(f).surface, SurfaceKind::kBSpline);
     EXPECT_FALSE((*model)->face(f).has_axis);
   }
+}
+
+// A rolled bead's outer half (tube radius 1.5 on a ring of radius 40 about the Z axis
+// through (3, -2, 0)): as a Geom_ToroidalSurface, or as the revolution of the profile
+// arc that revolving modellers and some CAD systems write (a trimmed Geom_Circle in a
+// plane through the axis). One face each.
+TopoDS_Shape BeadFace(bool as_revolution) {
+  const gp_Pnt centre(3, -2, 0);
+  const double major = 40, minor = 1.5;
+  const double v0 = -M_PI / 2, v1 = M_PI / 2;
+  TopoDS_Shape face;
+  if (as_revolution) {
+    // Circle at (R, 0) in the XZ plane, parametrised like the torus's tube: its normal
+    // -Y makes its Y direction +Z.
+    Handle(Geom_Circle) arc = new Geom_Circle(
+        gp_Ax2(centre.Translated(gp_Vec(major, 0, 0)), gp_Dir(0, -1, 0), gp_Dir(1, 0, 0)),
+        minor);
+    Handle(Geom_TrimmedCurve) trimmed = new Geom_TrimmedCurve(arc, v0, v1);
+    Handle(Geom_SurfaceOfRevolution) surf =
+        new Geom_SurfaceOfRevolution(trimmed, gp_Ax1(centre, gp_Dir(0, 0, 1)));
+    face = BRepBuilderAPI_MakeFace(surf, 0, 2 * M_PI, v0, v1, 1e-7).Face();
+  } else {
+    Handle(Geom_ToroidalSurface) surf =
+        new Geom_ToroidalSurface(gp_Ax3(centre, gp_Dir(0, 0, 1), gp_Dir(1, 0, 0)), major, minor);
+    face = BRepBuilderAPI_MakeFace(surf, 0, 2 * M_PI, v0, v1, 1e-7).Face();
+  }
+  return face;
+}
+
+TEST(ModelNurbsTest, RevolvedArcReadsAsTheTorusItSweeps) {
+  auto torus = Model::Build(BeadFace(/*as_revolution=*/false), Params{});
+  auto revolved = Model::Build(BeadFace(/*as_revolution=*/true), Params{});
+  ASSERT_TRUE(torus.ok()) << torus.status();
+  ASSERT_TRUE(revolved.ok()) << revolved.status();
+  ASSERT_EQ((*torus)->FaceCount(), 1);
+  ASSERT_EQ((*revolved)->FaceCount(), 1);
+  const FaceInfo& t = (*torus)->face(0);
+  const FaceInfo& r = (*revolved)->face(0);
+  ASSERT_EQ(t.surface, SurfaceKind::kTorus);
+  EXPECT_EQ(r.surface, SurfaceKind::kTorus) << SurfaceKindName(r.surface);
+  ASSERT_TRUE(r.has_axis);
+  EXPECT_NEAR(r.radius, 1.5, 1e-6);
+  EXPECT_NEAR(r.major_radius, 40, 1e-6);
+  EXPECT_NEAR(std::abs(r.axis_dir.Dot(t.axis_dir)), 1.0, 1e-9);
+  EXPECT_NEAR((r.axis_origin - t.axis_origin).Norm(), 0.0, 1e-6);
+  // The same face, so the same convexity verdict (what 4.3.1 (1) reads a tangent edge
+  // onto the bead by): the natural normals of both point out of the tube.
+  EXPECT_EQ(BulgesOutward(**revolved, 0), BulgesOutward(**torus, 0));
+  EXPECT_TRUE(BulgesOutward(**torus, 0));
+}
+
+TEST(ModelNurbsTest, RevolvedLineReadsAsACone) {
+  // The line from (10, 0, 0) to (8, 0, 20) in the XZ plane swept about Z: a drafted
+  // wall, the same axis as the native cone.
+  const gp_Pnt a(10, 0, 0), b(8, 0, 20);
+  Handle(Geom_Line) line = new Geom_Line(a, gp_Dir(gp_Vec(a, b)));
+  Handle(Geom_SurfaceOfRevolution) surf = new Geom_SurfaceOfRevolution(
+      new Geom_TrimmedCurve(line, 0, a.Distance(b)), gp_Ax1(gp_Pnt(0, 0, 0), gp_Dir(0, 0, 1)));
+  const TopoDS_Shape face =
+      BRepBuilderAPI_MakeFace(surf, 0, 2 * M_PI, 0, a.Distance(b), 1e-7).Face();
+  auto model = Model::Build(face, Params{});
+  ASSERT_TRUE(model.ok()) << model.status();
+  ASSERT_EQ((*model)->FaceCount(), 1);
+  const FaceInfo& fi = (*model)->face(0);
+  EXPECT_EQ(fi.surface, SurfaceKind::kCone) << SurfaceKindName(fi.surface);
+  ASSERT_TRUE(fi.has_axis);
+  EXPECT_NEAR(std::abs(fi.axis_dir.z), 1.0, 1e-9);
+  EXPECT_NEAR(fi.axis_origin.x, 0.0, 1e-6);
+  EXPECT_NEAR(fi.axis_origin.y, 0.0, 1e-6);
+}
+
+TEST(ModelNurbsTest, RevolvedArcOffTheAxisPlaneStaysGeneral) {
+  // A circle whose plane does not hold the axis sweeps no torus.
+  Handle(Geom_Circle) arc = new Geom_Circle(
+      gp_Ax2(gp_Pnt(20, 0, 0), gp_Dir(0, -1, 1), gp_Dir(1, 0, 0)), 2);
+  Handle(Geom_SurfaceOfRevolution) surf = new Geom_SurfaceOfRevolution(
+      new Geom_TrimmedCurve(arc, 0, M_PI / 2), gp_Ax1(gp_Pnt(0, 0, 0), gp_Dir(0, 0, 1)));
+  const TopoDS_Shape face = BRepBuilderAPI_MakeFace(surf, 0, M_PI, 0, M_PI / 2, 1e-7).Face();
+  auto model = Model::Build(face, Params{});
+  ASSERT_TRUE(model.ok()) << model.status();
+  ASSERT_EQ((*model)->FaceCount(), 1);
+  EXPECT_EQ((*model)->face(0).surface, SurfaceKind::kRevolution);
 }
 
 }  // namespace

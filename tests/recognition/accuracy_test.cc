@@ -60,17 +60,15 @@ const std::map<std::string, double>& Floors() {
       // sides of locating bosses merged into the wall up to the rim, which stay walls
       // hanging from it (4.3.1 (3b), core/inner_faces.cc). Both reported to the lead.
       {"clips", 0.995},
-      // revolved (seed 7, variants 0-1: 212 of 219 faces): held to what it reaches, under
-      // the default. Left wrong, both reported to the lead: 3 faces of every screw cap's
+      // revolved (seed 7, variants 0-1: 216 of 219 faces): held to what it reaches, under
+      // the default. Left wrong, reported to the lead: 3 faces of every screw cap's
       // helical thread (flank, crest, an end) taken for step walls, 4.3.3 (2): the rays
       // of the thin thread's faces run on into the skirt and meet no inner face, and the
-      // thread is lower than its reference faces (core/inner_faces.cc); and a cup with a
-      // rolled bead rim (4 faces: its inner wall, shoulder ledge, lower wall and bottom
-      // blend all INNER_PROTRUSION): the wall runs tangentially into the bead, a surface
-      // of revolution of an arc the face database gives no axis, so the smooth edge is not
-      // read as convex and no initial wall is found, 4.3.1 (1) (core/stage_context.cc
-      // BulgesOutward).
-      {"revolved", 0.965},
+      // thread is lower than its reference faces (core/inner_faces.cc). The cup's rolled
+      // bead (a surface of revolution of an arc) reads as the torus it is
+      // (core/surface_fit.cc RevolutionAsAnalytic), so its tangent edge to the inner wall
+      // is convex and the wall is found, 4.3.1 (1).
+      {"revolved", 0.985},
   };
   return *floors;
 }
