@@ -920,7 +920,9 @@ std::vector<bool> LargeOpeningFaces(const StageContext& ctx, const SeparationRes
     bool outside = false;
     for (int f : lining) {
       for (const FaceSample& q : ctx.face(f).samples) {
-        outside |= depth(q.point) - skin_depth_near(q.point) < -0.5 * t - tol;
+        // Only a skin lower there than the mean lowers the reference: a lining face
+        // leaning into the skin (a sloped window side) sits deeper, not higher.
+        outside |= depth(q.point) - std::min(skin_depth_near(q.point), 0.0) < -0.5 * t - tol;
       }
     }
     if (outside) {
