@@ -32,6 +32,12 @@
 namespace shellseg {
 namespace {
 
+// A rotation of a test part, named for the direction its opening then faces.
+struct NamedTurn {
+  const char* name;
+  gp_Trsf turn;
+};
+
 gp_Trsf Rotation(const gp_Dir& axis, double degrees) {
   gp_Trsf t;
   t.SetRotation(gp_Ax1(gp_Pnt(0, 0, 0), axis), degrees * M_PI / 180.0);
@@ -211,11 +217,7 @@ TEST(RotationOfTest, TakesDirectionToPlusZAndXAxisToPlusX) {
 }
 
 TEST(ChooseOpeningDirectionTest, OpenBoxOpeningFoundInEveryAxisDirection) {
-  struct Case {
-    const char* name;
-    gp_Trsf turn;
-  };
-  const Case cases[] = {
+  const NamedTurn cases[] = {
       {"+Z", gp_Trsf()},
       {"-Z", Rotation(gp_Dir(1, 0, 0), 180)},
       {"+X", Rotation(gp_Dir(0, 1, 0), 90)},
@@ -223,7 +225,7 @@ TEST(ChooseOpeningDirectionTest, OpenBoxOpeningFoundInEveryAxisDirection) {
       {"+Y", Rotation(gp_Dir(1, 0, 0), -90)},
       {"-Y", Rotation(gp_Dir(1, 0, 0), 90)},
   };
-  for (const Case& c : cases) {
+  for (const NamedTurn& c : cases) {
     SCOPED_TRACE(c.name);
     const Chosen r = Choose(OpenBox().Moved(TopLoc_Location(c.turn)));
     ASSERT_NE(r.model, nullptr);
@@ -316,16 +318,12 @@ TEST(ChooseOpeningDirectionTest, TurnedRectangularTubeOpensAlongItsWalls) {
 // lid's opening wins along its axis both ways up and turned on its side, and not the
 // drafted side wall's normal (which looks across the cavity through the slanted mouth).
 TEST(ChooseOpeningDirectionTest, ShallowLidWithTallRimHooksOpensAlongItsAxis) {
-  struct Case {
-    const char* name;
-    gp_Trsf turn;
-  };
-  const Case cases[] = {
+  const NamedTurn cases[] = {
       {"+Z", gp_Trsf()},
       {"-Z", Rotation(gp_Dir(1, 0, 0), 180)},
       {"+Y", Rotation(gp_Dir(1, 0, 0), -90)},
   };
-  for (const Case& c : cases) {
+  for (const NamedTurn& c : cases) {
     SCOPED_TRACE(c.name);
     const Chosen r = Choose(ShallowLidWithRimHooks().Moved(TopLoc_Location(c.turn)));
     ASSERT_NE(r.model, nullptr);
