@@ -52,7 +52,9 @@ TEST(BatteryBayTest, PlansGiveEveryVariantItsFeaturesWithinTheLimits) {
       EXPECT_GE(p.top_z, t + 8.9);
       EXPECT_GT(p.draft_rad, 0);
       EXPECT_LT(std::abs(p.x), ihx - 10);
-      if (v != 3) EXPECT_EQ(plan.has_divider, v != 1);
+      if (v != 3) {
+        EXPECT_EQ(plan.has_divider, v != 1);
+      }
       if (v == 3) ++seen[plan.has_divider ? "3:divider" : "3:none"];
       if (plan.has_divider) {
         EXPECT_LT(plan.divider.top_z, p.top_z - 1.9);
@@ -142,7 +144,9 @@ TEST(BatteryBayTest, PartsAreValidLabeledSolidsWithEveryPlannedFeature) {
           ++foot_fillets;
         }
       }
-      if (plan.foot_fillet == 0) EXPECT_EQ(foot_fillets, 0);
+      if (plan.foot_fillet == 0) {
+        EXPECT_EQ(foot_fillets, 0);
+      }
       if (foot_fillets > 0) ++feet_seen;
       EXPECT_EQ(static_cast<int>(part->protrusion_groups.size()), plan.ExpectedGroups());
       // Nothing else is a through hole or a protrusion.
@@ -164,13 +168,7 @@ TEST(BatteryBayTest, PartsAreValidLabeledSolidsWithEveryPlannedFeature) {
 }
 
 TEST(BatteryBayTest, SameSeedGivesTheSamePart) {
-  for (int v = 0; v < kVariants; ++v) {
-    absl::StatusOr<LabeledPart> a = Generate(kFamily, v, 11);
-    absl::StatusOr<LabeledPart> b = Generate(kFamily, v, 11);
-    ASSERT_TRUE(a.ok() && b.ok()) << v;
-    EXPECT_EQ(testing::StepData(a->step), testing::StepData(b->step)) << "battery_bay-" << v;
-    EXPECT_EQ(LabelsToJson(*a), LabelsToJson(*b)) << "battery_bay-" << v;
-  }
+  testing::ExpectSameSeedGivesTheSamePart(kFamily, kVariants, 11);
 }
 
 }  // namespace

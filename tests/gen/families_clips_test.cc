@@ -279,13 +279,7 @@ TEST(ClipsTest, PartsAreValidLabeledSolidsWithEveryPlannedFeature) {
 }
 
 TEST(ClipsTest, SameSeedGivesTheSamePart) {
-  for (int v = 0; v < kVariants; ++v) {
-    absl::StatusOr<LabeledPart> a = Generate(kFamily, v, 11);
-    absl::StatusOr<LabeledPart> b = Generate(kFamily, v, 11);
-    ASSERT_TRUE(a.ok() && b.ok()) << v;
-    EXPECT_EQ(testing::StepData(a->step), testing::StepData(b->step)) << "clips-" << v;
-    EXPECT_EQ(LabelsToJson(*a), LabelsToJson(*b)) << "clips-" << v;
-  }
+  testing::ExpectSameSeedGivesTheSamePart(kFamily, kVariants, 11);
 }
 
 }  // namespace

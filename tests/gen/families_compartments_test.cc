@@ -207,13 +207,7 @@ TEST(CompartmentsTest, PartsAreValidLabeledSolidsWithTheHeadersReading) {
 }
 
 TEST(CompartmentsTest, SameSeedGivesTheSamePart) {
-  for (int v = 0; v < kVariants; ++v) {
-    absl::StatusOr<LabeledPart> a = Generate("compartments", v, 11);
-    absl::StatusOr<LabeledPart> b = Generate("compartments", v, 11);
-    ASSERT_TRUE(a.ok() && b.ok());
-    EXPECT_EQ(testing::StepData(a->step), testing::StepData(b->step)) << "compartments-" << v;
-    EXPECT_EQ(LabelsToJson(*a), LabelsToJson(*b)) << "compartments-" << v;
-  }
+  testing::ExpectSameSeedGivesTheSamePart("compartments", kVariants, 11);
 }
 
 }  // namespace

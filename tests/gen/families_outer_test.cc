@@ -309,8 +309,12 @@ TEST_P(GenBFamilyTest, LabelsMatchTheFamilyGeometry) {
           vertical_ribs.insert(l.origin);
         }
       }
-      if (vertical_ribs.size() <= 1) EXPECT_EQ(p.outer_wall, ConcavityType::kNonConcave);
-      if (vertical_ribs.size() >= 4) EXPECT_EQ(p.outer_wall, ConcavityType::kConcave);
+      if (vertical_ribs.size() <= 1) {
+        EXPECT_EQ(p.outer_wall, ConcavityType::kNonConcave);
+      }
+      if (vertical_ribs.size() >= 4) {
+        EXPECT_EQ(p.outer_wall, ConcavityType::kConcave);
+      }
       // Fig. 3a: the ribs are one continuous network that divides the outer walls.
       EXPECT_EQ(p.protrusion_groups.size(), 1u);
       EXPECT_GE(Components(p, [](const FaceLabel& l) { return IsExactly(l, T::kOuterWall); }), 2)

@@ -227,13 +227,7 @@ TEST(RevolvedTest, PartsAreValidLabeledSolidsWithEveryPlannedFeature) {
 }
 
 TEST(RevolvedTest, SameSeedGivesTheSamePart) {
-  for (int v = 0; v < kVariants; ++v) {
-    absl::StatusOr<LabeledPart> a = Generate(kFamily, v, 11);
-    absl::StatusOr<LabeledPart> b = Generate(kFamily, v, 11);
-    ASSERT_TRUE(a.ok() && b.ok()) << v;
-    EXPECT_EQ(testing::StepData(a->step), testing::StepData(b->step)) << "revolved-" << v;
-    EXPECT_EQ(LabelsToJson(*a), LabelsToJson(*b)) << "revolved-" << v;
-  }
+  testing::ExpectSameSeedGivesTheSamePart(kFamily, kVariants, 11);
 }
 
 }  // namespace

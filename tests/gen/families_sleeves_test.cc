@@ -170,13 +170,7 @@ TEST(SleevesTest, PartsAreValidLabeledSolidsWithTheHeadersReading) {
 }
 
 TEST(SleevesTest, SameSeedGivesTheSamePart) {
-  for (int v = 0; v < kVariants; ++v) {
-    absl::StatusOr<LabeledPart> a = Generate("sleeves", v, 11);
-    absl::StatusOr<LabeledPart> b = Generate("sleeves", v, 11);
-    ASSERT_TRUE(a.ok() && b.ok());
-    EXPECT_EQ(testing::StepData(a->step), testing::StepData(b->step)) << "sleeves-" << v;
-    EXPECT_EQ(LabelsToJson(*a), LabelsToJson(*b)) << "sleeves-" << v;
-  }
+  testing::ExpectSameSeedGivesTheSamePart("sleeves", kVariants, 11);
 }
 
 }  // namespace

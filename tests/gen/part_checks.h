@@ -261,6 +261,20 @@ inline const LabeledPart* CachedPart(const std::string& family, int variant, uin
   return &it->second;
 }
 
+// Two generations of each variant of a family at one seed give the same STEP data and the
+// same labels: the generator may draw only from its seeded random source.
+inline void ExpectSameSeedGivesTheSamePart(const std::string& family, int variants,
+                                           uint32_t seed) {
+  for (int v = 0; v < variants; ++v) {
+    absl::StatusOr<LabeledPart> a = Generate(family, v, seed);
+    absl::StatusOr<LabeledPart> b = Generate(family, v, seed);
+    ASSERT_TRUE(a.ok() && b.ok()) << family << "-" << v;
+    // EXPECT_TRUE: a failure message of two STEP files would be unreadable.
+    EXPECT_TRUE(StepData(a->step) == StepData(b->step)) << family << "-" << v << ": STEP data differ";
+    EXPECT_EQ(LabelsToJson(*a), LabelsToJson(*b)) << family << "-" << v;
+  }
+}
+
 }  // namespace shellseg::gen::testing
 
 #endif  // SHELLSEG_TESTS_GEN_PART_CHECKS_H_
