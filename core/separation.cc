@@ -793,8 +793,10 @@ std::vector<int> LedgesOutsideTheOuterSkin(const StageContext& ctx,
       if (!IsTwoFaceEdge(ei)) continue;
       const int g = ei.Other(f);
       // A free edge rounded by a convex blend drops onto the skin as a sharp one does:
-      // it lands where the blend's other faces are.
-      const bool rounded_free_edge = ctx.IsFillet(g) && ctx.fillets.Of(g).convex;
+      // it lands where the blend's other faces are. A concave edge onto a convex blend is
+      // no free edge: it is the foot of a rounded corner of the wall standing on f.
+      const bool rounded_free_edge = ctx.IsFillet(g) && ctx.fillets.Of(g).convex &&
+                                     ei.convexity != EdgeConvexity::kConcave;
       if (ei.convexity == EdgeConvexity::kConvex || rounded_free_edge) {
         convex += ei.length;
         bool lands_outer = side[g] == Side::kOuter;

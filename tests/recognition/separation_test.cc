@@ -138,9 +138,14 @@ TEST(SeparationOnUOutline, NotchWallsDraftedWithinEpsilonAreOuter) {
 // (core/separation.cc LedgesOutsideTheOuterSkin). The parting line then runs round the
 // rim, down the slit and round the bore's foot: one closed loop whose edges all join the
 // two sides; the bore walls are on it only at their foot and are no transition faces
-// (core/transition.cc MeetsPartingLineOnlyAtItsFoot), the slit's sides are.
+// (core/transition.cc MeetsPartingLineOnlyAtItsFoot), the slit's sides are. Seed 18 rounds
+// the tube's corners with blends larger than the tube's flat sides are long: the collar top
+// meets those convex blends along concave edges (the foot of the wall's rounded corners,
+// not rounded free edges of its own), and read as free edges they left too little of its
+// boundary for the wall to stand on; the tube's end beside the slit then passed for a rim
+// riser between the collar top and the rim.
 TEST(SeparationOnSlottedTube, CollarTopIsALedgeOutsideTheOuterSkin) {
-  for (uint32_t seed : {1u, 3u, 7u}) {
+  for (uint32_t seed : {1u, 3u, 7u, 18u}) {
     auto staged = stage_test::RunGenerated("compartments", 2, seed);
     ASSERT_TRUE(staged.ok()) << staged.status();
     const StagedPart& s = **staged;
