@@ -945,9 +945,13 @@ std::vector<bool> LargeOpeningFaces(const StageContext& ctx, const SeparationRes
       const int f = stack.back();
       stack.pop_back();
       for (int g : ctx.face(f).adjacent) {
-        if (zone.count(g) || !IsInner(sep, g) || ctx.IsThroughHole(g) || skin_parallel(g)) {
-          continue;
-        }
+        if (zone.count(g) || ctx.IsThroughHole(g) || skin_parallel(g)) continue;
+        // The lining may lie on either side of the separation (4.1.5 (c): the loop runs
+        // round whichever of its faces 4.1.4 left inside); beyond the loop's own faces an
+        // outer face joins only as a piece of lining (below): a wall window's down-facing
+        // top behind the rounds of its inner edge, both left outside, never the skin round
+        // the opening.
+        const bool inner = IsInner(sep, g);
         // The opening's edge goes on through the chamfers and rounds between its sides and
         // the floor: joined smoothly or convexly to both, within the shell's thickness.
         // Nothing joined concavely (a rib standing at the edge), nothing off the floor.
@@ -961,7 +965,7 @@ std::vector<bool> LargeOpeningFaces(const StageContext& ctx, const SeparationRes
         bool meets_floor = false;
         int zone_neighbours = 0;
         for (int a : ctx.face(g).adjacent) {
-          meets_floor |= IsInner(sep, a) && skin_parallel(a) && joined(g, a);
+          meets_floor |= inner && IsInner(sep, a) && skin_parallel(a) && joined(g, a);
           zone_neighbours += zone.count(a) && joined(g, a) ? 1 : 0;
         }
         const bool lining_piece = zone_neighbours >= 2 &&

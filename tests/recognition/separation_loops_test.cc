@@ -92,5 +92,33 @@ TEST(SeparationLoops, WindowTopSeenFromBelowStillSplitsInnerFromOuter) {
   }
 }
 
+// The same family (variant 3, seed 21): a wall window whose inner edge is rounded, the
+// rounds along its top leaning down past the draft. Separation leaves those rounds and the
+// window's top outside (candidate walls seen from below), so the loop of transition edges
+// runs round the rounds, and the top, beyond them, is on no loop edge. It is still a piece
+// of the lining between the window's outer and inner edge finishes (4.1.5 (c): the kept
+// loop is a large through hole, its lining TRANSITION): the zone grown from the loop's
+// lining takes it although it is an outer face.
+TEST(SeparationLoops, WindowTopBehindRoundsLeftOutsideIsLining) {
+  auto staged = stage_test::RunGenerated("large_openings", 3, 21);
+  ASSERT_TRUE(staged.ok()) << staged.status();
+  const StagedPart& s = **staged;
+  ASSERT_TRUE(s.HasLabels());
+  const std::vector<FaceType> types = s.CombinedTypes();
+  int outer_lining = 0;
+  for (int f = 0; f < s.FaceCount(); ++f) {
+    const std::string& origin = s.labeled.faces[f].origin;
+    const bool lining = origin.find("wall window") != std::string::npos &&
+                        origin.find("lining") != std::string::npos;
+    if (lining && s.sep.side[f] == Side::kOuter) {
+      ++outer_lining;
+      EXPECT_EQ(types[f], FaceType::kTransition) << s.Describe(f);
+    }
+    EXPECT_TRUE(stage_test::Accepts(s.labeled.faces[f], types[f]))
+        << s.Describe(f) << ": got " << FaceTypeName(types[f]);
+  }
+  EXPECT_GT(outer_lining, 0) << "separation was meant to leave part of a lining outside";
+}
+
 }  // namespace
 }  // namespace shellseg
