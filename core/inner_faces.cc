@@ -19,6 +19,12 @@ struct InnerState {
   const SeparationResult& sep;
   const std::vector<bool>& opening;  // faces lining a large opening (typed TRANSITION)
   Types type;
+  // The shell's thickness for 4.3.2 - 4.3.4: separation's estimate, or the walls' own
+  // (4.3.1 (3a) records it, d_1) where that is thinner (see RecognizeWalls).
+  double thickness;
+  // Faces bulging into the cavity that 4.3.1 (3b) dropped for standing off the skin the
+  // wall beside them sees (bosses merged into a wall): protrusions in 4.3.4 (2).
+  std::vector<bool> stands_off;
 
   bool Inner(int f) const { return sep.side[f] == Side::kInner; }
   bool Undetermined(int f) const { return Inner(f) && !type[f].has_value(); }
@@ -35,7 +41,7 @@ struct InnerState {
 // not bulge; a wall's inside corner is hollow towards the cavity.
 bool LinesASolidCore(const InnerState& s, int f, double skin_distance) {
   const StageContext& ctx = s.ctx;
-  if (!(skin_distance > 3.0 * s.sep.shell_thickness)) return false;
+  if (!(skin_distance > 3.0 * s.thickness)) return false;
   return ctx.holes.IsHoleFace(f) || (!ctx.IsFillet(f) && BulgesOutward(ctx.model, f));
 }
 
@@ -117,16 +123,40 @@ void RecognizeWalls(InnerState& s) {
   // rim stays too: a deeper layer hangs from a ledge, never from the rim, and a thick
   // wall with slots sunk into it from the rim has its slot backs nearer the skin. Not
   // a blind hole's bore (a screw boss merged into a corner): it joins its protrusion.
+  // Nor a face bulging into the cavity (a half-round locating boss merged into the wall,
+  // up to the rim): where a wall bulges, its skin follows it a thickness behind, while
+  // the boss's side stands off the skin the wall beside it sees, the paper's case.
   const std::set<int> initial(g_rw.begin(), g_rw.end());
+  std::vector<std::pair<double, double>> wall_depths;  // (d_1, area) of the final walls
   for (auto& [fo, list] : by_outer) {
     double dmin = std::numeric_limits<double>::infinity();
     for (const auto& [d, f] : list) dmin = std::min(dmin, d);
     for (const auto& [d, f] : list) {
       if (LinesASolidCore(s, f, d)) continue;  // a protrusion's (4.3.4 (2))
-      const bool hangs_from_rim = initial.count(f) > 0 && !ctx.holes.IsHoleFace(f);
+      const bool hangs_from_rim = initial.count(f) > 0 && !ctx.holes.IsHoleFace(f) &&
+                                  (ctx.IsFillet(f) || !BulgesOutward(ctx.model, f));
       if (hangs_from_rim || d <= dmin * 1.25 + 1e-4 * ctx.model.Diagonal()) {
         s.type[f] = FaceType::kInnerWall;
+        if (!ctx.IsFillet(f)) wall_depths.push_back({d, ctx.face(f).area});
+      } else if (!ctx.IsFillet(f) && BulgesOutward(ctx.model, f)) {
+        s.stands_off[f] = true;
       }
+    }
+  }
+  // The shell's thickness is its walls' d_1 (area-weighted median). Separation's
+  // estimate, taken over all inner faces, reads the lower layers of a stepped wall
+  // (thicker by each ledge's inset, Fig. 1b) when they outweigh the walls and the
+  // floor; the bottom and step-wall tests (the skin about one thickness behind a face)
+  // then take a ledge over a layer three times as deep for a floor.
+  double total = 0;
+  for (const auto& [d, a] : wall_depths) total += a;
+  std::sort(wall_depths.begin(), wall_depths.end());
+  double acc = 0;
+  for (const auto& [d, a] : wall_depths) {
+    acc += a;
+    if (acc >= 0.5 * total) {
+      if (d > 0) s.thickness = std::min(s.thickness, d);
+      break;
     }
   }
 }
@@ -185,7 +215,7 @@ void RecognizeBottoms(InnerState& s) {
   // A bottom is the shell's floor: the outer skin lies about one wall thickness under
   // it. The floor of a blind hole in a solid boss passes the edge test too, with the
   // boss's whole height of material under it.
-  const double thickness = s.sep.shell_thickness;
+  const double thickness = s.thickness;
   const double shell_depth = 3.0 * thickness;
   // (1) initial bottoms: not fillets, nearly horizontal (θ_f <= θ_t; the paper's
   // "θ_f > θ_t" contradicts "most bottom faces are horizontal"), and every edge of
@@ -365,7 +395,7 @@ bool IsEndOfAThinWall(const StageContext& ctx, int f, double max_width) {
 void RecognizeStepWalls(InnerState& s) {
   const StageContext& ctx = s.ctx;
   const int n = ctx.FaceCount();
-  const double thickness = s.sep.shell_thickness;
+  const double thickness = s.thickness;
   // (1) reference faces: next to a wall (across its fillet); fillets themselves are
   // settled by the priority rule.
   // A blind hole's faces are never a wall layer: they join their protrusion (4.3.4),
@@ -457,10 +487,23 @@ void RecognizeStepWalls(InnerState& s) {
         has_layer = has_layer || is_layer_wall(f);
       }
       if (behind_inner || !has_layer) continue;
-      // (3) heights: a step wall lies below the reference faces.
+      // (3) heights: a step wall lies below the reference faces, (c) "all faces in that
+      // group should be lower than the reference faces f_r", each of those it drops from
+      // convexly as a layer drops from its ledge, not only below their highest (h_r).
+      // A rib standing off a wall (a cap's thread) drops convexly from its top onto its
+      // crest and again onto its underside, which meets the wall below: the crest is
+      // higher than that reference face, "higher than the neighboring wall faces" (4.3.3).
       double h_g = -std::numeric_limits<double>::infinity();
-      for (int f : g) h_g = std::max(h_g, ctx.face(f).centroid.z);
-      if (h_g >= h_r) continue;
+      double h_low = std::numeric_limits<double>::infinity();
+      for (int f : g) {
+        h_g = std::max(h_g, ctx.face(f).centroid.z);
+        for (int a : ctx.face(f).adjacent) {
+          if (refs.count(a) && ConnectedConvexly(ctx, f, a)) {
+            h_low = std::min(h_low, ctx.face(a).centroid.z);
+          }
+        }
+      }
+      if (h_g >= h_r || h_g >= h_low) continue;
       for (int f : g) {
         s.type[f] = FaceType::kInnerStepWall;
         step_wall_face[f] = 1;
@@ -500,6 +543,9 @@ void RecognizeProtrusions(InnerState& s) {
         protrusion = true;
       }
       if (fc >= 0 && LinesASolidCore(s, f, d)) protrusion = true;
+      // A boss's side merged into the wall (4.3.1 (3b) dropped it): no wall piece for
+      // (k) to take back, the material behind it is the boss's.
+      if (s.stands_off[f]) protrusion = true;
     }
     FaceType result = FaceType::kInnerProtrusion;
     if (!protrusion) {
@@ -582,7 +628,8 @@ InnerResult RecognizeInnerFaces(const StageContext& ctx, const SeparationResult&
                                 const TransitionResult& transition) {
   std::vector<bool> opening = transition.is_opening;
   opening.resize(ctx.FaceCount(), false);
-  InnerState s{ctx, sep, opening, Types(ctx.FaceCount())};
+  InnerState s{ctx, sep, opening, Types(ctx.FaceCount()), sep.shell_thickness,
+               std::vector<bool>(ctx.FaceCount(), false)};
   for (int f = 0; f < ctx.FaceCount(); ++f) {
     // (Lining faces separation left outside are typed by Recognize, not by this stage.)
     if (transition.is_transition[f] || (opening[f] && s.Inner(f))) {

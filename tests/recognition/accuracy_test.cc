@@ -56,19 +56,17 @@ const std::map<std::string, double>& Floors() {
       // with ribs on their wall, core/holes.cc) and hinge knuckles are what it checks.
       // Left wrong: seed 1's variant-1 lid (54 faces), whose hooks reach higher above the
       // rim than the skirt is deep, so its cavity's air is judged open and the opening
-      // direction is lost (core/opening_direction.cc); 8 faces on seeds 1, 2, 5, the
-      // sides of locating bosses merged into the wall up to the rim, which stay walls
-      // hanging from it (4.3.1 (3b), core/inner_faces.cc). Both reported to the lead.
+      // direction is lost (core/opening_direction.cc), reported to the lead. (The sides
+      // of locating bosses merged into the wall up to the rim, 8 faces on seeds 1, 2, 5,
+      // are protrusions since session 14: 4.3.1 (3b), core/inner_faces.cc.)
       {"clips", 0.995},
-      // revolved (seed 7, variants 0-1: 216 of 219 faces): held to what it reaches, under
-      // the default. Left wrong, reported to the lead: 3 faces of every screw cap's
-      // helical thread (flank, crest, an end) taken for step walls, 4.3.3 (2): the rays
-      // of the thin thread's faces run on into the skirt and meet no inner face, and the
-      // thread is lower than its reference faces (core/inner_faces.cc). The cup's rolled
-      // bead (a surface of revolution of an arc) reads as the torus it is
-      // (core/surface_fit.cc RevolutionAsAnalytic), so its tangent edge to the inner wall
-      // is convex and the wall is found, 4.3.1 (1).
-      {"revolved", 0.985},
+      // revolved (seed 7, variants 0-1: 219 of 219 faces; seed 7 x4: 280 of 280): held
+      // above the default, since the screw cap's helical thread (its crest stands off the
+      // skirt above the thread's underside, no step wall, 4.3.3 (c), core/inner_faces.cc)
+      // and the cup's rolled bead (a surface of revolution of an arc reads as the torus it is,
+      // core/surface_fit.cc RevolutionAsAnalytic, so its tangent edge to the inner wall is
+      // convex and the wall is found, 4.3.1 (1)) are what it checks.
+      {"revolved", 0.995},
   };
   return *floors;
 }

@@ -9,7 +9,10 @@
 
 #include <BRepAlgoAPI_Cut.hxx>
 #include <BRepAlgoAPI_Fuse.hxx>
+#include <BRepBuilderAPI_MakeFace.hxx>
+#include <BRepBuilderAPI_MakePolygon.hxx>
 #include <BRepPrimAPI_MakeCone.hxx>
+#include <BRepPrimAPI_MakePrism.hxx>
 #include <BRep_Builder.hxx>
 #include <TopExp_Explorer.hxx>
 #include <TopoDS.hxx>
@@ -102,7 +105,20 @@ INSTANTIATE_TEST_SUITE_P(
                       // A free-standing chimney round a large window cut through the
                       // floor: its outside has the window's lining behind it, which is
                       // no shell outside (4.3.1 (3a)); a protrusion.
-                      InnerCase{{"compartments", 1, 8}, FaceType::kInnerProtrusion}),
+                      InnerCase{{"compartments", 1, 8}, FaceType::kInnerProtrusion},
+                      // A screw cap's helical thread on the inner skirt: its crest stands
+                      // off the skirt, above the thread's underside, no wall layer
+                      // (4.3.3 (c)); the thread is a protrusion.
+                      InnerCase{{"revolved", 0, 7}, FaceType::kInnerProtrusion},
+                      // A stepped wall whose two lower layers outweigh the walls and the
+                      // floor: separation's thickness reads a layer's (wall plus inset),
+                      // the walls' own d_1 (4.3.1 (3)) is the shell's; the lowest ledge
+                      // is no floor (4.3.2), it and its layer are step walls.
+                      InnerCase{{"step_wall", 2, 15}, FaceType::kInnerStepWall},
+                      // Half-round locating bosses merged into the walls, up to the rim:
+                      // protrusions (4.3.1 (3b)), on a base and on a lid.
+                      InnerCase{{"clips", 0, 15}, FaceType::kInnerProtrusion},
+                      InnerCase{{"clips", 1, 16}, FaceType::kInnerProtrusion}),
     [](const ::testing::TestParamInfo<InnerCase>& info) { return SpecName(info.param.part); });
 
 // rim_details variant 1: one notch cut down to the floor. The floor then runs out
@@ -629,6 +645,53 @@ TEST(InnerFacesOnBoxShell, CornerBossUpToTheRimIsAProtrusion) {
   }
   EXPECT_EQ(boss_faces, 2);
   EXPECT_EQ(walls, 4);
+}
+
+// A thread-like rib standing off the wall -Y at mid-height and running along part of
+// it, its profile a trapezoid (root 4 high, buried in the wall; crest 1 high, 1.5 in
+// front of it; flanks at 45°): upper flank, crest, lower flank, two ends. The crest is
+// vertical with the outer skin behind it through the rib and the wall, and no face
+// parallel to it across the rib (no rib's end, 4.3.3 (2)); it lies below the upper
+// flank, a reference face (next to the wall), as a lower wall layer lies under its
+// ledge. But it is higher than the lower flank, the other reference face it drops to
+// convexly: no layer of a stepped wall, "all faces in that group should be lower than
+// the reference faces f_r" (4.3.3 (c)). The rib is a protrusion (4.3.4), the wall round
+// it a wall.
+TEST(InnerFacesOnBoxShell, ThreadRibAlongTheWallIsAProtrusion) {
+  const stage_test::BoxShellDims dims;
+  const double wall_y = -dims.width / 2 + dims.thickness;
+  const double half_x = 20, root_y = wall_y - 0.5, crest_y = wall_y + 1.5;
+  const double z0 = 17.5, z1 = 22.5, zc0 = 19.5, zc1 = 20.5;
+  BRepBuilderAPI_MakePolygon profile(gp_Pnt(-half_x, root_y, z0), gp_Pnt(-half_x, crest_y, zc0),
+                                     gp_Pnt(-half_x, crest_y, zc1), gp_Pnt(-half_x, root_y, z1),
+                                     /*Close=*/true);
+  const TopoDS_Shape rib =
+      BRepPrimAPI_MakePrism(BRepBuilderAPI_MakeFace(profile.Wire()).Face(), gp_Vec(2 * half_x, 0, 0))
+          .Shape();
+  const TopoDS_Shape part = BRepAlgoAPI_Fuse(stage_test::BoxShell(dims), rib).Shape();
+  auto staged = stage_test::RunStages(stage_test::Unified(part));
+  ASSERT_TRUE(staged.ok()) << staged.status();
+  const StagedPart& s = **staged;
+  int rib_faces = 0;
+  for (int f = 0; f < s.FaceCount(); ++f) {
+    const FaceInfo& fi = s.model->face(f);
+    const bool on_rib = fi.box.min.z > z0 - 1e-6 && fi.box.max.z < z1 + 1e-6 &&
+                        fi.box.min.y > wall_y - 1e-6 && fi.box.max.x < half_x + 1e-6 &&
+                        fi.box.min.x > -half_x - 1e-6;
+    if (on_rib) {
+      ++rib_faces;
+      ASSERT_TRUE(s.inner.type[f].has_value()) << s.Describe(f);
+      EXPECT_EQ(*s.inner.type[f], FaceType::kInnerProtrusion) << s.Describe(f);
+      continue;
+    }
+    const std::optional<FaceType> type = stage_test::BoxShellFaceType(*s.model, f, dims);
+    ASSERT_TRUE(type.has_value()) << s.Describe(f);
+    if (SideOf(*type) == Side::kInner) {
+      ASSERT_TRUE(s.inner.type[f].has_value()) << s.Describe(f);
+      EXPECT_EQ(*s.inner.type[f], *type) << s.Describe(f);
+    }
+  }
+  EXPECT_EQ(rib_faces, 5);
 }
 
 // `solid` rebuilt with its faces in the reverse order (the same faces and edges): the
