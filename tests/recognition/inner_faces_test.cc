@@ -115,6 +115,7 @@ INSTANTIATE_TEST_SUITE_P(
                       // the walls' own d_1 (4.3.1 (3)) is the shell's; the lowest ledge
                       // is no floor (4.3.2), it and its layer are step walls.
                       InnerCase{{"step_wall", 2, 15}, FaceType::kInnerStepWall},
+                      InnerCase{{"step_wall", 1, 22}, FaceType::kInnerStepWall},
                       // Half-round locating bosses merged into the walls, up to the rim:
                       // protrusions (4.3.1 (3b)), on a base and on a lid.
                       InnerCase{{"clips", 0, 15}, FaceType::kInnerProtrusion},
