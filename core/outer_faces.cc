@@ -74,20 +74,37 @@ void InitialWallBottom(OuterState& s) {
       s.type[f] = C5(ctx, f) == 5 ? FaceType::kOuterBottom : FaceType::kOuterWall;
       continue;
     }
-    // Region II: C4 counts ±X, ±Y rays whose first hit is an inner face.
-    int c4 = 0;
-    for (RayDir d : kSideDirs) {
-      c4 += ctx.rays.ShareWhere(f, d, [&](int h) { return s.IsInnerFace(h); }) > 0.5 ? 1 : 0;
+    // Region II (4.4.1): C4 counts the ±X, ±Y lines from one point whose first hit is an
+    // inner face, so it is counted per sample point and the verdict voted over the
+    // samples. Voting each direction first undercounts a face wrapping round the part (a
+    // drafted round tube's outside): every point sees the inner side one way, but each
+    // way from under half of them, so C4 fell to 0 and the wall became bottom.
+    const std::vector<FaceSample>& samples = ctx.face(f).samples;
+    double bottom_weight = 0, total = 0;
+    for (size_t k = 0; k < samples.size(); ++k) {
+      int c4 = 0;
+      for (RayDir d : kSideDirs) {
+        const RayHit& h = ctx.rays.SampleHit(f, d, k);
+        c4 += h.hit() && s.IsInnerFace(h.face) ? 1 : 0;
+      }
+      bool bottom;
+      if (c4 == 0) {
+        bottom = true;
+      } else if (c4 == 1) {
+        bottom = th > ctx.params.facing_down_angle_deg;
+      } else {
+        int c5 = 0;
+        for (RayDir d : {RayDir::kPosX, RayDir::kNegX, RayDir::kPosY, RayDir::kNegY,
+                         RayDir::kNegZ}) {
+          c5 += ctx.rays.SampleHit(f, d, k).hit() ? 1 : 0;
+        }
+        bottom = c5 == 5;
+      }
+      total += samples[k].weight;
+      if (bottom) bottom_weight += samples[k].weight;
     }
-    bool bottom;
-    if (c4 == 0) {
-      bottom = true;
-    } else if (c4 == 1) {
-      bottom = th > ctx.params.facing_down_angle_deg;
-    } else {
-      bottom = C5(ctx, f) == 5;
-    }
-    s.type[f] = bottom ? FaceType::kOuterBottom : FaceType::kOuterWall;
+    s.type[f] = total <= 0 || bottom_weight > 0.5 * total ? FaceType::kOuterBottom
+                                                            : FaceType::kOuterWall;
   }
   // A round bottom an exporter split into pieces (the CAx-IF s1 main body front: CATIA V5
   // cuts its dome in four, the "tu" export in two) is judged as a whole, as 4.1.1 does

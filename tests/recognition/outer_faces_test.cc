@@ -108,7 +108,13 @@ INSTANTIATE_TEST_SUITE_P(
                       // top meets first, its own top right behind.
                       OuterCase{{"outer_ribs", 1, 3}, FaceType::kOuterProtrusion, kNon, kConcave},
                       OuterCase{{"outer_ribs", 1, 22}, FaceType::kOuterProtrusion, kNon, kConcave},
-                      OuterCase{{"outer_ribs", 2, 21}, FaceType::kOuterProtrusion, kNon, kConcave}),
+                      OuterCase{{"outer_ribs", 2, 21}, FaceType::kOuterProtrusion, kNon, kConcave},
+                      // A round tube drafted 3.4° (Region II, 4.4.1) with a collar plate
+                      // at mid-height. Each point of the tube's outside below the collar
+                      // sees the inner side along one of ±X, ±Y (C4 = 1: wall), though
+                      // each direction from under half the points; the collar is the
+                      // girdle protrusion, the far end ring the bottom (4.4.5).
+                      OuterCase{{"sleeves", 2, 20}, FaceType::kOuterProtrusion, kNon, kNon}),
     [](const ::testing::TestParamInfo<OuterCase>& info) { return SpecName(info.param.part); });
 
 // flange variant 1, mounting tabs: lips along part of the rim only. The tabs' edges and
