@@ -1112,6 +1112,7 @@ std::vector<bool> ShellWallSurfaces(const OuterState& s) {
   const int n = ctx.FaceCount();
   std::vector<bool> shell(n, false);
   std::vector<bool> seen(n, false);
+  const double reach = 1.5 * s.sep.shell_thickness;
   for (int f = 0; f < n; ++f) {
     if (seen[f] || !IsShellOuterType(s, f) || ctx.same_surface[f].empty()) continue;
     // The pieces of f's surface joined to it by edges.
@@ -1127,8 +1128,15 @@ std::vector<bool> ShellWallSurfaces(const OuterState& s) {
         stack.push_back(g);
       }
     }
+    // One wall behind (4.4.5.2): within 1.5 wall thicknesses, as IsSkin reads the skin.
+    // A piece of a girdle rib's underside where a vertical rib stands on it sees the inner
+    // side too, but up through the rib and the wall's whole height (the rim): no wall.
     bool wall = false;
-    for (int p : piece) wall = wall || s.IsInnerFace(ctx.rays.ClosestFace(p, RayDir::kAntiNormal));
+    for (int p : piece) {
+      double distance = 0;
+      const int behind = ctx.rays.ClosestFace(p, RayDir::kAntiNormal, &distance);
+      wall = wall || (s.IsInnerFace(behind) && distance <= reach);
+    }
     if (!wall) continue;
     for (int p : piece) shell[p] = true;
   }

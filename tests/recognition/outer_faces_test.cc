@@ -109,6 +109,12 @@ INSTANTIATE_TEST_SUITE_P(
                       OuterCase{{"outer_ribs", 1, 3}, FaceType::kOuterProtrusion, kNon, kConcave},
                       OuterCase{{"outer_ribs", 1, 22}, FaceType::kOuterProtrusion, kNon, kConcave},
                       OuterCase{{"outer_ribs", 2, 21}, FaceType::kOuterProtrusion, kNon, kConcave},
+                      // Two girdles with vertical ribs between them: where a rib stands
+                      // on the lower girdle, a piece of the girdle's underside sees the
+                      // inner side (the rim) up through the rib and the wall's whole
+                      // height. That is no wall one thickness behind: the underside is
+                      // no shell wall surface, and the girdle is a protrusion (9-2).
+                      OuterCase{{"outer_ribs", 0, 17}, FaceType::kOuterProtrusion, kNon, kNon},
                       // A round tube drafted 3.4° (Region II, 4.4.1) with a collar plate
                       // at mid-height. Each point of the tube's outside below the collar
                       // sees the inner side along one of ±X, ±Y (C4 = 1: wall), though
