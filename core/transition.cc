@@ -576,6 +576,21 @@ bool DetectDepressedRidge(const StageContext& ctx, const std::set<int>& zone,
 // Step (Fig. 2b) with the lower face on the inside (a rebate): a short riser facing the
 // cavity between an upper rim face (convex at its top) and a lower one (concave at its
 // foot). The outward step, whose riser is an outer face, is settled in 4.4.3.1.
+// Whether face f runs on smoothly into a face reaching more than `t` below f's foot. A
+// step's riser stands on its ledge all along (Fig. 2b): the faces it runs on into (the
+// next riser, the riser's corner round) end at the ledge too. The strip of an inner
+// corner's round left above a screw boss merged into the corner runs on into the inner
+// walls, which go on down past the boss top to the floor: that top is no step's ledge.
+bool RunsOnPastItsFoot(const StageContext& ctx, int f, double t) {
+  const double foot = ctx.face(f).box.min.z;
+  for (int e : ctx.face(f).edges) {
+    const EdgeInfo& ei = ctx.edge(e);
+    if (ei.is_seam || ei.face1 < 0 || ei.convexity != EdgeConvexity::kSmooth) continue;
+    if (ctx.face(ei.Other(f)).box.min.z < foot - t) return true;
+  }
+  return false;
+}
+
 bool DetectInwardStep(const StageContext& ctx, const SeparationResult& sep,
                       const std::set<int>& zone) {
   // A step's riser runs along the rim. The side of a notch cut down through the wall
@@ -598,6 +613,7 @@ bool DetectInwardStep(const StageContext& ctx, const SeparationResult& sep,
       continue;
     }
     if (HorizontalRun(ctx.face(f)) < min_run || ctx.face(f).box.Size().z < 0.1 * t) continue;
+    if (RunsOnPastItsFoot(ctx, f, t)) continue;
     if (HasUpFacingNeighbour(ctx, zone, f, /*below=*/false, /*concave=*/false) &&
         HasUpFacingNeighbour(ctx, zone, f, /*below=*/true, /*concave=*/true)) {
       riser_run += HorizontalRun(ctx.face(f));

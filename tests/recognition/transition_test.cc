@@ -90,7 +90,13 @@ INSTANTIATE_TEST_SUITE_P(
                       // collar and U-slot buttons; windows in the bottom and side walls.
                       TransitionCase{{"large_openings", 1, 7}, TransitionType::kSimple},
                       TransitionCase{{"large_openings", 3, 1}, TransitionType::kSimple},
-                      TransitionCase{{"large_openings", 0, 21}, TransitionType::kSimple}),
+                      TransitionCase{{"large_openings", 0, 21}, TransitionType::kSimple},
+                      // Screw bosses merged into the inner corners, their tops a wall
+                      // thickness below the rim: the corner rounds' strips above them
+                      // face the cavity between the rim and a ledge, as a step's riser,
+                      // and run a tenth of the rim, but they run on into the inner walls
+                      // that go down to the floor; no step (Fig. 2b), the rim is SIMPLE.
+                      TransitionCase{{"wall_features", 0, 17}, TransitionType::kSimple}),
     [](const ::testing::TestParamInfo<TransitionCase>& info) { return SpecName(info.param.part); });
 
 // rim_details: cable notches cut down through a wall from the rim. A notch is neither a
