@@ -1135,20 +1135,24 @@ TransitionResult ClassifyTransition(const StageContext& ctx, const SeparationRes
   // meet the rim (a mounting tab's top continuing the rim plane leaves a strip of rim
   // over the wall), is that rim face to the designer although no outer face touches it
   // (4.2's definition goes by adjacency). Only pieces ringed by transition faces: a rib
-  // top flush with the rim meets the rib's sides and stays a protrusion.
+  // top flush with the rim meets the rib's sides and stays a protrusion. So is a face
+  // ringed by them that runs on tangentially from one (4.2.4: the fillets are the
+  // transition's): the sliver of a tongue riser's corner round that the tongue's end
+  // cuts off, too thin to be read as a fillet.
   for (bool grew = true; grew;) {
     grew = false;
     for (int f = 0; f < n; ++f) {
       if (faces.count(f) || !IsInner(sep, f) || ctx.IsThroughHole(f)) continue;
       const auto& adj = ctx.face(f).adjacent;
       if (adj.empty()) continue;
-      bool ringed = true, shares_surface = false;
+      bool ringed = true, shares_surface = false, runs_on = false;
       for (int a : adj) {
         ringed = ringed && faces.count(a) > 0;
         const auto& same = ctx.same_surface[f];
         shares_surface = shares_surface || std::find(same.begin(), same.end(), a) != same.end();
+        runs_on = runs_on || AnyEdgeBetween(ctx.model, f, a, EdgeConvexity::kSmooth);
       }
-      if (ringed && shares_surface) {
+      if (ringed && (shares_surface || runs_on)) {
         faces.insert(f);
         grew = true;
       }

@@ -83,6 +83,10 @@ INSTANTIATE_TEST_SUITE_P(
                       // those walls meet the lowered rim beyond the tongues' ends (4.2.1 (b)).
                       TransitionCase{{"rim_open_step", 0, 41}, TransitionType::kOpenStep},
                       TransitionCase{{"rim_open_step", 1, 41}, TransitionType::kOpenStep},
+                      // The tongues' ends cut their risers' corner rounds down to slivers
+                      // too thin to be read as fillets, ringed by the riser, the tongue's
+                      // end and the lower rim: the transition's as the rounds are (4.2.4).
+                      TransitionCase{{"rim_open_step", 0, 19}, TransitionType::kOpenStep},
                       TransitionCase{{"rim_extruded_ridge", 2, 7}, TransitionType::kExtrudedRidge},
                       TransitionCase{{"rim_depressed_ridge", 3, 1},
                                      TransitionType::kDepressedRidge},
