@@ -108,7 +108,19 @@ INSTANTIATE_TEST_SUITE_P(
                       // top meets first, its own top right behind.
                       OuterCase{{"outer_ribs", 1, 3}, FaceType::kOuterProtrusion, kNon, kConcave},
                       OuterCase{{"outer_ribs", 1, 22}, FaceType::kOuterProtrusion, kNon, kConcave},
-                      OuterCase{{"outer_ribs", 2, 21}, FaceType::kOuterProtrusion, kNon, kConcave}),
+                      OuterCase{{"outer_ribs", 2, 21}, FaceType::kOuterProtrusion, kNon, kConcave},
+                      // Two girdles with vertical ribs between them: where a rib stands
+                      // on the lower girdle, a piece of the girdle's underside sees the
+                      // inner side (the rim) up through the rib and the wall's whole
+                      // height. That is no wall one thickness behind: the underside is
+                      // no shell wall surface, and the girdle is a protrusion (9-2).
+                      OuterCase{{"outer_ribs", 0, 17}, FaceType::kOuterProtrusion, kNon, kNon},
+                      // A round tube drafted 3.4° (Region II, 4.4.1) with a collar plate
+                      // at mid-height. Each point of the tube's outside below the collar
+                      // sees the inner side along one of ±X, ±Y (C4 = 1: wall), though
+                      // each direction from under half the points; the collar is the
+                      // girdle protrusion, the far end ring the bottom (4.4.5).
+                      OuterCase{{"sleeves", 2, 20}, FaceType::kOuterProtrusion, kNon, kNon}),
     [](const ::testing::TestParamInfo<OuterCase>& info) { return SpecName(info.param.part); });
 
 // flange variant 1, mounting tabs: lips along part of the rim only. The tabs' edges and

@@ -83,6 +83,10 @@ INSTANTIATE_TEST_SUITE_P(
                       // those walls meet the lowered rim beyond the tongues' ends (4.2.1 (b)).
                       TransitionCase{{"rim_open_step", 0, 41}, TransitionType::kOpenStep},
                       TransitionCase{{"rim_open_step", 1, 41}, TransitionType::kOpenStep},
+                      // The tongues' ends cut their risers' corner rounds down to slivers
+                      // too thin to be read as fillets, ringed by the riser, the tongue's
+                      // end and the lower rim: the transition's as the rounds are (4.2.4).
+                      TransitionCase{{"rim_open_step", 0, 19}, TransitionType::kOpenStep},
                       TransitionCase{{"rim_extruded_ridge", 2, 7}, TransitionType::kExtrudedRidge},
                       TransitionCase{{"rim_depressed_ridge", 3, 1},
                                      TransitionType::kDepressedRidge},
@@ -90,7 +94,13 @@ INSTANTIATE_TEST_SUITE_P(
                       // collar and U-slot buttons; windows in the bottom and side walls.
                       TransitionCase{{"large_openings", 1, 7}, TransitionType::kSimple},
                       TransitionCase{{"large_openings", 3, 1}, TransitionType::kSimple},
-                      TransitionCase{{"large_openings", 0, 21}, TransitionType::kSimple}),
+                      TransitionCase{{"large_openings", 0, 21}, TransitionType::kSimple},
+                      // Screw bosses merged into the inner corners, their tops a wall
+                      // thickness below the rim: the corner rounds' strips above them
+                      // face the cavity between the rim and a ledge, as a step's riser,
+                      // and run a tenth of the rim, but they run on into the inner walls
+                      // that go down to the floor; no step (Fig. 2b), the rim is SIMPLE.
+                      TransitionCase{{"wall_features", 0, 17}, TransitionType::kSimple}),
     [](const ::testing::TestParamInfo<TransitionCase>& info) { return SpecName(info.param.part); });
 
 // rim_details: cable notches cut down through a wall from the rim. A notch is neither a
