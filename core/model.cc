@@ -532,13 +532,12 @@ class ModelBuilder {
           convex_votes >= concave_votes ? EdgeConvexity::kConvex : EdgeConvexity::kConcave;
       info.continuity = Continuity::kG0;
     }
-    // The file's regularity flag of the edge between the two faces; Continuity answers
-    // C0 where the file records none (the same search as HasContinuity, done once).
-    const GeomAbs_Shape c = BRep_Tool::Continuity(edge, f0, f1);
-    if (c != GeomAbs_C0) {
-      info.continuity_from_file = true;
-      // A file's G1/G2 flag is trusted only where the measurement agrees it is tangent.
-      if (info.convexity == EdgeConvexity::kSmooth) {
+    // The file's regularity flag of the edge between the two faces, trusted only where
+    // the measurement agrees it is tangent, so asked only there; Continuity answers C0
+    // where the file records none (the same search as HasContinuity, done once).
+    if (info.convexity == EdgeConvexity::kSmooth) {
+      const GeomAbs_Shape c = BRep_Tool::Continuity(edge, f0, f1);
+      if (c != GeomAbs_C0) {
         info.continuity = (c == GeomAbs_G1 || c == GeomAbs_C1) ? Continuity::kG1
                                                                  : Continuity::kG2;
       }

@@ -75,7 +75,6 @@ struct EdgeInfo {
   double normal_angle_deg = 0;
   bool is_seam = false;
   bool is_degenerate = false;
-  bool continuity_from_file = false;  // BRep_Tool::Continuity gave more than C0
 
   int Other(int f) const { return f == face0 ? face1 : face0; }
 };
