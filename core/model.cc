@@ -74,6 +74,9 @@ class ModelBuilder {
       model_->occ_edges_.push_back(TopoDS::Edge(edge_map_(i)));
     }
     model_->faces_.resize(face_map_.Extent());
+    // The topology first: the exact box bounds a plane by the edges it lists.
+    BuildVertices();
+    BuildFaceTopology();
     Bnd_Box bb;
     AddExactBox(&bb);
     if (bb.IsVoid()) return absl::InvalidArgumentError("solid has an empty bounding box");
@@ -82,9 +85,6 @@ class ModelBuilder {
     model_->box_.Add(Vec3{x0, y0, z0});
     model_->box_.Add(Vec3{x1, y1, z1});
     diag_ = std::max(model_->box_.Diagonal(), 1e-9);
-
-    BuildVertices();
-    BuildFaceTopology();
     model_->topology_ms = MsSince(t0);
     t0 = std::chrono::steady_clock::now();
     BuildEdges();
@@ -142,11 +142,14 @@ class ModelBuilder {
   // same faces, edges and vertices (a box only grows, so visiting a face shared by two
   // shells once gives the same box), keeping each curved face's UV bounds: the
   // restricted adaptor it builds bounds every pcurve of the face, which fillet
-  // recognition needed again.
+  // recognition needed again. A plane is bounded by its edges' curves, and an edge
+  // between two planes (or used twice by one) is added once: adding the same curve box
+  // again leaves a box as it is (the union of the extents, the largest gap).
   void AddExactBox(Bnd_Box* box) {
     BRepAdaptor_Surface surface;
     BRepAdaptor_Curve curve;
     std::vector<int> hull_faces;  // B-spline faces, bounded after everything else
+    std::vector<char> edge_in_box(model_->occ_edges_.size(), 0);
     for (int fi = 0; fi < static_cast<int>(model_->occ_faces_.size()); ++fi) {
       const TopoDS_Face& face = model_->occ_faces_[fi];
       TopLoc_Location triangulation_location, surface_location;
@@ -160,10 +163,14 @@ class ModelBuilder {
         continue;
       }
       surface.Initialize(face, /*Restriction=*/false);
-      // A plane's edges (the explorer's, see FaceEdges); curved faces need none.
+      // A plane's edges: those its wires list (the explorer's, see FaceEdges, for a face
+      // of wires of edges; the explorer's own otherwise); curved faces need none.
       const bool plane = surface.GetType() == GeomAbs_Plane;
-      if (plane) FaceEdges(face, &face_edges_);
-      if (!plane || face_edges_.empty()) {
+      const bool listed = wires_of_edges_[fi] != 0;
+      face_edges_.clear();
+      if (plane && !listed) FaceEdges(face, &face_edges_);
+      const bool no_edges = listed ? model_->faces_[fi].edges.empty() : face_edges_.empty();
+      if (!plane || no_edges) {
         // BRepAdaptor_Surface(face, true): the surface loaded with the face's UV bounds.
         double u0, u1, v0, v1;
         if (FaceUVBounds(face, &u0, &u1, &v0, &v1, &face_edges_)) {
@@ -184,11 +191,21 @@ class ModelBuilder {
         }
         continue;
       }
-      // A plane is bounded by its edges' 3D curves.
-      for (const TopoDS_Edge& edge : face_edges_) {
-        if (!BRep_Tool::IsGeometric(edge)) continue;
+      // A plane is bounded by its edges' 3D curves (the map's edge is the face's: the
+      // same TShape and location; the orientation does not move the 3D curve).
+      const auto add_edge = [&](const TopoDS_Edge& edge) {
+        if (!BRep_Tool::IsGeometric(edge)) return;
         curve.Initialize(edge);
         BndLib_Add3dCurve::Add(curve, BRep_Tool::Tolerance(edge), *box);
+      };
+      if (listed) {
+        for (int e : model_->faces_[fi].edges) {
+          if (edge_in_box[e]) continue;
+          edge_in_box[e] = 1;
+          add_edge(model_->occ_edges_[e]);
+        }
+      } else {
+        for (const TopoDS_Edge& edge : face_edges_) add_edge(edge);
       }
       box->Enlarge(BRep_Tool::Tolerance(face));
     }
@@ -240,6 +257,7 @@ class ModelBuilder {
     const int nf = face_map_.Extent();
     edge_orientation_.resize(nf);
     adaptors_.resize(nf);
+    wires_of_edges_.assign(nf, 1);
     // The vertices of each edge (in TopoDS_Iterator order, at most two), looked up in
     // the vertex map once per edge rather than once per use: -1 not looked up yet.
     const int ne = edge_map_.Extent();
@@ -262,6 +280,7 @@ class ModelBuilder {
       for (TopoDS_Iterator wit(face); wit.More(); wit.Next()) {
         if (wit.Value().ShapeType() != TopAbs_WIRE) {
           plain = false;
+          wires_of_edges_[fi] = 0;
           continue;
         }
         loop.clear();
@@ -270,11 +289,13 @@ class ModelBuilder {
         for (TopoDS_Iterator eit(wit.Value()); eit.More(); eit.Next()) {
           if (eit.Value().ShapeType() != TopAbs_EDGE) {
             plain = false;
+            wires_of_edges_[fi] = 0;
             continue;
           }
           const int e = edge_map_.FindIndex(eit.Value()) - 1;
           if (e < 0) {
             plain = false;
+            wires_of_edges_[fi] = 0;
             continue;
           }
           if (plain && edge_vertex_count[e] < 0) {
@@ -788,6 +809,9 @@ class ModelBuilder {
   std::vector<gp_XYZ> nodes_;
   std::vector<gp_Pnt2d> uv_nodes_;
   std::vector<TopoDS_Edge> face_edges_;  // scratch of AddExactBox (FaceEdges)
+  // Per face: 1 when it holds wires of edges only, so that FaceInfo::edges lists every
+  // edge TopExp_Explorer(face, TopAbs_EDGE) finds (BuildFaceTopology).
+  std::vector<char> wires_of_edges_;
   TopTools_IndexedMapOfShape face_map_, edge_map_, vertex_map_;
   // Edges outside faces, vertices outside edges (MapSubShapes; none in a solid from STEP).
   std::vector<TopoDS_Edge> loose_edges_;
