@@ -255,7 +255,6 @@ class ModelBuilder {
 
   void BuildFaceTopology() {
     const int nf = face_map_.Extent();
-    edge_orientation_.resize(nf);
     adaptors_.resize(nf);
     wires_of_edges_.assign(nf, 1);
     // The vertices of each edge (in TopoDS_Iterator order, at most two), looked up in
@@ -263,8 +262,20 @@ class ModelBuilder {
     const int ne = edge_map_.Extent();
     std::vector<std::array<int, 2>> edge_vertices(ne, {-1, -1});
     std::vector<int> edge_vertex_count(ne, -1);
-    std::vector<int> vertex_uses;
+    // Orientation of each edge as face0 (its lowest-index face) uses it, composed with
+    // the face's own orientation (what TopExp_Explorer returns): its first use in that
+    // face's wires, which is its first use met at all (faces in index order; an edge
+    // in a face's wires is in that face's edge list, so face0 is the first face met).
+    orientation_in_face0_.assign(ne, TopAbs_FORWARD);
+    std::vector<char> orientation_known(ne, 0);
+    // Lists without repeats, kept in order of first occurrence: an entry is new when
+    // its stamp is not the current list's (one compare instead of a scan of the list;
+    // the lists are built in scratch and copied out once, at their size).
+    std::vector<int> edge_stamp(ne, -1), loop_stamp(ne, -1);
+    std::vector<int> vertex_stamp(model_->vertex_faces_.size(), -1);
+    std::vector<int> vertex_uses, face_edges, face_vertices;
     std::vector<int> loop;  // one wire's edges, scratch reused by every wire
+    int wire_count = 0;
     for (int fi = 0; fi < nf; ++fi) {
       const TopoDS_Face& face = model_->occ_faces_[fi];
       FaceInfo& info = model_->faces_[fi];
@@ -277,6 +288,8 @@ class ModelBuilder {
       // are those of the edge (the map's key) and not of its orientation in the use.
       bool plain = true;
       vertex_uses.clear();
+      face_edges.clear();
+      face_vertices.clear();
       for (TopoDS_Iterator wit(face); wit.More(); wit.Next()) {
         if (wit.Value().ShapeType() != TopAbs_WIRE) {
           plain = false;
@@ -284,6 +297,7 @@ class ModelBuilder {
           continue;
         }
         loop.clear();
+        const int wire = wire_count++;
         // Iterating the wire with the composed orientation gives each edge's use in
         // the face (TopoDS_Iterator composes by default).
         for (TopoDS_Iterator eit(wit.Value()); eit.More(); eit.Next()) {
@@ -313,8 +327,14 @@ class ModelBuilder {
           if (plain) {
             for (int k = 0; k < edge_vertex_count[e]; ++k) vertex_uses.push_back(edge_vertices[e][k]);
           }
-          edge_orientation_[fi].push_back({e, eit.Value().Orientation()});
-          if (std::find(loop.begin(), loop.end(), e) == loop.end()) loop.push_back(e);
+          if (!orientation_known[e]) {
+            orientation_in_face0_[e] = eit.Value().Orientation();
+            orientation_known[e] = 1;
+          }
+          if (loop_stamp[e] != wire) {
+            loop_stamp[e] = wire;
+            loop.push_back(e);
+          }
         }
         if (wit.Value().IsSame(outer)) {
           info.outer_loop = loop;
@@ -322,16 +342,17 @@ class ModelBuilder {
           info.inner_loops.push_back(loop);
         }
         for (int e : loop) {
-          if (std::find(info.edges.begin(), info.edges.end(), e) == info.edges.end()) {
-            info.edges.push_back(e);
+          if (edge_stamp[e] != fi) {
+            edge_stamp[e] = fi;
+            face_edges.push_back(e);
           }
         }
       }
+      info.edges = face_edges;
       const auto add_vertex = [&](int v) {
-        if (v >= 0 && std::find(info.vertices.begin(), info.vertices.end(), v) ==
-                          info.vertices.end()) {
-          info.vertices.push_back(v);
-          model_->vertex_faces_[v].push_back(fi);
+        if (v >= 0 && vertex_stamp[v] != fi) {
+          vertex_stamp[v] = fi;
+          face_vertices.push_back(v);
         }
       };
       if (plain) {
@@ -341,6 +362,18 @@ class ModelBuilder {
           add_vertex(vertex_map_.FindIndex(ex.Current()) - 1);
         }
       }
+      info.vertices = face_vertices;
+    }
+    // Each vertex's faces in face order, every list allocated once at its size.
+    std::vector<int> vertex_face_count(model_->vertex_faces_.size(), 0);
+    for (const FaceInfo& info : model_->faces_) {
+      for (int v : info.vertices) ++vertex_face_count[v];
+    }
+    for (size_t v = 0; v < vertex_face_count.size(); ++v) {
+      model_->vertex_faces_[v].reserve(vertex_face_count[v]);
+    }
+    for (int fi = 0; fi < nf; ++fi) {
+      for (int v : model_->faces_[fi].vertices) model_->vertex_faces_[v].push_back(fi);
     }
   }
 
@@ -362,19 +395,6 @@ class ModelBuilder {
       for (int e : model_->faces_[fi].edges) {
         if (edge_face_count[e] < 2) edge_faces[e][edge_face_count[e]] = fi;
         ++edge_face_count[e];
-      }
-    }
-    // Orientation of each edge as face0 (its lowest-index face) uses it, composed with
-    // the face's own orientation (what TopExp_Explorer returns): the first use in that
-    // face's wires. Looked up per edge, a scan of face0's uses was O(E^2) on a face
-    // with E edges (a floor carrying hundreds of hole loops).
-    orientation_in_face0_.assign(ne, TopAbs_FORWARD);
-    std::vector<char> orientation_known(ne, 0);
-    for (int fi = 0; fi < static_cast<int>(edge_orientation_.size()); ++fi) {
-      for (const auto& [e, orientation] : edge_orientation_[fi]) {
-        if (orientation_known[e] || edge_face_count[e] == 0 || edge_faces[e][0] != fi) continue;
-        orientation_in_face0_[e] = orientation;
-        orientation_known[e] = 1;
       }
     }
     for (int ei = 0; ei < ne; ++ei) {
@@ -794,9 +814,7 @@ class ModelBuilder {
 
   const Params& params_;
   std::unique_ptr<Model> model_;
-  // Per face, each use of an edge in its wires: (edge, orientation).
-  std::vector<std::vector<std::pair<int, TopAbs_Orientation>>> edge_orientation_;
-  std::vector<TopAbs_Orientation> orientation_in_face0_;  // per edge, see BuildEdges
+  std::vector<TopAbs_Orientation> orientation_in_face0_;  // per edge, see BuildFaceTopology
   std::vector<std::unique_ptr<BRepAdaptor_Surface>> adaptors_;
   // Scratch of MeasureDihedral, kept between edges for its capacity.
   struct DihedralSample {
