@@ -18,6 +18,8 @@
 #include <TColStd_Array1OfReal.hxx>
 #include <TColgp_Array2OfPnt.hxx>
 #include <TopLoc_Location.hxx>
+#include <gp_Cone.hxx>
+#include <gp_Cylinder.hxx>
 #include <gp_Pnt.hxx>
 #include <gp_Trsf.hxx>
 
@@ -280,6 +282,73 @@ bool BSplineHullWithinBox(const BRepAdaptor_Surface& surface, double tol, const 
       if (u_inside && inside(v, sv0, sv1)) continue;  // in the poles' hull
       surface.D0(u, v, p);
       if (!within(p, 0.0)) return false;
+    }
+  }
+  return true;
+}
+
+// AnalyticWithinBox (see face_bounds.h). BndLib bounds a cylinder or cone face by the
+// arcs of its two bounding circles (at the V bounds; the radius is linear in V, so no
+// circle between them is wider), each by points on the arc. A circle of radius r about
+// axis a spans r sqrt(1 - a_k^2) either side of its centre along coordinate k, whatever
+// arc of it is taken, so the box around both whole circles holds every point BndLib adds,
+// up to the evaluation's rounding, which the margin covers (1e-10 of the coordinates, as
+// in BSplineHullWithinBox).
+bool AnalyticWithinBox(const BRepAdaptor_Surface& surface, double tol, const Bnd_Box& box) {
+  if (box.IsVoid() || box.IsOpen() || tol > box.GetGap()) return false;
+  const GeomAbs_SurfaceType type = surface.GetType();
+  if (type != GeomAbs_Cylinder && type != GeomAbs_Cone) return false;
+  const double v0 = surface.FirstVParameter(), v1 = surface.LastVParameter();
+  if (Precision::IsInfinite(v0) || Precision::IsInfinite(v1) ||
+      Precision::IsInfinite(surface.FirstUParameter()) ||
+      Precision::IsInfinite(surface.LastUParameter())) {
+    return false;
+  }
+  // Centres and radii of the circles at v0 and v1.
+  gp_XYZ centre[2], axis;
+  double radius[2];
+  if (type == GeomAbs_Cylinder) {
+    const gp_Cylinder c = surface.Cylinder();
+    axis = c.Axis().Direction().XYZ();
+    for (int i = 0; i < 2; ++i) {
+      centre[i] = c.Location().XYZ() + axis * (i == 0 ? v0 : v1);
+      radius[i] = std::abs(c.Radius());
+    }
+  } else {
+    const gp_Cone c = surface.Cone();
+    axis = c.Axis().Direction().XYZ();
+    const double sine = std::sin(c.SemiAngle()), cosine = std::cos(c.SemiAngle());
+    for (int i = 0; i < 2; ++i) {
+      const double v = i == 0 ? v0 : v1;
+      centre[i] = c.Location().XYZ() + axis * (v * cosine);
+      radius[i] = std::abs(c.RefRadius() + v * sine);
+    }
+  }
+  Bnd_Box extent = box;
+  extent.SetGap(0.0);
+  double lo[3], hi[3];
+  extent.Get(lo[0], lo[1], lo[2], hi[0], hi[1], hi[2]);
+  double reach = 0;
+  for (int k = 0; k < 3; ++k) {
+    reach = std::max({reach, std::abs(lo[k]), std::abs(hi[k]), hi[k] - lo[k]});
+  }
+  for (int i = 0; i < 2; ++i) {
+    for (int k = 0; k < 3; ++k) {
+      const double a = axis.Coord(k + 1);
+      const double spread = radius[i] * std::sqrt(std::max(0.0, 1.0 - a * a));
+      const double c = centre[i].Coord(k + 1);
+      reach = std::max({reach, std::abs(c) + spread});
+    }
+  }
+  const double margin = 1e-10 * reach;
+  for (int i = 0; i < 2; ++i) {
+    for (int k = 0; k < 3; ++k) {
+      const double a = axis.Coord(k + 1);
+      const double spread = radius[i] * std::sqrt(std::max(0.0, 1.0 - a * a));
+      const double c = centre[i].Coord(k + 1);
+      if (!(lo[k] + margin <= c - spread && c + spread <= hi[k] - margin)) {
+        return false;
+      }
     }
   }
   return true;

@@ -43,6 +43,12 @@ void AddSurfaceToBox(const BRepAdaptor_Surface& surface, double tolerance, Bnd_B
 bool BSplineHullWithinBox(const BRepAdaptor_Surface& surface, double tolerance,
                           const Bnd_Box& box);
 
+// Whether AddSurfaceToBox(surface, tolerance, box) would leave `box` unchanged, known from
+// a box around the whole of the cylinder or cone between the face's V bounds (the two
+// circles that bound it, whatever its U range): true only for a cylinder or cone face
+// inside the box's extent by a margin above rounding, with the tolerance within its gap.
+bool AnalyticWithinBox(const BRepAdaptor_Surface& surface, double tolerance, const Bnd_Box& box);
+
 }  // namespace shellseg
 
 #endif  // SHELLSEG_CORE_FACE_BOUNDS_H_

@@ -149,6 +149,10 @@ class ModelBuilder {
     BRepAdaptor_Surface surface;
     BRepAdaptor_Curve curve;
     std::vector<int> hull_faces;  // B-spline faces, bounded after everything else
+    // Cylinders and cones with UV bounds from their pcurves, bounded last (after the
+    // B-splines) for the same reason: most lie inside the rest, which a box around their
+    // bounding circles shows without BndLib's arcs.
+    std::vector<int> analytic_faces;
     std::vector<char> edge_in_box(model_->occ_edges_.size(), 0);
     for (int fi = 0; fi < static_cast<int>(model_->occ_faces_.size()); ++fi) {
       const TopoDS_Face& face = model_->occ_faces_[fi];
@@ -173,7 +177,8 @@ class ModelBuilder {
       if (!plane || no_edges) {
         // BRepAdaptor_Surface(face, true): the surface loaded with the face's UV bounds.
         double u0, u1, v0, v1;
-        if (FaceUVBounds(face, &u0, &u1, &v0, &v1, &face_edges_)) {
+        const bool from_pcurves = FaceUVBounds(face, &u0, &u1, &v0, &v1, &face_edges_);
+        if (from_pcurves) {
           surface.ChangeSurface().Load(geometry, u0, u1, v0, v1);
         } else {
           surface.Initialize(face);
@@ -186,6 +191,9 @@ class ModelBuilder {
         info.v_max = surface.LastVParameter();
         if (surface.GetType() == GeomAbs_BSplineSurface) {
           hull_faces.push_back(fi);  // bounded last, when it most likely adds nothing
+        } else if (from_pcurves && (surface.GetType() == GeomAbs_Cylinder ||
+                                    surface.GetType() == GeomAbs_Cone)) {
+          analytic_faces.push_back(fi);
         } else {
           AddSurfaceToBox(surface, BRep_Tool::Tolerance(face), box);
         }
@@ -240,6 +248,17 @@ class ModelBuilder {
       surface.ChangeSurface().Load(geometry, info.u_min, info.u_max, info.v_min, info.v_max);
       const double tol = BRep_Tool::Tolerance(face);
       if (BSplineHullWithinBox(surface, tol, *box)) continue;
+      AddSurfaceToBox(surface, tol, box);
+    }
+    for (int fi : analytic_faces) {
+      const TopoDS_Face& face = model_->occ_faces_[fi];
+      const FaceInfo& info = model_->faces_[fi];
+      TopLoc_Location surface_location;
+      const Handle(Geom_Surface)& geometry = BRep_Tool::Surface(face, surface_location);
+      surface.Initialize(face, /*Restriction=*/false);
+      surface.ChangeSurface().Load(geometry, info.u_min, info.u_max, info.v_min, info.v_max);
+      const double tol = BRep_Tool::Tolerance(face);
+      if (AnalyticWithinBox(surface, tol, *box)) continue;
       AddSurfaceToBox(surface, tol, box);
     }
   }

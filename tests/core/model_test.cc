@@ -13,6 +13,7 @@
 #include <Geom_BSplineSurface.hxx>
 #include <GeomAbs_SurfaceType.hxx>
 #include <Precision.hxx>
+#include <BRepPrimAPI_MakeCone.hxx>
 #include <BRepPrimAPI_MakeCylinder.hxx>
 #include <BRepPrimAPI_MakePrism.hxx>
 #include <BRepBuilderAPI_MakeEdge.hxx>
@@ -410,8 +411,24 @@ void ExpectOcctBoxAndUVBounds(const Model& model, const TopoDS_Shape& shape,
 // A face BSplineHullWithinBox says adds nothing to the part's box (the model bounds such
 // faces last and skips them) must leave a copy of that box exactly as it was when BndLib
 // bounds it; counts them in *hull_skips.
+// Whether adding `surface` with BndLib leaves `box` as it is (extent and gap).
+bool BndLibLeavesBox(const BRepAdaptor_Surface& surface, double tol, const Bnd_Box& box) {
+  Bnd_Box grown = box;
+  BndLib_AddSurface::Add(surface, tol, grown);
+  Bnd_Box extent = box, grown_extent = grown;
+  extent.SetGap(0.0);
+  grown_extent.SetGap(0.0);
+  double a[6], b[6];
+  extent.Get(a[0], a[1], a[2], a[3], a[4], a[5]);
+  grown_extent.Get(b[0], b[1], b[2], b[3], b[4], b[5]);
+  for (int k = 0; k < 6; ++k) {
+    if (a[k] != b[k]) return false;
+  }
+  return box.GetGap() == grown.GetGap();
+}
+
 void ExpectBndLibFaceBoxes(const TopoDS_Shape& shape, const std::string& name, int* faces,
-                           int* grid_faces, int* hull_skips) {
+                           int* grid_faces, int* hull_skips, int* analytic_skips) {
   Bnd_Box part_box;
   BRepBndLib::Add(shape, part_box, /*useTriangulation=*/false);
   for (TopExp_Explorer ex(shape, TopAbs_FACE); ex.More(); ex.Next()) {
@@ -431,6 +448,10 @@ void ExpectBndLibFaceBoxes(const TopoDS_Shape& shape, const std::string& name, i
       for (int k = 0; k < 6; ++k) EXPECT_EQ(a[k], b[k]) << name << " hull coordinate " << k;
       EXPECT_EQ(part_box.GetGap(), grown.GetGap()) << name;
       ++*hull_skips;
+    }
+    if (AnalyticWithinBox(surface, tol, part_box)) {
+      EXPECT_TRUE(BndLibLeavesBox(surface, tol, part_box)) << name;
+      ++*analytic_skips;
     }
     Bnd_Box ours, occt;
     AddSurfaceToBox(surface, tol, &ours);
@@ -458,13 +479,13 @@ void ExpectBndLibFaceBoxes(const TopoDS_Shape& shape, const std::string& name, i
 TEST(ModelTest, ExactBoxAndUVBoundsMatchOcctOnTheCorpus) {
   const std::vector<std::filesystem::path> files = corpus::CorpusFiles();
   ASSERT_FALSE(files.empty()) << "no corpus at " << corpus::CorpusDir();
-  int curved = 0, faces = 0, grid_faces = 0, hull_skips = 0;
+  int curved = 0, faces = 0, grid_faces = 0, hull_skips = 0, analytic_skips = 0;
   for (const auto& file : files) {
     auto loaded = LoadStep(corpus::ReadBytes(file));
     ASSERT_TRUE(loaded.ok()) << file << ": " << loaded.status();
     for (const Part& part : loaded->parts) {
       ExpectBndLibFaceBoxes(part.shape, file.filename().string(), &faces, &grid_faces,
-                            &hull_skips);
+                            &hull_skips, &analytic_skips);
       const std::unique_ptr<Model> model = BuildOrDie(part.shape);
       ASSERT_NE(model, nullptr) << file;
       ExpectOcctBoxAndUVBounds(*model, part.shape, file.filename().string());
@@ -475,6 +496,56 @@ TEST(ModelTest, ExactBoxAndUVBoundsMatchOcctOnTheCorpus) {
   EXPECT_EQ(faces, curved);
   EXPECT_GT(grid_faces, 100);
   EXPECT_GT(hull_skips, 100);
+  EXPECT_GT(analytic_skips, 1000);
+}
+
+// AnalyticWithinBox says "unchanged" only where BndLib leaves the box unchanged: the
+// lateral faces of whole and partial cylinders and cones (one with its apex inside the
+// V range) against boxes around them grown and shrunk by steps, and moved ones.
+TEST(ModelTest, AnalyticWithinBoxOnlyWhereBndLibAddsNothing) {
+  const gp_Ax2 tilted(gp_Pnt(3, -2, 5), gp_Dir(0.3, 0.5, 0.8));
+  const std::vector<TopoDS_Shape> solids = {
+      BRepPrimAPI_MakeCylinder(gp_Ax2(), 10, 20).Shape(),
+      BRepPrimAPI_MakeCylinder(tilted, 4, 30, M_PI / 3).Shape(),
+      BRepPrimAPI_MakeCone(gp_Ax2(), 10, 3, 12).Shape(),
+      BRepPrimAPI_MakeCone(tilted, 8, 0, 9, 1.5 * M_PI).Shape(),
+  };
+  int said_within = 0, said_not = 0;
+  for (const TopoDS_Shape& solid : solids) {
+    for (TopExp_Explorer ex(solid, TopAbs_FACE); ex.More(); ex.Next()) {
+      const TopoDS_Face& face = TopoDS::Face(ex.Current());
+      const BRepAdaptor_Surface surface(face);
+      if (surface.GetType() != GeomAbs_Cylinder && surface.GetType() != GeomAbs_Cone) continue;
+      const double tol = BRep_Tool::Tolerance(face);
+      Bnd_Box own;
+      BndLib_AddSurface::Add(surface, 0.0, own);
+      double x0, y0, z0, x1, y1, z1;
+      own.Get(x0, y0, z0, x1, y1, z1);
+      const double size = std::max({x1 - x0, y1 - y0, z1 - z0});
+      for (double grow : {-0.2, -0.01, 0.0, 1e-12, 0.01, 0.3, 2.0}) {
+        for (double shift : {0.0, 0.05, -0.5}) {
+          Bnd_Box box;
+          const double g = grow * size, d = shift * size;
+          box.Update(x0 - g + d, y0 - g, z0 - g, x1 + g + d, y1 + g, z1 + g);
+          box.SetGap(2 * tol);
+          const bool within = AnalyticWithinBox(surface, tol, box);
+          if (within) {
+            EXPECT_TRUE(BndLibLeavesBox(surface, tol, box)) << grow << " " << shift;
+            ++said_within;
+          } else {
+            ++said_not;
+          }
+        }
+      }
+      // A gap below the tolerance: BndLib would widen it.
+      Bnd_Box tight;
+      tight.Update(x0 - size, y0 - size, z0 - size, x1 + size, y1 + size, z1 + size);
+      tight.SetGap(0.5 * tol);
+      EXPECT_FALSE(AnalyticWithinBox(surface, tol, tight));
+    }
+  }
+  EXPECT_GT(said_within, 10);
+  EXPECT_GT(said_not, 10);
 }
 
 // FaceInfo::vertices is filled from the face's wire walk (each edge's vertices looked up
