@@ -74,6 +74,9 @@ class ModelBuilder {
       model_->occ_edges_.push_back(TopoDS::Edge(edge_map_(i)));
     }
     model_->faces_.resize(face_map_.Extent());
+    // The topology first: the exact box bounds a plane by the edges it lists.
+    BuildVertices();
+    BuildFaceTopology();
     Bnd_Box bb;
     AddExactBox(&bb);
     if (bb.IsVoid()) return absl::InvalidArgumentError("solid has an empty bounding box");
@@ -82,9 +85,6 @@ class ModelBuilder {
     model_->box_.Add(Vec3{x0, y0, z0});
     model_->box_.Add(Vec3{x1, y1, z1});
     diag_ = std::max(model_->box_.Diagonal(), 1e-9);
-
-    BuildVertices();
-    BuildFaceTopology();
     model_->topology_ms = MsSince(t0);
     t0 = std::chrono::steady_clock::now();
     BuildEdges();
@@ -142,11 +142,18 @@ class ModelBuilder {
   // same faces, edges and vertices (a box only grows, so visiting a face shared by two
   // shells once gives the same box), keeping each curved face's UV bounds: the
   // restricted adaptor it builds bounds every pcurve of the face, which fillet
-  // recognition needed again.
+  // recognition needed again. A plane is bounded by its edges' curves, and an edge
+  // between two planes (or used twice by one) is added once: adding the same curve box
+  // again leaves a box as it is (the union of the extents, the largest gap).
   void AddExactBox(Bnd_Box* box) {
     BRepAdaptor_Surface surface;
     BRepAdaptor_Curve curve;
     std::vector<int> hull_faces;  // B-spline faces, bounded after everything else
+    // Cylinders and cones with UV bounds from their pcurves, bounded last (after the
+    // B-splines) for the same reason: most lie inside the rest, which a box around their
+    // bounding circles shows without BndLib's arcs.
+    std::vector<int> analytic_faces;
+    std::vector<char> edge_in_box(model_->occ_edges_.size(), 0);
     for (int fi = 0; fi < static_cast<int>(model_->occ_faces_.size()); ++fi) {
       const TopoDS_Face& face = model_->occ_faces_[fi];
       TopLoc_Location triangulation_location, surface_location;
@@ -160,13 +167,18 @@ class ModelBuilder {
         continue;
       }
       surface.Initialize(face, /*Restriction=*/false);
-      // A plane's edges (the explorer's, see FaceEdges); curved faces need none.
+      // A plane's edges: those its wires list (the explorer's, see FaceEdges, for a face
+      // of wires of edges; the explorer's own otherwise); curved faces need none.
       const bool plane = surface.GetType() == GeomAbs_Plane;
-      if (plane) FaceEdges(face, &face_edges_);
-      if (!plane || face_edges_.empty()) {
+      const bool listed = wires_of_edges_[fi] != 0;
+      face_edges_.clear();
+      if (plane && !listed) FaceEdges(face, &face_edges_);
+      const bool no_edges = listed ? model_->faces_[fi].edges.empty() : face_edges_.empty();
+      if (!plane || no_edges) {
         // BRepAdaptor_Surface(face, true): the surface loaded with the face's UV bounds.
         double u0, u1, v0, v1;
-        if (FaceUVBounds(face, &u0, &u1, &v0, &v1, &face_edges_)) {
+        const bool from_pcurves = FaceUVBounds(face, &u0, &u1, &v0, &v1, &face_edges_);
+        if (from_pcurves) {
           surface.ChangeSurface().Load(geometry, u0, u1, v0, v1);
         } else {
           surface.Initialize(face);
@@ -179,16 +191,29 @@ class ModelBuilder {
         info.v_max = surface.LastVParameter();
         if (surface.GetType() == GeomAbs_BSplineSurface) {
           hull_faces.push_back(fi);  // bounded last, when it most likely adds nothing
+        } else if (from_pcurves && (surface.GetType() == GeomAbs_Cylinder ||
+                                    surface.GetType() == GeomAbs_Cone)) {
+          analytic_faces.push_back(fi);
         } else {
           AddSurfaceToBox(surface, BRep_Tool::Tolerance(face), box);
         }
         continue;
       }
-      // A plane is bounded by its edges' 3D curves.
-      for (const TopoDS_Edge& edge : face_edges_) {
-        if (!BRep_Tool::IsGeometric(edge)) continue;
+      // A plane is bounded by its edges' 3D curves (the map's edge is the face's: the
+      // same TShape and location; the orientation does not move the 3D curve).
+      const auto add_edge = [&](const TopoDS_Edge& edge) {
+        if (!BRep_Tool::IsGeometric(edge)) return;
         curve.Initialize(edge);
         BndLib_Add3dCurve::Add(curve, BRep_Tool::Tolerance(edge), *box);
+      };
+      if (listed) {
+        for (int e : model_->faces_[fi].edges) {
+          if (edge_in_box[e]) continue;
+          edge_in_box[e] = 1;
+          add_edge(model_->occ_edges_[e]);
+        }
+      } else {
+        for (const TopoDS_Edge& edge : face_edges_) add_edge(edge);
       }
       box->Enlarge(BRep_Tool::Tolerance(face));
     }
@@ -225,6 +250,17 @@ class ModelBuilder {
       if (BSplineHullWithinBox(surface, tol, *box)) continue;
       AddSurfaceToBox(surface, tol, box);
     }
+    for (int fi : analytic_faces) {
+      const TopoDS_Face& face = model_->occ_faces_[fi];
+      const FaceInfo& info = model_->faces_[fi];
+      TopLoc_Location surface_location;
+      const Handle(Geom_Surface)& geometry = BRep_Tool::Surface(face, surface_location);
+      surface.Initialize(face, /*Restriction=*/false);
+      surface.ChangeSurface().Load(geometry, info.u_min, info.u_max, info.v_min, info.v_max);
+      const double tol = BRep_Tool::Tolerance(face);
+      if (AnalyticWithinBox(surface, tol, *box)) continue;
+      AddSurfaceToBox(surface, tol, box);
+    }
   }
 
   void BuildVertices() {
@@ -238,15 +274,27 @@ class ModelBuilder {
 
   void BuildFaceTopology() {
     const int nf = face_map_.Extent();
-    edge_orientation_.resize(nf);
     adaptors_.resize(nf);
+    wires_of_edges_.assign(nf, 1);
     // The vertices of each edge (in TopoDS_Iterator order, at most two), looked up in
     // the vertex map once per edge rather than once per use: -1 not looked up yet.
     const int ne = edge_map_.Extent();
     std::vector<std::array<int, 2>> edge_vertices(ne, {-1, -1});
     std::vector<int> edge_vertex_count(ne, -1);
-    std::vector<int> vertex_uses;
+    // Orientation of each edge as face0 (its lowest-index face) uses it, composed with
+    // the face's own orientation (what TopExp_Explorer returns): its first use in that
+    // face's wires, which is its first use met at all (faces in index order; an edge
+    // in a face's wires is in that face's edge list, so face0 is the first face met).
+    orientation_in_face0_.assign(ne, TopAbs_FORWARD);
+    std::vector<char> orientation_known(ne, 0);
+    // Lists without repeats, kept in order of first occurrence: an entry is new when
+    // its stamp is not the current list's (one compare instead of a scan of the list;
+    // the lists are built in scratch and copied out once, at their size).
+    std::vector<int> edge_stamp(ne, -1), loop_stamp(ne, -1);
+    std::vector<int> vertex_stamp(model_->vertex_faces_.size(), -1);
+    std::vector<int> vertex_uses, face_edges, face_vertices;
     std::vector<int> loop;  // one wire's edges, scratch reused by every wire
+    int wire_count = 0;
     for (int fi = 0; fi < nf; ++fi) {
       const TopoDS_Face& face = model_->occ_faces_[fi];
       FaceInfo& info = model_->faces_[fi];
@@ -259,22 +307,28 @@ class ModelBuilder {
       // are those of the edge (the map's key) and not of its orientation in the use.
       bool plain = true;
       vertex_uses.clear();
+      face_edges.clear();
+      face_vertices.clear();
       for (TopoDS_Iterator wit(face); wit.More(); wit.Next()) {
         if (wit.Value().ShapeType() != TopAbs_WIRE) {
           plain = false;
+          wires_of_edges_[fi] = 0;
           continue;
         }
         loop.clear();
+        const int wire = wire_count++;
         // Iterating the wire with the composed orientation gives each edge's use in
         // the face (TopoDS_Iterator composes by default).
         for (TopoDS_Iterator eit(wit.Value()); eit.More(); eit.Next()) {
           if (eit.Value().ShapeType() != TopAbs_EDGE) {
             plain = false;
+            wires_of_edges_[fi] = 0;
             continue;
           }
           const int e = edge_map_.FindIndex(eit.Value()) - 1;
           if (e < 0) {
             plain = false;
+            wires_of_edges_[fi] = 0;
             continue;
           }
           if (plain && edge_vertex_count[e] < 0) {
@@ -292,8 +346,14 @@ class ModelBuilder {
           if (plain) {
             for (int k = 0; k < edge_vertex_count[e]; ++k) vertex_uses.push_back(edge_vertices[e][k]);
           }
-          edge_orientation_[fi].push_back({e, eit.Value().Orientation()});
-          if (std::find(loop.begin(), loop.end(), e) == loop.end()) loop.push_back(e);
+          if (!orientation_known[e]) {
+            orientation_in_face0_[e] = eit.Value().Orientation();
+            orientation_known[e] = 1;
+          }
+          if (loop_stamp[e] != wire) {
+            loop_stamp[e] = wire;
+            loop.push_back(e);
+          }
         }
         if (wit.Value().IsSame(outer)) {
           info.outer_loop = loop;
@@ -301,16 +361,17 @@ class ModelBuilder {
           info.inner_loops.push_back(loop);
         }
         for (int e : loop) {
-          if (std::find(info.edges.begin(), info.edges.end(), e) == info.edges.end()) {
-            info.edges.push_back(e);
+          if (edge_stamp[e] != fi) {
+            edge_stamp[e] = fi;
+            face_edges.push_back(e);
           }
         }
       }
+      info.edges = face_edges;
       const auto add_vertex = [&](int v) {
-        if (v >= 0 && std::find(info.vertices.begin(), info.vertices.end(), v) ==
-                          info.vertices.end()) {
-          info.vertices.push_back(v);
-          model_->vertex_faces_[v].push_back(fi);
+        if (v >= 0 && vertex_stamp[v] != fi) {
+          vertex_stamp[v] = fi;
+          face_vertices.push_back(v);
         }
       };
       if (plain) {
@@ -320,6 +381,18 @@ class ModelBuilder {
           add_vertex(vertex_map_.FindIndex(ex.Current()) - 1);
         }
       }
+      info.vertices = face_vertices;
+    }
+    // Each vertex's faces in face order, every list allocated once at its size.
+    std::vector<int> vertex_face_count(model_->vertex_faces_.size(), 0);
+    for (const FaceInfo& info : model_->faces_) {
+      for (int v : info.vertices) ++vertex_face_count[v];
+    }
+    for (size_t v = 0; v < vertex_face_count.size(); ++v) {
+      model_->vertex_faces_[v].reserve(vertex_face_count[v]);
+    }
+    for (int fi = 0; fi < nf; ++fi) {
+      for (int v : model_->faces_[fi].vertices) model_->vertex_faces_[v].push_back(fi);
     }
   }
 
@@ -341,19 +414,6 @@ class ModelBuilder {
       for (int e : model_->faces_[fi].edges) {
         if (edge_face_count[e] < 2) edge_faces[e][edge_face_count[e]] = fi;
         ++edge_face_count[e];
-      }
-    }
-    // Orientation of each edge as face0 (its lowest-index face) uses it, composed with
-    // the face's own orientation (what TopExp_Explorer returns): the first use in that
-    // face's wires. Looked up per edge, a scan of face0's uses was O(E^2) on a face
-    // with E edges (a floor carrying hundreds of hole loops).
-    orientation_in_face0_.assign(ne, TopAbs_FORWARD);
-    std::vector<char> orientation_known(ne, 0);
-    for (int fi = 0; fi < static_cast<int>(edge_orientation_.size()); ++fi) {
-      for (const auto& [e, orientation] : edge_orientation_[fi]) {
-        if (orientation_known[e] || edge_face_count[e] == 0 || edge_faces[e][0] != fi) continue;
-        orientation_in_face0_[e] = orientation;
-        orientation_known[e] = 1;
       }
     }
     for (int ei = 0; ei < ne; ++ei) {
@@ -532,13 +592,12 @@ class ModelBuilder {
           convex_votes >= concave_votes ? EdgeConvexity::kConvex : EdgeConvexity::kConcave;
       info.continuity = Continuity::kG0;
     }
-    // The file's regularity flag of the edge between the two faces; Continuity answers
-    // C0 where the file records none (the same search as HasContinuity, done once).
-    const GeomAbs_Shape c = BRep_Tool::Continuity(edge, f0, f1);
-    if (c != GeomAbs_C0) {
-      info.continuity_from_file = true;
-      // A file's G1/G2 flag is trusted only where the measurement agrees it is tangent.
-      if (info.convexity == EdgeConvexity::kSmooth) {
+    // The file's regularity flag of the edge between the two faces, trusted only where
+    // the measurement agrees it is tangent, so asked only there; Continuity answers C0
+    // where the file records none (the same search as HasContinuity, done once).
+    if (info.convexity == EdgeConvexity::kSmooth) {
+      const GeomAbs_Shape c = BRep_Tool::Continuity(edge, f0, f1);
+      if (c != GeomAbs_C0) {
         info.continuity = (c == GeomAbs_G1 || c == GeomAbs_C1) ? Continuity::kG1
                                                                  : Continuity::kG2;
       }
@@ -774,9 +833,7 @@ class ModelBuilder {
 
   const Params& params_;
   std::unique_ptr<Model> model_;
-  // Per face, each use of an edge in its wires: (edge, orientation).
-  std::vector<std::vector<std::pair<int, TopAbs_Orientation>>> edge_orientation_;
-  std::vector<TopAbs_Orientation> orientation_in_face0_;  // per edge, see BuildEdges
+  std::vector<TopAbs_Orientation> orientation_in_face0_;  // per edge, see BuildFaceTopology
   std::vector<std::unique_ptr<BRepAdaptor_Surface>> adaptors_;
   // Scratch of MeasureDihedral, kept between edges for its capacity.
   struct DihedralSample {
@@ -789,6 +846,9 @@ class ModelBuilder {
   std::vector<gp_XYZ> nodes_;
   std::vector<gp_Pnt2d> uv_nodes_;
   std::vector<TopoDS_Edge> face_edges_;  // scratch of AddExactBox (FaceEdges)
+  // Per face: 1 when it holds wires of edges only, so that FaceInfo::edges lists every
+  // edge TopExp_Explorer(face, TopAbs_EDGE) finds (BuildFaceTopology).
+  std::vector<char> wires_of_edges_;
   TopTools_IndexedMapOfShape face_map_, edge_map_, vertex_map_;
   // Edges outside faces, vertices outside edges (MapSubShapes; none in a solid from STEP).
   std::vector<TopoDS_Edge> loose_edges_;
