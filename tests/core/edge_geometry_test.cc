@@ -175,7 +175,9 @@ TEST(ConstantAngleAlongTest, HoldsOnlyWhereTheAngleIsTheSameAllAlong) {
       const std::vector<double> angles = AnglesAlong(*m, e, 9, &sides);
       for (size_t k = 1; k < angles.size(); ++k) {
         EXPECT_NEAR(angles[k], angles[0], 1e-6) << "edge " << e << " sample " << k;
-        if (angles[0] > 1e-3) EXPECT_EQ(sides[k], sides[0]) << "edge " << e;
+        if (angles[0] > 1e-3) {
+          EXPECT_EQ(sides[k], sides[0]) << "edge " << e;
+        }
       }
     }
   }
