@@ -60,6 +60,13 @@ PlanRoundRect InBand(double x0, double x1, double half_y, double fx, double fy,
 
 }  // namespace
 
+double InnerSkinZ(const HandheldPlan& plan, double rho) {
+  const double t = plan.dims.thickness;
+  if (plan.dome_radius <= 0) return t;
+  const double r = plan.dome_radius - t;  // the inner dome: same centre, radius less t
+  return plan.dome_radius - std::sqrt(std::max(0.0, r * r - rho * rho));
+}
+
 HandheldPlan PlanHandheld(int variant, uint32_t seed) {
   Rng rng("handheld", variant, seed);
   HandheldPlan plan;
@@ -173,6 +180,11 @@ HandheldPlan PlanHandheld(int variant, uint32_t seed) {
       h.y = (k - (n - 1) / 2.0) * pitch;
       h.radius = radius;
       h.chamfer = chamfer;
+      // The drill ends 1 mm above the inner skin over its disk. The inner dome rises
+      // towards the corners: a drill ending at a fixed height (half the part's) stopped
+      // in or just below it on some seeds, leaving a sealed floor or a sliver of its end
+      // face, a blind hole labeled through (handheld-1 seed 17, handheld-0 seed 19).
+      h.top_z = std::max(d.height / 2 - 5, InnerSkinZ(plan, std::hypot(h.x, h.y) + radius) + 1);
       plan.buttons.push_back(h);
     }
   };
@@ -567,7 +579,7 @@ absl::StatusOr<LabeledShape> BuildShape(const HandheldPlan& plan) {
       const ButtonHole& h = plan.buttons[i];
       absl::StatusOr<LabeledShape> hole = LabelAll(
           BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(h.x, h.y, -5), gp_Dir(0, 0, 1)), h.radius,
-                                   d.height / 2)
+                                   h.top_z + 5)
               .Shape(),
           Role(FaceType::kThroughHole,
                absl::StrCat(ButtonHoleName(static_cast<int>(i)),

@@ -86,9 +86,10 @@ struct ScrewBoss {
   double top_radius = 3, top_z = 12, draft_rad = 0.03, hole_radius = 1, hole_depth = 3;
 };
 
-// A round button hole through the bottom at (x, y) with an outer-edge chamfer.
+// A round button hole through the bottom at (x, y) with an outer-edge chamfer, drilled
+// from below the part up to top_z (above the inner skin over its disk).
 struct ButtonHole {
-  double x = 0, y = 0, radius = 3, chamfer = 0.5;
+  double x = 0, y = 0, radius = 3, chamfer = 0.5, top_z = 5;
   double Perimeter() const { return 2 * M_PI * radius; }
 };
 
@@ -118,6 +119,9 @@ struct HandheldPlan {
   int ExpectedGroups() const { return static_cast<int>(ribs.size() + bosses.size()); }
 };
 HandheldPlan PlanHandheld(int variant, uint32_t seed);
+// Height of the inner skin of the bottom (inner dome, or the flat inner bottom at z = t)
+// at distance rho from the part's axis, inside the bottom blend.
+double InnerSkinZ(const HandheldPlan& plan, double rho);
 
 // Origins (the name every face of a feature starts with).
 std::string HandheldRibName(int index);    // "handheld rib 0"

@@ -137,6 +137,8 @@ TEST(HandheldTest, PlansGiveEveryVariantItsFeaturesWithinTheLimits) {
       }
       for (const ButtonHole& h : plan.buttons) {
         EXPECT_LT(h.Perimeter(), 0.5 * l_max);
+        // The drill goes through: it ends above the inner skin over the whole disk.
+        EXPECT_GE(h.top_z, InnerSkinZ(plan, std::hypot(h.x, h.y) + h.radius) + 0.9);
         EXPECT_LT(h.chamfer, 0.4 * t);
         PlanRoundRect r{h.x, h.y, h.radius, h.radius, h.radius};
         ExpectClearOfBlends(plan, r, 3.9);
@@ -238,6 +240,26 @@ TEST(HandheldTest, PartsAreValidLabeledSolidsWithEveryPlannedFeature) {
   }
   EXPECT_GT(chamfered, 0) << "some part has chamfered button holes";
   EXPECT_GT(root_fillets, 0) << "some part has root fillets";
+}
+
+// The drills of the button holes pierce the domed bottom: each hole is its bore alone
+// (and its chamfer), no end face of the drill left inside the part. Seeds where the inner
+// dome rose above a drill of fixed height: handheld-1 seed 17 (sealed floors under two
+// buttons, slivers under two), handheld-0 seed 19 (slivers of the drill's end face).
+TEST(HandheldTest, ButtonHolesPierceTheDomedBottom) {
+  for (const auto& [v, seed] : {std::pair<int, uint32_t>{1, 17}, {0, 19}}) {
+    const HandheldPlan plan = PlanHandheld(v, seed);
+    ASSERT_FALSE(plan.buttons.empty());
+    const LabeledPart* part = testing::CachedPart(kFamily, v, seed);
+    ASSERT_NE(part, nullptr);
+    SCOPED_TRACE(part->name + " seed " + std::to_string(seed));
+    const TopTools_IndexedMapOfShape faces = FaceMapOf(*part);
+    for (size_t i = 0; i < plan.buttons.size(); ++i) {
+      const std::vector<int> hole = FacesWithPrefix(*part, ButtonHoleName(static_cast<int>(i)) + ":");
+      ASSERT_EQ(hole.size(), 1u) << ButtonHoleName(static_cast<int>(i));
+      EXPECT_EQ(GeometryOf(TopoDS::Face(faces(hole[0] + 1))).type, GeomAbs_Cylinder);
+    }
+  }
 }
 
 TEST(HandheldTest, SameSeedGivesTheSamePart) {
