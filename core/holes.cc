@@ -45,6 +45,12 @@ constexpr double kCoaxialMaxAngleDeg = 15.0;
 // A "hole" whose mouth spans this share of the part's extent in both directions across
 // its axis is the inside of the part itself (an open box's inner side), not a hole.
 constexpr double kMaxPartExtentShare = 0.5;
+// A bore making up this share of the part's area, running this share of the part's
+// length along its axis, is the part's own cavity (IsThePartsOwnCavity). Holes in a
+// shell are a small share of it (the largest on the labeled parts: under 2 %); a tube's
+// bore, its inner skin, 20-45 %. (A nut's or a washer's hole reaches 12-16 %.)
+constexpr double kMaxPartAreaShare = 0.1;
+constexpr double kBoreMinPartLengthShare = 0.9;
 
 // Whether a fillet face rounds a convex edge.
 bool IsConvexFillet(const FilletSet& fillets, int f) {
@@ -140,6 +146,7 @@ class HoleFinder {
     HoleSet result;
     result.hole_of_face.assign(nf, -1);
     BuildRegions();
+    for (int f = 0; f < nf; ++f) part_area_ += model_.face(f).area;
     for (Region& r : regions_) Analyse(&r);
     DropMouthRingsOfBigRegions();
     MergeCoaxial(&result);
@@ -507,6 +514,40 @@ class HoleFinder {
            extent(mouth.points, v) >= kMaxPartExtentShare * extent(corners, v);
   }
 
+  // Paper 3 and 5: holes are features of the shell (through its bottom or walls, or
+  // across several of its faces), l_max bounding their perimeter; the cavity the shell
+  // itself surrounds is no hole of it, however small. The bore of a tube open at both
+  // ends is that cavity, the shell's inner skin (a sleeve's bore under l_max, whose
+  // collar plate keeps the mouth from spanning the part across its axis, SpansThePart):
+  // it runs the part's whole length along its axis, is longer than it is wide, and is a
+  // large share of the part's area. Each alone is no test: a hole through a plate or a
+  // washer spans the part's length too, but is short for its width; a screw hole deep in
+  // a boss is long and narrow, but a small share of the part; in a nut or a small bracket
+  // a hole is a large share, but not the part's length.
+  bool IsThePartsOwnCavity(const Region& r) const {
+    double area = 0;
+    for (int f : r.faces) area += model_.face(f).area;
+    if (area < kMaxPartAreaShare * part_area_) return false;
+    auto span = [&](const std::vector<Vec3>& pts) {
+      double lo = 1e300, hi = -1e300;
+      for (const Vec3& p : pts) {
+        lo = std::min(lo, p.Dot(r.axis));
+        hi = std::max(hi, p.Dot(r.axis));
+      }
+      return hi - lo;
+    };
+    std::vector<Vec3> ends;
+    for (const EdgeLoop& loop : r.loops) ends.insert(ends.end(), loop.points.begin(), loop.points.end());
+    const Box3& b = model_.box();
+    std::vector<Vec3> corners;
+    for (int i = 0; i < 8; ++i) {
+      corners.push_back({(i & 1) ? b.max.x : b.min.x, (i & 2) ? b.max.y : b.min.y,
+                         (i & 4) ? b.max.z : b.min.z});
+    }
+    const double length = span(ends);
+    return length >= kBoreMinPartLengthShare * span(corners) && length >= 2 * r.radius;
+  }
+
   void Analyse(Region* r) {
     for (int f : r->faces) r->has_non_fillet |= !fillets_.IsFillet(f);
     if (!IsCurvedOrFolded(*r)) return;
@@ -530,7 +571,7 @@ class HoleFinder {
     if (!SpansArea(r->loops[r->mouth])) return;
     EstimateAxis(r);
     const bool void_inside = EnclosesVoid(*r);
-    if (!r->too_big && SpansThePart(*r)) r->too_big = true;
+    if (!r->too_big && (SpansThePart(*r) || IsThePartsOwnCavity(*r))) r->too_big = true;
     if (r->too_big) {
       r->big_depression = void_inside;
       return;
@@ -666,6 +707,7 @@ class HoleFinder {
   const Params& params_;
   std::vector<Region> regions_;
   std::vector<int> region_of_;
+  double part_area_ = 0;  // sum of the face areas
 };
 
 }  // namespace

@@ -13,7 +13,9 @@
 //   - its wall normals point toward the axis of the mouth (void inside the ring, not
 //     material: a boss's outer cylinder points away and is rejected), and
 //   - it is a cup (one mouth loop closed by a floor: blind) or a tube (two loops
-//     coaxial with the axis on two different shell skins, no floor: through).
+//     coaxial with the axis on two different shell skins, no floor: through), and
+//   - it is not the part's own cavity: its mouth does not span the part across its
+//     axis, and its faces are not a large share of the part's area (a tube's bore).
 // Adjacent coaxial regions (a counterbore above a hole, a chamfer or fillet ring at
 // a mouth) are merged into one hole.
 #ifndef SHELLSEG_CORE_HOLES_H_

@@ -274,6 +274,24 @@ TEST(HolesTest, ThroughHoleInTheBottomOfAShelledBox) {
             FacesOn(*r.model, [](const Vec3& p) { return OnCylinder(p, 30, 25, 3); }));
 }
 
+TEST(HolesTest, BoreOfASleeveOnACollarPlateIsNotAHole) {
+  // A rectangular tube 24 x 18, 30 mm long, wall 2, open at both ends, standing on a
+  // 60 x 50 x 3 collar plate; the bore (20 x 14, perimeter 68 mm < l_max) runs through
+  // both. Its mouth spans less than half the plate, but its walls are a fifth of the
+  // part's area: the tube's inner skin, the part's cavity (paper 3, 5), not a hole. A
+  // drilled hole through the collar stays a through hole.
+  TopoDS_Shape part = BRepPrimAPI_MakeBox(gp_Pnt(-30, -25, 0), 60, 50, 3).Shape();
+  part = BRepAlgoAPI_Fuse(part, BRepPrimAPI_MakeBox(gp_Pnt(-12, -9, 0), 24, 18, 30).Shape()).Shape();
+  part = BRepAlgoAPI_Cut(part, BRepPrimAPI_MakeBox(gp_Pnt(-10, -7, -1), 20, 14, 32).Shape()).Shape();
+  part = BRepAlgoAPI_Cut(part, VerticalCylinder(22, 16, -1, 2, 5)).Shape();
+  const Recognized r = Recognize(part);
+  ASSERT_NE(r.model, nullptr);
+  ASSERT_EQ(r.holes.holes.size(), 1u);
+  EXPECT_TRUE(r.holes.holes[0].through);
+  EXPECT_EQ(r.holes.holes[0].faces,
+            FacesOn(*r.model, [](const Vec3& p) { return OnCylinder(p, 22, 16, 2); }));
+}
+
 TEST(HolesTest, HoleLongerThanLmaxIsIgnored) {
   // r = 20: perimeter 125.7 mm > l_max = 100 mm.
   const TopoDS_Shape part =
