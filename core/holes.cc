@@ -48,7 +48,7 @@ constexpr double kMaxPartExtentShare = 0.5;
 // A bore making up this share of the part's area, running this share of the part's
 // length along its axis, is the part's own cavity (IsThePartsOwnCavity). Holes in a
 // shell are a small share of it (the largest on the labeled parts: under 2 %); a tube's
-// bore, its inner skin, 20-45 %. (A nut's or a washer's hole reaches 12-16 %.)
+// bore, its inner skin, 20-45 %. (A washer's or a small box's hole in the corpora: 12-16 %.)
 constexpr double kMaxPartAreaShare = 0.1;
 constexpr double kBoreMinPartLengthShare = 0.9;
 
@@ -522,8 +522,8 @@ class HoleFinder {
   // it runs the part's whole length along its axis, is longer than it is wide, and is a
   // large share of the part's area. Each alone is no test: a hole through a plate or a
   // washer spans the part's length too, but is short for its width; a screw hole deep in
-  // a boss is long and narrow, but a small share of the part; in a nut or a small bracket
-  // a hole is a large share, but not the part's length.
+  // a boss is long and narrow, but a small share of the part; in a washer or a small box a
+  // hole is a large share, but short for its width or not the part's length.
   bool IsThePartsOwnCavity(const Region& r) const {
     double area = 0;
     for (int f : r.faces) area += model_.face(f).area;
@@ -537,7 +537,9 @@ class HoleFinder {
       return hi - lo;
     };
     std::vector<Vec3> ends;
-    for (const EdgeLoop& loop : r.loops) ends.insert(ends.end(), loop.points.begin(), loop.points.end());
+    for (const EdgeLoop& loop : r.loops) {
+      ends.insert(ends.end(), loop.points.begin(), loop.points.end());
+    }
     const Box3& b = model_.box();
     std::vector<Vec3> corners;
     for (int i = 0; i < 8; ++i) {

@@ -281,8 +281,9 @@ TEST(HolesTest, BoreOfASleeveOnACollarPlateIsNotAHole) {
   // part's area: the tube's inner skin, the part's cavity (paper 3, 5), not a hole. A
   // drilled hole through the collar stays a through hole.
   TopoDS_Shape part = BRepPrimAPI_MakeBox(gp_Pnt(-30, -25, 0), 60, 50, 3).Shape();
-  part = BRepAlgoAPI_Fuse(part, BRepPrimAPI_MakeBox(gp_Pnt(-12, -9, 0), 24, 18, 30).Shape()).Shape();
-  part = BRepAlgoAPI_Cut(part, BRepPrimAPI_MakeBox(gp_Pnt(-10, -7, -1), 20, 14, 32).Shape()).Shape();
+  const TopoDS_Shape tube = BRepPrimAPI_MakeBox(gp_Pnt(-12, -9, 0), 24, 18, 30).Shape();
+  const TopoDS_Shape bore = BRepPrimAPI_MakeBox(gp_Pnt(-10, -7, -1), 20, 14, 32).Shape();
+  part = BRepAlgoAPI_Cut(BRepAlgoAPI_Fuse(part, tube).Shape(), bore).Shape();
   part = BRepAlgoAPI_Cut(part, VerticalCylinder(22, 16, -1, 2, 5)).Shape();
   const Recognized r = Recognize(part);
   ASSERT_NE(r.model, nullptr);

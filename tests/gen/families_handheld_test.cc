@@ -255,8 +255,9 @@ TEST(HandheldTest, ButtonHolesPierceTheDomedBottom) {
     SCOPED_TRACE(part->name + " seed " + std::to_string(seed));
     const TopTools_IndexedMapOfShape faces = FaceMapOf(*part);
     for (size_t i = 0; i < plan.buttons.size(); ++i) {
-      const std::vector<int> hole = FacesWithPrefix(*part, ButtonHoleName(static_cast<int>(i)) + ":");
-      ASSERT_EQ(hole.size(), 1u) << ButtonHoleName(static_cast<int>(i));
+      const std::string name = ButtonHoleName(static_cast<int>(i));
+      const std::vector<int> hole = FacesWithPrefix(*part, name + ":");
+      ASSERT_EQ(hole.size(), 1u) << name;
       EXPECT_EQ(GeometryOf(TopoDS::Face(faces(hole[0] + 1))).type, GeomAbs_Cylinder);
     }
   }
