@@ -239,28 +239,23 @@ class ModelBuilder {
     // The B-spline faces last (a box is the same in any order): most lie inside the box
     // of the rest, and their poles show it without BndLib's copy of the surface or its
     // grid of surface points.
-    for (int fi : hull_faces) {
-      const TopoDS_Face& face = model_->occ_faces_[fi];
-      const FaceInfo& info = model_->faces_[fi];
-      TopLoc_Location surface_location;
-      const Handle(Geom_Surface)& geometry = BRep_Tool::Surface(face, surface_location);
-      surface.Initialize(face, /*Restriction=*/false);
-      surface.ChangeSurface().Load(geometry, info.u_min, info.u_max, info.v_min, info.v_max);
-      const double tol = BRep_Tool::Tolerance(face);
-      if (BSplineHullWithinBox(surface, tol, *box)) continue;
-      AddSurfaceToBox(surface, tol, box);
-    }
-    for (int fi : analytic_faces) {
-      const TopoDS_Face& face = model_->occ_faces_[fi];
-      const FaceInfo& info = model_->faces_[fi];
-      TopLoc_Location surface_location;
-      const Handle(Geom_Surface)& geometry = BRep_Tool::Surface(face, surface_location);
-      surface.Initialize(face, /*Restriction=*/false);
-      surface.ChangeSurface().Load(geometry, info.u_min, info.u_max, info.v_min, info.v_max);
-      const double tol = BRep_Tool::Tolerance(face);
-      if (AnalyticWithinBox(surface, tol, *box)) continue;
-      AddSurfaceToBox(surface, tol, box);
-    }
+    // Each face of `faces` is added unless `within` shows from its surface that BndLib would
+    // leave the box as it is.
+    const auto add_unless_within = [&](const std::vector<int>& faces, auto within) {
+      for (int fi : faces) {
+        const TopoDS_Face& face = model_->occ_faces_[fi];
+        const FaceInfo& info = model_->faces_[fi];
+        TopLoc_Location surface_location;
+        const Handle(Geom_Surface)& geometry = BRep_Tool::Surface(face, surface_location);
+        surface.Initialize(face, /*Restriction=*/false);
+        surface.ChangeSurface().Load(geometry, info.u_min, info.u_max, info.v_min, info.v_max);
+        const double tol = BRep_Tool::Tolerance(face);
+        if (within(surface, tol, *box)) continue;
+        AddSurfaceToBox(surface, tol, box);
+      }
+    };
+    add_unless_within(hull_faces, BSplineHullWithinBox);
+    add_unless_within(analytic_faces, AnalyticWithinBox);
   }
 
   void BuildVertices() {

@@ -437,16 +437,7 @@ void ExpectBndLibFaceBoxes(const TopoDS_Shape& shape, const std::string& name, i
     if (surface.GetType() == GeomAbs_Plane) continue;
     const double tol = BRep_Tool::Tolerance(face);
     if (BSplineHullWithinBox(surface, tol, part_box)) {
-      Bnd_Box grown = part_box;
-      BndLib_AddSurface::Add(surface, tol, grown);
-      Bnd_Box extent = part_box, grown_extent = grown;
-      extent.SetGap(0.0);
-      grown_extent.SetGap(0.0);
-      double a[6], b[6];
-      extent.Get(a[0], a[1], a[2], a[3], a[4], a[5]);
-      grown_extent.Get(b[0], b[1], b[2], b[3], b[4], b[5]);
-      for (int k = 0; k < 6; ++k) EXPECT_EQ(a[k], b[k]) << name << " hull coordinate " << k;
-      EXPECT_EQ(part_box.GetGap(), grown.GetGap()) << name;
+      EXPECT_TRUE(BndLibLeavesBox(surface, tol, part_box)) << name << " (hull skip)";
       ++*hull_skips;
     }
     if (AnalyticWithinBox(surface, tol, part_box)) {
