@@ -52,6 +52,26 @@ constexpr double kMaxPartExtentShare = 0.5;
 constexpr double kMaxPartAreaShare = 0.1;
 constexpr double kBoreMinPartLengthShare = 0.9;
 
+// Length of the points' projections on `dir`.
+double ExtentAlong(const std::vector<Vec3>& pts, const Vec3& dir) {
+  double lo = 1e300, hi = -1e300;
+  for (const Vec3& p : pts) {
+    lo = std::min(lo, p.Dot(dir));
+    hi = std::max(hi, p.Dot(dir));
+  }
+  return hi - lo;
+}
+
+// The eight corners of `b`.
+std::vector<Vec3> BoxCorners(const Box3& b) {
+  std::vector<Vec3> corners;
+  for (int i = 0; i < 8; ++i) {
+    corners.push_back({(i & 1) ? b.max.x : b.min.x, (i & 2) ? b.max.y : b.min.y,
+                       (i & 4) ? b.max.z : b.min.z});
+  }
+  return corners;
+}
+
 // Whether a fillet face rounds a convex edge.
 bool IsConvexFillet(const FilletSet& fillets, int f) {
   return f >= 0 && fillets.IsFillet(f) && fillets.Of(f).convex;
@@ -496,22 +516,9 @@ class HoleFinder {
     const Vec3 helper = std::abs(a.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
     const Vec3 u = a.Cross(helper).Normalized();
     const Vec3 v = a.Cross(u);
-    auto extent = [](const std::vector<Vec3>& pts, const Vec3& dir) {
-      double lo = 1e300, hi = -1e300;
-      for (const Vec3& p : pts) {
-        lo = std::min(lo, p.Dot(dir));
-        hi = std::max(hi, p.Dot(dir));
-      }
-      return hi - lo;
-    };
-    const Box3& b = model_.box();
-    std::vector<Vec3> corners;
-    for (int i = 0; i < 8; ++i) {
-      corners.push_back({(i & 1) ? b.max.x : b.min.x, (i & 2) ? b.max.y : b.min.y,
-                         (i & 4) ? b.max.z : b.min.z});
-    }
-    return extent(mouth.points, u) >= kMaxPartExtentShare * extent(corners, u) &&
-           extent(mouth.points, v) >= kMaxPartExtentShare * extent(corners, v);
+    const std::vector<Vec3> corners = BoxCorners(model_.box());
+    return ExtentAlong(mouth.points, u) >= kMaxPartExtentShare * ExtentAlong(corners, u) &&
+           ExtentAlong(mouth.points, v) >= kMaxPartExtentShare * ExtentAlong(corners, v);
   }
 
   // Paper 3 and 5: holes are features of the shell (through its bottom or walls, or
@@ -528,26 +535,13 @@ class HoleFinder {
     double area = 0;
     for (int f : r.faces) area += model_.face(f).area;
     if (area < kMaxPartAreaShare * part_area_) return false;
-    auto span = [&](const std::vector<Vec3>& pts) {
-      double lo = 1e300, hi = -1e300;
-      for (const Vec3& p : pts) {
-        lo = std::min(lo, p.Dot(r.axis));
-        hi = std::max(hi, p.Dot(r.axis));
-      }
-      return hi - lo;
-    };
     std::vector<Vec3> ends;
     for (const EdgeLoop& loop : r.loops) {
       ends.insert(ends.end(), loop.points.begin(), loop.points.end());
     }
-    const Box3& b = model_.box();
-    std::vector<Vec3> corners;
-    for (int i = 0; i < 8; ++i) {
-      corners.push_back({(i & 1) ? b.max.x : b.min.x, (i & 2) ? b.max.y : b.min.y,
-                         (i & 4) ? b.max.z : b.min.z});
-    }
-    const double length = span(ends);
-    return length >= kBoreMinPartLengthShare * span(corners) && length >= 2 * r.radius;
+    const double length = ExtentAlong(ends, r.axis);
+    return length >= kBoreMinPartLengthShare * ExtentAlong(BoxCorners(model_.box()), r.axis) &&
+           length >= 2 * r.radius;
   }
 
   void Analyse(Region* r) {
