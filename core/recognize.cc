@@ -6,6 +6,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "core/face_rays.h"
+#include "core/faceted.h"
 #include "core/fillets.h"
 #include "core/holes.h"
 #include "core/inner_faces.h"
@@ -75,6 +76,7 @@ absl::StatusOr<Recognition> RunStages(const Part& part, const Params& params,
   out.opening_direction_auto = oriented.automatic;
   out.opening_direction_confidence = oriented.automatic ? oriented.choice.confidence : 0.0;
   out.warnings = oriented.warnings;
+  if (auto faceted = FacetedWarning(DetectFaceted(model))) out.warnings.push_back(*faceted);
 
   if (!clock.Begin("fillets", 0.30)) return cancelled;
   const FilletSet fillets = RecognizeFillets(model, params);
