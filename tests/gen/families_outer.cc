@@ -952,23 +952,26 @@ absl::StatusOr<LabeledPart> BuildConcaveBottom(int variant, uint32_t seed) {
   }
 
   // Fillets: sunken bottom / concave wall (concave; OUTER_BOTTOM or OUTER_WALL), foot /
-  // concave wall (convex; likewise). Protrusion roots in the recess are protrusion.
-  part = shell_blocks::FilletSelected(
+  // concave wall (convex; likewise). Protrusion roots in the recess are protrusion. Where
+  // OCCT cannot blend the chain (a faulty contour, seed 24 variant 2), the variant keeps
+  // those edges sharp rather than failing to build.
+  auto fillet_or_keep = [](const LabeledShape& before, absl::StatusOr<LabeledShape> after) {
+    return after.ok() ? after : absl::StatusOr<LabeledShape>(before);
+  };
+  part = fillet_or_keep(*part, shell_blocks::FilletSelected(
       *part,
       [](const FaceRole& a, const FaceRole& b) {
         return OriginIs(a, "sunken outer bottom") && !b.fillet &&
                absl::StartsWith(b.origin, "concave wall");
       },
-      rng.Chance(0.7) ? rng.Uniform(0.5, std::min(2.0, depth / 3)) : 0);
-  if (!part.ok()) return part.status();
-  part = shell_blocks::FilletSelected(
+      rng.Chance(0.7) ? rng.Uniform(0.5, std::min(2.0, depth / 3)) : 0));
+  part = fillet_or_keep(*part, shell_blocks::FilletSelected(
       *part,
       [](const FaceRole& a, const FaceRole& b) {
         return OriginIs(a, "outer bottom") && !b.fillet &&
                absl::StartsWith(b.origin, "concave wall");
       },
-      rng.Chance(0.5) ? rng.Uniform(0.2, 0.3) * t : 0);
-  if (!part.ok()) return part.status();
+      rng.Chance(0.5) ? rng.Uniform(0.2, 0.3) * t : 0));
   part = CutCavity(*part, d, depth + t, rng.Chance(0.7) ? rng.Uniform(0.5, 3) : 0);
   if (!part.ok()) return part.status();
   part = FilletRim(*part, rng.Chance(0.5) ? rng.Uniform(0.2, 0.4) * t : 0,

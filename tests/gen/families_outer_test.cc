@@ -471,6 +471,19 @@ TEST_P(GenBDeterminismTest, SameSeedSameBytesOtherVariantOtherPart) {
 
 INSTANTIATE_TEST_SUITE_P(AllFamilies, GenBDeterminismTest, ::testing::ValuesIn(GenBFamilies()));
 
+// A recess whose edge chain OCCT cannot blend (seed 24, variant 2: a faulty contour) keeps
+// those edges sharp: the variant builds, well formed, its concave walls labeled.
+TEST(GenBConcaveBottom, BuildsWhereTheRecessFilletFails) {
+  absl::StatusOr<LabeledPart> p = Generate("concave_bottom", 2, 24);
+  ASSERT_TRUE(p.ok()) << p.status();
+  testing::ExpectWellFormed(*p);
+  int concave_walls = 0;
+  for (const FaceLabel& label : p->faces) {
+    if (absl::StartsWith(label.origin, "concave wall") && !label.fillet) ++concave_walls;
+  }
+  EXPECT_GE(concave_walls, 4);
+}
+
 // rim_open_step is built two ways (families_rim.cc); both must occur, and the lip-feature
 // way must give the situation 4.2.1 (b) describes: the inner faces next to the tongue tops
 // (G_in) touch no face of the lower rim (G_dtr), while the tongue's outward faces (G_out)
