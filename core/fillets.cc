@@ -372,40 +372,46 @@ FilletSet RecognizeFillets(const Model& model, const Params& params) {
   // Blend terminals whose joins the chain takes on (step 5): those at most
   // kChainMaxRadiusRatio times smaller than the member they meet.
   std::vector<std::set<int>> continuing_blends(face_slots);
-  for (int f = 0; f < nf; ++f) {
-    if (!candidate[f]) continue;
-    const int root = chains.Find(f);
-    ++members[root];
-    concave_members[root] += probe[f].convex ? 0 : 1;
-    for (int e : model.face(f).edges) {
-      const EdgeInfo& ei = model.edge(e);
-      if (!IsTangentEdge(ei) || !is_side(e, f)) continue;
-      const int g = ei.Other(f);
-      if (!candidate[g] || chains.Find(g) != root) {
-        terminals[root].push_back(g);
-        terminal_normals[root].push_back(side_normal[e][ei.face0 == f ? 0 : 1]);
-        terminal_length[root][g] += ei.length;
-        // A blend many times smaller met along the side rounds the edge of a feature
-        // standing on this one (a boss's or a rib top's root fillet): the feature is no
-        // face this chain rounds. A larger blend met there is one (an outer bottom's
-        // edge round running on to the end of a large wall-to-wall blend).
-        if (candidate[g] && kChainMaxRadiusRatio * probe[g].radius_mm >= probe[f].radius_mm) {
-          continuing_blends[root].insert(g);
+  auto collect_terminals = [&]() {
+    for (int f = 0; f < nf; ++f) {
+      terminals[f].clear();
+      terminal_normals[f].clear();
+      terminal_length[f].clear();
+      continuing_blends[f].clear();
+      concave_members[f] = members[f] = 0;
+    }
+    for (int f = 0; f < nf; ++f) {
+      if (!candidate[f]) continue;
+      const int root = chains.Find(f);
+      ++members[root];
+      concave_members[root] += probe[f].convex ? 0 : 1;
+      for (int e : model.face(f).edges) {
+        const EdgeInfo& ei = model.edge(e);
+        if (!IsTangentEdge(ei) || !is_side(e, f)) continue;
+        const int g = ei.Other(f);
+        if (!candidate[g] || chains.Find(g) != root) {
+          terminals[root].push_back(g);
+          terminal_normals[root].push_back(side_normal[e][ei.face0 == f ? 0 : 1]);
+          terminal_length[root][g] += ei.length;
+          // A blend many times smaller met along the side rounds the edge of a feature
+          // standing on this one (a boss's or a rib top's root fillet): the feature is no
+          // face this chain rounds. A larger blend met there is one (an outer bottom's
+          // edge round running on to the end of a large wall-to-wall blend).
+          if (candidate[g] && kChainMaxRadiusRatio * probe[g].radius_mm >= probe[f].radius_mm) {
+            continuing_blends[root].insert(g);
+          }
         }
       }
     }
-  }
-  std::vector<char> edge_blend(face_slots, 0);
-  std::vector<char> chain_ok(face_slots, 0);
-  for (int root = 0; root < nf; ++root) {
-    if (members[root] == 0) continue;
-    SortUnique(&terminals[root]);
+    for (int root = 0; root < nf; ++root) SortUnique(&terminals[root]);
+  };
+  auto chain_is_blend = [&](int root) {
     // A chain that reaches fewer than two outside faces closes on itself (a hole or
     // pin cylinder in pieces) or hangs free: not a blend between faces.
-    if (terminals[root].size() < 2) continue;
+    if (terminals[root].size() < 2) return false;
     if (2 * concave_members[root] > members[root] &&
         SpansMoreThan(&terminal_normals[root], kSlotEndSpanDeg)) {
-      continue;
+      return false;
     }
     // A convex chain met along its sides by concave blends only rounds no edge of two
     // faces: it is a feature's own surface (the boss's cylinder above) standing between
@@ -414,8 +420,55 @@ FilletSet RecognizeFillets(const Model& model, const Params& params) {
         concave_members[root] == 0 &&
         std::all_of(terminals[root].begin(), terminals[root].end(),
                     [&](int g) { return candidate[g] && !probe[g].convex; });
-    if (all_terminals_concave_blends) continue;
-    chain_ok[root] = 1;
+    return !all_terminals_concave_blends;
+  };
+  collect_terminals();
+  // A piece of a blend that a third face cuts off (a rib crossing a wall-to-floor blend
+  // leaves a sliver of it that runs along the floor only) is still a blend of the same
+  // two faces (section 3's EBF): a chain that reaches one outside face, met end to end
+  // (an edge across both cross-sections) by a blend chain of the same sense and radius
+  // that reaches that face too, continues that chain. Only where that is the one chain
+  // met end to end: a corner patch meets the ends of several (a vertex blend, step 4).
+  std::vector<std::set<int>> met_end_to_end(face_slots);  // by chain root
+  std::vector<std::set<int>> continued(face_slots);       // those it may continue
+  for (int f = 0; f < nf; ++f) {
+    if (!candidate[f]) continue;
+    const int root = chains.Find(f);
+    if (terminals[root].size() != 1) continue;
+    for (int e : model.face(f).edges) {
+      const EdgeInfo& ei = model.edge(e);
+      if (!IsTangentEdge(ei)) continue;
+      const int g = ei.Other(f);
+      const int k = ei.face0 == f ? 0 : 1;
+      if (!candidate[g] || chains.Find(g) == root || side_on[e][k] == 1 ||
+          side_on[e][1 - k] == 1) {
+        continue;
+      }
+      const int other = chains.Find(g);
+      met_end_to_end[root].insert(other);
+      const double r0 = probe[f].radius_mm, r1 = probe[g].radius_mm;
+      const std::vector<int>& t = terminals[other];
+      if (side_on[e][k] == 0 && side_on[e][1 - k] == 0 && probe[g].convex == probe[f].convex &&
+          std::max(r0, r1) <= kChainMaxRadiusRatio * std::min(r0, r1) && chain_is_blend(other) &&
+          std::binary_search(t.begin(), t.end(), terminals[root].front())) {
+        continued[root].insert(other);
+      }
+    }
+  }
+  std::vector<std::pair<int, int>> pieces;
+  for (int root = 0; root < nf; ++root) {
+    if (met_end_to_end[root].size() == 1 && continued[root].size() == 1) {
+      pieces.push_back({root, *continued[root].begin()});
+    }
+  }
+  if (!pieces.empty()) {
+    for (const auto& [a, b] : pieces) chains.Union(a, b);
+    collect_terminals();
+  }
+  std::vector<char> edge_blend(face_slots, 0);
+  std::vector<char> chain_ok(face_slots, 0);
+  for (int root = 0; root < nf; ++root) {
+    if (members[root] > 0 && chain_is_blend(root)) chain_ok[root] = 1;
   }
   for (int f = 0; f < nf; ++f) edge_blend[f] = candidate[f] && chain_ok[chains.Find(f)];
 

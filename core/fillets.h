@@ -8,8 +8,11 @@
 // (a compound blend P1-F1-F2-P2) form one chain; a chain is a fillet only if it
 // reaches at least two faces outside the chain. That rule is what keeps a hole's or
 // a pin's cylinder out: a closed cylinder (seam), or two/four pieces of one, only
-// ever reach each other tangentially. A VBF is a curved face with radius <= r_max
-// that meets three or more EBFs at their ends (a corner patch).
+// ever reach each other tangentially. A chain that reaches one outside face but
+// continues, end to end, the one blend chain it meets that way (a sliver of a blend a
+// crossing rib cuts off along the floor) is a piece of that blend and joins what it
+// joins. A VBF is a curved face with radius <= r_max that meets three or more EBFs at
+// their ends (a corner patch).
 //
 // Works for analytic blends (cylinder, cone, torus, sphere) and for blends exported as
 // B-spline/offset/swept surfaces, by sampling principal curvatures with OCCT.

@@ -107,9 +107,12 @@ void RecognizeWalls(InnerState& s) {
   // outer face first. Near the rim the shell's outside may be a transition face: the
   // inner face of an open step's tongue has the tongue's riser behind it (Fig. 2c). A
   // large opening's lining is not the shell's outside: the face in front of it is the
-  // outside of a chimney standing round the opening, a protrusion.
+  // outside of a chimney standing round the opening, a protrusion. A blind hole's faces
+  // are no wall: they join the group they open into (4.3.4 (1)), a boss's bore even
+  // where the boss swallows the shell's corner and the bore is all that faces its skin.
   std::map<int, std::vector<std::pair<double, int>>> by_outer;
   for (int f : rw) {
+    if (ctx.holes.IsHoleFace(f)) continue;
     double d = 0;
     const int fo = ctx.rays.ClosestFace(f, RayDir::kAntiNormal, &d);
     if (s.Outer(fo) ||
@@ -122,8 +125,7 @@ void RecognizeWalls(InnerState& s) {
   // do not. "Same" allows 25% of the distance. An initial wall (1) hanging from the
   // rim stays too: a deeper layer hangs from a ledge, never from the rim, and a thick
   // wall with slots sunk into it from the rim has its slot backs nearer the skin. Not
-  // a blind hole's bore (a screw boss merged into a corner): it joins its protrusion.
-  // Nor a face bulging into the cavity (a half-round locating boss merged into the wall,
+  // a face bulging into the cavity (a half-round locating boss merged into the wall,
   // up to the rim): where a wall bulges, its skin follows it a thickness behind, while
   // the boss's side stands off the skin the wall beside it sees, the paper's case.
   const std::set<int> initial(g_rw.begin(), g_rw.end());
@@ -133,8 +135,8 @@ void RecognizeWalls(InnerState& s) {
     for (const auto& [d, f] : list) dmin = std::min(dmin, d);
     for (const auto& [d, f] : list) {
       if (LinesASolidCore(s, f, d)) continue;  // a protrusion's (4.3.4 (2))
-      const bool hangs_from_rim = initial.count(f) > 0 && !ctx.holes.IsHoleFace(f) &&
-                                  (ctx.IsFillet(f) || !BulgesOutward(ctx.model, f));
+      const bool hangs_from_rim =
+          initial.count(f) > 0 && (ctx.IsFillet(f) || !BulgesOutward(ctx.model, f));
       if (hangs_from_rim || d <= dmin * 1.25 + 1e-4 * ctx.model.Diagonal()) {
         s.type[f] = FaceType::kInnerWall;
         if (!ctx.IsFillet(f)) wall_depths.push_back({d, ctx.face(f).area});
@@ -220,15 +222,21 @@ void RecognizeBottoms(InnerState& s) {
   // (1) initial bottoms: not fillets, nearly horizontal (θ_f <= θ_t; the paper's
   // "θ_f > θ_t" contradicts "most bottom faces are horizontal"), and every edge of
   // the outer loop concave, except those onto hole faces.
-  for (int f = 0; f < n; ++f) {
-    if (!s.Undetermined(f) || ctx.IsFillet(f) || ctx.holes.IsHoleFace(f)) continue;
-    if (ctx.Theta(f) > ctx.params.inclined_angle_deg) continue;
-    bool all_concave = !ctx.face(f).outer_loop.empty();
+  auto may_be_bottom = [&](int f) {
+    return s.Undetermined(f) && !ctx.IsFillet(f) && !ctx.holes.IsHoleFace(f) &&
+           ctx.Theta(f) <= ctx.params.inclined_angle_deg;
+  };
+  // The outer loop's length, the part of it onto pieces of the face's own surface, and
+  // the parts that break the bottom or sink into it.
+  struct Outline {
+    double length = 0, pieces = 0, breaking = 0, sunk = 0;
+  };
+  auto outline_of = [&](int f) {
+    Outline o;
     // A feature cut through the floor at a slant (a latch, a slot's end) leaves a short
     // convex edge in its outline; a rib top or a ledge drops away along much of its
     // outline. Convex edges over at most a tenth of the outline are let pass.
-    double outline = 0, breaking = 0, sunk = 0;
-    for (int e : ctx.face(f).outer_loop) outline += m.edge(e).length;
+    for (int e : ctx.face(f).outer_loop) o.length += m.edge(e).length;
     for (int e : ctx.face(f).outer_loop) {
       const EdgeInfo& ei = m.edge(e);
       if (ei.is_seam || ei.face1 < 0 || AdjacentToHole(ctx, e)) continue;
@@ -240,7 +248,10 @@ void RecognizeBottoms(InnerState& s) {
       // Pieces of the face's own surface (a floor split where a notch or a rib's end
       // meets it) continue it across the edge.
       const auto& same = ctx.same_surface[f];
-      if (std::find(same.begin(), same.end(), ei.Other(f)) != same.end()) continue;
+      if (std::find(same.begin(), same.end(), ei.Other(f)) != same.end()) {
+        o.pieces += ei.length;
+        continue;
+      }
       // A crease flatter than θ_t (a pocket's gently sloped side) is no wall's foot
       // and no ledge's drop: it neither makes nor breaks a bottom.
       if (ei.normal_angle_deg <= ctx.params.inclined_angle_deg) continue;
@@ -255,14 +266,52 @@ void RecognizeBottoms(InnerState& s) {
       // shell, like an opening's.
       if (s.Is(ei.Other(f), FaceType::kTransition)) continue;
       if (SunkInTheFloor(ctx, f, ei.Other(f), thickness)) {
-        sunk += ei.length;
+        o.sunk += ei.length;
         continue;
       }
-      if (!ConnectedConcavely(ctx, f, ei.Other(f))) breaking += ei.length;
+      if (!ConnectedConcavely(ctx, f, ei.Other(f))) o.breaking += ei.length;
     }
+    return o;
+  };
+  // A face split into pieces (paper 4.3: "a smooth face is often partitioned into many
+  // pieces") is a bottom only if the whole face is: a piece whose outline runs only
+  // into its own surface's other pieces (where two crossing ribs' tops meet) says
+  // nothing by itself, the drops round the whole face decide.
+  std::vector<int> piece_group(n, -1);
+  std::vector<Outline> group_outline;
+  for (int seed = 0; seed < n; ++seed) {
+    if (piece_group[seed] >= 0 || !may_be_bottom(seed)) continue;
+    const int g = static_cast<int>(group_outline.size());
+    group_outline.emplace_back();
+    std::vector<int> stack = {seed};
+    piece_group[seed] = g;
+    while (!stack.empty()) {
+      const int f = stack.back();
+      stack.pop_back();
+      const Outline o = outline_of(f);
+      group_outline[g].length += o.length - o.pieces;
+      group_outline[g].breaking += o.breaking;
+      group_outline[g].sunk += o.sunk;
+      for (int a : ctx.face(f).adjacent) {
+        const auto& same = ctx.same_surface[f];
+        if (piece_group[a] >= 0 || !may_be_bottom(a) ||
+            !std::binary_search(same.begin(), same.end(), a)) {
+          continue;
+        }
+        piece_group[a] = g;
+        stack.push_back(a);
+      }
+    }
+  }
+  auto breaks = [](const Outline& o) {
     // A low rib's top (lower than the shell is thick) drops all round, as into a recess:
     // a floor's outline mostly meets walls and features standing on it.
-    if (breaking > 0.1 * outline || breaking + sunk > 0.5 * outline) all_concave = false;
+    return o.breaking > 0.1 * o.length || o.breaking + o.sunk > 0.5 * o.length;
+  };
+  for (int f = 0; f < n; ++f) {
+    if (!may_be_bottom(f)) continue;
+    bool all_concave = !ctx.face(f).outer_loop.empty();
+    if (breaks(outline_of(f)) || breaks(group_outline[piece_group[f]])) all_concave = false;
     // An inner loop that drops away convexly marks a ledge between wall layers (its
     // inner boundary is the top of a step wall, Fig. 1b), not a bottom; the paper
     // checks only the outer loop, which a ledge's annulus passes too. A ledge drops

@@ -5,6 +5,12 @@
 #include <BRepAdaptor_Surface.hxx>
 #include <BRepAlgoAPI_Cut.hxx>
 #include <BRepAlgoAPI_Fuse.hxx>
+#include <BRepBuilderAPI_MakeEdge.hxx>
+#include <BRepFeat_SplitShape.hxx>
+#include <BRepLib.hxx>
+#include <GCE2d_MakeSegment.hxx>
+#include <GeomAPI_ProjectPointOnSurf.hxx>
+#include <Geom_Surface.hxx>
 #include <BRepBuilderAPI_NurbsConvert.hxx>
 #include <BRepFilletAPI_MakeFillet.hxx>
 #include <BRepPrimAPI_MakeBox.hxx>
@@ -215,6 +221,67 @@ TEST(FilletsTest, RibTopFilletAlongALargeBlendIsNoPartOfIt) {
   }
   EXPECT_EQ(large, 1);  // one face: the rib stands in its lower part only
   EXPECT_EQ(small, 1);
+}
+
+// The L-block's blend split by a seam running across it at a slant, from the wall's
+// tangent line at the block's end (x = 0) to the floor's at x = 2: the small piece cut
+// off runs along the floor only (its other sides are the seam and the block's end), yet
+// it is a piece of the same blend (section 3's EBF: a blend split by a third face still
+// joins the same two faces), continued end to end across the seam. A rib crossing a
+// freeform wall-to-floor blend leaves such slivers; read as no fillet, 4.3's priority
+// never saw them as the floor's and they became protrusions.
+TEST(FilletsTest, BlendPieceCutOffAlongTheFloorOnlyJoinsTheFloorAndTheWall) {
+  constexpr double kRadius = 4.0;
+  const TopoDS_Shape blended = FilletedLBlock(kRadius);
+  TopoDS_Face blend;
+  for (TopExp_Explorer ex(blended, TopAbs_FACE); ex.More(); ex.Next()) {
+    if (BRepAdaptor_Surface(TopoDS::Face(ex.Current())).GetType() == GeomAbs_Cylinder) {
+      blend = TopoDS::Face(ex.Current());
+    }
+  }
+  ASSERT_FALSE(blend.IsNull());
+  // The seam: a segment in the blend's parameter plane between the two tangent points.
+  const Handle(Geom_Surface) surface = BRep_Tool::Surface(blend);
+  auto uv_of = [&](const gp_Pnt& p) {
+    GeomAPI_ProjectPointOnSurf projection(p, surface);
+    double u = 0, v = 0;
+    projection.LowerDistanceParameters(u, v);
+    return gp_Pnt2d(u, v);
+  };
+  const gp_Pnt2d wall_end = uv_of(gp_Pnt(0, 10, 15 + kRadius));
+  const gp_Pnt2d floor_point = uv_of(gp_Pnt(2, 10 - kRadius, 15));
+  const Handle(Geom2d_TrimmedCurve) segment = GCE2d_MakeSegment(wall_end, floor_point).Value();
+  BRepBuilderAPI_MakeEdge make_seam(segment, surface, 0, wall_end.Distance(floor_point));
+  ASSERT_TRUE(make_seam.IsDone());
+  TopoDS_Edge seam = make_seam.Edge();
+  BRepLib::BuildCurves3d(seam);
+  BRepFeat_SplitShape split(blended);
+  split.Add(seam, blend);
+  split.Build();
+  ASSERT_TRUE(split.IsDone());
+  auto m = BuildOrDie(split.Shape());
+  ASSERT_NE(m, nullptr);
+  int pieces = 0;
+  const FilletSet fs = RecognizeFillets(*m, Params{});
+  for (int f = 0; f < m->FaceCount(); ++f) {
+    const FaceInfo& fi = m->face(f);
+    if (fi.surface != SurfaceKind::kCylinder) continue;
+    ++pieces;
+    ASSERT_TRUE(fs.IsFillet(f)) << "blend piece " << f << " (area " << fi.area << ")";
+    const Fillet& fillet = fs.Of(f);
+    EXPECT_FALSE(fillet.vertex_blend);
+    bool floor = false, wall = false;
+    for (int j : fillet.joins) {
+      const FaceInfo& fj = m->face(j);
+      floor |= AngleDeg(fj.primary.normal, {0, 0, 1}) < 1e-3 &&
+               std::abs(fj.primary.point.z - 15) < 1e-6;
+      wall |= AngleDeg(fj.primary.normal, {0, -1, 0}) < 1e-3 &&
+              std::abs(fj.primary.point.y - 10) < 1e-6;
+    }
+    EXPECT_TRUE(floor && wall) << "blend piece " << f << " (area " << fi.area << ")";
+    EXPECT_EQ(fillet.joins.size(), 2u) << "blend piece " << f;
+  }
+  EXPECT_EQ(pieces, 2);
 }
 
 TEST(FilletsTest, RoundLargerThanRmaxIsNotAFillet) {

@@ -119,7 +119,20 @@ INSTANTIATE_TEST_SUITE_P(
                       // Half-round locating bosses merged into the walls, up to the rim:
                       // protrusions (4.3.1 (3b)), on a base and on a lid.
                       InnerCase{{"clips", 0, 15}, FaceType::kInnerProtrusion},
-                      InnerCase{{"clips", 1, 16}, FaceType::kInnerProtrusion}),
+                      InnerCase{{"clips", 1, 16}, FaceType::kInnerProtrusion},
+                      // Slivers of the freeform wall-to-floor blend that a crossing rib cuts
+                      // off run along the floor only: still blends of the floor and the
+                      // wall (fillets, section 3), bottom by the priority rule, no
+                      // protrusion groups of their own (4.3.4 (1)).
+                      InnerCase{{"freeform", 2, 18}, FaceType::kInnerBottom},
+                      // A boss swallowing the corner up to the rim: its blind hole's bore
+                      // is all that faces the corner's skin, yet no wall (4.3.1 (3)), it
+                      // joins the boss (4.3.4 (1)).
+                      InnerCase{{"wall_features", 2, 18}, FaceType::kInnerProtrusion},
+                      // Where two rib tops cross, the square between them meets only the
+                      // tops' other pieces: the tops drop to the ribs' sides all round, no
+                      // floor (4.3.2 (1)), the crossing square is the ribs' protrusion.
+                      InnerCase{{"ribs_bosses", 3, 21}, FaceType::kInnerProtrusion}),
     [](const ::testing::TestParamInfo<InnerCase>& info) { return SpecName(info.param.part); });
 
 // rim_details variant 1: one notch cut down to the floor. The floor then runs out
