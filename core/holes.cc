@@ -77,17 +77,56 @@ bool IsConvexFillet(const FilletSet& fillets, int f) {
   return f >= 0 && fillets.IsFillet(f) && fillets.Of(f).convex;
 }
 
+// Whether curved face f, not a fillet, is a piece of a convex rounding that fillet
+// recognition left out: tangent all round, as curved as a blend (radius at its middle
+// within kBlendPieceRadiusRatio of the fillet's and at most r_max), and running on from a
+// convex fillet onto a face that fillet rounds (meeting it tangentially too). The round
+// ends of a narrow slot's filleted mouth are such pieces: where they meet the slot's end
+// walls their two principal radii (fillet and slot half-width) are nearly equal, no
+// spine shows, and no fillet is found (paper 3: the mouth's blend belongs to the hole).
+constexpr double kBlendPieceRadiusRatio = 2.0;
+bool ContinuesAConvexRounding(const Model& model, const FilletSet& fillets, double r_max,
+                              int f) {
+  const FaceInfo& fi = model.face(f);
+  if (fillets.IsFillet(f) || fi.surface == SurfaceKind::kPlane || fi.max_curvature <= 0) {
+    return false;
+  }
+  const double radius = 1 / fi.max_curvature;
+  if (radius > r_max) return false;
+  std::vector<int> tangent_to;
+  for (int e : fi.edges) {
+    const EdgeInfo& ei = model.edge(e);
+    if (ei.is_seam || ei.is_degenerate) continue;
+    if (!IsTangentEdge(ei)) return false;
+    tangent_to.push_back(ei.Other(f));
+  }
+  for (int g : tangent_to) {
+    if (!IsConvexFillet(fillets, g)) continue;
+    const Fillet& fillet = fillets.Of(g);
+    if (radius > kBlendPieceRadiusRatio * fillet.radius_mm ||
+        fillet.radius_mm > kBlendPieceRadiusRatio * radius) {
+      continue;
+    }
+    for (int h : tangent_to) {
+      if (h != g && !fillets.IsFillet(h) &&
+          std::binary_search(fillet.joins.begin(), fillet.joins.end(), h)) {
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
 // Whether an edge connects two faces of the same hole-wall region. Hole walls meet each
 // other concavely (the corners of a window, a floor, a counterbore's step) or
 // tangentially (two half-cylinders, a slot's planes and round ends, a concave fillet
-// at the floor). A convex edge is a mouth; so is a tangent edge onto a convex fillet,
-// which is a rounded convex edge (a filleted mouth). Two convex fillets tangent to each
-// other are one compound rounding and stay together.
-bool JoinsWallRegion(const EdgeInfo& e, const FilletSet& fillets) {
+// at the floor). A convex edge is a mouth; so is a tangent edge onto a convex blend
+// (`convex_blend`: convex fillets and ContinuesAConvexRounding), which is a rounded
+// convex edge (a filleted mouth). Two convex blends tangent to each other are one
+// compound rounding and stay together.
+bool JoinsWallRegion(const EdgeInfo& e, const std::vector<char>& convex_blend) {
   if (e.is_degenerate || e.face0 < 0 || e.face1 < 0 || e.face0 == e.face1) return false;
-  if (IsTangentEdge(e)) {
-    return IsConvexFillet(fillets, e.face0) == IsConvexFillet(fillets, e.face1);
-  }
+  if (IsTangentEdge(e)) return convex_blend[e.face0] == convex_blend[e.face1];
   return e.convexity == EdgeConvexity::kConcave;
 }
 
@@ -153,7 +192,7 @@ struct Region {
   bool hole = false;        // passes every test of a hole (or a coaxial part of one)
   Vec3 axis, center;
   double radius = 0;        // equivalent radius of the mouth
-  bool has_non_fillet = false;
+  bool has_non_fillet = false;  // a face that is no convex blend (a wall, a floor)
 };
 
 class HoleFinder {
@@ -176,9 +215,14 @@ class HoleFinder {
  private:
   void BuildRegions() {
     const int nf = model_.FaceCount();
+    convex_blend_.assign(nf, 0);
+    for (int f = 0; f < nf; ++f) {
+      convex_blend_[f] = IsConvexFillet(fillets_, f) ||
+                         ContinuesAConvexRounding(model_, fillets_, params_.fillet_max_radius_mm, f);
+    }
     UnionFind uf(nf);
     for (const EdgeInfo& e : model_.edges()) {
-      if (JoinsWallRegion(e, fillets_)) uf.Union(e.face0, e.face1);
+      if (JoinsWallRegion(e, convex_blend_)) uf.Union(e.face0, e.face1);
     }
     region_of_.assign(nf, -1);
     std::vector<int> id_of_root(nf, -1);
@@ -371,7 +415,7 @@ class HoleFinder {
               seen[g] = 1;
               feature.push_back(g);
             }
-          } else if (JoinsWallRegion(ei, fillets_) && FacesAcrossAxis(r, g)) {
+          } else if (JoinsWallRegion(ei, convex_blend_) && FacesAcrossAxis(r, g)) {
             on_wall = true;
           }
         }
@@ -501,7 +545,7 @@ class HoleFinder {
         if (ei.is_seam) closed_on_itself = true;
         const int g = ei.Other(f);
         if (ei.is_seam || ei.is_degenerate || g < 0 || region_of_[g] != id) continue;
-        if (JoinsWallRegion(ei, fillets_) && is_wall(g)) ++wall_edges;
+        if (JoinsWallRegion(ei, convex_blend_) && is_wall(g)) ++wall_edges;
       }
       if (!closed_on_itself && wall_edges < 2) return false;
     }
@@ -545,7 +589,7 @@ class HoleFinder {
   }
 
   void Analyse(Region* r) {
-    for (int f : r->faces) r->has_non_fillet |= !fillets_.IsFillet(f);
+    for (int f : r->faces) r->has_non_fillet |= !fillets_.IsFillet(f) && !convex_blend_[f];
     if (!IsCurvedOrFolded(*r)) return;
     r->loops = BoundaryLoops(model_, r->faces, region_of_, RegionId(*r));
     for (size_t i = 0; i < r->loops.size(); ++i) {
@@ -703,6 +747,7 @@ class HoleFinder {
   const Params& params_;
   std::vector<Region> regions_;
   std::vector<int> region_of_;
+  std::vector<char> convex_blend_;  // per face: rounds a convex edge (JoinsWallRegion)
   double part_area_ = 0;  // sum of the face areas
 };
 

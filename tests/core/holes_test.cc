@@ -28,6 +28,7 @@
 #include <set>
 #include <sstream>
 
+#include "absl/strings/str_cat.h"
 #include "core/fillets.h"
 #include "core/step_loader.h"
 #include "gtest/gtest.h"
@@ -399,9 +400,12 @@ TEST(HolesTest, FilletedAndChamferedMouthsBelongToTheHole) {
 // sides two cylinders whose axes run along the slot, across its opening. The ring of
 // blends is one hole with the slot, on the slot's axis (Z), not a blend cylinder's (X) nor
 // the normal of the plane the straight blends' normals lie in.
-void ExpectFilletedObroundSlotIsOneHole(double tilt_deg) {
-  SCOPED_TRACE(tilt_deg);
-  constexpr double kLength = 16, kEndRadius = 1.2, kFillet = 0.6;
+void ExpectFilletedObroundSlotIsOneHole(double tilt_deg, double end_radius = 1.2,
+                                        double fillet_radius = 0.6, bool all_fillets = true) {
+  SCOPED_TRACE(absl::StrCat("tilt ", tilt_deg, " end radius ", end_radius, " fillet ",
+                            fillet_radius));
+  constexpr double kLength = 16;
+  const double kEndRadius = end_radius, kFillet = fillet_radius;
   TopoDS_Shape tool =
       BRepPrimAPI_MakeBox(gp_Pnt(30 - kLength / 2 + kEndRadius, 20 - kEndRadius, -1),
                           kLength - 2 * kEndRadius, 2 * kEndRadius, 5)
@@ -437,7 +441,7 @@ void ExpectFilletedObroundSlotIsOneHole(double tilt_deg) {
   EXPECT_TRUE(h.through);
   // Every face inside the slot's footprint except the plate's two skins: the slot's
   // walls and the blends.
-  int blends = 0, inside = 0;
+  int blends = 0, inside = 0, mouth_faces = 0;
   for (int f = 0; f < r.model->FaceCount(); ++f) {
     const Vec3& p = r.model->face(f).primary.point;
     const bool in_footprint = p.x > 16 && p.x < 44 && p.y > 16 && p.y < 24 && p.z > 1e-6 &&
@@ -446,9 +450,14 @@ void ExpectFilletedObroundSlotIsOneHole(double tilt_deg) {
     ++inside;
     EXPECT_TRUE(r.holes.IsThroughHoleFace(f)) << "face " << f;
     blends += r.fillets.IsFillet(f) ? 1 : 0;
+    // By construction: the blends lie in the top `kFillet` of the plate, the walls span it.
+    mouth_faces += r.model->face(f).box.min.z > 3 - kFillet - 0.05 ? 1 : 0;
   }
   EXPECT_EQ(static_cast<int>(h.faces.size()), inside);
-  EXPECT_GE(blends, 4);
+  EXPECT_GE(mouth_faces, 4);
+  if (all_fillets) {
+    EXPECT_EQ(blends, mouth_faces);
+  }
   // The opening is the blends' outer edge: about the slot outline grown by the radius.
   EXPECT_NEAR(h.perimeter_mm, 2 * (kLength - 2 * kEndRadius) + 2 * M_PI * (kEndRadius + kFillet), 0.3);
   EXPECT_GT(std::abs(h.axis.z), 0.99);
@@ -460,6 +469,16 @@ TEST(HolesTest, FilletedMouthOfAnObroundSlotBelongsToTheSlot) {
 
 TEST(HolesTest, FilletedMouthOfAnObliqueObroundSlotBelongsToTheSlot) {
   ExpectFilletedObroundSlotIsOneHole(3);
+}
+
+// A narrow slot (1.74 wide) whose mouth fillet (r = 0.71) is nearly its half-width (vents-2
+// seed 22): where the round ends' blends meet the slot's end walls their two principal
+// radii (0.71 and 0.87) are within 20 % of each other, so fillet recognition leaves those
+// blends out (no spine there). They are still the rounding of the mouth, between the slot
+// and the plate's skin: the slot is one through hole with its whole rounded mouth.
+TEST(HolesTest, FilletedMouthOfANarrowObroundSlotBelongsToTheSlot) {
+  ExpectFilletedObroundSlotIsOneHole(0, 0.87, 0.71, /*all_fillets=*/false);
+  ExpectFilletedObroundSlotIsOneHole(2.2, 0.87, 0.71, /*all_fillets=*/false);
 }
 
 // Every real part: no crash, each face in at most one hole, loops made of the hole's
