@@ -11,7 +11,7 @@ set(_gen_rim ${CMAKE_CURRENT_SOURCE_DIR}/families_rim.cc)
 if(SHELLSEG_GEN_SKIP_OPTIONAL_FAMILIES)
   # families_vents.cc, families_sleeves.cc, families_compartments.cc,
   # families_housing_details.cc, families_battery_bay.cc, families_handheld.cc and
-  # families_clips.cc build on the block kit in families_outer.cc.
+  # families_clips.cc and families_grids.cc build on the block kit in families_outer.cc.
   list(REMOVE_ITEM SHELLSEG_GEN_SOURCES ${_gen_outer} ${_gen_rim}
        ${CMAKE_CURRENT_SOURCE_DIR}/families_vents.cc
        ${CMAKE_CURRENT_SOURCE_DIR}/families_sleeves.cc
@@ -19,7 +19,8 @@ if(SHELLSEG_GEN_SKIP_OPTIONAL_FAMILIES)
        ${CMAKE_CURRENT_SOURCE_DIR}/families_housing_details.cc
        ${CMAKE_CURRENT_SOURCE_DIR}/families_battery_bay.cc
        ${CMAKE_CURRENT_SOURCE_DIR}/families_handheld.cc
-       ${CMAKE_CURRENT_SOURCE_DIR}/families_clips.cc)
+       ${CMAKE_CURRENT_SOURCE_DIR}/families_clips.cc
+       ${CMAKE_CURRENT_SOURCE_DIR}/families_grids.cc)
 endif()
 add_library(shellseg_gen STATIC ${SHELLSEG_GEN_SOURCES})
 target_include_directories(shellseg_gen PUBLIC ${PROJECT_SOURCE_DIR})

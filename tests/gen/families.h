@@ -70,6 +70,12 @@ absl::StatusOr<LabeledPart> BuildClips(int variant, uint32_t seed);
 // ring and handle lugs; bowls with a B-spline dish and knobs, both with a D-bored hub and
 // radial ribs; plan and labels in families_revolved.h)
 absl::StatusOr<LabeledPart> BuildRevolved(int variant, uint32_t seed);
+// families_grids.cc (honeycomb and diagonal rib grids into the walls with lower cells,
+// cored pads and bosses, speaker grilles in a flat or domed bottom region, rubber-foot
+// recesses and a living-hinge V-groove in the outer bottom, blends above r_max, parts
+// turned off +Z; plan and labels in families_grids.h; on the block kit of
+// families_outer.cc)
+absl::StatusOr<LabeledPart> BuildGrids(int variant, uint32_t seed);
 
 // GEN-B (families_outer.cc: compiled when it exists, SHELLSEG_GEN_HAS_OUTER)
 absl::StatusOr<LabeledPart> BuildOuterSparse(int variant, uint32_t seed);

@@ -56,6 +56,7 @@ const std::vector<Family>& Families() {
       {"battery_bay", &BuildBatteryBay},  // also on the block kit
       {"handheld", &BuildHandheld},  // also on the block kit
       {"clips", &BuildClips},  // also on the block kit
+      {"grids", &BuildGrids},  // also on the block kit
 #endif
       {"revolved", &BuildRevolved},
   };
