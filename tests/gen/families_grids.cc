@@ -3,14 +3,6 @@
 // and a living-hinge V-groove in the outer bottom, on a block-kit shell (shell_blocks.h).
 #include "tests/gen/families_grids.h"
 
-#include <algorithm>
-#include <cmath>
-#include <optional>
-#include <string>
-#include <tuple>
-#include <utility>
-#include <vector>
-
 #include <BRepAdaptor_Surface.hxx>
 #include <BRepBuilderAPI_MakeFace.hxx>
 #include <BRepBuilderAPI_MakePolygon.hxx>
@@ -23,9 +15,16 @@
 #include <GProp_GProps.hxx>
 #include <Standard_Failure.hxx>
 #include <TopExp_Explorer.hxx>
+#include <algorithm>
+#include <cmath>
 #include <gp_Ax1.hxx>
 #include <gp_Ax2.hxx>
 #include <gp_Trsf.hxx>
+#include <optional>
+#include <string>
+#include <tuple>
+#include <utility>
+#include <vector>
 
 #include "absl/strings/match.h"
 #include "absl/strings/str_cat.h"
@@ -46,9 +45,7 @@ std::string FootRecessName(int index) { return absl::StrCat("foot recess ", inde
 double CoredPad::PocketHalfX() const { return (2 * half_x - (nx + 1) * web) / (2 * nx); }
 double CoredPad::PocketHalfY() const { return (2 * half_y - (ny + 1) * web) / (2 * ny); }
 double CoredPad::PocketPerimeter() const { return 4 * (PocketHalfX() + PocketHalfY()); }
-double CoredBoss::PocketPerimeter() const {
-  return M_PI / 2 * (r_in + r_out) + 2 * (r_out - r_in);
-}
+double CoredBoss::PocketPerimeter() const { return M_PI / 2 * (r_in + r_out) + 2 * (r_out - r_in); }
 
 std::vector<std::pair<double, double>> Grille::Holes() const {
   std::vector<std::pair<double, double>> out;
@@ -83,7 +80,6 @@ constexpr double kSqrt3 = 1.7320508075688772;
 constexpr double kSqrt2 = 1.4142135623730951;
 // Share of the flat bottom the foot recesses may take (4.4.2: pockets, not a sunken bottom).
 constexpr double kRecessAreaShare = 0.03;
-
 
 // Axis-aligned rectangles on the floor, kept apart by a gap.
 struct Rect {
@@ -293,7 +289,8 @@ GridsPlan PlanGrids(int variant, uint32_t seed) {
     const double xmax = g.has_boundary ? g.boundary_x - 1.5 * g.pitch : W - 1.5 * g.pitch;
     std::vector<std::pair<double, double>> inside;
     for (const auto& c : HoneycombCells(g, W, H)) {
-      if (c.first > -W + 1.5 * g.pitch && c.first < xmax && std::abs(c.second) < H - 1.5 * g.pitch) {
+      if (c.first > -W + 1.5 * g.pitch && c.first < xmax &&
+          std::abs(c.second) < H - 1.5 * g.pitch) {
         inside.push_back(c);
       }
     }
@@ -313,8 +310,8 @@ GridsPlan PlanGrids(int variant, uint32_t seed) {
 
   // Foot recesses at the corners of the outer bottom (0, 2; 3 by chance).
   if (kind == 0 || kind == 2 || (kind == 3 && rng.Chance(0.5))) {
-    const double r = std::min(rng.Uniform(2.5, 4.0),
-                              std::sqrt(kRecessAreaShare * 4 * fx * fy / (4 * M_PI)));
+    const double r =
+        std::min(rng.Uniform(2.5, 4.0), std::sqrt(kRecessAreaShare * 4 * fx * fy / (4 * M_PI)));
     const double depth = rng.Uniform(0.35, 0.55) * t;
     const bool plugs = kind == 2 && rng.Chance(0.5);
     const double plug = rng.Uniform(0.8, 1.2);
@@ -356,102 +353,102 @@ GridsPlan PlanGrids(int variant, uint32_t seed) {
   // The speaker grille (1, 2, 3): before the cored features on 1, 2, after the boss on 3
   // (its rings shrink to the room left).
   auto plan_grille = [&]() {
-  if (kind >= 1) {
-    Grille& s = plan.grille;
-    s.hex_holes = kind != 1 && rng.Chance(0.5);
-    s.domed = kind == 2 || (kind == 3 && rng.Chance(0.5));
-    s.radius = s.hex_holes ? rng.Uniform(1.0, 1.6) : rng.Uniform(0.9, 1.5);
-    s.pitch = 2 * s.radius + rng.Uniform(1.0, 1.8);
-    s.rings = s.hex_holes ? rng.UniformInt(2, 3) : rng.UniformInt(2, 4);
-    double half = s.Extent() + 2;
-    if (s.domed) {
-      s.dome_height = rng.Uniform(1.2, 2.5);
-      s.dome_radius = s.Extent() + rng.Uniform(2.5, 5);
-      // The inner dome's circle (on the inner bottom) must hold the holes with 1 mm to spare.
-      for (int k = 0; k < 20; ++k) {
-        const double rs = s.SphereRadius() - t, zc = s.SphereRadius() - s.dome_height;
-        const double r_in = std::sqrt(std::max(0.0, rs * rs - (zc - t) * (zc - t)));
-        if (r_in > s.Extent() + 1) break;
-        s.dome_radius += 1;
+    if (kind >= 1) {
+      Grille& s = plan.grille;
+      s.hex_holes = kind != 1 && rng.Chance(0.5);
+      s.domed = kind == 2 || (kind == 3 && rng.Chance(0.5));
+      s.radius = s.hex_holes ? rng.Uniform(1.0, 1.6) : rng.Uniform(0.9, 1.5);
+      s.pitch = 2 * s.radius + rng.Uniform(1.0, 1.8);
+      s.rings = s.hex_holes ? rng.UniformInt(2, 3) : rng.UniformInt(2, 4);
+      double half = s.Extent() + 2;
+      if (s.domed) {
+        s.dome_height = rng.Uniform(1.2, 2.5);
+        s.dome_radius = s.Extent() + rng.Uniform(2.5, 5);
+        // The inner dome's circle (on the inner bottom) must hold the holes with 1 mm to spare.
+        for (int k = 0; k < 20; ++k) {
+          const double rs = s.SphereRadius() - t, zc = s.SphereRadius() - s.dome_height;
+          const double r_in = std::sqrt(std::max(0.0, rs * rs - (zc - t) * (zc - t)));
+          if (r_in > s.Extent() + 1) break;
+          s.dome_radius += 1;
+        }
+        half = s.dome_radius + 2;
       }
-      half = s.dome_radius + 2;
-    }
-    if (kind == 1) {
-      g.ring_radius = s.Extent() + 1.5 + g.width / 2;
-      half = g.ring_radius + g.width / 2 + 2;
-    }
-    while (s.rings > 1) {
-      if (const auto at = layout.Place(rng, half, half, kGap)) {
-        s.x = at->first;
-        s.y = at->second;
-        plan.has_grille = true;
-        break;
+      if (kind == 1) {
+        g.ring_radius = s.Extent() + 1.5 + g.width / 2;
+        half = g.ring_radius + g.width / 2 + 2;
       }
-      // No room: one ring less.
-      const double shrink = s.pitch;
-      --s.rings;
-      half -= shrink;
-      if (s.domed) s.dome_radius -= shrink;
-      if (kind == 1) g.ring_radius -= shrink;
+      while (s.rings > 1) {
+        if (const auto at = layout.Place(rng, half, half, kGap)) {
+          s.x = at->first;
+          s.y = at->second;
+          plan.has_grille = true;
+          break;
+        }
+        // No room: one ring less.
+        const double shrink = s.pitch;
+        --s.rings;
+        half -= shrink;
+        if (s.domed) s.dome_radius -= shrink;
+        if (kind == 1) g.ring_radius -= shrink;
+      }
+      if (kind == 1) {
+        g.ring_x = s.x;
+        g.ring_y = s.y;
+        if (!plan.has_grille) g.ring_radius = 0;
+      }
     }
-    if (kind == 1) {
-      g.ring_x = s.x;
-      g.ring_y = s.y;
-      if (!plan.has_grille) g.ring_radius = 0;
-    }
-  }
   };
   auto plan_cored = [&]() {
-  // Cored pads (2) and cored bosses (2, 3).
-  const double feature_top_max = t + std::min(12.0, 0.55 * (h - t));
-  if (kind == 2) {
-    const int n = rng.UniformInt(1, 2);
-    for (int k = 0; k < n; ++k) {
-      CoredPad p;
-      p.half_x = rng.Uniform(8, 13);
-      p.half_y = rng.Uniform(6, 10);
-      p.corner_radius = rng.Uniform(0.5, 2.5);
-      p.top_z = rng.Uniform(t + 4, feature_top_max);
-      p.draft_rad = rng.Uniform(0.5, 2.0) * M_PI / 180;
-      p.nx = rng.UniformInt(2, 3);
-      p.ny = rng.UniformInt(1, 2);
-      p.web = std::max(1.0, rng.Uniform(0.8, 1.0) * t);
-      p.floor_web = rng.Uniform(0.8, 1.2) * t;
-      p.pocket_corner_radius = rng.Uniform(0.3, std::min(1.2, 0.5 * p.PocketHalfY()));
-      p.pocket_floor_radius = rng.Chance(0.4) ? rng.Uniform(0.3, 0.6) : 0;
-      if (p.PocketHalfX() < 1.5 || p.PocketHalfY() < 1.5) continue;
-      const double foot = (p.top_z - t) * std::tan(p.draft_rad) + plan.feature_foot_fillet;
-      if (const auto at = layout.Place(rng, p.half_x + foot, p.half_y + foot, kGap)) {
-        p.x = at->first;
-        p.y = at->second;
-        plan.pads.push_back(p);
+    // Cored pads (2) and cored bosses (2, 3).
+    const double feature_top_max = t + std::min(12.0, 0.55 * (h - t));
+    if (kind == 2) {
+      const int n = rng.UniformInt(1, 2);
+      for (int k = 0; k < n; ++k) {
+        CoredPad p;
+        p.half_x = rng.Uniform(8, 13);
+        p.half_y = rng.Uniform(6, 10);
+        p.corner_radius = rng.Uniform(0.5, 2.5);
+        p.top_z = rng.Uniform(t + 4, feature_top_max);
+        p.draft_rad = rng.Uniform(0.5, 2.0) * M_PI / 180;
+        p.nx = rng.UniformInt(2, 3);
+        p.ny = rng.UniformInt(1, 2);
+        p.web = std::max(1.0, rng.Uniform(0.8, 1.0) * t);
+        p.floor_web = rng.Uniform(0.8, 1.2) * t;
+        p.pocket_corner_radius = rng.Uniform(0.3, std::min(1.2, 0.5 * p.PocketHalfY()));
+        p.pocket_floor_radius = rng.Chance(0.4) ? rng.Uniform(0.3, 0.6) : 0;
+        if (p.PocketHalfX() < 1.5 || p.PocketHalfY() < 1.5) continue;
+        const double foot = (p.top_z - t) * std::tan(p.draft_rad) + plan.feature_foot_fillet;
+        if (const auto at = layout.Place(rng, p.half_x + foot, p.half_y + foot, kGap)) {
+          p.x = at->first;
+          p.y = at->second;
+          plan.pads.push_back(p);
+        }
       }
     }
-  }
-  if (kind >= 2) {
-    const int n = kind == 2 ? rng.UniformInt(1, 2) : 1;
-    for (int k = 0; k < n; ++k) {
-      CoredBoss b;
-      b.radius = rng.Uniform(6, 9);
-      b.draft_rad = rng.Uniform(0.5, 1.5) * M_PI / 180;
-      b.top_z = rng.Uniform(t + 5, feature_top_max);
-      b.bore_radius = rng.Uniform(1.2, 1.8);
-      b.bore_depth = rng.Uniform(0.5, 0.8) * (b.top_z - t);
-      b.web = std::min(std::max(1.0, rng.Uniform(0.8, 1.0) * t),
-                       (b.radius - b.bore_radius - 1.8) / 2);
-      b.r_in = b.bore_radius + b.web;
-      b.r_out = b.radius - b.web;
-      b.floor_web = rng.Uniform(0.8, 1.2) * t;
-      b.phase = rng.Uniform(0, M_PI / 2);
-      const double foot =
-          b.radius + (b.top_z - t) * std::tan(b.draft_rad) + plan.feature_foot_fillet;
-      if (const auto at = layout.Place(rng, foot, foot, kGap)) {
-        b.x = at->first;
-        b.y = at->second;
-        plan.bosses.push_back(b);
+    if (kind >= 2) {
+      const int n = kind == 2 ? rng.UniformInt(1, 2) : 1;
+      for (int k = 0; k < n; ++k) {
+        CoredBoss b;
+        b.radius = rng.Uniform(6, 9);
+        b.draft_rad = rng.Uniform(0.5, 1.5) * M_PI / 180;
+        b.top_z = rng.Uniform(t + 5, feature_top_max);
+        b.bore_radius = rng.Uniform(1.2, 1.8);
+        b.bore_depth = rng.Uniform(0.5, 0.8) * (b.top_z - t);
+        b.web = std::min(std::max(1.0, rng.Uniform(0.8, 1.0) * t),
+                         (b.radius - b.bore_radius - 1.8) / 2);
+        b.r_in = b.bore_radius + b.web;
+        b.r_out = b.radius - b.web;
+        b.floor_web = rng.Uniform(0.8, 1.2) * t;
+        b.phase = rng.Uniform(0, M_PI / 2);
+        const double foot =
+            b.radius + (b.top_z - t) * std::tan(b.draft_rad) + plan.feature_foot_fillet;
+        if (const auto at = layout.Place(rng, foot, foot, kGap)) {
+          b.x = at->first;
+          b.y = at->second;
+          plan.bosses.push_back(b);
+        }
       }
     }
-  }
   };
   if (kind == 3) {
     plan_cored();
@@ -547,14 +544,17 @@ absl::StatusOr<LabeledShape> GridSolid(const GridsPlan& plan, const FaceRole& ro
           // Only the chord of the rib's line over the slab's rectangle (crossings outside
           // the part would only cost boolean time): s with |u n + s d| inside it.
           double s0 = -1e9, s1 = 1e9;
-          for (const auto& [p, q, half] : {std::make_tuple(u * nx, dx, hx), std::make_tuple(u * ny, dy, hy)}) {
+          for (const auto& [p, q, half] :
+               {std::make_tuple(u * nx, dx, hx), std::make_tuple(u * ny, dy, hy)}) {
             const double a = (-half - p) / q, b = (half - p) / q;
             s0 = std::max(s0, std::min(a, b));
             s1 = std::min(s1, std::max(a, b));
           }
           if (s1 - s0 < 2 * g.width) continue;
-          absl::StatusOr<LabeledShape> rib = LabelAll(
-              Box(s0 - 2 * g.width, u - g.width / 2, z0, s1 + 2 * g.width, u + g.width / 2, g.top_z), role);
+          absl::StatusOr<LabeledShape> rib =
+              LabelAll(Box(s0 - 2 * g.width, u - g.width / 2, z0, s1 + 2 * g.width, u + g.width / 2,
+                           g.top_z),
+                       role);
           if (!rib.ok()) return rib;
           rib = Transform(*rib, turn);
           if (!rib.ok()) return rib;
@@ -564,7 +564,8 @@ absl::StatusOr<LabeledShape> GridSolid(const GridsPlan& plan, const FaceRole& ro
       grid = Fuse(MakeCompound(families[0]), MakeCompound(families[1]));
       if (!grid.ok()) return grid;
       if (g.has_boundary) {
-        absl::StatusOr<LabeledShape> keep = LabelAll(Box(-hx, -hy, z0 - 1, x_end, hy, g.top_z + 1), role);
+        absl::StatusOr<LabeledShape> keep =
+            LabelAll(Box(-hx, -hy, z0 - 1, x_end, hy, g.top_z + 1), role);
         if (!keep.ok()) return keep;
         grid = Common(*grid, *keep);
         if (!grid.ok()) return grid;
@@ -574,8 +575,9 @@ absl::StatusOr<LabeledShape> GridSolid(const GridsPlan& plan, const FaceRole& ro
       absl::StatusOr<LabeledShape> rib = LabelAll(
           Box(g.boundary_x - g.width / 2, -hy, z0, g.boundary_x + g.width / 2, hy, g.top_z),
           Role(FaceType::kInnerProtrusion,
-               absl::StrCat(kBoundaryRibName, ": rib across the floor the grid ends on (inner "
-                                              "protrusion, 4.3.4 (2)(a))")));
+               absl::StrCat(kBoundaryRibName,
+                            ": rib across the floor the grid ends on (inner "
+                            "protrusion, 4.3.4 (2)(a))")));
       if (!rib.ok()) return rib;
       grid = Fuse(*grid, *rib);
       if (!grid.ok()) return grid;
@@ -586,15 +588,16 @@ absl::StatusOr<LabeledShape> GridSolid(const GridsPlan& plan, const FaceRole& ro
       if (!hole.ok()) return hole;
       grid = Cut(*grid, *hole);
       if (!grid.ok()) return grid;
-      absl::StatusOr<LabeledShape> ring = LabelAll(
-          Cylinder(g.ring_x, g.ring_y, g.ring_radius + g.width / 2, z0, g.top_z),
-          Role(FaceType::kInnerProtrusion,
-               absl::StrCat(kRingRibName, ": ring rib round the grille, the grid ends on it "
-                                          "(inner protrusion, 4.3.4 (2)(a))")));
+      absl::StatusOr<LabeledShape> ring =
+          LabelAll(Cylinder(g.ring_x, g.ring_y, g.ring_radius + g.width / 2, z0, g.top_z),
+                   Role(FaceType::kInnerProtrusion,
+                        absl::StrCat(kRingRibName,
+                                     ": ring rib round the grille, the grid ends on it "
+                                     "(inner protrusion, 4.3.4 (2)(a))")));
       if (!ring.ok()) return ring;
-      absl::StatusOr<LabeledShape> bore = LabelAll(
-          Cylinder(g.ring_x, g.ring_y, g.ring_radius - g.width / 2, z0 - 1, g.top_z + 1),
-          ring->roles.begin()->second);
+      absl::StatusOr<LabeledShape> bore =
+          LabelAll(Cylinder(g.ring_x, g.ring_y, g.ring_radius - g.width / 2, z0 - 1, g.top_z + 1),
+                   ring->roles.begin()->second);
       if (!bore.ok()) return bore;
       ring = Cut(*ring, *bore);
       if (!ring.ok()) return ring;
@@ -611,15 +614,15 @@ absl::StatusOr<LabeledShape> GridSolid(const GridsPlan& plan, const FaceRole& ro
 absl::StatusOr<LabeledShape> CoredPadSolid(const CoredPad& p, const std::string& name,
                                            const ShellDims& d) {
   const double t = d.thickness;
-  const FaceRole pad = Role(FaceType::kInnerProtrusion,
-                            name + ": solid pad on the floor (inner protrusion, 4.3.4)");
+  const FaceRole pad =
+      Role(FaceType::kInnerProtrusion, name + ": solid pad on the floor (inner protrusion, 4.3.4)");
   shell_blocks::Plan outline;
   outline.half_x = p.half_x + p.top_z * std::tan(p.draft_rad);  // p.half_x at the top
   outline.half_y = p.half_y + p.top_z * std::tan(p.draft_rad);
   outline.draft_rad = -p.draft_rad;  // narrower going up, releases along +Z
   outline.corner_radius = p.corner_radius;
-  absl::StatusOr<LabeledShape> body =
-      shell_blocks::Block(outline, 0, t / 2, p.top_z, 0, [&](BlockFace f) { return SidedRole(pad, f); });
+  absl::StatusOr<LabeledShape> body = shell_blocks::Block(
+      outline, 0, t / 2, p.top_z, 0, [&](BlockFace f) { return SidedRole(pad, f); });
   if (!body.ok()) return body;
   gp_Trsf move;
   move.SetTranslation(gp_Vec(p.x, p.y, 0));
@@ -642,8 +645,9 @@ absl::StatusOr<LabeledShape> CoredPadSolid(const CoredPad& p, const std::string&
       pp.half_y = phy - p.top_z * std::tan(dp);
       pp.draft_rad = dp;
       pp.corner_radius = p.pocket_corner_radius;
-      absl::StatusOr<LabeledShape> pocket = shell_blocks::Block(
-          pp, 0, t + p.floor_web, p.top_z + 1, p.pocket_floor_radius, [&](BlockFace f) { return SidedRole(role, f); });
+      absl::StatusOr<LabeledShape> pocket =
+          shell_blocks::Block(pp, 0, t + p.floor_web, p.top_z + 1, p.pocket_floor_radius,
+                              [&](BlockFace f) { return SidedRole(role, f); });
       if (!pocket.ok()) return pocket;
       gp_Trsf at;
       at.SetTranslation(gp_Vec(p.x - p.half_x + p.web + phx + i * (2 * phx + p.web),
@@ -669,10 +673,10 @@ absl::StatusOr<LabeledShape> CoredBossSolid(const CoredBoss& b, const std::strin
                     Role(FaceType::kInnerProtrusion,
                          name + ": thick boss on the floor (inner protrusion, 4.3.4)"));
     if (!boss.ok()) return boss;
-    absl::StatusOr<LabeledShape> bore = LabelAll(
-        Cylinder(b.x, b.y, b.bore_radius, b.top_z - b.bore_depth, b.top_z + 1),
-        Role(FaceType::kInnerProtrusion,
-             name + " bore: blind screw bore in the boss (inner protrusion, 4.3.4 (1))"));
+    absl::StatusOr<LabeledShape> bore =
+        LabelAll(Cylinder(b.x, b.y, b.bore_radius, b.top_z - b.bore_depth, b.top_z + 1),
+                 Role(FaceType::kInnerProtrusion,
+                      name + " bore: blind screw bore in the boss (inner protrusion, 4.3.4 (1))"));
     if (!bore.ok()) return bore;
     cuts.push_back(*std::move(bore));
     const double zf = t + b.floor_web;
@@ -681,17 +685,19 @@ absl::StatusOr<LabeledShape> CoredBossSolid(const CoredBoss& b, const std::strin
       absl::StatusOr<LabeledShape> ring = LabelAll(
           Cylinder(0, 0, b.r_out, zf, b.top_z + 1),
           Role(FaceType::kInnerProtrusion,
-               absl::StrCat(name, " pocket ", k,
-                            ": coring pocket round the bore, a blind hole below l_max (inner "
-                            "protrusion, 4.3.4 (1); no wall, it touches no transition, 4.3.1 (1))")));
+               absl::StrCat(
+                   name, " pocket ", k,
+                   ": coring pocket round the bore, a blind hole below l_max (inner "
+                   "protrusion, 4.3.4 (1); no wall, it touches no transition, 4.3.1 (1))")));
       if (!ring.ok()) return ring;
       const FaceRole role = ring->roles.begin()->second;
-      absl::StatusOr<LabeledShape> inner = LabelAll(Cylinder(0, 0, b.r_in, zf - 1, b.top_z + 2), role);
+      absl::StatusOr<LabeledShape> inner =
+          LabelAll(Cylinder(0, 0, b.r_in, zf - 1, b.top_z + 2), role);
       if (!inner.ok()) return inner;
       ring = Cut(*ring, *inner);
       if (!ring.ok()) return ring;
-      absl::StatusOr<LabeledShape> quadrant = LabelAll(
-          Box(b.web / 2, b.web / 2, zf - 1, b.r_out + 1, b.r_out + 1, b.top_z + 2), role);
+      absl::StatusOr<LabeledShape> quadrant =
+          LabelAll(Box(b.web / 2, b.web / 2, zf - 1, b.r_out + 1, b.r_out + 1, b.top_z + 2), role);
       if (!quadrant.ok()) return quadrant;
       ring = Common(*ring, *quadrant);
       if (!ring.ok()) return ring;
@@ -709,14 +715,14 @@ absl::StatusOr<LabeledShape> CoredBossSolid(const CoredBoss& b, const std::strin
 }
 
 // A spherical cap of `radius` round (x, y, zc), the part of the ball between z0 and z1.
-absl::StatusOr<LabeledShape> Cap(double x, double y, double zc, double radius, double z0,
-                                 double z1, const FaceRole& role) {
+absl::StatusOr<LabeledShape> Cap(double x, double y, double zc, double radius, double z0, double z1,
+                                 const FaceRole& role) {
   try {
     absl::StatusOr<LabeledShape> ball =
         LabelAll(BRepPrimAPI_MakeSphere(gp_Pnt(x, y, zc), radius).Shape(), role);
     if (!ball.ok()) return ball;
-    absl::StatusOr<LabeledShape> slab = LabelAll(
-        Box(x - radius - 1, y - radius - 1, z0, x + radius + 1, y + radius + 1, z1), role);
+    absl::StatusOr<LabeledShape> slab =
+        LabelAll(Box(x - radius - 1, y - radius - 1, z0, x + radius + 1, y + radius + 1, z1), role);
     if (!slab.ok()) return slab;
     return Common(*ball, *slab);
   } catch (const Standard_Failure& e) {
@@ -750,12 +756,12 @@ absl::StatusOr<LabeledShape> RecessTool(const FootRecess& f, const std::string& 
 }
 
 absl::StatusOr<LabeledShape> GrooveTool(const HingeGroove& v, const ShellDims& d) {
-  const FaceRole role = Role(
-      FaceType::kOuterBottom,
-      absl::StrCat(kHingeName,
-                   " flank: faces down and sideways across the bottom (outer bottom: 4.4.1 "
-                   "Region II C_4 = 0; 4.4.3.4 one bottom group; 4.4.5.2 (1) meets the inner "
-                   "bottom)"));
+  const FaceRole role =
+      Role(FaceType::kOuterBottom,
+           absl::StrCat(kHingeName,
+                        " flank: faces down and sideways across the bottom (outer bottom: 4.4.1 "
+                        "Region II C_4 = 0; 4.4.3.4 one bottom group; 4.4.5.2 (1) meets the inner "
+                        "bottom)"));
   const double hw = (v.depth + 1) * std::tan(v.half_angle_rad);
   const double len = 2 * (std::max(d.plan.half_x, d.plan.half_y) + 20);
   try {
@@ -785,12 +791,23 @@ gp_Trsf OpeningTurn(int opening) {
   gp_Trsf r;
   const gp_Ax1 x_axis(gp_Pnt(0, 0, 0), gp_Dir(1, 0, 0)), y_axis(gp_Pnt(0, 0, 0), gp_Dir(0, 1, 0));
   switch (opening) {
-    case 1: r.SetRotation(y_axis, M_PI / 2); break;   // +Z -> +X
-    case 2: r.SetRotation(y_axis, -M_PI / 2); break;  // +Z -> -X
-    case 3: r.SetRotation(x_axis, -M_PI / 2); break;  // +Z -> +Y
-    case 4: r.SetRotation(x_axis, M_PI / 2); break;   // +Z -> -Y
-    case 5: r.SetRotation(x_axis, M_PI); break;       // +Z -> -Z
-    default: break;
+    case 1:
+      r.SetRotation(y_axis, M_PI / 2);
+      break;  // +Z -> +X
+    case 2:
+      r.SetRotation(y_axis, -M_PI / 2);
+      break;  // +Z -> -X
+    case 3:
+      r.SetRotation(x_axis, -M_PI / 2);
+      break;  // +Z -> +Y
+    case 4:
+      r.SetRotation(x_axis, M_PI / 2);
+      break;  // +Z -> -Y
+    case 5:
+      r.SetRotation(x_axis, M_PI);
+      break;  // +Z -> -Z
+    default:
+      break;
   }
   return r;
 }
@@ -808,19 +825,20 @@ absl::StatusOr<LabeledShape> BuildShape(const GridsPlan& plan) {
   if (plan.has_grille && s.domed) {
     // The dome: a spherical shell of thickness t bulging out of the bottom.
     const double rs = s.SphereRadius(), zc = rs - s.dome_height;
-    absl::StatusOr<LabeledShape> outer = Cap(
-        s.x, s.y, zc, rs, -s.dome_height - 1, 0.3 * t,
-        Role(FaceType::kOuterBottom,
-             absl::StrCat(kDomeOuterName, ": faces down with the bottom (outer bottom, 4.4.1 "
-                                          "Region II; 4.4.5.2 (1) meets the inner dome)")));
+    absl::StatusOr<LabeledShape> outer =
+        Cap(s.x, s.y, zc, rs, -s.dome_height - 1, 0.3 * t,
+            Role(FaceType::kOuterBottom,
+                 absl::StrCat(kDomeOuterName,
+                              ": faces down with the bottom (outer bottom, 4.4.1 "
+                              "Region II; 4.4.5.2 (1) meets the inner dome)")));
     if (!outer.ok()) return outer;
     part = Fuse(*part, *outer);
     if (!part.ok()) return part;
     absl::StatusOr<LabeledShape> inner =
         Cap(s.x, s.y, zc, rs - t, t - s.dome_height - 1, t + 1,
-            Role(FaceType::kInnerBottom,
-                 absl::StrCat(kDomeInnerName, ": joins the inner bottom convexly (inner "
-                                              "bottom, 4.3.2 (2)(b))")));
+            Role(FaceType::kInnerBottom, absl::StrCat(kDomeInnerName,
+                                                      ": joins the inner bottom convexly (inner "
+                                                      "bottom, 4.3.2 (2)(b))")));
     if (!inner.ok()) return inner;
     cavity = Fuse(*cavity, *inner);
     if (!cavity.ok()) return cavity;
@@ -835,9 +853,9 @@ absl::StatusOr<LabeledShape> BuildShape(const GridsPlan& plan) {
     const FaceRole role = GridRole(plan.grid);
     absl::StatusOr<LabeledShape> grid = GridSolid(plan, role);
     if (!grid.ok()) return grid;
-    absl::StatusOr<LabeledShape> mid = shell_blocks::Block(
-        d.plan, t / 2, t / 2, h + 5, std::max(0.0, d.bottom_radius - t / 2),
-        [&](BlockFace f) { return SidedRole(role, f); });
+    absl::StatusOr<LabeledShape> mid =
+        shell_blocks::Block(d.plan, t / 2, t / 2, h + 5, std::max(0.0, d.bottom_radius - t / 2),
+                            [&](BlockFace f) { return SidedRole(role, f); });
     if (!mid.ok()) return mid;
     grid = Common(*grid, *mid);
     if (!grid.ok()) return grid;
@@ -881,10 +899,11 @@ absl::StatusOr<LabeledShape> BuildShape(const GridsPlan& plan) {
   *part = OptionalFillet(
       *part,
       [&](const FaceRole& a, const FaceRole& b) {
-        return !a.fillet && (absl::StartsWith(a.origin, kHoneycombName) ||
-                             absl::StartsWith(a.origin, kDiagonalName) ||
-                             absl::StartsWith(a.origin, kBoundaryRibName) ||
-                             absl::StartsWith(a.origin, kRingRibName)) &&
+        return !a.fillet &&
+               (absl::StartsWith(a.origin, kHoneycombName) ||
+                absl::StartsWith(a.origin, kDiagonalName) ||
+                absl::StartsWith(a.origin, kBoundaryRibName) ||
+                absl::StartsWith(a.origin, kRingRibName)) &&
                on_floor(b);
       },
       plan.grid.foot_fillet);
@@ -892,7 +911,8 @@ absl::StatusOr<LabeledShape> BuildShape(const GridsPlan& plan) {
       *part,
       [&](const FaceRole& a, const FaceRole& b) {
         return !a.fillet &&
-               (absl::StartsWith(a.origin, "cored pad ") || absl::StartsWith(a.origin, "cored boss ")) &&
+               (absl::StartsWith(a.origin, "cored pad ") ||
+                absl::StartsWith(a.origin, "cored boss ")) &&
                a.origin.find(" pocket ") == std::string::npos &&
                a.origin.find(" bore") == std::string::npos && on_floor(b);
       },

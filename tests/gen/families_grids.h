@@ -164,7 +164,7 @@ struct GridsPlan {
   std::vector<FootRecess> recesses;
   bool has_hinge = false;
   HingeGroove hinge;
-  double rim_inner_fillet = 0;  // TRANSITION (4.2.4)
+  double rim_inner_fillet = 0;     // TRANSITION (4.2.4)
   double feature_foot_fillet = 0;  // pads and bosses on the floor (0 = none)
   // Opening direction of the finished part: 0 +Z (as modelled), 1 +X, 2 -X, 3 +Y, 4 -Y,
   // 5 -Z.
@@ -188,8 +188,8 @@ inline constexpr char kGrilleHoleName[] = "grille hole";
 inline constexpr char kDomeOuterName[] = "grille dome outside";
 inline constexpr char kDomeInnerName[] = "grille dome inside";
 inline constexpr char kHingeName[] = "living hinge groove";
-std::string CoredPadName(int index);   // "cored pad 0" (+ " pocket k")
-std::string CoredBossName(int index);  // "cored boss 0" (+ " pocket k", " bore")
+std::string CoredPadName(int index);    // "cored pad 0" (+ " pocket k")
+std::string CoredBossName(int index);   // "cored boss 0" (+ " pocket k", " bore")
 std::string FootRecessName(int index);  // "foot recess 0" (+ " floor", " side", " plug hole")
 
 }  // namespace shellseg::gen

@@ -5,16 +5,16 @@
 // 1 and 11) are valid, closed, fully labeled solids in which every planned feature is
 // present with the types the header gives it; the same seed gives the same part. Geometry
 // is used only to verify labels made from the construction history.
+#include "tests/gen/families_grids.h"
+
+#include <TopoDS.hxx>
 #include <cmath>
 #include <map>
 #include <string>
 #include <vector>
 
-#include <TopoDS.hxx>
-
 #include "core/params.h"
 #include "gtest/gtest.h"
-#include "tests/gen/families_grids.h"
 #include "tests/gen/generator.h"
 #include "tests/gen/part_checks.h"
 
@@ -43,10 +43,18 @@ TEST(GridsTest, PlansGiveEveryVariantItsFeaturesWithinTheLimits) {
       const double t = plan.dims.thickness, h = plan.dims.height;
       const std::string k = std::to_string(v) + ":";
       const RibGrid& g = plan.grid;
-      if (v == 0) { EXPECT_EQ(g.kind, GridKind::kHoneycomb); }
-      if (v == 1) { EXPECT_EQ(g.kind, GridKind::kDiagonal); }
-      if (v == 2) { EXPECT_EQ(g.kind, GridKind::kNone); }
-      if (v == 3) { EXPECT_NE(g.kind, GridKind::kNone); }
+      if (v == 0) {
+        EXPECT_EQ(g.kind, GridKind::kHoneycomb);
+      }
+      if (v == 1) {
+        EXPECT_EQ(g.kind, GridKind::kDiagonal);
+      }
+      if (v == 2) {
+        EXPECT_EQ(g.kind, GridKind::kNone);
+      }
+      if (v == 3) {
+        EXPECT_NE(g.kind, GridKind::kNone);
+      }
       EXPECT_EQ(g.has_boundary, v == 3);
       if (g.kind != GridKind::kNone) {
         EXPECT_LT(g.top_z, h - t - 2) << "ribs below the rim";
@@ -56,7 +64,9 @@ TEST(GridsTest, PlansGiveEveryVariantItsFeaturesWithinTheLimits) {
         ++seen[k + (g.kind == GridKind::kHoneycomb ? "honeycomb" : "diagonal")];
         if (g.clear_of_walls) ++seen[k + "clear"];
       }
-      if (v == 0) { EXPECT_FALSE(g.low_cells.empty()); }  // half a grid may have no room
+      if (v == 0) {
+        EXPECT_FALSE(g.low_cells.empty());
+      }  // half a grid may have no room
       if (g.kind == GridKind::kHoneycomb) {
         EXPECT_LT(g.low_top_z, g.top_z - 0.5);
         EXPECT_GT(g.low_top_z, t + 0.5);
@@ -81,9 +91,13 @@ TEST(GridsTest, PlansGiveEveryVariantItsFeaturesWithinTheLimits) {
         }
         if (s.hex_holes) ++seen[k + "hex holes"];
         EXPECT_GE(s.Holes().size(), 7u);
-        if (v == 1) { EXPECT_GT(g.ring_radius, s.Extent()); }
+        if (v == 1) {
+          EXPECT_GT(g.ring_radius, s.Extent());
+        }
       }
-      if (v == 0) { EXPECT_FALSE(plan.has_grille); }
+      if (v == 0) {
+        EXPECT_FALSE(plan.has_grille);
+      }
       // Coring pockets: blind holes below l_max, floors above the inner bottom, webs real.
       for (const CoredPad& p : plan.pads) {
         EXPECT_LT(p.PocketPerimeter(), 0.8 * l_max);
@@ -102,7 +116,9 @@ TEST(GridsTest, PlansGiveEveryVariantItsFeaturesWithinTheLimits) {
         EXPECT_GT(b.top_z - b.bore_depth, t + 0.5) << "blind bore";
         ++seen[k + "boss"];
       }
-      if (v < 2) { EXPECT_TRUE(plan.pads.empty() && plan.bosses.empty()); }
+      if (v < 2) {
+        EXPECT_TRUE(plan.pads.empty() && plan.bosses.empty());
+      }
       // Recesses: shallower than the bottom, small against it (4.4.2).
       double recess_area = 0;
       for (const FootRecess& f : plan.recesses) {
@@ -120,18 +136,20 @@ TEST(GridsTest, PlansGiveEveryVariantItsFeaturesWithinTheLimits) {
       }
       if (plan.LargeBlends()) ++seen[k + "large blends"];
       if (plan.opening != 0) ++seen[k + "turned"];
-      if (v < 2) { EXPECT_EQ(plan.opening, 0); }
+      if (v < 2) {
+        EXPECT_EQ(plan.opening, 0);
+      }
     }
   }
   const int most = kPlanSeeds * 3 / 4;
-  for (const char* key : {"0:honeycomb", "0:recesses", "1:diagonal", "1:ring", "1:flat grille",
-                          "2:pad", "2:boss", "2:dome", "2:hinge", "2:recesses", "3:boss",
-                          "0:clear", "1:clear", "3:clear"}) {
+  for (const char* key :
+       {"0:honeycomb", "0:recesses", "1:diagonal", "1:ring", "1:flat grille", "2:pad", "2:boss",
+        "2:dome", "2:hinge", "2:recesses", "3:boss", "0:clear", "1:clear", "3:clear"}) {
     EXPECT_GE(seen[key], most) << key;
   }
-  for (const char* key : {"0:large blends", "2:hex holes", "2:plug", "2:turned", "3:turned",
-                          "3:honeycomb", "3:diagonal", "3:dome", "3:flat grille", "3:hinge",
-                          "3:large blends"}) {
+  for (const char* key :
+       {"0:large blends", "2:hex holes", "2:plug", "2:turned", "3:turned", "3:honeycomb",
+        "3:diagonal", "3:dome", "3:flat grille", "3:hinge", "3:large blends"}) {
     EXPECT_GT(seen[key], 0) << key;
   }
 }
@@ -160,8 +178,7 @@ TEST(GridsTest, PartsAreValidLabeledSolidsWithEveryPlannedFeature) {
       if (g.ring_radius > 0) ExpectFeature(*part, kRingRibName, T::kInnerProtrusion, 2);
       if (plan.has_grille) {
         const int n = static_cast<int>(plan.grille.Holes().size());
-        ExpectFeature(*part, kGrilleHoleName, T::kThroughHole,
-                      plan.grille.hex_holes ? 6 * n : n);
+        ExpectFeature(*part, kGrilleHoleName, T::kThroughHole, plan.grille.hex_holes ? 6 * n : n);
         if (plan.grille.domed) {
           ExpectFeature(*part, kDomeOuterName, T::kOuterBottom, 1);
           ExpectFeature(*part, kDomeInnerName, T::kInnerBottom, 1);
