@@ -174,10 +174,10 @@ bool DiagonalClearOfWalls(const RibGrid& g, std::pair<double, double> wx,
   return true;
 }
 
-void PlanHoneycomb(Rng& rng, const ShellDims& d, double area, RibGrid& g) {
+void PlanHoneycomb(Rng& rng, const ShellDims& d, double area, double coarsen, RibGrid& g) {
   const auto wx = WallRange(d.plan.half_x, d, g.top_z), wy = WallRange(d.plan.half_y, d, g.top_z);
   // At most ~60 cells (a cell is 2.6 A^2): the part stays below 1000 faces.
-  const double a_min = std::max(6.0, std::sqrt(area / (2.6 * 60)));
+  const double a_min = coarsen * std::max(6.0, std::sqrt(area / (2.6 * 60)));
   const double a = rng.Uniform(a_min, a_min + 3);
   for (int attempt = 0; attempt < 600; ++attempt) {
     g.pitch = a * rng.Uniform(0.9, 1.1);
@@ -190,9 +190,9 @@ void PlanHoneycomb(Rng& rng, const ShellDims& d, double area, RibGrid& g) {
   }
 }
 
-void PlanDiagonal(Rng& rng, const ShellDims& d, double area, RibGrid& g) {
+void PlanDiagonal(Rng& rng, const ShellDims& d, double area, double coarsen, RibGrid& g) {
   const auto wx = WallRange(d.plan.half_x, d, g.top_z), wy = WallRange(d.plan.half_y, d, g.top_z);
-  const double p_min = std::max({7.0, 3.5 * g.width + 2, std::sqrt(area / 80)});
+  const double p_min = coarsen * std::max({7.0, 3.5 * g.width + 2, std::sqrt(area / 80)});
   const double p = rng.Uniform(p_min, p_min + 3);
   for (int attempt = 0; attempt < 600; ++attempt) {
     g.pitch = p * rng.Uniform(0.9, 1.1);
@@ -224,7 +224,7 @@ std::vector<std::pair<double, double>> HoneycombCells(const RibGrid& g, double h
 
 }  // namespace
 
-GridsPlan PlanGrids(int variant, uint32_t seed) {
+GridsPlan PlanGrids(int variant, uint32_t seed, int coarser) {
   Rng rng("grids", variant, seed);
   GridsPlan plan;
   ShellDims& d = plan.dims;
@@ -264,9 +264,9 @@ GridsPlan PlanGrids(int variant, uint32_t seed) {
     g.foot_fillet = rng.Chance(0.4) ? rng.Uniform(0.25, 0.5) : 0;
     const double area = kind == 3 ? floor_area / 2 : floor_area;
     if (g.kind == GridKind::kHoneycomb) {
-      PlanHoneycomb(rng, d, area, g);
+      PlanHoneycomb(rng, d, area, std::pow(1.25, coarser), g);
     } else {
-      PlanDiagonal(rng, d, area, g);
+      PlanDiagonal(rng, d, area, std::pow(1.25, coarser), g);
     }
   }
   // Variant 3: the grid on x < boundary_x, a column of cells (honeycomb) or the middle
@@ -992,15 +992,20 @@ absl::StatusOr<LabeledShape> BuildShape(const GridsPlan& plan) {
 }  // namespace
 
 absl::StatusOr<LabeledPart> BuildGrids(int variant, uint32_t seed) {
-  const GridsPlan plan = PlanGrids(variant, seed);
-  absl::StatusOr<LabeledShape> shape = BuildShape(plan);
-  if (!shape.ok()) {
-    return absl::Status(shape.status().code(),
-                        absl::StrCat("grids-", variant, ": ", shape.status().message()));
+  // A fine grid on a large floor can pass the generator's 1000 faces: then the same part
+  // with a coarser grid (deterministic for the seed).
+  for (int coarser = 0;; ++coarser) {
+    const GridsPlan plan = PlanGrids(variant, seed, coarser);
+    absl::StatusOr<LabeledShape> shape = BuildShape(plan);
+    if (!shape.ok()) {
+      return absl::Status(shape.status().code(),
+                          absl::StrCat("grids-", variant, ": ", shape.status().message()));
+    }
+    if (coarser < 4 && plan.grid.kind != GridKind::kNone && shape->Faces().size() > 980) continue;
+    // Few, separate outer features (recesses, a groove, a dome): NON_CONCAVE wall (3, Fig.
+    // 3b) and bottom (4.4.2); flat rim: SIMPLE transition.
+    return FinishPart("grids", variant, seed, *shape, PartTypes{});
   }
-  // Few, separate outer features (recesses, a groove, a dome): NON_CONCAVE wall (3, Fig. 3b)
-  // and bottom (4.4.2); flat rim: SIMPLE transition.
-  return FinishPart("grids", variant, seed, *shape, PartTypes{});
 }
 
 }  // namespace shellseg::gen

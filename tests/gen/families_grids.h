@@ -177,7 +177,9 @@ struct GridsPlan {
   // more).
   int ExpectedGroups() const;
 };
-GridsPlan PlanGrids(int variant, uint32_t seed);
+// `coarser` > 0: the grid's cells 1.25^coarser times larger (BuildGrids uses it when a part
+// would pass 1000 faces).
+GridsPlan PlanGrids(int variant, uint32_t seed, int coarser = 0);
 
 // Origins (the name every face of a feature starts with).
 inline constexpr char kHoneycombName[] = "honeycomb rib grid";

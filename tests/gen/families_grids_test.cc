@@ -273,6 +273,16 @@ TEST(GridsTest, FeaturesLieWhereTheLabelsSay) {
   }
 }
 
+// Seed 2's variant-0 honeycomb at the planned cell size passes 1000 faces (1042): the part
+// is built with a coarser grid and stays within the generator's face range.
+TEST(GridsTest, AFineGridOnALargeFloorIsBuiltCoarser) {
+  EXPECT_GT(PlanGrids(0, 2, 1).grid.pitch, 1.2 * PlanGrids(0, 2, 0).grid.pitch);
+  const LabeledPart* part = testing::CachedPart(kFamily, 0, 2);
+  ASSERT_NE(part, nullptr);
+  EXPECT_LE(part->faces.size(), 1000u);
+  EXPECT_GE(part->faces.size(), 300u) << "still a full grid";
+}
+
 TEST(GridsTest, SameSeedGivesTheSamePart) {
   testing::ExpectSameSeedGivesTheSamePart(kFamily, kVariants, 7);
 }
