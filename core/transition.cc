@@ -108,6 +108,50 @@ bool MeetsPartingLineOnlyAtItsFoot(const StageContext& ctx, const SeparationResu
   return any;
 }
 
+// Whether the flat face g behind rim fillets is the top skin of a plate rather than a
+// rim face: it reaches far from those fillets (its area over the length of its tangent
+// edges with them above 1.5 t, as SpansThicknessBehindRimFillets measures a strip), no
+// face drops from it convexly (directly or across a convex blend) deeper than 1.5 t, and
+// the outer side lies right behind most of it (its rays along -n meet an outer face
+// within 1.5 t). A rim face is the wall's end: the inner wall drops from its inner edge
+// and the wall runs down behind it, also on a wide rim over a lip (a flange, Fig. 1c).
+// A plate with no walls (a knurled disc) has its top over its underside, nothing deeper
+// than a dimple sunk into it; 4.2.4's transition is the faces along the thickness
+// direction (the plate's edge and its fillets).
+bool PlateTopBehindRimFillets(const StageContext& ctx, const SeparationResult& sep, int g,
+                              const std::vector<bool>& on_parting_line) {
+  const double t = sep.shell_thickness;
+  if (t <= 0) return false;
+  double tangent_length = 0;
+  const double too_deep = ctx.face(g).box.min.z - 1.5 * t;
+  auto drops_deep = [&](int a) { return a != g && ctx.face(a).box.min.z < too_deep; };
+  for (int e : ctx.face(g).edges) {
+    const EdgeInfo& ei = ctx.edge(e);
+    const int other = ei.Other(g);
+    if (other < 0 || other == g) continue;
+    const bool rim_fillet = ctx.IsFillet(other) && on_parting_line[other];
+    if (rim_fillet && ei.convexity == EdgeConvexity::kSmooth) tangent_length += ei.length;
+    if (rim_fillet || ctx.IsThroughHole(other)) continue;
+    if (ei.convexity == EdgeConvexity::kConvex && drops_deep(other)) return false;
+    if (ctx.IsFillet(other) && ctx.fillets.Of(other).convex) {
+      for (int j : ctx.fillets.Of(other).joins) {
+        if (drops_deep(j)) return false;
+      }
+    }
+  }
+  if (tangent_length <= 0 || ctx.face(g).area / tangent_length <= 1.5 * t) return false;
+  const std::vector<FaceSample>& samples = ctx.face(g).samples;
+  double over_outer = 0, total = 0;
+  for (size_t k = 0; k < samples.size(); ++k) {
+    total += samples[k].weight;
+    const RayHit& h = ctx.rays.SampleHit(g, RayDir::kAntiNormal, k);
+    if (h.hit() && h.distance <= 1.5 * t && sep.side[h.face] == Side::kOuter) {
+      over_outer += samples[k].weight;
+    }
+  }
+  return total > 0 && over_outer > 0.5 * total;
+}
+
 // Faces of a simple transition: G_dtr plus the fillets that blend them (4.2.4), and
 // the across-thickness face behind a fillet that alone touches the parting line.
 std::set<int> SimpleTransitionFaces(const StageContext& ctx, const SeparationResult& sep,
@@ -134,7 +178,8 @@ std::set<int> SimpleTransitionFaces(const StageContext& ctx, const SeparationRes
             if (t.count(j) && !ctx.IsFillet(j)) add = true;
           }
         } else if (ctx.IsFillet(f) && on_parting_line[f] &&
-                   (ctx.Theta(g) <= ctx.params.inclined_angle_deg ||
+                   ((ctx.Theta(g) <= ctx.params.inclined_angle_deg &&
+                     !PlateTopBehindRimFillets(ctx, sep, g, on_parting_line)) ||
                     SpansThicknessBehindRimFillets(ctx, sep, g, on_parting_line, t)) &&
                    AnyEdgeBetween(ctx.model, f, g, EdgeConvexity::kSmooth)) {
           add = ctx.face(g).box.max.z > deep_below;  // rim face behind the outer rim fillet

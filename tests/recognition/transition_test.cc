@@ -3,10 +3,16 @@
 // cable notches of rim_details) and on a hand-built box shell.
 #include "core/transition.h"
 
+#include <BRepAdaptor_Curve.hxx>
 #include <BRepAlgoAPI_Cut.hxx>
 #include <BRepAlgoAPI_Fuse.hxx>
+#include <BRepFilletAPI_MakeFillet.hxx>
 #include <BRepPrimAPI_MakeBox.hxx>
+#include <BRepPrimAPI_MakeCylinder.hxx>
+#include <BRepPrimAPI_MakeSphere.hxx>
 #include <ShapeUpgrade_UnifySameDomain.hxx>
+#include <TopExp_Explorer.hxx>
+#include <TopoDS.hxx>
 
 #include <cmath>
 #include <string>
@@ -461,6 +467,65 @@ TEST(TransitionOnBoxShell, LargeWindowInASideWallIsLinedWithTransitionFaces) {
   }
   EXPECT_EQ(lining, 4);
   EXPECT_EQ(s.PartTransition(), TransitionType::kSimple);
+}
+
+// A plate with no walls (the corpus' trackball sensor cup: a knurled disc 2.2 mm thick
+// with a boss and two dimples on top, its top edge rounded), opening along +Z. The
+// parting line runs round the top edge's round: that round joins the inner side to the
+// outer and is the transition (4.2.4: the faces along the thickness direction and their
+// fillets). The plate's top is no rim behind the round: it reaches far from it, over the
+// plate's underside one thickness below. It is the floor the boss stands on:
+// INNER_BOTTOM (it was TRANSITION); the underside OUTER_BOTTOM.
+TEST(TransitionOnAPlate, TopOfAPlateWithNoWallsIsTheFloorNotTheRim) {
+  const double radius = 12, thickness = 2.2, round = 0.35;
+  TopoDS_Shape disc =
+      BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(0, 0, 0), gp_Dir(0, 0, 1)), radius, thickness)
+          .Shape();
+  {
+    BRepFilletAPI_MakeFillet fillet(disc);
+    for (TopExp_Explorer ex(disc, TopAbs_EDGE); ex.More(); ex.Next()) {
+      const TopoDS_Edge& e = TopoDS::Edge(ex.Current());
+      BRepAdaptor_Curve c(e);
+      if (c.GetType() == GeomAbs_Circle && c.Value(c.FirstParameter()).Z() > thickness - 1e-6) {
+        fillet.Add(round, e);
+      }
+    }
+    disc = fillet.Shape();
+  }
+  const TopoDS_Shape boss =
+      BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(0, 0, thickness - 0.5), gp_Dir(0, 0, 1)), 1.6, 4)
+          .Shape();
+  TopoDS_Shape part = BRepAlgoAPI_Fuse(disc, boss).Shape();
+  // Two hemispherical dimples in the top (the cup's locating dimples): their insides
+  // look at themselves across the dimple (4.1.2 (2)), so the top side is a cavity side.
+  for (const gp_Pnt& c : {gp_Pnt(5, 3, thickness), gp_Pnt(-4, -5, thickness)}) {
+    part = BRepAlgoAPI_Cut(part, BRepPrimAPI_MakeSphere(c, 1.0).Shape()).Shape();
+  }
+  Params params;
+  params.auto_opening_direction = false;  // +Z: the boss side
+  auto staged = stage_test::RunStages(part, params);
+  ASSERT_TRUE(staged.ok()) << staged.status();
+  const StagedPart& s = **staged;
+  const std::vector<FaceType> types = s.CombinedTypes();
+  int top = -1, under = -1, rounds = 0;
+  for (int f = 0; f < s.FaceCount(); ++f) {
+    const FaceInfo& fi = s.model->face(f);
+    if (fi.surface == SurfaceKind::kPlane && fi.primary.theta_deg < 1 && fi.area > 100) top = f;
+    if (fi.surface == SurfaceKind::kPlane && fi.primary.theta_deg > 179 && fi.area > 100) {
+      under = f;
+    }
+    if (s.ctx->IsFillet(f) && fi.box.min.z > thickness - round - 1e-3) {
+      ++rounds;
+      EXPECT_TRUE(s.transition.is_transition[f]) << "top edge round " << f;
+    }
+  }
+  ASSERT_GE(top, 0);
+  ASSERT_GE(under, 0);
+  EXPECT_GE(rounds, 1);
+  EXPECT_EQ(s.sep.side[top], Side::kInner);
+  EXPECT_FALSE(s.transition.is_transition[top]);
+  EXPECT_EQ(types[top], FaceType::kInnerBottom);
+  EXPECT_EQ(types[under], FaceType::kOuterBottom);
 }
 
 }  // namespace
