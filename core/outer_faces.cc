@@ -79,11 +79,20 @@ void InitialWallBottom(OuterState& s) {
     // samples. Voting each direction first undercounts a face wrapping round the part (a
     // drafted round tube's outside): every point sees the inner side one way, but each
     // way from under half of them, so C4 fell to 0 and the wall became bottom.
+    // On a face that faces down (θ_f above rule (3)'s 170°), a line that dips behind the
+    // face within those 10° of its tangent plane runs along inside the face's own slab to
+    // its inner side (a shallow dome's flank sees the inner bottom through the bottom,
+    // 15-35 mm on) and says nothing of what lies beside the face, as the paper's centroid
+    // line on the flat of a bottom does not: it is not counted in C4.
+    const bool faces_down = th > ctx.params.facing_down_angle_deg;
+    const double grazing_sine = std::sin((180.0 - ctx.params.facing_down_angle_deg) * M_PI / 180.0);
     const std::vector<FaceSample>& samples = ctx.face(f).samples;
     double bottom_weight = 0, total = 0;
     for (size_t k = 0; k < samples.size(); ++k) {
       int c4 = 0;
       for (RayDir d : kSideDirs) {
+        const double dn = AxisVector(d).Dot(samples[k].normal);
+        if (faces_down && dn < 0 && dn > -grazing_sine) continue;
         const RayHit& h = ctx.rays.SampleHit(f, d, k);
         c4 += h.hit() && s.IsInnerFace(h.face) ? 1 : 0;
       }

@@ -656,5 +656,47 @@ TEST(OuterFacesOnRoundBottomedCup, DomeIsTheBottomHoweverTheExporterCutsIt) {
   }
 }
 
+// A box shell on a large shallow dome (the contoured_rim bottom of seed 27 variant 3: one
+// sphere face, r = 395 mm under a 176 x 154 mm box). Per sample (4.4.1 Region II), the
+// dome's flanks face down beyond 170°, but their ±X/±Y lines lie within 10° of the face:
+// those dipping towards the dome's lowest point run inside the bottom slab and meet the
+// inner bottom 15-35 mm on, while those leaning away pass under the walls' foot and
+// escape (C5 < 5), so C4 = 2 read wall on most of the face. The whole bottom is one
+// face: it is OUTER_BOTTOM, the side walls OUTER_WALL.
+TEST(OuterFacesOnBoxShell, OneShallowDomeUnderTheBoxIsTheBottom) {
+  constexpr double kR = 395.0, kT = 1.4, kHx = 88.0, kHy = 77.0, kH = 68.0;
+  auto solid = [&](double inset, double top) {
+    return BRepAlgoAPI_Common(
+               BRepPrimAPI_MakeBox(gp_Pnt(-kHx + inset, -kHy + inset, -1),
+                                   gp_Pnt(kHx - inset, kHy - inset, top))
+                   .Shape(),
+               BRepPrimAPI_MakeSphere(gp_Pnt(0, 0, kR + inset), kR).Shape())
+        .Shape();
+  };
+  const TopoDS_Shape part = BRepAlgoAPI_Cut(solid(0, kH), solid(kT, kH + 1)).Shape();
+  Params params;
+  params.auto_opening_direction = false;  // opening +Z
+  auto staged = stage_test::RunStages(part, params);
+  ASSERT_TRUE(staged.ok()) << staged.status();
+  const StagedPart& s = **staged;
+  int domes = 0, walls = 0;
+  for (int f = 0; f < s.FaceCount(); ++f) {
+    const FaceInfo& fi = s.model->face(f);
+    if (s.sep.side[f] != Side::kOuter) continue;
+    ASSERT_TRUE(s.outer.type[f].has_value()) << "face " << f;
+    if (fi.surface == SurfaceKind::kSphere) {
+      ++domes;
+      EXPECT_EQ(*s.outer.type[f], FaceType::kOuterBottom)
+          << "dome " << f << " theta " << fi.primary.theta_deg << ": "
+          << FaceTypeName(*s.outer.type[f]);
+    } else if (std::abs(fi.primary.normal.z) < 0.01) {
+      ++walls;
+      EXPECT_EQ(*s.outer.type[f], FaceType::kOuterWall) << "wall " << f;
+    }
+  }
+  EXPECT_EQ(domes, 1);
+  EXPECT_EQ(walls, 4);
+}
+
 }  // namespace
 }  // namespace shellseg
