@@ -8,10 +8,12 @@
 #include <cstring>
 #include <limits>
 #include <numeric>
+#include <optional>
 
 #include <BRepAdaptor_Curve.hxx>
 #include <BRepAdaptor_Surface.hxx>
 #include <BRepBndLib.hxx>
+#include <BRepClass_FaceClassifier.hxx>
 #include <BRepGProp.hxx>
 #include <BRepMesh_IncrementalMesh.hxx>
 #include <BRep_Tool.hxx>
@@ -21,6 +23,9 @@
 #include <TColgp_Array1OfPnt.hxx>
 #include <GProp_GProps.hxx>
 #include <Geom2d_Curve.hxx>
+#include <Precision.hxx>
+#include <gp_Pnt2d.hxx>
+#include <gp_Vec2d.hxx>
 #include <Poly_Triangulation.hxx>
 #include <Standard_Failure.hxx>
 #include <TopExp.hxx>
@@ -532,13 +537,20 @@ class ModelBuilder {
       Vec3 t0 = ToVec(tangent).Normalized();
       if (edge_rev0) t0 = -t0;
       const double angle = AngleDeg(n0, n1);
-      // Two faces of a valid solid never fold back onto each other across an edge: a
-      // near-opposite pair of normals is a failed evaluation (a singular point of an
-      // offset surface, a pcurve run off its face), not a measurement.
-      if (angle > 175.0) return;
+      double side = n1.Dot(n0.Cross(t0));
+      if (angle > kFoldAngleDeg) {
+        // Near-opposite normals: a knife edge (the faces fold back onto each other, the
+        // sharpest edge there is) or a failed evaluation (a singular point of an offset
+        // surface, a pcurve run off its face). n1 . (n0 x t0) vanishes there, so the
+        // side comes from the faces themselves; an evaluation that does not show two
+        // faces leaving the edge the same way is no measurement.
+        const std::optional<double> fold = FoldSide(ei, (t - first) / (last - first), p, n0);
+        if (!fold) return;
+        side = *fold;
+      }
       out.measured = true;
       out.angle = angle;
-      out.side = n1.Dot(n0.Cross(t0));
+      out.side = side;
     };
     // Every other sample first (both ends and the middle for five). Where those agree on
     // the verdict and either measure the same angle (to 1e-6 degree: a plane or a cone
@@ -597,6 +609,68 @@ class ModelBuilder {
                                                                  : Continuity::kG2;
       }
     }
+  }
+
+  // Past this angle between two faces' outward normals, MeasureDihedral reads the
+  // edge's side from FoldSide.
+  static constexpr double kFoldAngleDeg = 175.0;
+
+  // Where the normals of edge `ei`'s faces are near-opposite at `p` (the edge's point
+  // at fraction `s` of its parameter range): which side of face0 face1 runs on, as
+  // n1 . (n0 x t0) would tell (< 0: convex), read from a point of each face a short
+  // step inside it (the face classifier says which side of the pcurve the face is
+  // on): face1's point behind face0's tangent plane, on the material's side, is a
+  // convex fold (a fin, a cusp), in front of it a concave one (a slit). nullopt when
+  // the evaluation is not a fold: a pcurve's point off `p`, no step that lands inside
+  // the face, or the two faces leaving the edge in different directions (a tangent
+  // join whose normal was evaluated the wrong way round).
+  std::optional<double> FoldSide(int ei, double s, const gp_Pnt& p, const Vec3& n0) {
+    const EdgeInfo& info = model_->edges_[ei];
+    const TopoDS_Edge& edge = model_->occ_edges_[ei];
+    // On the edge within its tolerance (and far below any feature of the part).
+    const double on_edge = std::max(10 * BRep_Tool::Tolerance(edge), 1e-5 * diag_);
+    Vec3 probe[2], away[2];
+    for (int i = 0; i < 2; ++i) {
+      const int f = i == 0 ? info.face0 : info.face1;
+      const TopoDS_Face& face = model_->occ_faces_[f];
+      double a = 0, b = 0;
+      const Handle(Geom2d_Curve) pc = BRep_Tool::CurveOnSurface(edge, face, a, b);
+      if (pc.IsNull()) return std::nullopt;
+      gp_Pnt2d uv;
+      gp_Vec2d duv;
+      pc->D1(a + (b - a) * s, uv, duv);
+      if (duv.Magnitude() < 1e-12) return std::nullopt;
+      const gp_Vec2d across(-duv.Y(), duv.X());
+      const BRepAdaptor_Surface& surf = SurfaceOf(f);
+      gp_Pnt q;
+      gp_Vec du, dv;
+      surf.D1(uv.X(), uv.Y(), q, du, dv);
+      if (q.Distance(p) > on_edge) return std::nullopt;
+      const double speed = (du * across.X() + dv * across.Y()).Magnitude();
+      if (speed < 1e-12) return std::nullopt;
+      // A thousandth of the part first, shorter where the face is narrower than that.
+      bool found = false;
+      for (double step = 1e-3 * diag_; step > 1e-7 * diag_ && !found; step *= 0.25) {
+        // The face on exactly one side of its pcurve there.
+        int inside_count = 0;
+        for (const double sign : {1.0, -1.0}) {
+          const gp_Pnt2d inside(uv.X() + sign * step / speed * across.X(),
+                                uv.Y() + sign * step / speed * across.Y());
+          BRepClass_FaceClassifier classifier(face, inside, Precision::PConfusion());
+          if (classifier.State() != TopAbs_IN) continue;
+          probe[i] = ToVec(surf.Value(inside.X(), inside.Y()));
+          ++inside_count;
+        }
+        if (inside_count == 2) return std::nullopt;
+        found = inside_count == 1;
+      }
+      if (!found) return std::nullopt;
+      away[i] = probe[i] - ToVec(p);
+    }
+    // Both faces run away from the edge on the same side: their steps make an acute
+    // angle (under 5 degrees apart at a fold, plus the faces' curvature over the step).
+    if (away[0].Dot(away[1]) <= 0.5 * away[0].Norm() * away[1].Norm()) return std::nullopt;
+    return (probe[1] - probe[0]).Dot(n0);
   }
 
   // Area, centroid, on-face samples with outward normals, analytic data, and the

@@ -6,6 +6,7 @@
 #include <BRepFilletAPI_MakeFillet.hxx>
 #include <BRepOffsetAPI_MakeThickSolid.hxx>
 #include <BRepBndLib.hxx>
+#include <BRepCheck_Analyzer.hxx>
 #include <BRepPrimAPI_MakeBox.hxx>
 #include <Bnd_Box.hxx>
 #include <BndLib_AddSurface.hxx>
@@ -33,6 +34,8 @@
 #include <TopTools_ListOfShape.hxx>
 #include <TopoDS.hxx>
 #include <gp_Ax1.hxx>
+#include <gp_Ax2.hxx>
+#include <gp_Dir.hxx>
 #include <gp_Trsf.hxx>
 
 #include "core/face_bounds.h"
@@ -143,6 +146,66 @@ TEST(ModelTest, FilletedBoxEdgesAreTangent) {
     }
   }
   EXPECT_EQ(cylinders, 12);
+}
+
+// The profile of a cusp: the x axis from P = (0, 0) to (10, 0), up to the circle of
+// radius 20 about (0, 20), and along it back to P, where it meets the x axis
+// tangentially: the region between them closes to a zero angle at P. `reversed` gives
+// the wire for an inner loop.
+TopoDS_Wire CuspProfile(bool reversed) {
+  const gp_Pnt p(0, 0, 0), a(10, 0, 0), b(10, 20 - std::sqrt(300.0), 0);
+  const gp_Circ circle(gp_Ax2(gp_Pnt(0, 20, 0), gp_Dir(0, 0, 1)), 20);
+  BRepBuilderAPI_MakeWire wire(BRepBuilderAPI_MakeEdge(p, a), BRepBuilderAPI_MakeEdge(a, b),
+                               BRepBuilderAPI_MakeEdge(circle, p, b));
+  EXPECT_TRUE(wire.IsDone());
+  return reversed ? TopoDS::Wire(wire.Wire().Reversed()) : wire.Wire();
+}
+
+// The edge through P = (0, 0) along z (its midpoint at half the height 5), or -1.
+int KnifeEdge(const Model& m) {
+  for (int e = 0; e < m.EdgeCount(); ++e) {
+    if ((m.edge(e).midpoint - Vec3{0, 0, 2.5}).Norm() < 1e-6) return e;
+  }
+  return -1;
+}
+
+TEST(ModelTest, KnifeEdgesAreSharpNotSmooth) {
+  // A prism of the cusp: along the line through P its plane and its cylinder meet with
+  // opposite normals, a zero-thickness fin, the sharpest convex edge.
+  const TopoDS_Shape fin =
+      BRepPrimAPI_MakePrism(BRepBuilderAPI_MakeFace(CuspProfile(false), true).Face(),
+                            gp_Vec(0, 0, 5))
+          .Shape();
+  ASSERT_TRUE(BRepCheck_Analyzer(fin).IsValid());
+  auto m = BuildOrDie(fin);
+  ASSERT_NE(m, nullptr);
+  const int knife = KnifeEdge(*m);
+  ASSERT_GE(knife, 0);
+  EXPECT_EQ(m->edge(knife).convexity, EdgeConvexity::kConvex);
+  EXPECT_EQ(m->edge(knife).continuity, Continuity::kG0);
+  EXPECT_GT(m->edge(knife).normal_angle_deg, 179.0);
+  EXPECT_EQ(CountConvexity(*m, EdgeConvexity::kConvex), m->EdgeCount());
+
+  // The cusp cut out of a plate: a slit closing to zero width at P, the sharpest
+  // concave edge; the plate's outline stays convex.
+  BRepBuilderAPI_MakeWire outline;
+  const gp_Pnt c[4] = {gp_Pnt(-10, -10, 0), gp_Pnt(20, -10, 0), gp_Pnt(20, 10, 0),
+                       gp_Pnt(-10, 10, 0)};
+  for (int i = 0; i < 4; ++i) outline.Add(BRepBuilderAPI_MakeEdge(c[i], c[(i + 1) % 4]));
+  BRepBuilderAPI_MakeFace plate(outline.Wire(), true);
+  plate.Add(CuspProfile(true));
+  const TopoDS_Shape slit = BRepPrimAPI_MakePrism(plate.Face(), gp_Vec(0, 0, 5)).Shape();
+  ASSERT_TRUE(BRepCheck_Analyzer(slit).IsValid());
+  auto ms = BuildOrDie(slit);
+  ASSERT_NE(ms, nullptr);
+  const int slit_knife = KnifeEdge(*ms);
+  ASSERT_GE(slit_knife, 0);
+  EXPECT_EQ(ms->edge(slit_knife).convexity, EdgeConvexity::kConcave);
+  EXPECT_GT(ms->edge(slit_knife).normal_angle_deg, 179.0);
+  // The slit's other two vertical edges are concave too; the outline's 12 edges and
+  // the slit's 6 mouth edges are convex.
+  EXPECT_EQ(CountConvexity(*ms, EdgeConvexity::kConcave), 3);
+  EXPECT_EQ(CountConvexity(*ms, EdgeConvexity::kConvex), 18);
 }
 
 TEST(ModelTest, CylinderWithCoaxialHole) {
