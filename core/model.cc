@@ -28,6 +28,7 @@
 #include <gp_Vec2d.hxx>
 #include <Poly_Triangulation.hxx>
 #include <Standard_Failure.hxx>
+#include <TopAbs.hxx>
 #include <TopExp.hxx>
 #include <TopExp_Explorer.hxx>
 #include <TopTools_IndexedMapOfShape.hxx>
@@ -281,6 +282,8 @@ class ModelBuilder {
     const int ne = edge_map_.Extent();
     std::vector<std::array<int, 2>> edge_vertices(ne, {-1, -1});
     std::vector<int> edge_vertex_count(ne, -1);
+    edge_ends_.assign(ne, {-1, -1});
+    edge_ends_known_.assign(ne, 0);
     // Orientation of each edge as face0 (its lowest-index face) uses it, composed with
     // the face's own orientation (what TopExp_Explorer returns): its first use in that
     // face's wires, which is its first use met at all (faces in index order; an edge
@@ -338,9 +341,18 @@ class ModelBuilder {
                 count = 3;
                 break;
               }
-              edge_vertices[e][count++] = vertex_map_.FindIndex(vit.Value()) - 1;
+              const int v = vertex_map_.FindIndex(vit.Value()) - 1;
+              edge_vertices[e][count++] = v;
+              // TopExp::Vertices' first and last vertex (BuildEdges): the ones stored
+              // FORWARD and REVERSED in the edge, the last of each found winning; the
+              // use's orientation is composed into the iterated one, so undone here.
+              TopAbs_Orientation stored = vit.Value().Orientation();
+              if (eit.Value().Orientation() == TopAbs_REVERSED) stored = TopAbs::Reverse(stored);
+              if (stored == TopAbs_FORWARD) edge_ends_[e][0] = v;
+              if (stored == TopAbs_REVERSED) edge_ends_[e][1] = v;
             }
             edge_vertex_count[e] = count;
+            edge_ends_known_[e] = count <= 2;
           }
           if (plain && edge_vertex_count[e] > 2) plain = false;
           if (plain) {
@@ -419,10 +431,15 @@ class ModelBuilder {
     for (int ei = 0; ei < ne; ++ei) {
       const TopoDS_Edge& edge = model_->occ_edges_[ei];
       EdgeInfo& info = model_->edges_[ei];
-      TopoDS_Vertex v0, v1;
-      TopExp::Vertices(edge, v0, v1);
-      if (!v0.IsNull()) info.vertex0 = vertex_map_.FindIndex(v0) - 1;
-      if (!v1.IsNull()) info.vertex1 = vertex_map_.FindIndex(v1) - 1;
+      if (edge_ends_known_[ei]) {
+        info.vertex0 = edge_ends_[ei][0];
+        info.vertex1 = edge_ends_[ei][1];
+      } else {
+        TopoDS_Vertex v0, v1;
+        TopExp::Vertices(edge, v0, v1);
+        if (!v0.IsNull()) info.vertex0 = vertex_map_.FindIndex(v0) - 1;
+        if (!v1.IsNull()) info.vertex1 = vertex_map_.FindIndex(v1) - 1;
+      }
       info.is_degenerate = BRep_Tool::Degenerated(edge);
       const std::array<int, 2>& fs = edge_faces[ei];
       const int face_count = edge_face_count[ei];
@@ -903,6 +920,10 @@ class ModelBuilder {
   const Params& params_;
   std::unique_ptr<Model> model_;
   std::vector<TopAbs_Orientation> orientation_in_face0_;  // per edge, see BuildFaceTopology
+  // Per edge: the vertices TopExp::Vertices would give (first, last; -1: none), found
+  // by the topology walk where edge_ends_known_ (BuildFaceTopology).
+  std::vector<std::array<int, 2>> edge_ends_;
+  std::vector<char> edge_ends_known_;
   std::vector<std::unique_ptr<BRepAdaptor_Surface>> adaptors_;
   // Scratch of MeasureDihedral, kept between edges for its capacity.
   struct DihedralSample {

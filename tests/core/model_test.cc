@@ -30,6 +30,9 @@
 #include <gp_Circ.hxx>
 #include <gp_Elips.hxx>
 #include <gp_Pln.hxx>
+#include <TopExp.hxx>
+#include <TopTools_IndexedMapOfShape.hxx>
+#include <TopoDS_Vertex.hxx>
 #include <TopExp_Explorer.hxx>
 #include <TopTools_ListOfShape.hxx>
 #include <TopoDS.hxx>
@@ -648,6 +651,53 @@ TEST(ModelTest, FaceVerticesFollowTheExplorerOrder) {
       const std::unique_ptr<Model> model = BuildOrDie(part.shape);
       ASSERT_NE(model, nullptr) << files[i];
       ExpectExplorerVertexOrder(*model, files[i].filename().string());
+    }
+  }
+}
+
+// Each edge's vertex0 / vertex1 are TopExp::Vertices' first and last vertex of the
+// mapped edge, looked up in TopExp::MapShapes' vertex map (the topology walk reads them
+// from the edges' uses, whose orientations it undoes).
+void ExpectTopExpEdgeEnds(const Model& model, const std::string& what) {
+  TopTools_IndexedMapOfShape vertices;
+  TopExp::MapShapes(model.shape(), TopAbs_VERTEX, vertices);
+  int reversed_uses = 0;
+  for (int e = 0; e < model.EdgeCount(); ++e) {
+    TopoDS_Vertex v0, v1;
+    TopExp::Vertices(model.occ_edge(e), v0, v1);
+    EXPECT_EQ(model.edge(e).vertex0, v0.IsNull() ? -1 : vertices.FindIndex(v0) - 1)
+        << what << " edge " << e;
+    EXPECT_EQ(model.edge(e).vertex1, v1.IsNull() ? -1 : vertices.FindIndex(v1) - 1)
+        << what << " edge " << e;
+  }
+  for (TopExp_Explorer ex(model.shape(), TopAbs_EDGE); ex.More(); ex.Next()) {
+    reversed_uses += ex.Current().Orientation() == TopAbs_REVERSED ? 1 : 0;
+  }
+  EXPECT_GT(reversed_uses, 0) << what;  // the orientation undone was not always FORWARD
+}
+
+TEST(ModelTest, EdgeEndsAreTopExpVertices) {
+  TopoDS_Shape box = BRepPrimAPI_MakeBox(40, 30, 20).Shape();
+  BRepFilletAPI_MakeFillet fillet(box);
+  for (TopExp_Explorer ex(box, TopAbs_EDGE); ex.More(); ex.Next()) {
+    fillet.Add(3.0, TopoDS::Edge(ex.Current()));
+  }
+  const std::unique_ptr<Model> rounded = BuildOrDie(fillet.Shape());
+  ASSERT_NE(rounded, nullptr);
+  ExpectTopExpEdgeEnds(*rounded, "rounded box");
+  // The same solid reversed: every use's orientation flips.
+  const std::unique_ptr<Model> flipped = BuildOrDie(fillet.Shape().Reversed());
+  ASSERT_NE(flipped, nullptr);
+  ExpectTopExpEdgeEnds(*flipped, "reversed rounded box");
+  const std::vector<std::filesystem::path> files = corpus::CorpusFiles();
+  ASSERT_FALSE(files.empty()) << "no corpus at " << corpus::CorpusDir();
+  for (const auto& file : files) {
+    auto loaded = LoadStep(corpus::ReadBytes(file));
+    ASSERT_TRUE(loaded.ok()) << file << ": " << loaded.status();
+    for (const Part& part : loaded->parts) {
+      const std::unique_ptr<Model> model = BuildOrDie(part.shape);
+      ASSERT_NE(model, nullptr) << file;
+      ExpectTopExpEdgeEnds(*model, file.filename().string());
     }
   }
 }
