@@ -11,6 +11,9 @@
 #include <BndLib_Add2dCurve.hxx>
 #include <BndLib_AddSurface.hxx>
 #include <Geom2d_Curve.hxx>
+#include <Geom2d_Line.hxx>
+#include <gp_Pnt2d.hxx>
+#include <gp_Vec2d.hxx>
 #include <Geom_BSplineSurface.hxx>
 #include <Geom_RectangularTrimmedSurface.hxx>
 #include <Geom_Surface.hxx>
@@ -125,10 +128,24 @@ bool FaceUVBounds(const TopoDS_Face& face, double* u_min, double* u_max, double*
     double t1, t2;
     const Handle(Geom2d_Curve) pcurve = BRep_Tool::CurveOnSurface(edge, forward, t1, t2);
     if (pcurve.IsNull()) continue;
-    Bnd_Box2d curve_box;
-    BndLib_Add2dCurve::Add(pcurve, t1, t2, 0., curve_box);
     double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
-    if (!curve_box.IsVoid()) curve_box.Get(x0, y0, x1, y1);
+    if (pcurve->DynamicType() == STANDARD_TYPE(Geom2d_Line) && t1 < t2) {
+      // What BndLib_Add2dCurve::Add(pcurve, t1, t2, 0) gives a line (its
+      // BndLib_Box2dCurve evaluates D1 at both ends, adds nothing else and no gap),
+      // without setting that up: most pcurves are lines.
+      gp_Pnt2d p1, p2;
+      gp_Vec2d unused;
+      pcurve->D1(t1, p1, unused);
+      pcurve->D1(t2, p2, unused);
+      x0 = std::min(p1.X(), p2.X());
+      x1 = std::max(p1.X(), p2.X());
+      y0 = std::min(p1.Y(), p2.Y());
+      y1 = std::max(p1.Y(), p2.Y());
+    } else {
+      Bnd_Box2d curve_box;
+      BndLib_Add2dCurve::Add(pcurve, t1, t2, 0., curve_box);
+      if (!curve_box.IsVoid()) curve_box.Get(x0, y0, x1, y1);
+    }
     if (!u_periodic) {
       const bool periodic = bspline && (x0 < su0 || x1 > su1) && closed_in_u() &&
                             PeriodicInOverrun(x0, x1, su0, su1, [&](double u) {
