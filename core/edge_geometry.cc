@@ -17,6 +17,7 @@
 #include <gp_Torus.hxx>
 #include <gp_Pnt2d.hxx>
 #include <gp_Vec.hxx>
+#include <gp_Vec2d.hxx>
 
 namespace shellseg {
 
@@ -85,6 +86,46 @@ bool ConstantAngleAlong(const BRepAdaptor_Curve& curve, const BRepAdaptor_Surfac
   const gp_Ax1 circle_axis = curve.Circle().Axis();
   if (!axis.Direction().IsParallel(circle_axis.Direction(), 1e-9)) return false;
   return gp_Lin(axis).Distance(circle_axis.Location()) <= 1e-9 * part_size;
+}
+
+bool StepIntoFace(const TopoDS_Face& face, const TopoDS_Edge& edge,
+                  const BRepAdaptor_Surface& surface, double s, double step, gp_Pnt* on_edge,
+                  gp_Pnt* inside, gp_Pnt2d* uv_on_edge, gp_Pnt2d* uv_inside) {
+  try {
+    TopoDS_Face forward = face;
+    forward.Orientation(TopAbs_FORWARD);
+    TopAbs_Orientation use = TopAbs_INTERNAL;
+    int uses = 0;
+    for (TopExp_Explorer it(forward, TopAbs_EDGE); it.More(); it.Next()) {
+      if (it.Current().IsSame(edge)) {
+        use = it.Current().Orientation();
+        ++uses;
+      }
+    }
+    // A seam (two uses) has the face on both sides.
+    if (uses != 1 || (use != TopAbs_FORWARD && use != TopAbs_REVERSED)) return false;
+    double first = 0, last = 0;
+    const Handle(Geom2d_Curve) pcurve = BRep_Tool::CurveOnSurface(edge, forward, first, last);
+    if (pcurve.IsNull()) return false;
+    gp_Pnt2d uv;
+    gp_Vec2d duv;
+    pcurve->D1(first + (last - first) * s, uv, duv);
+    if (use == TopAbs_REVERSED) duv.Reverse();
+    if (duv.Magnitude() < 1e-12) return false;
+    const gp_Vec2d left(-duv.Y(), duv.X());
+    gp_Vec du, dv;
+    surface.D1(uv.X(), uv.Y(), *on_edge, du, dv);
+    const double speed = (du * left.X() + dv * left.Y()).Magnitude();
+    if (speed < 1e-12) return false;
+    const double k = step / speed;
+    const gp_Pnt2d into(uv.X() + k * left.X(), uv.Y() + k * left.Y());
+    *inside = surface.Value(into.X(), into.Y());
+    if (uv_on_edge != nullptr) *uv_on_edge = uv;
+    if (uv_inside != nullptr) *uv_inside = into;
+    return true;
+  } catch (const Standard_Failure&) {
+    return false;
+  }
 }
 
 }  // namespace shellseg

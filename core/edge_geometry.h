@@ -9,6 +9,10 @@
 
 #include <BRepAdaptor_Curve.hxx>
 #include <BRepAdaptor_Surface.hxx>
+#include <TopoDS_Edge.hxx>
+#include <TopoDS_Face.hxx>
+#include <gp_Pnt.hxx>
+#include <gp_Pnt2d.hxx>
 
 #include "core/geom.h"
 #include "core/model.h"
@@ -32,6 +36,20 @@ std::optional<Vec3> IntoFaceFromEdge(const Model& model, int f, int e);
 // `part_size`): misaligned by that, the angle moves by less than 1e-6 degree.
 bool ConstantAngleAlong(const BRepAdaptor_Curve& curve, const BRepAdaptor_Surface& surface,
                         double part_size);
+
+// The point of `face` (its surface `surface`, unrestricted) a distance of about `step`
+// (mm) across `edge` from the edge's point at fraction `s` of its parameter range, on
+// the face's side: a face lies on the left of its edges' pcurves traversed as the
+// FORWARD face's wires use them. `on_edge` gets the surface's point on the edge. False
+// when `edge` is not a (non-seam) edge of `face`, it has no pcurve there, or the pcurve
+// or the surface is singular at that point. For a small `step` the point lies on the
+// face (the face classifier agrees: EdgeGeometryTest); it is read from the surface and
+// is not clipped to the face. `uv_on_edge` and `uv_inside`, when given, get the two
+// points' parameters.
+bool StepIntoFace(const TopoDS_Face& face, const TopoDS_Edge& edge,
+                  const BRepAdaptor_Surface& surface, double s, double step, gp_Pnt* on_edge,
+                  gp_Pnt* inside, gp_Pnt2d* uv_on_edge = nullptr,
+                  gp_Pnt2d* uv_inside = nullptr);
 
 }  // namespace shellseg
 

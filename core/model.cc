@@ -13,7 +13,6 @@
 #include <BRepAdaptor_Curve.hxx>
 #include <BRepAdaptor_Surface.hxx>
 #include <BRepBndLib.hxx>
-#include <BRepClass_FaceClassifier.hxx>
 #include <BRepGProp.hxx>
 #include <BRepMesh_IncrementalMesh.hxx>
 #include <BRep_Tool.hxx>
@@ -23,9 +22,6 @@
 #include <TColgp_Array1OfPnt.hxx>
 #include <GProp_GProps.hxx>
 #include <Geom2d_Curve.hxx>
-#include <Precision.hxx>
-#include <gp_Pnt2d.hxx>
-#include <gp_Vec2d.hxx>
 #include <Poly_Triangulation.hxx>
 #include <Standard_Failure.hxx>
 #include <TopAbs.hxx>
@@ -635,53 +631,28 @@ class ModelBuilder {
   // Where the normals of edge `ei`'s faces are near-opposite at `p` (the edge's point
   // at fraction `s` of its parameter range): which side of face0 face1 runs on, as
   // n1 . (n0 x t0) would tell (< 0: convex), read from a point of each face a short
-  // step inside it (the face classifier says which side of the pcurve the face is
-  // on): face1's point behind face0's tangent plane, on the material's side, is a
-  // convex fold (a fin, a cusp), in front of it a concave one (a slit). nullopt when
-  // the evaluation is not a fold: a pcurve's point off `p`, no step that lands inside
-  // the face, or the two faces leaving the edge in different directions (a tangent
-  // join whose normal was evaluated the wrong way round).
+  // step across the edge into it (StepIntoFace): face1's point behind face0's tangent
+  // plane, on the material's side, is a convex fold (a fin, a cusp), in front of it a
+  // concave one (a slit). nullopt when the evaluation is not a fold: a pcurve's point
+  // off `p`, no step, or the two faces leaving the edge in different directions (a
+  // tangent join whose normal was evaluated the wrong way round).
   std::optional<double> FoldSide(int ei, double s, const gp_Pnt& p, const Vec3& n0) {
     const EdgeInfo& info = model_->edges_[ei];
     const TopoDS_Edge& edge = model_->occ_edges_[ei];
     // On the edge within its tolerance (and far below any feature of the part).
     const double on_edge = std::max(10 * BRep_Tool::Tolerance(edge), 1e-5 * diag_);
+    // A thousandth of the part, less along a short edge (a sliver's): the side is read
+    // at the edge, where the faces' surfaces stay close to the faces.
+    const double step = std::max(std::min(1e-3 * diag_, 0.25 * info.length), 1e-6 * diag_);
     Vec3 probe[2], away[2];
     for (int i = 0; i < 2; ++i) {
       const int f = i == 0 ? info.face0 : info.face1;
-      const TopoDS_Face& face = model_->occ_faces_[f];
-      double a = 0, b = 0;
-      const Handle(Geom2d_Curve) pc = BRep_Tool::CurveOnSurface(edge, face, a, b);
-      if (pc.IsNull()) return std::nullopt;
-      gp_Pnt2d uv;
-      gp_Vec2d duv;
-      pc->D1(a + (b - a) * s, uv, duv);
-      if (duv.Magnitude() < 1e-12) return std::nullopt;
-      const gp_Vec2d across(-duv.Y(), duv.X());
-      const BRepAdaptor_Surface& surf = SurfaceOf(f);
-      gp_Pnt q;
-      gp_Vec du, dv;
-      surf.D1(uv.X(), uv.Y(), q, du, dv);
-      if (q.Distance(p) > on_edge) return std::nullopt;
-      const double speed = (du * across.X() + dv * across.Y()).Magnitude();
-      if (speed < 1e-12) return std::nullopt;
-      // A thousandth of the part first, shorter where the face is narrower than that.
-      bool found = false;
-      for (double step = 1e-3 * diag_; step > 1e-7 * diag_ && !found; step *= 0.25) {
-        // The face on exactly one side of its pcurve there.
-        int inside_count = 0;
-        for (const double sign : {1.0, -1.0}) {
-          const gp_Pnt2d inside(uv.X() + sign * step / speed * across.X(),
-                                uv.Y() + sign * step / speed * across.Y());
-          BRepClass_FaceClassifier classifier(face, inside, Precision::PConfusion());
-          if (classifier.State() != TopAbs_IN) continue;
-          probe[i] = ToVec(surf.Value(inside.X(), inside.Y()));
-          ++inside_count;
-        }
-        if (inside_count == 2) return std::nullopt;
-        found = inside_count == 1;
+      gp_Pnt q, inside;
+      if (!StepIntoFace(model_->occ_faces_[f], edge, SurfaceOf(f), s, step, &q, &inside) ||
+          q.Distance(p) > on_edge) {
+        return std::nullopt;
       }
-      if (!found) return std::nullopt;
+      probe[i] = ToVec(inside);
       away[i] = probe[i] - ToVec(p);
     }
     // Both faces run away from the edge on the same side: their steps make an acute

@@ -11,6 +11,8 @@
 #include <BRepPrimAPI_MakeCone.hxx>
 #include <BRepPrimAPI_MakeTorus.hxx>
 #include <BRep_Tool.hxx>
+#include <BRepClass_FaceClassifier.hxx>
+#include <gp_Pnt2d.hxx>
 #include <Geom2d_Curve.hxx>
 #include <TopExp_Explorer.hxx>
 #include <TopoDS.hxx>
@@ -20,11 +22,16 @@
 #include <gp_Ax2.hxx>
 #include <gp_Trsf.hxx>
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <string>
 #include <memory>
 #include <vector>
 
 #include "core/model.h"
+#include "core/step_loader.h"
+#include "tests/core/corpus.h"
 #include "gtest/gtest.h"
 #include "tests/core/model_fixture.h"
 
@@ -185,6 +192,69 @@ TEST(ConstantAngleAlongTest, HoldsOnlyWhereTheAngleIsTheSameAllAlong) {
   // frustum's two circles hold; the torus's meridians and the B-spline box's edges not.
   EXPECT_GE(constant, 48);
   EXPECT_GE(not_constant, 48);
+}
+
+}  // namespace
+}  // namespace shellseg
+
+namespace shellseg {
+namespace {
+
+// StepIntoFace's side of every two-face edge of a model, against OCCT's face
+// classifier: the point a short step across the edge must not lie outside the face
+// while its mirror image across the edge lies inside (the wrong side). Returns how many
+// steps the classifier confirmed inside.
+int ExpectStepsIntoTheFace(const Model& m, const std::string& what) {
+  int confirmed = 0;
+  for (int e = 0; e < m.EdgeCount(); ++e) {
+    const EdgeInfo& info = m.edge(e);
+    if (info.is_seam || info.is_degenerate || info.face0 < 0 || info.face1 < 0) continue;
+    for (const int f : {info.face0, info.face1}) {
+      const TopoDS_Face& face = m.occ_face(f);
+      const BRepAdaptor_Surface surface(face, false);
+      const double step = std::min(1e-4 * m.Diagonal(), 0.05 * info.length);
+      gp_Pnt on_edge, inside;
+      gp_Pnt2d uv_edge, uv_inside;
+      if (!StepIntoFace(face, m.occ_edge(e), surface, 0.5, step, &on_edge, &inside, &uv_edge,
+                        &uv_inside)) {
+        continue;
+      }
+      EXPECT_LT(on_edge.Distance(gp_Pnt(info.midpoint.x, info.midpoint.y, info.midpoint.z)),
+                1e-3 * m.Diagonal() + info.length)
+          << what << " edge " << e;
+      const gp_Pnt2d mirror(2 * uv_edge.X() - uv_inside.X(), 2 * uv_edge.Y() - uv_inside.Y());
+      const bool in = BRepClass_FaceClassifier(face, uv_inside, 1e-9).State() == TopAbs_IN;
+      const bool mirror_in = BRepClass_FaceClassifier(face, mirror, 1e-9).State() == TopAbs_IN;
+      EXPECT_FALSE(!in && mirror_in) << what << " edge " << e << " face " << f;
+      confirmed += in ? 1 : 0;
+    }
+  }
+  return confirmed;
+}
+
+TEST(StepIntoFaceTest, StepsOntoTheFaceSideOfEveryEdge) {
+  const TopoDS_Shape block = PocketedBlock();
+  const std::unique_ptr<Model> m = BuildOrDie(block);
+  ASSERT_NE(m, nullptr);
+  EXPECT_EQ(ExpectStepsIntoTheFace(*m, "pocketed block"), 2 * m->EdgeCount());
+  const std::unique_ptr<Model> flipped = BuildOrDie(block.Reversed());
+  ASSERT_NE(flipped, nullptr);
+  EXPECT_EQ(ExpectStepsIntoTheFace(*flipped, "reversed block"), 2 * flipped->EdgeCount());
+  const std::vector<std::filesystem::path> files = corpus::CorpusFiles();
+  ASSERT_FALSE(files.empty()) << "no corpus at " << corpus::CorpusDir();
+  // Three real parts of different exporters (B-spline faces, holes, reversed faces).
+  int confirmed = 0, edges = 0;
+  for (size_t i = 0; i < files.size() && i < 3; ++i) {
+    auto loaded = LoadStep(corpus::ReadBytes(files[i]));
+    ASSERT_TRUE(loaded.ok()) << files[i] << ": " << loaded.status();
+    for (const Part& part : loaded->parts) {
+      const std::unique_ptr<Model> model = BuildOrDie(part.shape);
+      ASSERT_NE(model, nullptr) << files[i];
+      confirmed += ExpectStepsIntoTheFace(*model, files[i].filename().string());
+      edges += model->EdgeCount();
+    }
+  }
+  EXPECT_GT(confirmed, edges);  // most of the two steps per edge land inside
 }
 
 }  // namespace
