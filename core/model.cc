@@ -639,6 +639,12 @@ class ModelBuilder {
   std::optional<double> FoldSide(int ei, double s, const gp_Pnt& p, const Vec3& n0) {
     const EdgeInfo& info = model_->edges_[ei];
     const TopoDS_Edge& edge = model_->occ_edges_[ei];
+    // An offset surface's normal fails at its singular points (where the offset
+    // collapses), which is where near-opposite normals come from on it: no fold read.
+    if (SurfaceOf(info.face0).GetType() == GeomAbs_OffsetSurface ||
+        SurfaceOf(info.face1).GetType() == GeomAbs_OffsetSurface) {
+      return std::nullopt;
+    }
     // On the edge within its tolerance (and far below any feature of the part).
     const double on_edge = std::max(10 * BRep_Tool::Tolerance(edge), 1e-5 * diag_);
     // A thousandth of the part, less along a short edge (a sliver's): the side is read
