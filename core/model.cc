@@ -8,6 +8,7 @@
 #include <cstring>
 #include <limits>
 #include <numeric>
+#include <optional>
 
 #include <BRepAdaptor_Curve.hxx>
 #include <BRepAdaptor_Surface.hxx>
@@ -23,6 +24,7 @@
 #include <Geom2d_Curve.hxx>
 #include <Poly_Triangulation.hxx>
 #include <Standard_Failure.hxx>
+#include <TopAbs.hxx>
 #include <TopExp.hxx>
 #include <TopExp_Explorer.hxx>
 #include <TopTools_IndexedMapOfShape.hxx>
@@ -276,6 +278,8 @@ class ModelBuilder {
     const int ne = edge_map_.Extent();
     std::vector<std::array<int, 2>> edge_vertices(ne, {-1, -1});
     std::vector<int> edge_vertex_count(ne, -1);
+    edge_ends_.assign(ne, {-1, -1});
+    edge_ends_known_.assign(ne, 0);
     // Orientation of each edge as face0 (its lowest-index face) uses it, composed with
     // the face's own orientation (what TopExp_Explorer returns): its first use in that
     // face's wires, which is its first use met at all (faces in index order; an edge
@@ -333,9 +337,18 @@ class ModelBuilder {
                 count = 3;
                 break;
               }
-              edge_vertices[e][count++] = vertex_map_.FindIndex(vit.Value()) - 1;
+              const int v = vertex_map_.FindIndex(vit.Value()) - 1;
+              edge_vertices[e][count++] = v;
+              // TopExp::Vertices' first and last vertex (BuildEdges): the ones stored
+              // FORWARD and REVERSED in the edge, the last of each found winning; the
+              // use's orientation is composed into the iterated one, so undone here.
+              TopAbs_Orientation stored = vit.Value().Orientation();
+              if (eit.Value().Orientation() == TopAbs_REVERSED) stored = TopAbs::Reverse(stored);
+              if (stored == TopAbs_FORWARD) edge_ends_[e][0] = v;
+              if (stored == TopAbs_REVERSED) edge_ends_[e][1] = v;
             }
             edge_vertex_count[e] = count;
+            edge_ends_known_[e] = count <= 2;
           }
           if (plain && edge_vertex_count[e] > 2) plain = false;
           if (plain) {
@@ -414,10 +427,15 @@ class ModelBuilder {
     for (int ei = 0; ei < ne; ++ei) {
       const TopoDS_Edge& edge = model_->occ_edges_[ei];
       EdgeInfo& info = model_->edges_[ei];
-      TopoDS_Vertex v0, v1;
-      TopExp::Vertices(edge, v0, v1);
-      if (!v0.IsNull()) info.vertex0 = vertex_map_.FindIndex(v0) - 1;
-      if (!v1.IsNull()) info.vertex1 = vertex_map_.FindIndex(v1) - 1;
+      if (edge_ends_known_[ei]) {
+        info.vertex0 = edge_ends_[ei][0];
+        info.vertex1 = edge_ends_[ei][1];
+      } else {
+        TopoDS_Vertex v0, v1;
+        TopExp::Vertices(edge, v0, v1);
+        if (!v0.IsNull()) info.vertex0 = vertex_map_.FindIndex(v0) - 1;
+        if (!v1.IsNull()) info.vertex1 = vertex_map_.FindIndex(v1) - 1;
+      }
       info.is_degenerate = BRep_Tool::Degenerated(edge);
       const std::array<int, 2>& fs = edge_faces[ei];
       const int face_count = edge_face_count[ei];
@@ -532,13 +550,20 @@ class ModelBuilder {
       Vec3 t0 = ToVec(tangent).Normalized();
       if (edge_rev0) t0 = -t0;
       const double angle = AngleDeg(n0, n1);
-      // Two faces of a valid solid never fold back onto each other across an edge: a
-      // near-opposite pair of normals is a failed evaluation (a singular point of an
-      // offset surface, a pcurve run off its face), not a measurement.
-      if (angle > 175.0) return;
+      double side = n1.Dot(n0.Cross(t0));
+      if (angle > kFoldAngleDeg) {
+        // Near-opposite normals: a knife edge (the faces fold back onto each other, the
+        // sharpest edge there is) or a failed evaluation (a singular point of an offset
+        // surface, a pcurve run off its face). n1 . (n0 x t0) vanishes there, so the
+        // side comes from the faces themselves; an evaluation that does not show two
+        // faces leaving the edge the same way is no measurement.
+        const std::optional<double> fold = FoldSide(ei, (t - first) / (last - first), p, n0);
+        if (!fold) return;
+        side = *fold;
+      }
       out.measured = true;
       out.angle = angle;
-      out.side = n1.Dot(n0.Cross(t0));
+      out.side = side;
     };
     // Every other sample first (both ends and the middle for five). Where those agree on
     // the verdict and either measure the same angle (to 1e-6 degree: a plane or a cone
@@ -597,6 +622,49 @@ class ModelBuilder {
                                                                  : Continuity::kG2;
       }
     }
+  }
+
+  // Past this angle between two faces' outward normals, MeasureDihedral reads the
+  // edge's side from FoldSide.
+  static constexpr double kFoldAngleDeg = 175.0;
+
+  // Where the normals of edge `ei`'s faces are near-opposite at `p` (the edge's point
+  // at fraction `s` of its parameter range): which side of face0 face1 runs on, as
+  // n1 . (n0 x t0) would tell (< 0: convex), read from a point of each face a short
+  // step across the edge into it (StepIntoFace): face1's point behind face0's tangent
+  // plane, on the material's side, is a convex fold (a fin, a cusp), in front of it a
+  // concave one (a slit). nullopt when the evaluation is not a fold: a pcurve's point
+  // off `p`, no step, or the two faces leaving the edge in different directions (a
+  // tangent join whose normal was evaluated the wrong way round).
+  std::optional<double> FoldSide(int ei, double s, const gp_Pnt& p, const Vec3& n0) {
+    const EdgeInfo& info = model_->edges_[ei];
+    const TopoDS_Edge& edge = model_->occ_edges_[ei];
+    // An offset surface's normal fails at its singular points (where the offset
+    // collapses), which is where near-opposite normals come from on it: no fold read.
+    if (SurfaceOf(info.face0).GetType() == GeomAbs_OffsetSurface ||
+        SurfaceOf(info.face1).GetType() == GeomAbs_OffsetSurface) {
+      return std::nullopt;
+    }
+    // On the edge within its tolerance (and far below any feature of the part).
+    const double on_edge = std::max(10 * BRep_Tool::Tolerance(edge), 1e-5 * diag_);
+    // A thousandth of the part, less along a short edge (a sliver's): the side is read
+    // at the edge, where the faces' surfaces stay close to the faces.
+    const double step = std::max(std::min(1e-3 * diag_, 0.25 * info.length), 1e-6 * diag_);
+    Vec3 probe[2], away[2];
+    for (int i = 0; i < 2; ++i) {
+      const int f = i == 0 ? info.face0 : info.face1;
+      gp_Pnt q, inside;
+      if (!StepIntoFace(model_->occ_faces_[f], edge, SurfaceOf(f), s, step, &q, &inside) ||
+          q.Distance(p) > on_edge) {
+        return std::nullopt;
+      }
+      probe[i] = ToVec(inside);
+      away[i] = probe[i] - ToVec(p);
+    }
+    // Both faces run away from the edge on the same side: their steps make an acute
+    // angle (under 5 degrees apart at a fold, plus the faces' curvature over the step).
+    if (away[0].Dot(away[1]) <= 0.5 * away[0].Norm() * away[1].Norm()) return std::nullopt;
+    return (probe[1] - probe[0]).Dot(n0);
   }
 
   // Area, centroid, on-face samples with outward normals, analytic data, and the
@@ -829,6 +897,10 @@ class ModelBuilder {
   const Params& params_;
   std::unique_ptr<Model> model_;
   std::vector<TopAbs_Orientation> orientation_in_face0_;  // per edge, see BuildFaceTopology
+  // Per edge: the vertices TopExp::Vertices would give (first, last; -1: none), found
+  // by the topology walk where edge_ends_known_ (BuildFaceTopology).
+  std::vector<std::array<int, 2>> edge_ends_;
+  std::vector<char> edge_ends_known_;
   std::vector<std::unique_ptr<BRepAdaptor_Surface>> adaptors_;
   // Scratch of MeasureDihedral, kept between edges for its capacity.
   struct DihedralSample {
