@@ -632,13 +632,19 @@ void ExpectExplorerVertexOrder(const Model& model, const std::string& what) {
   }
 }
 
-TEST(ModelTest, FaceVerticesFollowTheExplorerOrder) {
+// A 40 x 30 x 20 box with every edge rounded (r 3): edge and vertex blends, seams.
+TopoDS_Shape RoundedBox() {
   TopoDS_Shape box = BRepPrimAPI_MakeBox(40, 30, 20).Shape();
   BRepFilletAPI_MakeFillet fillet(box);
   for (TopExp_Explorer ex(box, TopAbs_EDGE); ex.More(); ex.Next()) {
     fillet.Add(3.0, TopoDS::Edge(ex.Current()));
   }
-  const std::unique_ptr<Model> rounded = BuildOrDie(fillet.Shape());
+  return fillet.Shape();
+}
+
+TEST(ModelTest, FaceVerticesFollowTheExplorerOrder) {
+  const TopoDS_Shape rounded_box = RoundedBox();
+  const std::unique_ptr<Model> rounded = BuildOrDie(rounded_box);
   ASSERT_NE(rounded, nullptr);
   ExpectExplorerVertexOrder(*rounded, "rounded box");
   const std::vector<std::filesystem::path> files = corpus::CorpusFiles();
@@ -677,16 +683,12 @@ void ExpectTopExpEdgeEnds(const Model& model, const std::string& what) {
 }
 
 TEST(ModelTest, EdgeEndsAreTopExpVertices) {
-  TopoDS_Shape box = BRepPrimAPI_MakeBox(40, 30, 20).Shape();
-  BRepFilletAPI_MakeFillet fillet(box);
-  for (TopExp_Explorer ex(box, TopAbs_EDGE); ex.More(); ex.Next()) {
-    fillet.Add(3.0, TopoDS::Edge(ex.Current()));
-  }
-  const std::unique_ptr<Model> rounded = BuildOrDie(fillet.Shape());
+  const TopoDS_Shape rounded_box = RoundedBox();
+  const std::unique_ptr<Model> rounded = BuildOrDie(rounded_box);
   ASSERT_NE(rounded, nullptr);
   ExpectTopExpEdgeEnds(*rounded, "rounded box");
   // The same solid reversed: every use's orientation flips.
-  const std::unique_ptr<Model> flipped = BuildOrDie(fillet.Shape().Reversed());
+  const std::unique_ptr<Model> flipped = BuildOrDie(rounded_box.Reversed());
   ASSERT_NE(flipped, nullptr);
   ExpectTopExpEdgeEnds(*flipped, "reversed rounded box");
   const std::vector<std::filesystem::path> files = corpus::CorpusFiles();
@@ -752,12 +754,7 @@ TEST(ModelTest, FaceEdgesFollowTheExplorer) {
 }
 
 TEST(ModelTest, UVBoundsSurviveTurningTheModel) {
-  TopoDS_Shape box = BRepPrimAPI_MakeBox(40, 30, 20).Shape();
-  BRepFilletAPI_MakeFillet fillet(box);
-  for (TopExp_Explorer ex(box, TopAbs_EDGE); ex.More(); ex.Next()) {
-    fillet.Add(3.0, TopoDS::Edge(ex.Current()));
-  }
-  const TopoDS_Shape rounded = fillet.Shape();
+  const TopoDS_Shape rounded = RoundedBox();
   const std::unique_ptr<Model> model = BuildOrDie(rounded);
   ASSERT_NE(model, nullptr);
   ExpectOcctBoxAndUVBounds(*model, rounded, "rounded box");

@@ -32,6 +32,7 @@
 #include "core/params.h"
 #include "tests/gen/families.h"
 #include "tests/gen/labeled_shape.h"
+#include "tests/gen/rect_layout.h"
 
 namespace shellseg::gen {
 
@@ -81,40 +82,11 @@ constexpr double kSqrt2 = 1.4142135623730951;
 // Share of the flat bottom the foot recesses may take (4.4.2: pockets, not a sunken bottom).
 constexpr double kRecessAreaShare = 0.03;
 
-// Axis-aligned rectangles on the floor, kept apart by a gap.
-struct Rect {
-  double x0, x1, y0, y1;
-};
-class Layout {
+// Rectangles on the floor, kept apart by a gap (60 tries a feature).
+class Layout : public RectLayout {
  public:
-  Layout(double x0, double x1, double y0, double y1) : x0_(x0), x1_(x1), y0_(y0), y1_(y1) {}
-  bool Fits(const Rect& r, double gap) const {
-    if (r.x0 < x0_ || r.x1 > x1_ || r.y0 < y0_ || r.y1 > y1_) return false;
-    for (const Rect& o : placed_) {
-      if (r.x0 < o.x1 + gap && o.x0 < r.x1 + gap && r.y0 < o.y1 + gap && o.y0 < r.y1 + gap) {
-        return false;
-      }
-    }
-    return true;
-  }
-  void Add(const Rect& r) { placed_.push_back(r); }
-  std::optional<std::pair<double, double>> Place(Rng& rng, double hx, double hy, double gap) {
-    if (x0_ + hx >= x1_ - hx || y0_ + hy >= y1_ - hy) return std::nullopt;
-    for (int attempt = 0; attempt < 60; ++attempt) {
-      const double x = rng.Uniform(x0_ + hx, x1_ - hx);
-      const double y = rng.Uniform(y0_ + hy, y1_ - hy);
-      const Rect r{x - hx, x + hx, y - hy, y + hy};
-      if (Fits(r, gap)) {
-        Add(r);
-        return std::make_pair(x, y);
-      }
-    }
-    return std::nullopt;
-  }
-
- private:
-  double x0_, x1_, y0_, y1_;
-  std::vector<Rect> placed_;
+  Layout(double x0, double x1, double y0, double y1)
+      : RectLayout(x0, x1, y0, y1, /*attempts=*/60) {}
 };
 
 // Inner wall half extents at the floor (z = t).

@@ -31,6 +31,7 @@
 #include "absl/strings/str_format.h"
 #include "tests/gen/families.h"
 #include "tests/gen/labeled_shape.h"
+#include "tests/gen/rect_layout.h"
 
 namespace shellseg::gen {
 
@@ -131,44 +132,12 @@ gp_Pnt OnWall(const WallFrame& w, double along_normal, double u, double z) {
                 w.normal.Y() * along_normal + w.tangent.Y() * u, z);
 }
 
-// Axis-aligned rectangle on the bottom (x0 < x1, y0 < y1).
-struct Rect {
-  double x0, x1, y0, y1;
-};
-Rect RectAround(double x, double y, double hx, double hy) { return {x - hx, x + hx, y - hy, y + hy}; }
-
 // Free spots on the outer bottom: every feature's rectangle stays inside the flat part
-// and `gap` away from every other's.
-class BottomLayout {
+// and `gap` away from every other's (40 tries a feature).
+class BottomLayout : public RectLayout {
  public:
-  BottomLayout(double half_x, double half_y) : half_x_(half_x), half_y_(half_y) {}
-  bool Fits(const Rect& r, double gap) const {
-    if (r.x0 < -half_x_ || r.x1 > half_x_ || r.y0 < -half_y_ || r.y1 > half_y_) return false;
-    for (const Rect& o : placed_) {
-      if (r.x0 < o.x1 + gap && o.x0 < r.x1 + gap && r.y0 < o.y1 + gap && o.y0 < r.y1 + gap) {
-        return false;
-      }
-    }
-    return true;
-  }
-  void Add(const Rect& r) { placed_.push_back(r); }
-  // A random centre for a feature of half extents (hx, hy), or nullopt after 40 tries.
-  std::optional<std::pair<double, double>> Place(Rng& rng, double hx, double hy, double gap) {
-    if (hx >= half_x_ || hy >= half_y_) return std::nullopt;
-    for (int attempt = 0; attempt < 40; ++attempt) {
-      const double x = rng.Uniform(-half_x_ + hx, half_x_ - hx);
-      const double y = rng.Uniform(-half_y_ + hy, half_y_ - hy);
-      if (Fits(RectAround(x, y, hx, hy), gap)) {
-        Add(RectAround(x, y, hx, hy));
-        return std::make_pair(x, y);
-      }
-    }
-    return std::nullopt;
-  }
-
- private:
-  double half_x_, half_y_;
-  std::vector<Rect> placed_;
+  BottomLayout(double half_x, double half_y)
+      : RectLayout(-half_x, half_x, -half_y, half_y, /*attempts=*/40) {}
 };
 
 constexpr double kGap = 2.5;            // between features on the bottom (mm)
