@@ -240,20 +240,14 @@ TEST(StepIntoFaceTest, StepsOntoTheFaceSideOfEveryEdge) {
   const std::unique_ptr<Model> flipped = BuildOrDie(block.Reversed());
   ASSERT_NE(flipped, nullptr);
   EXPECT_EQ(ExpectStepsIntoTheFace(*flipped, "reversed block"), 2 * flipped->EdgeCount());
-  const std::vector<std::filesystem::path> files = corpus::CorpusFiles();
-  ASSERT_FALSE(files.empty()) << "no corpus at " << corpus::CorpusDir();
   // Three real parts of different exporters (B-spline faces, holes, reversed faces).
   int confirmed = 0, edges = 0;
-  for (size_t i = 0; i < files.size() && i < 3; ++i) {
-    auto loaded = LoadStep(corpus::ReadBytes(files[i]));
-    ASSERT_TRUE(loaded.ok()) << files[i] << ": " << loaded.status();
-    for (const Part& part : loaded->parts) {
-      const std::unique_ptr<Model> model = BuildOrDie(part.shape);
-      ASSERT_NE(model, nullptr) << files[i];
-      confirmed += ExpectStepsIntoTheFace(*model, files[i].filename().string());
-      edges += model->EdgeCount();
-    }
-  }
+  model_test::ForEachCorpusModel(
+      [&](const Model& model, const Part&, const std::string& name) {
+        confirmed += ExpectStepsIntoTheFace(model, name);
+        edges += model.EdgeCount();
+      },
+      3);
   EXPECT_GT(confirmed, edges);  // most of the two steps per edge land inside
 }
 

@@ -153,22 +153,14 @@ TEST(FacetedTest, MeshTurnedIntoASolidIsFlaggedAndWarned) {
 // Real parts from seven CAD systems: none is faceted, and none comes near the threshold
 // (the largest share of planar triangles stays below a quarter).
 TEST(FacetedTest, NoRealCadPartIsFlagged) {
-  const std::vector<std::filesystem::path> files = corpus::CorpusFiles();
-  ASSERT_FALSE(files.empty()) << "no corpus at " << corpus::CorpusDir();
   double largest_share = 0;
   int solids = 0;
-  for (const auto& file : files) {
-    auto loaded = LoadStep(corpus::ReadBytes(file));
-    ASSERT_TRUE(loaded.ok()) << file << ": " << loaded.status();
-    for (const Part& p : loaded->parts) {
-      auto model = model_test::BuildOrDie(p.shape);
-      ASSERT_NE(model, nullptr) << file;
-      const FacetedReport r = DetectFaceted(*model);
-      EXPECT_FALSE(r.faceted) << file << " solid " << p.solid_index;
-      largest_share = std::max(largest_share, double(r.planar_triangles) / std::max(1, r.faces));
-      ++solids;
-    }
-  }
+  model_test::ForEachCorpusModel([&](const Model& model, const Part& p, const std::string& name) {
+    const FacetedReport r = DetectFaceted(model);
+    EXPECT_FALSE(r.faceted) << name << " solid " << p.solid_index;
+    largest_share = std::max(largest_share, double(r.planar_triangles) / std::max(1, r.faces));
+    ++solids;
+  });
   EXPECT_GT(solids, 50);
   EXPECT_LT(largest_share, 0.25);
   RecordProperty("largest_planar_triangle_share", std::to_string(largest_share));

@@ -52,6 +52,7 @@ namespace shellseg {
 namespace {
 
 using model_test::BuildOrDie;
+using model_test::ForEachCorpusModel;
 
 int CountConvexity(const Model& m, EdgeConvexity c) {
   int n = 0;
@@ -647,18 +648,12 @@ TEST(ModelTest, FaceVerticesFollowTheExplorerOrder) {
   const std::unique_ptr<Model> rounded = BuildOrDie(rounded_box);
   ASSERT_NE(rounded, nullptr);
   ExpectExplorerVertexOrder(*rounded, "rounded box");
-  const std::vector<std::filesystem::path> files = corpus::CorpusFiles();
-  ASSERT_FALSE(files.empty()) << "no corpus at " << corpus::CorpusDir();
   // Three real parts of different exporters: seams, degenerated edges, holes.
-  for (size_t i = 0; i < files.size() && i < 3; ++i) {
-    auto loaded = LoadStep(corpus::ReadBytes(files[i]));
-    ASSERT_TRUE(loaded.ok()) << files[i] << ": " << loaded.status();
-    for (const Part& part : loaded->parts) {
-      const std::unique_ptr<Model> model = BuildOrDie(part.shape);
-      ASSERT_NE(model, nullptr) << files[i];
-      ExpectExplorerVertexOrder(*model, files[i].filename().string());
-    }
-  }
+  ForEachCorpusModel(
+      [](const Model& model, const Part&, const std::string& name) {
+        ExpectExplorerVertexOrder(model, name);
+      },
+      3);
 }
 
 // Each edge's vertex0 / vertex1 are TopExp::Vertices' first and last vertex of the
@@ -691,17 +686,9 @@ TEST(ModelTest, EdgeEndsAreTopExpVertices) {
   const std::unique_ptr<Model> flipped = BuildOrDie(rounded_box.Reversed());
   ASSERT_NE(flipped, nullptr);
   ExpectTopExpEdgeEnds(*flipped, "reversed rounded box");
-  const std::vector<std::filesystem::path> files = corpus::CorpusFiles();
-  ASSERT_FALSE(files.empty()) << "no corpus at " << corpus::CorpusDir();
-  for (const auto& file : files) {
-    auto loaded = LoadStep(corpus::ReadBytes(file));
-    ASSERT_TRUE(loaded.ok()) << file << ": " << loaded.status();
-    for (const Part& part : loaded->parts) {
-      const std::unique_ptr<Model> model = BuildOrDie(part.shape);
-      ASSERT_NE(model, nullptr) << file;
-      ExpectTopExpEdgeEnds(*model, file.filename().string());
-    }
-  }
+  ForEachCorpusModel([](const Model& model, const Part&, const std::string& name) {
+    ExpectTopExpEdgeEnds(model, name);
+  });
 }
 
 // FaceEdges lists TopExp_Explorer(face, TopAbs_EDGE)'s edges: the same shapes (TShape,
