@@ -691,8 +691,9 @@ class ModelBuilder {
         const BRepAdaptor_Surface& surf = SurfaceOf(fi);
         // 1e-6 of the part: far below any feature, above STEP's coordinate noise.
         gp_Ax1 fitted_axis;
-        double fitted_radius = 0;
-        info.surface = KindOfGeometry(surf, 1e-6 * diag_, &fitted_axis, &fitted_radius);
+        double fitted_radius = 0, fitted_major = 0;
+        info.surface =
+            KindOfGeometry(surf, 1e-6 * diag_, &fitted_axis, &fitted_radius, &fitted_major);
         FillAnalytic(surf, &info);
         gp_Ax1 rev_axis;
         double rev_radius = 0, rev_major = 0;
@@ -710,11 +711,16 @@ class ModelBuilder {
           info.radius = rev_radius;
           info.major_radius = rev_major;
         }
-        if (info.surface == SurfaceKind::kCylinder && !info.has_axis) {
+        if ((info.surface == SurfaceKind::kCylinder || info.surface == SurfaceKind::kCone ||
+             info.surface == SurfaceKind::kSphere || info.surface == SurfaceKind::kTorus) &&
+            !info.has_axis) {
+          // A B-spline the fit read as a cylinder, cone, sphere or torus: its axis and
+          // radii as FillAnalytic gives them for the native surface.
           info.has_axis = true;
           info.axis_origin = ToVec(fitted_axis.Location());
           info.axis_dir = ToVec(fitted_axis.Direction());
           info.radius = fitted_radius;
+          info.major_radius = fitted_major;
         }
         const absl::Span<SampleCandidate> candidates = AppendTriangles(fi, &mesh, &info.box);
         // Area and centroid from the tessellation: within the deflection of the exact

@@ -10,6 +10,10 @@
 #include <gp_Lin.hxx>
 #include <GeomLib_IsPlanarSurface.hxx>
 #include <Precision.hxx>
+#include <math_Gauss.hxx>
+#include <math_Jacobi.hxx>
+#include <math_Matrix.hxx>
+#include <math_Vector.hxx>
 #include <gp_Ax1.hxx>
 #include <gp_Pnt.hxx>
 #include <gp_Vec.hxx>
@@ -33,6 +37,17 @@ SurfaceKind KindOf(GeomAbs_SurfaceType t) {
     case GeomAbs_OffsetSurface: return SurfaceKind::kOffset;
     default: return SurfaceKind::kOther;
   }
+}
+
+// The face's parameter range; false when a side is unbounded (no grid to sample).
+bool FiniteRange(const BRepAdaptor_Surface& surf, double* u0, double* u1, double* v0,
+                 double* v1) {
+  *u0 = surf.FirstUParameter();
+  *u1 = surf.LastUParameter();
+  *v0 = surf.FirstVParameter();
+  *v1 = surf.LastVParameter();
+  return !Precision::IsInfinite(*u0) && !Precision::IsInfinite(*u1) &&
+         !Precision::IsInfinite(*v0) && !Precision::IsInfinite(*v1);
 }
 
 // Forms a file may use for a surface whose canonical type it does not say.
@@ -60,12 +75,8 @@ const char* SurfaceKindName(SurfaceKind k) {
 }
 bool FitCylinder(const BRepAdaptor_Surface& surf, double tol, gp_Ax1* axis, double* radius) {
   constexpr int kGrid = 5;
-  const double u0 = surf.FirstUParameter(), u1 = surf.LastUParameter();
-  const double v0 = surf.FirstVParameter(), v1 = surf.LastVParameter();
-  if (Precision::IsInfinite(u0) || Precision::IsInfinite(u1) || Precision::IsInfinite(v0) ||
-      Precision::IsInfinite(v1)) {
-    return false;
-  }
+  double u0, u1, v0, v1;
+  if (!FiniteRange(surf, &u0, &u1, &v0, &v1)) return false;
   // The grid's points and unit normals by grid index (i kGrid + j), evaluated corners
   // and centre first: on a doubly curved patch those normals are the least alike, so the
   // early rejection below needs fewest evaluations. The fit reads them in grid order
@@ -176,14 +187,200 @@ bool FitCylinder(const BRepAdaptor_Surface& surf, double tol, gp_Ax1* axis, doub
 }
 
 SurfaceKind KindOfGeometry(const BRepAdaptor_Surface& surf, double tol, gp_Ax1* axis,
-                           double* radius) {
+                           double* radius, double* major_radius) {
   const SurfaceKind kind = KindOf(surf.GetType());
   if (!IsGeneralForm(kind)) return kind;
   if (GeomLib_IsPlanarSurface(surf.Surface().Surface(), tol).IsPlanar()) {
     return SurfaceKind::kPlane;
   }
-  if (FitCylinder(surf, tol, axis, radius)) return SurfaceKind::kCylinder;
+  if (FitCylinder(surf, tol, axis, radius)) {
+    *major_radius = 0;
+    return SurfaceKind::kCylinder;
+  }
+  SurfaceKind revolved;
+  if (FitRevolved(surf, tol, &revolved, axis, radius, major_radius)) return revolved;
   return kind;
+}
+
+namespace {
+
+// Samples of a surface over its parameter range for FitRevolved, in the order given.
+struct GridSample {
+  Vec3 point;
+  Vec3 normal;
+};
+
+// The line every normal line meets (the axis of a surface of revolution) from Plücker
+// coordinates: a line (d, m) meets (n_i, p_i x n_i) when d . (p_i x n_i) + m . n_i = 0,
+// linear in (d, m), so the axis is the eigenvector of the smallest eigenvalue of the sum
+// of w_i w_i^T, w_i = (p_i x n_i, n_i), in coordinates centred on the samples and scaled
+// to unit size. False when it has no direction (a plane's parallel normals).
+bool AxisMeetingAllNormals(const std::vector<GridSample>& s, Vec3* origin, Vec3* dir) {
+  Vec3 c;
+  for (const GridSample& g : s) c = c + g.point;
+  c = c * (1.0 / static_cast<double>(s.size()));
+  double scale = 0;
+  for (const GridSample& g : s) scale = std::max(scale, (g.point - c).Norm());
+  if (!(scale > 0)) return false;
+  math_Matrix a(1, 6, 1, 6, 0.0);
+  for (const GridSample& g : s) {
+    const Vec3 p = (g.point - c) * (1.0 / scale);
+    const Vec3 m = p.Cross(g.normal);
+    const double w[6] = {m.x, m.y, m.z, g.normal.x, g.normal.y, g.normal.z};
+    for (int r = 0; r < 6; ++r) {
+      for (int k = 0; k < 6; ++k) a(r + 1, k + 1) += w[r] * w[k];
+    }
+  }
+  math_Jacobi jacobi(a);
+  if (!jacobi.IsDone()) return false;
+  int smallest = 1;
+  for (int k = 2; k <= 6; ++k) {
+    if (jacobi.Value(k) < jacobi.Value(smallest)) smallest = k;
+  }
+  math_Vector v(1, 6);
+  jacobi.Vector(smallest, v);
+  const Vec3 d{v(1), v(2), v(3)};
+  const double len = d.Norm();
+  if (len < 1e-6) return false;  // a line at infinity: the normals are all alike
+  const Vec3 u = d * (1.0 / len);
+  const Vec3 m = Vec3{v(4), v(5), v(6)} * (1.0 / len);
+  // m = o x u for a point o on the line; u x m is the foot of the origin on it.
+  *origin = c + u.Cross(m) * scale;
+  *dir = u;
+  return true;
+}
+
+// The profile of `s` about the axis (origin o, unit dir a): a line (cone) or a circle
+// (torus / sphere), every sample within `tol` of it and its normal in the meridian plane
+// within 1e-5 (FitCylinder's bound).
+bool ProfileAbout(const std::vector<GridSample>& s, const Vec3& o, const Vec3& a, double tol,
+                  SurfaceKind* kind, Vec3* axis_origin, double* radius,
+                  double* major_radius) {
+  struct Meridian {
+    double rho, h, n_rho, n_h;
+  };
+  std::vector<Meridian> pts;
+  pts.reserve(s.size());
+  for (const GridSample& g : s) {
+    const Vec3 d = g.point - o;
+    const double h = d.Dot(a);
+    const Vec3 radial = d - a * h;
+    const double rho = radial.Norm();
+    Meridian m{rho, h, 0, g.normal.Dot(a)};
+    if (rho > tol) {
+      const Vec3 e = radial * (1.0 / rho);
+      if (std::abs(g.normal.Dot(a.Cross(e))) > 1e-5) return false;  // not about this axis
+      m.n_rho = g.normal.Dot(e);
+    }
+    pts.push_back(m);
+  }
+  // Cone: one normal direction in the meridian, the points on one line across it.
+  bool constant_normal = true;
+  for (const Meridian& m : pts) {
+    if (std::abs(m.n_rho - pts[0].n_rho) > 1e-5 || std::abs(m.n_h - pts[0].n_h) > 1e-5) {
+      constant_normal = false;
+      break;
+    }
+  }
+  if (constant_normal) {
+    // Along the axis (n_h ~ 1) it is a plane, across it (n_h ~ 0) a cylinder: not ours.
+    if (std::abs(pts[0].n_h) < 1e-5 || std::abs(pts[0].n_rho) < 1e-5) return false;
+    const double c0 = pts[0].n_rho * pts[0].rho + pts[0].n_h * pts[0].h;
+    for (const Meridian& m : pts) {
+      if (std::abs(m.n_rho * m.rho + m.n_h * m.h - c0) > tol) return false;
+    }
+    *kind = SurfaceKind::kCone;
+    *axis_origin = o + a * pts[0].h;
+    *radius = pts[0].rho;
+    *major_radius = 0;
+    return true;
+  }
+  // Torus / sphere: rho_i = R + r n_rho_i, h_i = H + r n_h_i, least squares in (R, H, r).
+  double m[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}}, b[3] = {0, 0, 0};
+  for (const Meridian& p : pts) {
+    const double rows[2][3] = {{1, 0, p.n_rho}, {0, 1, p.n_h}};
+    const double rhs[2] = {p.rho, p.h};
+    for (int r = 0; r < 2; ++r) {
+      for (int x = 0; x < 3; ++x) {
+        for (int y = 0; y < 3; ++y) m[x][y] += rows[r][x] * rows[r][y];
+        b[x] += rows[r][x] * rhs[r];
+      }
+    }
+  }
+  math_Matrix mm(1, 3, 1, 3);
+  math_Vector bb(1, 3), x(1, 3);
+  for (int r = 0; r < 3; ++r) {
+    bb(r + 1) = b[r];
+    for (int k = 0; k < 3; ++k) mm(r + 1, k + 1) = m[r][k];
+  }
+  math_Gauss gauss(mm);
+  if (!gauss.IsDone()) return false;
+  gauss.Solve(bb, x);
+  const double big_r = x(1), big_h = x(2), r = x(3);
+  if (!(std::abs(r) > tol)) return false;
+  for (const Meridian& p : pts) {
+    if (std::abs(p.rho - big_r - r * p.n_rho) > tol || std::abs(p.h - big_h - r * p.n_h) > tol) {
+      return false;
+    }
+  }
+  *axis_origin = o + a * big_h;
+  *radius = std::abs(r);
+  if (std::abs(big_r) <= tol) {
+    *kind = SurfaceKind::kSphere;
+    *major_radius = 0;
+  } else if (big_r < 0) {
+    return false;  // the tube's centre behind the axis: no torus the native form writes
+  } else {
+    *kind = SurfaceKind::kTorus;
+    *major_radius = big_r;
+  }
+  return true;
+}
+
+}  // namespace
+
+bool FitRevolved(const BRepAdaptor_Surface& surf, double tol, SurfaceKind* kind, gp_Ax1* axis,
+                 double* radius, double* major_radius) {
+  constexpr int kGrid = 5;
+  double u0, u1, v0, v1;
+  if (!FiniteRange(surf, &u0, &u1, &v0, &v1)) return false;
+  std::vector<GridSample> samples;
+  samples.reserve(kGrid * kGrid);
+  const auto add = [&](int i, int j) {
+    gp_Pnt p;
+    gp_Vec du, dv;
+    // Cell centres, not the range's ends: a closed face's two ends are one meridian,
+    // and a sphere's or cone's pole has no normal.
+    surf.D1(u0 + (u1 - u0) * (i + 0.5) / kGrid, v0 + (v1 - v0) * (j + 0.5) / kGrid, p, du, dv);
+    const gp_Vec n = du.Crossed(dv);
+    if (n.Magnitude() < 1e-12) return;
+    samples.push_back({ToVec(p), ToVec(n.Normalized())});
+  };
+  const auto fit = [&](SurfaceKind* k, Vec3* o, double* r, double* big_r, Vec3* dir) {
+    Vec3 origin;
+    if (samples.size() < 7 || !AxisMeetingAllNormals(samples, &origin, dir)) return false;
+    return ProfileAbout(samples, origin, *dir, tol, k, o, r, big_r);
+  };
+  // The 3 x 3 subgrid first: most general-form faces are free-form and fail on it, after
+  // 9 of the 25 B-spline evaluations.
+  for (int i = 0; i < kGrid; i += 2) {
+    for (int j = 0; j < kGrid; j += 2) add(i, j);
+  }
+  SurfaceKind k;
+  Vec3 o, dir;
+  double r = 0, big_r = 0;
+  if (!fit(&k, &o, &r, &big_r, &dir)) return false;
+  for (int i = 0; i < kGrid; ++i) {
+    for (int j = 0; j < kGrid; ++j) {
+      if (i % 2 != 0 || j % 2 != 0) add(i, j);
+    }
+  }
+  if (!fit(&k, &o, &r, &big_r, &dir)) return false;
+  *kind = k;
+  *axis = gp_Ax1(gp_Pnt(o.x, o.y, o.z), gp_Dir(dir.x, dir.y, dir.z));
+  *radius = r;
+  *major_radius = big_r;
+  return true;
 }
 
 bool RevolutionAsAnalytic(const BRepAdaptor_Surface& surf, double tol, SurfaceKind* kind,

@@ -27,13 +27,24 @@ bool FitCylinder(const BRepAdaptor_Surface& surf, double tol, gp_Ax1* axis, doub
 
 // The kind of a face's surface by its geometry where the file's type hides it:
 // exporters that write every surface as a B-spline (NURBS-only systems, IGES round
-// trips) turn planes and cylinders into B-spline patches, and the rules that ask for a
-// plane or an axis (pieces of one wall, SameSurfaceFaces; holes; fillet radii;
-// tangent-edge convexity) must still see one. Planes: GeomLib_IsPlanarSurface (a
-// B-spline's poles against a plane within `tol`); cylinders: FitCylinder, which also
-// gives the axis and radius (*axis and *radius are set only then).
+// trips) turn planes, cylinders, cones, spheres and tori into B-spline patches, and the
+// rules that ask for a plane or an axis (pieces of one wall, SameSurfaceFaces; holes;
+// fillet radii; tangent-edge convexity, 4.3.1 (1)) must still see one. Planes:
+// GeomLib_IsPlanarSurface (a B-spline's poles against a plane within `tol`); cylinders:
+// FitCylinder; cones, spheres and tori: FitRevolved. *axis, *radius and *major_radius
+// are set only for the last four, as for the native surface (cone: the radius at the
+// axis point; torus: minor radius, major radius about the axis point).
 SurfaceKind KindOfGeometry(const BRepAdaptor_Surface& surf, double tol, gp_Ax1* axis,
-                           double* radius);
+                           double* radius, double* major_radius);
+
+// A general-form surface that is a piece of a cone, sphere or torus, by its geometry:
+// every normal line of a surface of revolution meets the axis, so the axis is the line
+// that meets all of a 5 x 5 grid's normal lines (the null vector of their Plücker
+// coordinates); about it the profile is a line (cone) or a circle (torus, a sphere when
+// its centre lies on the axis), every sample within `tol` of it. Cylinders and planes
+// are FitCylinder's and GeomLib_IsPlanarSurface's; they are rejected here.
+bool FitRevolved(const BRepAdaptor_Surface& surf, double tol, SurfaceKind* kind, gp_Ax1* axis,
+                 double* radius, double* major_radius);
 
 // A surface of revolution whose profile is a circle in a plane through the axis is a
 // torus (a sphere when the circle is centred on the axis); a line in such a plane is a

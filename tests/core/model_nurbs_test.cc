@@ -11,7 +11,12 @@
 #include <BRepFilletAPI_MakeFillet.hxx>
 #include <BRepPrimAPI_MakeBox.hxx>
 #include <BRepPrimAPI_MakeCylinder.hxx>
+#include <BRepPrimAPI_MakeCone.hxx>
 #include <BRepPrimAPI_MakeSphere.hxx>
+#include <BRepPrimAPI_MakeTorus.hxx>
+#include <GeomAPI_PointsToBSplineSurface.hxx>
+#include <Geom_BSplineSurface.hxx>
+#include <TColgp_Array2OfPnt.hxx>
 #include <TopExp_Explorer.hxx>
 #include <TopoDS.hxx>
 #include <BRepBuilderAPI_MakeFace.hxx>
@@ -77,14 +82,70 @@ TEST(ModelNurbsTest, BSplinePlanesAndCylindersAreRecognisedByGeometry) {
   EXPECT_EQ(cylinders, 1);
 }
 
-TEST(ModelNurbsTest, CurvedBSplinesStayGeneral) {
-  // A sphere's B-spline patches are neither flat nor cylindrical.
-  auto model = Model::Build(AsNurbsFile(BRepPrimAPI_MakeSphere(10).Shape()), Params{});
-  ASSERT_TRUE(model.ok()) << model.status();
-  for (int f = 0; f < (*model)->FaceCount(); ++f) {
-    EXPECT_EQ((*model)->face(f).surface, SurfaceKind::kBSpline);
-    EXPECT_FALSE((*model)->face(f).has_axis);
+// The one face of `shape` converted to B-spline (no file round trip: a face of a
+// primitive may be cut at its seam there).
+FaceInfo NurbsFaceOf(const TopoDS_Shape& shape, SurfaceKind native_kind) {
+  BRepBuilderAPI_NurbsConvert convert(shape, /*Copy=*/Standard_True);
+  EXPECT_TRUE(convert.IsDone());
+  auto model = Model::Build(convert.Shape(), Params{});
+  EXPECT_TRUE(model.ok()) << model.status();
+  auto native = Model::Build(shape, Params{});
+  EXPECT_TRUE(native.ok()) << native.status();
+  // The face that is curved natively (the caps of a cone are planes).
+  for (int f = 0; f < (*native)->FaceCount(); ++f) {
+    if ((*native)->face(f).surface == native_kind) return (*model)->face(f);
   }
+  ADD_FAILURE() << "no " << SurfaceKindName(native_kind) << " face";
+  return FaceInfo{};
+}
+
+TEST(ModelNurbsTest, BSplineConesSpheresAndToriAreRecognisedByGeometry) {
+  // Exporters write revolved walls, domes and blends as B-splines too; their axis and
+  // radii must read as the native surface's (tangent-edge convexity, 4.3.1 (1)).
+  const gp_Ax2 frame(gp_Pnt(3, -2, 1), gp_Dir(0, 0, 1));
+  const FaceInfo cone =
+      NurbsFaceOf(BRepPrimAPI_MakeCone(frame, 12, 9, 20).Shape(), SurfaceKind::kCone);
+  EXPECT_EQ(cone.surface, SurfaceKind::kCone) << SurfaceKindName(cone.surface);
+  ASSERT_TRUE(cone.has_axis);
+  EXPECT_NEAR(std::abs(cone.axis_dir.z), 1.0, 1e-6);
+  EXPECT_NEAR(cone.axis_origin.x, 3.0, 1e-5);
+  EXPECT_NEAR(cone.axis_origin.y, -2.0, 1e-5);
+  // The radius at the axis point: 12 at z = 1 shrinking 3 over 20.
+  EXPECT_NEAR(cone.radius, 12 - 3 * (cone.axis_origin.z - 1) / 20, 1e-5);
+
+  const FaceInfo sphere =
+      NurbsFaceOf(BRepPrimAPI_MakeSphere(gp_Pnt(3, -2, 1), 10).Shape(), SurfaceKind::kSphere);
+  EXPECT_EQ(sphere.surface, SurfaceKind::kSphere) << SurfaceKindName(sphere.surface);
+  ASSERT_TRUE(sphere.has_axis);
+  EXPECT_NEAR(sphere.radius, 10, 1e-5);
+  EXPECT_NEAR((sphere.axis_origin - Vec3{3, -2, 1}).Norm(), 0.0, 1e-5);
+
+  const FaceInfo torus =
+      NurbsFaceOf(BRepPrimAPI_MakeTorus(frame, 40, 1.5).Shape(), SurfaceKind::kTorus);
+  EXPECT_EQ(torus.surface, SurfaceKind::kTorus) << SurfaceKindName(torus.surface);
+  ASSERT_TRUE(torus.has_axis);
+  EXPECT_NEAR(torus.radius, 1.5, 1e-5);
+  EXPECT_NEAR(torus.major_radius, 40, 1e-5);
+  EXPECT_NEAR(std::abs(torus.axis_dir.z), 1.0, 1e-6);
+  EXPECT_NEAR((torus.axis_origin - Vec3{3, -2, 1}).Norm(), 0.0, 1e-5);
+}
+
+TEST(ModelNurbsTest, FreeFormBSplinesStayGeneral) {
+  // A bump z = 2 sin(x / 7) cos(y / 5) is no surface of revolution: no axis.
+  TColgp_Array2OfPnt poles(1, 8, 1, 8);
+  for (int i = 1; i <= 8; ++i) {
+    for (int j = 1; j <= 8; ++j) {
+      const double x = 4.0 * i, y = 3.0 * j;
+      poles(i, j) = gp_Pnt(x, y, 2 * std::sin(x / 7) * std::cos(y / 5));
+    }
+  }
+  Handle(Geom_BSplineSurface) bump = GeomAPI_PointsToBSplineSurface(poles).Surface();
+  auto model = Model::Build(BRepBuilderAPI_MakeFace(bump, 1e-7).Face(), Params{});
+  ASSERT_TRUE(model.ok()) << model.status();
+  ASSERT_EQ((*model)->FaceCount(), 1);
+  EXPECT_EQ((*model)->face(0).surface, SurfaceKind::kBSpline)
+      << SurfaceKindName((*model)->face(0).surface);
+  EXPECT_FALSE((*model)->face(0).has_axis);
 }
 
 TEST(ModelNurbsTest, BSplineEdgeLengthsMatchTheNativeCurves) {
