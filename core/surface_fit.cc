@@ -10,10 +10,6 @@
 #include <gp_Lin.hxx>
 #include <GeomLib_IsPlanarSurface.hxx>
 #include <Precision.hxx>
-#include <math_Gauss.hxx>
-#include <math_Jacobi.hxx>
-#include <math_Matrix.hxx>
-#include <math_Vector.hxx>
 #include <gp_Ax1.hxx>
 #include <gp_Pnt.hxx>
 #include <gp_Vec.hxx>
@@ -73,10 +69,58 @@ const char* SurfaceKindName(SurfaceKind k) {
   }
   return "OTHER";
 }
-bool FitCylinder(const BRepAdaptor_Surface& surf, double tol, gp_Ax1* axis, double* radius) {
-  constexpr int kGrid = 5;
-  double u0, u1, v0, v1;
-  if (!FiniteRange(surf, &u0, &u1, &v0, &v1)) return false;
+namespace {
+
+// A 5 x 5 grid of points and unit normals over a face's parameter range (its nodes, the
+// ends included), each evaluated on first use: B-spline D1 costs thousands of
+// instructions a point, and the fits reject most free-form faces after a few, so the
+// cylinder and the revolution fits share one grid.
+class SurfaceGrid {
+ public:
+  static constexpr int kGrid = 5;
+  static constexpr int kCount = kGrid * kGrid;
+
+  explicit SurfaceGrid(const BRepAdaptor_Surface& surf)
+      : surf_(surf), finite_(FiniteRange(surf, &u0_, &u1_, &v0_, &v1_)) {}
+
+  bool finite() const { return finite_; }
+
+  // The point and unit normal at node k (i kGrid + j); false where the surface has no
+  // normal (a pole, a cone's apex).
+  bool At(int k, Vec3* point, Vec3* normal) {
+    if (state_[k] == kUnknown) {
+      const int i = k / kGrid, j = k % kGrid;
+      gp_Pnt p;
+      gp_Vec du, dv;
+      surf_.D1(u0_ + (u1_ - u0_) * i / (kGrid - 1), v0_ + (v1_ - v0_) * j / (kGrid - 1), p,
+               du, dv);
+      const gp_Vec n = du.Crossed(dv);
+      if (n.Magnitude() < 1e-12) {
+        state_[k] = kSingular;
+      } else {
+        points_[k] = ToVec(p);
+        normals_[k] = ToVec(n.Normalized());
+        state_[k] = kValid;
+      }
+    }
+    if (state_[k] != kValid) return false;
+    *point = points_[k];
+    *normal = normals_[k];
+    return true;
+  }
+
+ private:
+  enum State : unsigned char { kUnknown, kValid, kSingular };
+  const BRepAdaptor_Surface& surf_;
+  double u0_ = 0, u1_ = 0, v0_ = 0, v1_ = 0;
+  bool finite_;
+  State state_[kCount] = {};
+  Vec3 points_[kCount], normals_[kCount];
+};
+
+bool FitCylinderOn(SurfaceGrid& grid, double tol, gp_Ax1* axis, double* radius) {
+  constexpr int kGrid = SurfaceGrid::kGrid;
+  if (!grid.finite()) return false;
   // The grid's points and unit normals by grid index (i kGrid + j), evaluated corners
   // and centre first: on a doubly curved patch those normals are the least alike, so the
   // early rejection below needs fewest evaluations. The fit reads them in grid order
@@ -94,14 +138,7 @@ bool FitCylinder(const BRepAdaptor_Surface& surf, double tol, gp_Ax1* axis, doub
   Vec3 checked[10];
   size_t checked_count = 0;
   for (int k : order) {
-    const int i = k / kGrid, j = k % kGrid;
-    gp_Pnt p;
-    gp_Vec du, dv;
-    surf.D1(u0 + (u1 - u0) * i / (kGrid - 1), v0 + (v1 - v0) * j / (kGrid - 1), p, du, dv);
-    const gp_Vec n = du.Crossed(dv);
-    if (n.Magnitude() < 1e-12) continue;
-    grid_points[k] = ToVec(p);
-    grid_normals[k] = ToVec(n.Normalized());
+    if (!grid.At(k, &grid_points[k], &grid_normals[k])) continue;
     valid[k] = true;
     // Early rejection, the same verdict without the rest of the grid (B-spline D1
     // near the patch's bounds and across its spans costs thousands of instructions a
@@ -186,29 +223,49 @@ bool FitCylinder(const BRepAdaptor_Surface& surf, double tol, gp_Ax1* axis, doub
   return true;
 }
 
-SurfaceKind KindOfGeometry(const BRepAdaptor_Surface& surf, double tol, gp_Ax1* axis,
-                           double* radius, double* major_radius) {
-  const SurfaceKind kind = KindOf(surf.GetType());
-  if (!IsGeneralForm(kind)) return kind;
-  if (GeomLib_IsPlanarSurface(surf.Surface().Surface(), tol).IsPlanar()) {
-    return SurfaceKind::kPlane;
-  }
-  if (FitCylinder(surf, tol, axis, radius)) {
-    *major_radius = 0;
-    return SurfaceKind::kCylinder;
-  }
-  SurfaceKind revolved;
-  if (FitRevolved(surf, tol, &revolved, axis, radius, major_radius)) return revolved;
-  return kind;
-}
-
-namespace {
-
-// Samples of a surface over its parameter range for FitRevolved, in the order given.
 struct GridSample {
   Vec3 point;
   Vec3 normal;
 };
+
+// A null vector of the symmetric 6 x 6 matrix `a` by Gaussian elimination with full
+// pivoting: false when its smallest pivot is above 1e-8 of its largest (full rank: no
+// line meets every normal line). Where several pivots vanish (a sphere: every line
+// through the centre) the last free unknown is 1 and the others 0, still a null vector.
+bool NullVector6(double a[6][6], double v[6]) {
+  int col[6] = {0, 1, 2, 3, 4, 5};
+  int rank = 0;
+  double largest = 0;
+  for (int k = 0; k < 6; ++k) {
+    int pr = k, pc = k;
+    for (int r = k; r < 6; ++r) {
+      for (int c = k; c < 6; ++c) {
+        if (std::abs(a[r][c]) > std::abs(a[pr][pc])) pr = r, pc = c;
+      }
+    }
+    const double pivot = std::abs(a[pr][pc]);
+    if (k == 0) largest = pivot;
+    if (!(pivot > 1e-8 * largest)) break;
+    for (int c = 0; c < 6; ++c) std::swap(a[k][c], a[pr][c]);
+    for (int r = 0; r < 6; ++r) std::swap(a[r][k], a[r][pc]);
+    std::swap(col[k], col[pc]);
+    for (int r = k + 1; r < 6; ++r) {
+      const double f = a[r][k] / a[k][k];
+      for (int c = k; c < 6; ++c) a[r][c] -= f * a[k][c];
+    }
+    ++rank;
+  }
+  if (rank == 6 || largest == 0) return false;
+  double y[6] = {0, 0, 0, 0, 0, 0};
+  y[rank] = 1;
+  for (int i = rank - 1; i >= 0; --i) {
+    double sum = 0;
+    for (int j = i + 1; j < 6; ++j) sum += a[i][j] * y[j];
+    y[i] = -sum / a[i][i];
+  }
+  for (int i = 0; i < 6; ++i) v[col[i]] = y[i];
+  return true;
+}
 
 // The line every normal line meets (the axis of a surface of revolution) from Plücker
 // coordinates: a line (d, m) meets (n_i, p_i x n_i) when d . (p_i x n_i) + m . n_i = 0,
@@ -222,28 +279,24 @@ bool AxisMeetingAllNormals(const std::vector<GridSample>& s, Vec3* origin, Vec3*
   double scale = 0;
   for (const GridSample& g : s) scale = std::max(scale, (g.point - c).Norm());
   if (!(scale > 0)) return false;
-  math_Matrix a(1, 6, 1, 6, 0.0);
+  double a[6][6] = {};
   for (const GridSample& g : s) {
     const Vec3 p = (g.point - c) * (1.0 / scale);
     const Vec3 m = p.Cross(g.normal);
     const double w[6] = {m.x, m.y, m.z, g.normal.x, g.normal.y, g.normal.z};
     for (int r = 0; r < 6; ++r) {
-      for (int k = 0; k < 6; ++k) a(r + 1, k + 1) += w[r] * w[k];
+      for (int k = 0; k < 6; ++k) a[r][k] += w[r] * w[k];
     }
   }
-  math_Jacobi jacobi(a);
-  if (!jacobi.IsDone()) return false;
-  int smallest = 1;
-  for (int k = 2; k <= 6; ++k) {
-    if (jacobi.Value(k) < jacobi.Value(smallest)) smallest = k;
-  }
-  math_Vector v(1, 6);
-  jacobi.Vector(smallest, v);
-  const Vec3 d{v(1), v(2), v(3)};
+  double v[6];
+  if (!NullVector6(a, v)) return false;
+  const Vec3 d{v[0], v[1], v[2]};
   const double len = d.Norm();
-  if (len < 1e-6) return false;  // a line at infinity: the normals are all alike
+  if (!(len > 1e-6 * std::sqrt(d.Dot(d) + v[3] * v[3] + v[4] * v[4] + v[5] * v[5]))) {
+    return false;  // a line at infinity: the normals all across one direction
+  }
   const Vec3 u = d * (1.0 / len);
-  const Vec3 m = Vec3{v(4), v(5), v(6)} * (1.0 / len);
+  const Vec3 m = Vec3{v[3], v[4], v[5]} * (1.0 / len);
   // m = o x u for a point o on the line; u x m is the foot of the origin on it.
   *origin = c + u.Cross(m) * scale;
   *dir = u;
@@ -307,16 +360,22 @@ bool ProfileAbout(const std::vector<GridSample>& s, const Vec3& o, const Vec3& a
       }
     }
   }
-  math_Matrix mm(1, 3, 1, 3);
-  math_Vector bb(1, 3), x(1, 3);
-  for (int r = 0; r < 3; ++r) {
-    bb(r + 1) = b[r];
-    for (int k = 0; k < 3; ++k) mm(r + 1, k + 1) = m[r][k];
+  const auto det3 = [](const double q[3][3]) {
+    return q[0][0] * (q[1][1] * q[2][2] - q[1][2] * q[2][1]) -
+           q[0][1] * (q[1][0] * q[2][2] - q[1][2] * q[2][0]) +
+           q[0][2] * (q[1][0] * q[2][1] - q[1][1] * q[2][0]);
+  };
+  const double det = det3(m);
+  if (!(std::abs(det) > 1e-12)) return false;
+  double x[3];
+  for (int k = 0; k < 3; ++k) {
+    double q[3][3];
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) q[r][c] = c == k ? b[r] : m[r][c];
+    }
+    x[k] = det3(q) / det;
   }
-  math_Gauss gauss(mm);
-  if (!gauss.IsDone()) return false;
-  gauss.Solve(bb, x);
-  const double big_r = x(1), big_h = x(2), r = x(3);
+  const double big_r = x[0], big_h = x[1], r = x[2];
   if (!(std::abs(r) > tol)) return false;
   for (const Meridian& p : pts) {
     if (std::abs(p.rho - big_r - r * p.n_rho) > tol || std::abs(p.h - big_h - r * p.n_h) > tol) {
@@ -337,50 +396,74 @@ bool ProfileAbout(const std::vector<GridSample>& s, const Vec3& o, const Vec3& a
   return true;
 }
 
-}  // namespace
-
-bool FitRevolved(const BRepAdaptor_Surface& surf, double tol, SurfaceKind* kind, gp_Ax1* axis,
-                 double* radius, double* major_radius) {
-  constexpr int kGrid = 5;
-  double u0, u1, v0, v1;
-  if (!FiniteRange(surf, &u0, &u1, &v0, &v1)) return false;
+// FitRevolved on a grid: the corners, the centre and four inner nodes first (the
+// first five are FitCylinder's, so a face it rejected pays about four more evaluations
+// before most free-form faces fail here), then the whole grid refitted.
+bool FitRevolvedOn(SurfaceGrid& grid, double tol, SurfaceKind* kind, gp_Ax1* axis,
+                   double* radius, double* major_radius) {
+  constexpr int kGrid = SurfaceGrid::kGrid;
+  if (!grid.finite()) return false;
+  constexpr int kFirst[9] = {0,  SurfaceGrid::kCount - 1, kGrid - 1, SurfaceGrid::kCount - kGrid,
+                             SurfaceGrid::kCount / 2, kGrid + 1, 3 * kGrid + 3, kGrid + 3,
+                             3 * kGrid + 1};
   std::vector<GridSample> samples;
-  samples.reserve(kGrid * kGrid);
-  const auto add = [&](int i, int j) {
-    gp_Pnt p;
-    gp_Vec du, dv;
-    // Cell centres, not the range's ends: a closed face's two ends are one meridian,
-    // and a sphere's or cone's pole has no normal.
-    surf.D1(u0 + (u1 - u0) * (i + 0.5) / kGrid, v0 + (v1 - v0) * (j + 0.5) / kGrid, p, du, dv);
-    const gp_Vec n = du.Crossed(dv);
-    if (n.Magnitude() < 1e-12) return;
-    samples.push_back({ToVec(p), ToVec(n.Normalized())});
+  samples.reserve(SurfaceGrid::kCount);
+  const auto add = [&](int k) {
+    GridSample g;
+    if (grid.At(k, &g.point, &g.normal)) samples.push_back(g);
   };
-  const auto fit = [&](SurfaceKind* k, Vec3* o, double* r, double* big_r, Vec3* dir) {
-    Vec3 origin;
-    if (samples.size() < 7 || !AxisMeetingAllNormals(samples, &origin, dir)) return false;
-    return ProfileAbout(samples, origin, *dir, tol, k, o, r, big_r);
-  };
-  // The 3 x 3 subgrid first: most general-form faces are free-form and fail on it, after
-  // 9 of the 25 B-spline evaluations.
-  for (int i = 0; i < kGrid; i += 2) {
-    for (int j = 0; j < kGrid; j += 2) add(i, j);
-  }
   SurfaceKind k;
-  Vec3 o, dir;
+  Vec3 o, dir, origin;
   double r = 0, big_r = 0;
-  if (!fit(&k, &o, &r, &big_r, &dir)) return false;
-  for (int i = 0; i < kGrid; ++i) {
-    for (int j = 0; j < kGrid; ++j) {
-      if (i % 2 != 0 || j % 2 != 0) add(i, j);
-    }
+  const auto fit = [&] {
+    return samples.size() >= 7 && AxisMeetingAllNormals(samples, &origin, &dir) &&
+           ProfileAbout(samples, origin, dir, tol, &k, &o, &r, &big_r);
+  };
+  // Nine usable samples first (a pole or apex has none: take the next nodes then).
+  bool used[SurfaceGrid::kCount] = {};
+  for (int n : kFirst) add(n), used[n] = true;
+  for (int n = 0; n < SurfaceGrid::kCount && samples.size() < 9; ++n) {
+    if (!used[n]) add(n), used[n] = true;
   }
-  if (!fit(&k, &o, &r, &big_r, &dir)) return false;
+  if (!fit()) return false;
+  samples.clear();
+  for (int n = 0; n < SurfaceGrid::kCount; ++n) add(n);
+  if (!fit()) return false;
   *kind = k;
   *axis = gp_Ax1(gp_Pnt(o.x, o.y, o.z), gp_Dir(dir.x, dir.y, dir.z));
   *radius = r;
   *major_radius = big_r;
   return true;
+}
+
+}  // namespace
+
+bool FitCylinder(const BRepAdaptor_Surface& surf, double tol, gp_Ax1* axis, double* radius) {
+  SurfaceGrid grid(surf);
+  return FitCylinderOn(grid, tol, axis, radius);
+}
+
+bool FitRevolved(const BRepAdaptor_Surface& surf, double tol, SurfaceKind* kind, gp_Ax1* axis,
+                 double* radius, double* major_radius) {
+  SurfaceGrid grid(surf);
+  return FitRevolvedOn(grid, tol, kind, axis, radius, major_radius);
+}
+
+SurfaceKind KindOfGeometry(const BRepAdaptor_Surface& surf, double tol, gp_Ax1* axis,
+                           double* radius, double* major_radius) {
+  const SurfaceKind kind = KindOf(surf.GetType());
+  if (!IsGeneralForm(kind)) return kind;
+  if (GeomLib_IsPlanarSurface(surf.Surface().Surface(), tol).IsPlanar()) {
+    return SurfaceKind::kPlane;
+  }
+  SurfaceGrid grid(surf);
+  if (FitCylinderOn(grid, tol, axis, radius)) {
+    *major_radius = 0;
+    return SurfaceKind::kCylinder;
+  }
+  SurfaceKind revolved;
+  if (FitRevolvedOn(grid, tol, &revolved, axis, radius, major_radius)) return revolved;
+  return kind;
 }
 
 bool RevolutionAsAnalytic(const BRepAdaptor_Surface& surf, double tol, SurfaceKind* kind,
