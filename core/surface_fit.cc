@@ -118,6 +118,45 @@ class SurfaceGrid {
   Vec3 points_[kCount], normals_[kCount];
 };
 
+// Least squares for (x, y, r) in (p_i, q_i) = (x, y) + r (n_i, m_i): a circle's centre
+// and signed radius in a plane from points and their unit normals (Cramer's rule on the
+// normal equations).
+class CircleFit {
+ public:
+  void Add(double p, double q, double n, double m) {
+    const double rows[2][3] = {{1, 0, n}, {0, 1, m}};
+    const double rhs[2] = {p, q};
+    for (int r = 0; r < 2; ++r) {
+      for (int x = 0; x < 3; ++x) {
+        for (int y = 0; y < 3; ++y) a_[x][y] += rows[r][x] * rows[r][y];
+        b_[x] += rows[r][x] * rhs[r];
+      }
+    }
+  }
+  // False when the normals do not fix a circle (all alike: a line).
+  bool Solve(double x[3]) const {
+    const double det = Det3(a_);
+    if (!(std::abs(det) >= 1e-12)) return false;
+    for (int k = 0; k < 3; ++k) {
+      double m[3][3];
+      for (int r = 0; r < 3; ++r) {
+        for (int c = 0; c < 3; ++c) m[r][c] = c == k ? b_[r] : a_[r][c];
+      }
+      x[k] = Det3(m) / det;
+    }
+    return true;
+  }
+
+ private:
+  static double Det3(const double m[3][3]) {
+    return m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
+           m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+           m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+  }
+  double a_[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+  double b_[3] = {0, 0, 0};
+};
+
 bool FitCylinderOn(SurfaceGrid& grid, double tol, gp_Ax1* axis, double* radius) {
   constexpr int kGrid = SurfaceGrid::kGrid;
   if (!grid.finite()) return false;
@@ -182,35 +221,13 @@ bool FitCylinderOn(SurfaceGrid& grid, double tol, gp_Ax1* axis, double* radius) 
   }
   const Vec3 e1 = normals[0];
   const Vec3 e2 = dir.Cross(e1);
-  // p_i = c + r n_i in the (e1, e2) plane: normal equations for (cx, cy, r).
-  double a[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}}, b[3] = {0, 0, 0};
+  // p_i = c + r n_i in the (e1, e2) plane.
+  CircleFit circle;
   for (size_t i = 0; i < points.size(); ++i) {
-    const double px = points[i].Dot(e1), py = points[i].Dot(e2);
-    const double nx = normals[i].Dot(e1), ny = normals[i].Dot(e2);
-    const double rows[2][3] = {{1, 0, nx}, {0, 1, ny}};
-    const double rhs[2] = {px, py};
-    for (int r = 0; r < 2; ++r) {
-      for (int x = 0; x < 3; ++x) {
-        for (int y = 0; y < 3; ++y) a[x][y] += rows[r][x] * rows[r][y];
-        b[x] += rows[r][x] * rhs[r];
-      }
-    }
+    circle.Add(points[i].Dot(e1), points[i].Dot(e2), normals[i].Dot(e1), normals[i].Dot(e2));
   }
-  const auto det3 = [](const double m[3][3]) {
-    return m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
-           m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
-           m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
-  };
-  const double det = det3(a);
-  if (std::abs(det) < 1e-12) return false;
   double x[3];
-  for (int k = 0; k < 3; ++k) {
-    double m[3][3];
-    for (int r = 0; r < 3; ++r) {
-      for (int c = 0; c < 3; ++c) m[r][c] = c == k ? b[r] : a[r][c];
-    }
-    x[k] = det3(m) / det;
-  }
+  if (!circle.Solve(x)) return false;
   const double r = x[2];
   if (!(std::abs(r) > tol)) return false;
   const Vec3 centre = e1 * x[0] + e2 * x[1];
@@ -349,32 +366,10 @@ bool ProfileAbout(const std::vector<GridSample>& s, const Vec3& o, const Vec3& a
     return true;
   }
   // Torus / sphere: rho_i = R + r n_rho_i, h_i = H + r n_h_i, least squares in (R, H, r).
-  double m[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}}, b[3] = {0, 0, 0};
-  for (const Meridian& p : pts) {
-    const double rows[2][3] = {{1, 0, p.n_rho}, {0, 1, p.n_h}};
-    const double rhs[2] = {p.rho, p.h};
-    for (int r = 0; r < 2; ++r) {
-      for (int x = 0; x < 3; ++x) {
-        for (int y = 0; y < 3; ++y) m[x][y] += rows[r][x] * rows[r][y];
-        b[x] += rows[r][x] * rhs[r];
-      }
-    }
-  }
-  const auto det3 = [](const double q[3][3]) {
-    return q[0][0] * (q[1][1] * q[2][2] - q[1][2] * q[2][1]) -
-           q[0][1] * (q[1][0] * q[2][2] - q[1][2] * q[2][0]) +
-           q[0][2] * (q[1][0] * q[2][1] - q[1][1] * q[2][0]);
-  };
-  const double det = det3(m);
-  if (!(std::abs(det) > 1e-12)) return false;
+  CircleFit circle;
+  for (const Meridian& p : pts) circle.Add(p.rho, p.h, p.n_rho, p.n_h);
   double x[3];
-  for (int k = 0; k < 3; ++k) {
-    double q[3][3];
-    for (int r = 0; r < 3; ++r) {
-      for (int c = 0; c < 3; ++c) q[r][c] = c == k ? b[r] : m[r][c];
-    }
-    x[k] = det3(q) / det;
-  }
+  if (!circle.Solve(x)) return false;
   const double big_r = x[0], big_h = x[1], r = x[2];
   if (!(std::abs(r) > tol)) return false;
   for (const Meridian& p : pts) {
