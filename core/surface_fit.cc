@@ -289,22 +289,48 @@ bool NullVector6(double a[6][6], double v[6]) {
 // linear in (d, m), so the axis is the eigenvector of the smallest eigenvalue of the sum
 // of w_i w_i^T, w_i = (p_i x n_i, n_i), in coordinates centred on the samples and scaled
 // to unit size. False when it has no direction (a plane's parallel normals).
-bool AxisMeetingAllNormals(const std::vector<GridSample>& s, Vec3* origin, Vec3* dir) {
+// The Plücker matrix sum w_i w_i^T of the samples' normal lines, in coordinates centred
+// on them (*centre) and scaled to unit size (*scale); false for coincident samples.
+bool PluckerMatrix(const std::vector<GridSample>& s, double a[6][6], Vec3* centre,
+                   double* scale) {
   Vec3 c;
   for (const GridSample& g : s) c = c + g.point;
   c = c * (1.0 / static_cast<double>(s.size()));
-  double scale = 0;
-  for (const GridSample& g : s) scale = std::max(scale, (g.point - c).Norm());
-  if (!(scale > 0)) return false;
-  double a[6][6] = {};
+  double size = 0;
+  for (const GridSample& g : s) size = std::max(size, (g.point - c).Norm());
+  if (!(size > 0)) return false;
+  for (int r = 0; r < 6; ++r) {
+    for (int k = 0; k < 6; ++k) a[r][k] = 0;
+  }
   for (const GridSample& g : s) {
-    const Vec3 p = (g.point - c) * (1.0 / scale);
+    const Vec3 p = (g.point - c) * (1.0 / size);
     const Vec3 m = p.Cross(g.normal);
     const double w[6] = {m.x, m.y, m.z, g.normal.x, g.normal.y, g.normal.z};
     for (int r = 0; r < 6; ++r) {
       for (int k = 0; k < 6; ++k) a[r][k] += w[r] * w[k];
     }
   }
+  *centre = c;
+  *scale = size;
+  return true;
+}
+
+// True when some line (or line at infinity) may meet every sample's normal line: the
+// Plücker matrix is singular.
+bool NormalLinesMayShareATransversal(const std::vector<GridSample>& s) {
+  double a[6][6], v[6], scale;
+  Vec3 c;
+  return PluckerMatrix(s, a, &c, &scale) && NullVector6(a, v);
+}
+
+// The line every normal line meets (the axis of a surface of revolution) from Plücker
+// coordinates: a line (d, m) meets (n_i, p_i x n_i) when d . (p_i x n_i) + m . n_i = 0,
+// linear in (d, m), so the axis is the null vector of the Plücker matrix. False when it
+// has none or no direction (a line at infinity: normals all across one direction).
+bool AxisMeetingAllNormals(const std::vector<GridSample>& s, Vec3* origin, Vec3* dir) {
+  double a[6][6], scale;
+  Vec3 c;
+  if (!PluckerMatrix(s, a, &c, &scale)) return false;
   double v[6];
   if (!NullVector6(a, v)) return false;
   const Vec3 d{v[0], v[1], v[2]};
@@ -391,9 +417,9 @@ bool ProfileAbout(const std::vector<GridSample>& s, const Vec3& o, const Vec3& a
   return true;
 }
 
-// FitRevolved on a grid: the corners, the centre and four inner nodes first (the
-// first five are FitCylinder's, so a face it rejected pays about four more evaluations
-// before most free-form faces fail here), then the whole grid refitted.
+// FitRevolved on a grid: the corners, the centre and four inner nodes first (the first
+// five are FitCylinder's, so a face it rejected pays one or two more evaluations before
+// most free-form faces fail here), then the whole grid refitted.
 bool FitRevolvedOn(SurfaceGrid& grid, double tol, SurfaceKind* kind, gp_Ax1* axis,
                    double* radius, double* major_radius) {
   constexpr int kGrid = SurfaceGrid::kGrid;
@@ -414,12 +440,23 @@ bool FitRevolvedOn(SurfaceGrid& grid, double tol, SurfaceKind* kind, gp_Ax1* axi
     return samples.size() >= 7 && AxisMeetingAllNormals(samples, &origin, &dir) &&
            ProfileAbout(samples, origin, dir, tol, &k, &o, &r, &big_r);
   };
-  // Nine usable samples first (a pole or apex has none: take the next nodes then).
+  // Any set of a surface of revolution's normal lines has the axis as a common
+  // transversal, so six lines that have none (a full-rank Plücker matrix) reject the face
+  // soundly: checked at six usable samples, then nine (a pole or apex has none: take the
+  // next nodes then), then the whole grid.
   bool used[SurfaceGrid::kCount] = {};
-  for (int n : kFirst) add(n), used[n] = true;
-  for (int n = 0; n < SurfaceGrid::kCount && samples.size() < 9; ++n) {
-    if (!used[n]) add(n), used[n] = true;
-  }
+  const auto fill_to = [&](size_t want) {
+    for (int n : kFirst) {
+      if (samples.size() >= want) return;
+      if (!used[n]) add(n), used[n] = true;
+    }
+    for (int n = 0; n < SurfaceGrid::kCount && samples.size() < want; ++n) {
+      if (!used[n]) add(n), used[n] = true;
+    }
+  };
+  fill_to(6);
+  if (samples.size() >= 6 && !NormalLinesMayShareATransversal(samples)) return false;
+  fill_to(9);
   if (!fit()) return false;
   samples.clear();
   for (int n = 0; n < SurfaceGrid::kCount; ++n) add(n);
