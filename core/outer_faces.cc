@@ -729,6 +729,25 @@ void RecognizeFlanges(OuterState& s, const std::set<int>& max_gb) {
       }
     }
   }
+  // (A) seen from below: the transition's lines leave from a few points of each face, and
+  // a small blend under the lip (a root blend onto the wall, the corner patch where two
+  // root blends meet) may lie between all of them. Its own +Z line meeting a transition
+  // face within d_z puts it right under the transition as (A)'s f_c; inclined, it is a
+  // candidate, a flange by (e) only where it touches one.
+  for (int f = 0; f < ctx.FaceCount(); ++f) {
+    if (!s.Outer(f) || !ctx.IsFillet(f) || max_gb.count(f) || ctx.Theta(f) <= 100.0 ||
+        !(s.Is(f, FaceType::kOuterWall) || s.Is(f, FaceType::kOuterBottom))) {
+      continue;
+    }
+    const auto& hits = ctx.rays.SampleHits(f, RayDir::kPosZ);
+    for (size_t i = 0; i < points_of(f) && i < hits.size(); ++i) {
+      if (ctx.face(f).samples[i].normal.z > -kMinFacingCosine) continue;  // as above
+      if (hits[i].face >= 0 && s.IsTransition(hits[i].face) && hits[i].distance < d_z) {
+        candidate.insert(f);
+        break;
+      }
+    }
+  }
   // Grooves sunk into an outer wall are the wall's (section 3), whichever line found them.
   for (std::set<int>* found : {&flange, &candidate}) {
     for (auto it = found->begin(); it != found->end();) {

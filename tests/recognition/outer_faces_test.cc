@@ -3,6 +3,7 @@
 // against the generator's labels and on a hand-built box shell.
 #include "core/outer_faces.h"
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -11,10 +12,15 @@
 #include <BRepAlgoAPI_Fuse.hxx>
 #include <BRepBuilderAPI_MakePolygon.hxx>
 #include <BRepBuilderAPI_MakeFace.hxx>
+#include <BRepBndLib.hxx>
+#include <BRepFilletAPI_MakeFillet.hxx>
 #include <BRepPrimAPI_MakeBox.hxx>
 #include <BRepPrimAPI_MakeCylinder.hxx>
 #include <BRepPrimAPI_MakePrism.hxx>
 #include <BRepPrimAPI_MakeSphere.hxx>
+#include <Bnd_Box.hxx>
+#include <TopExp_Explorer.hxx>
+#include <TopoDS.hxx>
 #include <gp_Vec.hxx>
 
 #include "gtest/gtest.h"
@@ -696,6 +702,80 @@ TEST(OuterFacesOnBoxShell, OneShallowDomeUnderTheBoxIsTheBottom) {
   }
   EXPECT_EQ(domes, 1);
   EXPECT_EQ(walls, 4);
+}
+
+// The box shell under a lip all round its rim (a flange, Fig. 1c), sharp-cornered, the
+// lip's root rounded onto the outer walls (concave edge blends, r 1) and the walls'
+// vertical corners rounded below the lip (convex, r 3): at each corner under the lip a
+// vertex blend joins the two root blends and the corner round (the corpus' trackball
+// carrying case, at its tabs' root corners). The root blends lie between the wall and the
+// lip's underside, under the transition, as the underside does (4.4.3.3 (A)), and the
+// corner patch continues them round the corner: all are the flange's, FLANGE, however
+// few of the rim's -Z lines reach them; the corner rounds and the walls stay OUTER_WALL.
+TEST(OuterFacesOnBoxShell, RootBlendsAndTheirCornerPatchesUnderALipAreFlange) {
+  const stage_test::BoxShellDims dims;
+  constexpr double kRootR = 1.0, kCornerR = 3.0;
+  const double t = dims.thickness, hx = dims.length / 2, hy = dims.width / 2;
+  const double w = 4 * t, lip_bottom = dims.height - 1.5 * t, tol = 1e-3;
+  const TopoDS_Shape lip = BRepPrimAPI_MakeBox(gp_Pnt(-hx - w, -hy - w, lip_bottom),
+                                               gp_Pnt(hx + w, hy + w, dims.height))
+                               .Shape();
+  const TopoDS_Shape body =
+      stage_test::Unified(BRepAlgoAPI_Fuse(stage_test::BoxShellOuter(dims), lip).Shape());
+  BRepFilletAPI_MakeFillet round(body);
+  for (TopExp_Explorer ex(body, TopAbs_EDGE); ex.More(); ex.Next()) {
+    Bnd_Box b;
+    BRepBndLib::Add(ex.Current(), b);
+    double x0, y0, z0, x1, y1, z1;
+    b.Get(x0, y0, z0, x1, y1, z1);
+    const bool corner = x1 - x0 < tol && y1 - y0 < tol && std::abs(std::abs(x0) - hx) < tol &&
+                        z1 < lip_bottom + tol;
+    const bool root = z1 - z0 < tol && std::abs(z0 - lip_bottom) < tol &&
+                      std::max(std::abs(x0), std::abs(x1)) < hx + tol &&
+                      std::max(std::abs(y0), std::abs(y1)) < hy + tol;
+    if (corner) round.Add(kCornerR, TopoDS::Edge(ex.Current()));
+    if (root) round.Add(kRootR, TopoDS::Edge(ex.Current()));
+  }
+  round.Build();
+  ASSERT_TRUE(round.IsDone());
+  auto staged = stage_test::RunStages(
+      BRepAlgoAPI_Cut(round.Shape(), stage_test::BoxShellCavity(dims)).Shape());
+  ASSERT_TRUE(staged.ok()) << staged.status();
+  const StagedPart& s = **staged;
+  auto is_underside = [&](int f) {
+    const FaceInfo& fi = s.model->face(f);
+    return fi.primary.normal.z < -0.99 && std::abs(fi.centroid.z - lip_bottom) < tol;
+  };
+  int patches = 0, roots = 0, corners = 0;
+  for (int f = 0; f < s.FaceCount(); ++f) {
+    if (!s.fillets.IsFillet(f) || s.sep.side[f] != Side::kOuter) continue;
+    ASSERT_TRUE(s.outer.type[f].has_value()) << "blend " << f;
+    const Fillet& fl = s.fillets.Of(f);
+    const bool under_lip = std::any_of(fl.joins.begin(), fl.joins.end(), is_underside);
+    const std::string what = absl::StrCat(fl.vertex_blend ? "corner patch " : "blend ", f, ": ",
+                                          std::string(FaceTypeName(*s.outer.type[f])));
+    if (fl.vertex_blend) {
+      ++patches;
+      EXPECT_EQ(*s.outer.type[f], FaceType::kFlange) << what;
+    } else if (under_lip) {
+      ++roots;
+      EXPECT_EQ(*s.outer.type[f], FaceType::kFlange) << what;
+    } else {
+      ++corners;
+      EXPECT_EQ(*s.outer.type[f], FaceType::kOuterWall) << what;
+    }
+  }
+  EXPECT_EQ(patches, 4);
+  EXPECT_EQ(roots, 4);
+  EXPECT_EQ(corners, 4);
+  for (int f = 0; f < s.FaceCount(); ++f) {
+    const std::optional<FaceType> type = stage_test::BoxShellFaceType(*s.model, f, dims);
+    if (type == FaceType::kOuterWall || type == FaceType::kOuterBottom) {
+      ASSERT_TRUE(s.outer.type[f].has_value()) << "face " << f;
+      EXPECT_EQ(*s.outer.type[f], *type) << "face " << f;
+    }
+    if (is_underside(f)) EXPECT_EQ(s.outer.type[f], FaceType::kFlange) << "underside " << f;
+  }
 }
 
 }  // namespace
