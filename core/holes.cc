@@ -296,8 +296,10 @@ class HoleFinder {
     if (analytic >= 0) {
       const FaceInfo& fa = model_.face(analytic);
       axis = fa.axis_dir.Normalized();
-      // All round walls on one axis (a drilled or stepped hole): centre on that axis.
-      // Otherwise (a slot's two ends) the mouth's centre is the better centre.
+      // All round walls on one axis (a drilled or stepped hole): centre on that axis, when
+      // the mouth winds round it. Otherwise (a slot's two ends; an annular-sector coring
+      // pocket round a boss's bore, whose arcs are on the boss's axis, outside the pocket)
+      // the mouth's centre is the better centre.
       bool one_axis = true;
       const double tol = 1e-3 * std::max(fa.radius, 1e-3);
       for (int f : r->faces) {
@@ -308,9 +310,10 @@ class HoleFinder {
           one_axis = false;
         }
       }
-      if (one_axis) {
-        const Vec3 d = mouth.centroid - fa.axis_origin;
-        center = fa.axis_origin + axis * d.Dot(axis);
+      const Vec3 d = mouth.centroid - fa.axis_origin;
+      const Vec3 on_axis = fa.axis_origin + axis * d.Dot(axis);
+      if (one_axis && std::abs(Winding(mouth, on_axis, axis)) >= kMinMouthWinding) {
+        center = on_axis;
       }
     } else {
       std::array<std::array<double, 3>, 3> m{};
@@ -427,13 +430,12 @@ class HoleFinder {
     return out;
   }
 
-  // A blind "hole" whose floor lies in the plane of a face just beyond its rim (three
-  // faces away: over a rib's top and down its other side) is the part's floor divided by
-  // ribs standing on it, a rib cell, however small (here with vents through it, so its
-  // boundary has several loops): floor and rib sides, no hole. A blind hole's floor lies
-  // inside the feature it is sunk into, below that feature's top and above the floor
-  // round it.
-  bool FloorIsAPieceOfALargerPlane(const std::vector<int>& faces, const Vec3& axis) const {
+  // Faces one to three steps outside a blind hole (over the rim's top and down its other
+  // side) that lie in the plane of one of its floors. A rib cell's floor is the floor the
+  // ribs stand on, divided by them: it lies in the plane of the floor beyond its ribs
+  // (RejectRibCells). A coring pocket's floor is a face of its own, above or below the
+  // floor round the feature it is cored into.
+  std::vector<int> CoplanarFacesNearTheFloor(const std::vector<int>& faces, const Vec3& axis) const {
     const double tol = 1e-5 * model_.Diagonal();
     std::vector<int> depth(model_.FaceCount(), -1);
     std::vector<int> frontier = faces;
@@ -451,20 +453,63 @@ class HoleFinder {
       }
       frontier = std::move(next);
     }
-    for (int f : faces) {
-      const FaceInfo& fi = model_.face(f);
-      if (fi.surface != SurfaceKind::kPlane ||
-          std::abs(fi.primary.normal.Dot(axis)) < kFloorNormalCos) {
-        continue;
-      }
-      for (int g : near) {
-        const FaceInfo& gi = model_.face(g);
-        if (gi.surface != SurfaceKind::kPlane) continue;
-        if (gi.primary.normal.Dot(fi.primary.normal) < 0.9999) continue;
-        if (std::abs((gi.primary.point - fi.primary.point).Dot(fi.primary.normal)) <= tol) return true;
+    std::vector<int> out;
+    for (int g : near) {
+      const FaceInfo& gi = model_.face(g);
+      if (gi.surface != SurfaceKind::kPlane) continue;
+      for (int f : faces) {
+        const FaceInfo& fi = model_.face(f);
+        if (fi.surface != SurfaceKind::kPlane ||
+            std::abs(fi.primary.normal.Dot(axis)) < kFloorNormalCos ||
+            gi.primary.normal.Dot(fi.primary.normal) < 0.9999 ||
+            std::abs((gi.primary.point - fi.primary.point).Dot(fi.primary.normal)) > tol) {
+          continue;
+        }
+        out.push_back(g);
+        break;
       }
     }
-    return false;
+    return out;
+  }
+
+  // Rib cells are no holes (paper 3, Sec. 5: l_max bounds a hole's or pocket's perimeter,
+  // but a floor framed by ribs is the inner bottom, 4.3.2 (1)). A rib grid's cells share
+  // their floor with the floor round the grid: a chain of cells, each in the plane of
+  // the next a rib away, reaches a floor face that is no candidate hole (the open floor
+  // round the grid, or a cell open onto the walls). Equal coring pockets sunk into one
+  // face (a pad's, a boss's, a case bottom's feet recesses) have their floors in one
+  // plane too, a web away, but that plane is theirs alone: no chain of them reaches
+  // another face in it. So blind candidates whose floors lie in one plane a rim apart are
+  // judged together, and all are rib cells when one of them is next to such a face.
+  // Returns, per candidate, whether it is a rib cell.
+  std::vector<char> RibCells(const std::vector<Hole>& candidates) const {
+    const int n = static_cast<int>(candidates.size());
+    std::vector<int> blind_of_face(model_.FaceCount(), -1);
+    for (int i = 0; i < n; ++i) {
+      if (candidates[i].through) continue;
+      for (int f : candidates[i].faces) blind_of_face[f] = i;
+    }
+    UnionFind chains(n);
+    std::vector<char> next_to_a_floor(n, 0);
+    for (int i = 0; i < n; ++i) {
+      if (candidates[i].through) continue;
+      for (int g : CoplanarFacesNearTheFloor(candidates[i].faces, candidates[i].axis)) {
+        if (blind_of_face[g] >= 0) {
+          chains.Union(i, blind_of_face[g]);
+        } else {
+          next_to_a_floor[i] = 1;
+        }
+      }
+    }
+    std::vector<char> chain_on_a_floor(n, 0);
+    for (int i = 0; i < n; ++i) {
+      if (next_to_a_floor[i]) chain_on_a_floor[chains.Find(i)] = 1;
+    }
+    std::vector<char> rib_cell(n, 0);
+    for (int i = 0; i < n; ++i) {
+      rib_cell[i] = !candidates[i].through && chain_on_a_floor[chains.Find(i)];
+    }
+    return rib_cell;
   }
 
   // A round wall along the region's axis that bulges out of its own axis (a boss or a pin
@@ -684,6 +729,7 @@ class HoleFinder {
       if (regions_[i].hole) members[groups.Find(i)].push_back(i);
     }
     std::vector<int> group_of(model_.FaceCount(), -1);
+    std::vector<Hole> candidates;  // the groups, before RibCells
     for (int root = 0; root < nr; ++root) {
       if (members[root].empty()) continue;
       Hole hole;
@@ -735,10 +781,14 @@ class HoleFinder {
         }
       }
       for (int k : mouths) hole.across_faces |= loops[k].outside_faces.size() >= 2;
-      if (!hole.through && FloorIsAPieceOfALargerPlane(hole.faces, hole.axis)) continue;
+      candidates.push_back(std::move(hole));
+    }
+    const std::vector<char> rib_cell = RibCells(candidates);
+    for (size_t i = 0; i < candidates.size(); ++i) {
+      if (rib_cell[i]) continue;
       const int index = static_cast<int>(result->holes.size());
-      for (int f : hole.faces) result->hole_of_face[f] = index;
-      result->holes.push_back(std::move(hole));
+      for (int f : candidates[i].faces) result->hole_of_face[f] = index;
+      result->holes.push_back(std::move(candidates[i]));
     }
   }
 

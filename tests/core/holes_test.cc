@@ -3,6 +3,7 @@
 // part of the corpus (invariants).
 #include "core/holes.h"
 
+#include <BRepAlgoAPI_Common.hxx>
 #include <BRepAlgoAPI_Cut.hxx>
 #include <BRepAlgoAPI_Fuse.hxx>
 #include <BRepBuilderAPI_Transform.hxx>
@@ -27,6 +28,8 @@
 #include <functional>
 #include <set>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 #include "absl/strings/str_cat.h"
 #include "core/fillets.h"
@@ -355,6 +358,129 @@ TEST(HolesTest, RibCellAroundABossIsNotAHole) {
     EXPECT_TRUE(OnCylinder(p, c, c, 1.5) || std::abs(p.z - 4) < 1e-6) << "face " << f;
   }
 }
+
+// Four equal blind pockets (r = 4.25, 0.4 deep) sunk into the underside of a plate, as
+// the feet recesses of a case bottom: each pocket's floor lies in the plane of the others'
+// floors, three faces away (over the plate's face and down a neighbour's wall), as a rib
+// cell's floor lies in the plane of the floor beyond its rib. That plane is the pockets'
+// alone (no face outside them lies in it): four blind holes.
+TEST(HolesTest, EqualBlindPocketsInOneFaceAreHoles) {
+  TopoDS_Shape part = Plate(80, 50, 3);
+  for (const auto& [x, y] : std::vector<std::pair<double, double>>{{8, 8}, {72, 8}, {8, 42}, {72, 42}}) {
+    part = BRepAlgoAPI_Cut(part, VerticalCylinder(x, y, -1, 4.25, 1.4)).Shape();
+  }
+  const Recognized r = Recognize(part);
+  ASSERT_NE(r.model, nullptr);
+  ASSERT_EQ(r.holes.holes.size(), 4u);
+  for (const Hole& h : r.holes.holes) {
+    EXPECT_FALSE(h.through);
+    EXPECT_EQ(h.faces.size(), 2u);
+    EXPECT_NEAR(h.perimeter_mm, 2 * M_PI * 4.25, 1e-3);
+  }
+}
+
+// A pad on a plate cored from its top by 3 x 2 pockets (2 mm webs, floors 2 mm above the
+// plate: a face of their own) beside a 5 x 5 rib grid of the same height standing on the
+// plate, its ribs fused from separate bars so that the rib tops are pieces (as CAD
+// exporters split them). Every pocket and every cell is a closed ring of walls round a
+// floor under l_max, and each floor lies in the plane of its neighbours' floors a rib or a
+// web away. The grid's cells share their floor with the plate round the grid: the outer
+// cells' floors lie in the plate's plane one rib away, and the inner cells', whose
+// neighbours are all cells, are joined to them cell by cell. The pockets' plane is theirs
+// alone. Only the six pockets are holes (4.3.4 (1); the cells' floors are inner bottom,
+// 4.3.2 (1)).
+TEST(HolesTest, CoringPocketsInAPadAreHolesButTheCellsOfARibGridAreNot) {
+  const double t = 2, top = 10, web = 2, floor_z = 4;
+  TopoDS_Shape part = Plate(130, 60, t);
+  const double px0 = 10, py0 = 10, px1 = 40, py1 = 34;
+  part = BRepAlgoAPI_Fuse(part, BRepPrimAPI_MakeBox(gp_Pnt(px0, py0, t), gp_Pnt(px1, py1, top)).Shape())
+             .Shape();
+  const double pocket_x = (px1 - px0 - 4 * web) / 3, pocket_y = (py1 - py0 - 3 * web) / 2;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 2; ++j) {
+      const double x = px0 + web + i * (pocket_x + web), y = py0 + web + j * (pocket_y + web);
+      part = BRepAlgoAPI_Cut(part, BRepPrimAPI_MakeBox(gp_Pnt(x, y, floor_z),
+                                                       gp_Pnt(x + pocket_x, y + pocket_y, top + 1))
+                                       .Shape())
+                 .Shape();
+    }
+  }
+  const double gx0 = 60, gy0 = 5, pitch = 10, rib = 1.2;
+  for (int k = 0; k <= 5; ++k) {
+    const double x = gx0 + k * pitch, y = gy0 + k * pitch;
+    part = BRepAlgoAPI_Fuse(part, BRepPrimAPI_MakeBox(gp_Pnt(gx0 - rib / 2, y - rib / 2, t),
+                                                      gp_Pnt(gx0 + 5 * pitch + rib / 2, y + rib / 2, top))
+                                      .Shape())
+               .Shape();
+    part = BRepAlgoAPI_Fuse(part, BRepPrimAPI_MakeBox(gp_Pnt(x - rib / 2, gy0 - rib / 2, t),
+                                                      gp_Pnt(x + rib / 2, gy0 + 5 * pitch + rib / 2, top))
+                                      .Shape())
+               .Shape();
+  }
+  const Recognized r = Recognize(part);
+  ASSERT_NE(r.model, nullptr);
+  int rib_tops = 0;
+  for (int f = 0; f < r.model->FaceCount(); ++f) {
+    const Vec3& p = r.model->face(f).primary.point;
+    rib_tops += p.x > gx0 - rib && std::abs(p.z - top) < 1e-6;
+  }
+  EXPECT_GT(rib_tops, 1) << "the rib tops should be pieces";
+  ASSERT_EQ(r.holes.holes.size(), 6u);
+  for (const Hole& h : r.holes.holes) {
+    EXPECT_FALSE(h.through);
+    EXPECT_EQ(h.faces.size(), 5u);
+    EXPECT_NEAR(h.perimeter_mm, 2 * (pocket_x + pocket_y), 1e-3);
+    for (int f : h.faces) {
+      const Vec3& p = r.model->face(f).primary.point;
+      EXPECT_TRUE(p.x > px0 && p.x < px1 && p.y > py0 && p.y < py1 && p.z >= floor_z - 1e-6)
+          << "face " << f << " is no pocket face";
+    }
+  }
+}
+
+// A thick boss cored by four quadrant pockets (annular sectors r 3.1-5.4, floors 2 mm
+// above the plate, coring ribs 1.6 wide turned by 0.3 rad) round a blind screw bore. Each
+// pocket's round walls are on the boss's axis, which lies outside the pocket: its mouth
+// does not wind round that axis, the hole's centre is the mouth's. Five blind holes.
+TEST(HolesTest, QuadrantCoringPocketsRoundABossBoreAreHoles) {
+  const double t = 2, c = 30, top = 14, r_in = 3.1, r_out = 5.4, web = 1.6, floor_z = 4;
+  TopoDS_Shape part = BRepAlgoAPI_Fuse(Plate(60, 60, t), VerticalCylinder(c, c, t, 7, top - t)).Shape();
+  part = BRepAlgoAPI_Cut(part, VerticalCylinder(c, c, 8, 1.5, 10)).Shape();
+  for (int k = 0; k < 4; ++k) {
+    TopoDS_Shape ring = BRepAlgoAPI_Cut(VerticalCylinder(0, 0, floor_z, r_out, top),
+                                        VerticalCylinder(0, 0, floor_z - 1, r_in, top + 2))
+                            .Shape();
+    ring = BRepAlgoAPI_Common(
+               ring, BRepPrimAPI_MakeBox(gp_Pnt(web / 2, web / 2, floor_z - 1),
+                                         gp_Pnt(r_out + 1, r_out + 1, top + 2))
+                         .Shape())
+               .Shape();
+    gp_Trsf turn, move;
+    turn.SetRotation(gp_Ax1(gp_Pnt(0, 0, 0), gp::DZ()), 0.3 + k * M_PI / 2);
+    move.SetTranslation(gp_Vec(c, c, 0));
+    ring = BRepBuilderAPI_Transform(ring, move * turn, true).Shape();
+    part = BRepAlgoAPI_Cut(part, ring).Shape();
+  }
+  const Recognized r = Recognize(part);
+  ASSERT_NE(r.model, nullptr);
+  ASSERT_EQ(r.holes.holes.size(), 5u);
+  int pockets = 0;
+  for (const Hole& h : r.holes.holes) {
+    EXPECT_FALSE(h.through);
+    const Vec3& p = r.model->face(h.faces.front()).primary.point;
+    const double from_axis = std::hypot(h.center.x - c, h.center.y - c);
+    if (h.faces.size() == 5u) {  // floor, two arcs, two rib sides
+      ++pockets;
+      EXPECT_GT(from_axis, r_in) << "face " << h.faces.front() << " at z " << p.z;
+      EXPECT_LT(from_axis, r_out);
+    } else {
+      EXPECT_EQ(h.faces.size(), 2u);  // the bore
+      EXPECT_LT(from_axis, 1e-3);
+    }
+  }
+  EXPECT_EQ(pockets, 4);
+}
+
 TEST(HolesTest, FilletedAndChamferedMouthsBelongToTheHole) {
   // Through hole r = 3 in a 6 mm plate; its top mouth edge filleted r = 1 (a convex
   // torus) and its bottom mouth countersunk (a cone).
