@@ -285,11 +285,20 @@ class HoleFinder {
     auto across_mouth = [&](const Vec3& dir) {
       return blend_ring && std::abs(dir.Normalized().Dot(mouth_normal)) < kCoaxialNormalCos;
     };
+    // Round faces along the mouth's normal go first: a pocket's blended floor has
+    // cylinders along its floor edges, across the mouth, larger than its corner radii.
     int analytic = -1;
-    for (int f : r->faces) {
-      const FaceInfo& fi = model_.face(f);
-      if (!IsRevolvedAboutAxis(fi) || across_mouth(fi.axis_dir)) continue;
-      if (analytic < 0 || fi.area > model_.face(analytic).area) analytic = f;
+    for (const bool any_direction : {false, true}) {
+      if (analytic >= 0 || (any_direction && blend_ring)) break;
+      for (int f : r->faces) {
+        const FaceInfo& fi = model_.face(f);
+        if (!IsRevolvedAboutAxis(fi)) continue;
+        if (!any_direction &&
+            std::abs(fi.axis_dir.Normalized().Dot(mouth_normal)) < kCoaxialNormalCos) {
+          continue;
+        }
+        if (analytic < 0 || fi.area > model_.face(analytic).area) analytic = f;
+      }
     }
     Vec3 axis = mouth_normal;
     Vec3 center = mouth.centroid;

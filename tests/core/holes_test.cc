@@ -481,6 +481,32 @@ TEST(HolesTest, QuadrantCoringPocketsRoundABossBoreAreHoles) {
   EXPECT_EQ(pockets, 4);
 }
 
+// A rectangular pocket 12 x 8, 4 deep, in a block, its corners and its floor edges
+// rounded r = 0.8 (a cored pocket's usual shape): the floor blends are cylinders along
+// the floor edges, across the mouth, larger than the corner cylinders. The hole's axis is
+// the corners', along the mouth's normal: one blind hole of all 17 faces.
+TEST(HolesTest, PocketWithABlendedFloorTakesItsAxisFromItsCorners) {
+  TopoDS_Shape tool = BRepPrimAPI_MakeBox(gp_Pnt(20, 15, 6), gp_Pnt(32, 23, 12)).Shape();
+  BRepFilletAPI_MakeFillet round(tool);
+  for (TopExp_Explorer ex(tool, TopAbs_EDGE); ex.More(); ex.Next()) {
+    const TopoDS_Edge& e = TopoDS::Edge(ex.Current());
+    TopoDS_Vertex v0, v1;
+    TopExp::Vertices(e, v0, v1);
+    const gp_Pnt p0 = BRep_Tool::Pnt(v0), p1 = BRep_Tool::Pnt(v1);
+    const bool vertical = std::abs(p0.Z() - p1.Z()) > 1;
+    const bool bottom = std::abs(p0.Z() - 6) < 1e-6 && std::abs(p1.Z() - 6) < 1e-6;
+    if (vertical || bottom) round.Add(0.8, e);
+  }
+  const TopoDS_Shape part = BRepAlgoAPI_Cut(Plate(60, 40, 10), round.Shape()).Shape();
+  const Recognized r = Recognize(part);
+  ASSERT_NE(r.model, nullptr);
+  ASSERT_EQ(r.holes.holes.size(), 1u);
+  const Hole& h = r.holes.holes[0];
+  EXPECT_FALSE(h.through);
+  EXPECT_EQ(h.faces.size(), 17u);  // 4 sides, 4 corners, 4 floor blends, 4 corner blends, floor
+  EXPECT_NEAR(h.axis.z, 1.0, 1e-6);
+}
+
 TEST(HolesTest, FilletedAndChamferedMouthsBelongToTheHole) {
   // Through hole r = 3 in a 6 mm plate; its top mouth edge filleted r = 1 (a convex
   // torus) and its bottom mouth countersunk (a cone).
