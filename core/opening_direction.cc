@@ -319,15 +319,32 @@ Vec3 HorizontalAxis(const Model& model, const SurfaceAxes& surface, const Vec3& 
   return best;
 }
 
+// Whether w is a signed coordinate vector (one component +-1, the others +-0): then
+// *coordinate is that component's index and *sign its value.
+bool CoordinateOf(const Vec3& w, int* coordinate, double* sign) {
+  const double c[3] = {w.x, w.y, w.z};
+  int k = -1;
+  for (int i = 0; i < 3; ++i) {
+    if (c[i] == 0) continue;
+    if (k >= 0 || std::abs(c[i]) != 1) return false;
+    k = i;
+  }
+  if (k < 0) return false;
+  *coordinate = k;
+  *sign = c[k];
+  return true;
+}
+
 // The frame (u, v, d) a candidate axis d is scored in.
 struct CandidateFrame {
   Vec3 u, v, d;
   double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
 };
 
-// Every candidate's frame and the mesh's extent along its axes, in one pass over the
-// vertices (each vertex converted once, not once per candidate). A candidate on a model
-// axis is scored in the model's own axes; one off the axes in the part's horizontal axes
+// Every candidate's frame and the mesh's extent along its axes: one pass over the
+// vertices for the frames off the model axes (each vertex converted once, not once per
+// candidate), one for those on them. A candidate on a model axis is scored in the
+// model's own axes; one off the axes in the part's horizontal axes
 // for it (HorizontalAxis), so that a part turned off the axes lays the same grid and
 // casts the same sideways rays as it would upright. (Rays cast across the walls of a
 // tube open at both ends, along the diagonals of a frame turned against them, see twice
@@ -346,14 +363,51 @@ std::vector<CandidateFrame> CandidateFrames(const Model& model, const SurfaceAxe
     frames[c].u = on_axis ? Perpendicular(d) : HorizontalAxis(model, surface, d, merge_deg);
     frames[c].v = d.Cross(frames[c].u).Normalized();
   }
+  // A frame whose three axes are signed coordinate vectors (a candidate on a model axis,
+  // scored in the model's own axes) reads each vertex's coordinates as they are: p . w is
+  // +-p_k exactly (the other two products are zeros), so its extents come from the
+  // mesh's box, one pass for every such frame; only the other frames project every
+  // vertex. (The same bounds up to the sign of a bound that is zero, which no use of
+  // them can see: each is added to a non-zero length or taken from the other bound.)
+  std::vector<CandidateFrame*> projected;
+  std::vector<CandidateFrame*> boxed;
+  for (CandidateFrame& f : frames) {
+    int k = 0;
+    double sign = 1;
+    const bool picks = CoordinateOf(f.u, &k, &sign) && CoordinateOf(f.v, &k, &sign) &&
+                       CoordinateOf(f.d, &k, &sign);
+    (picks ? boxed : projected).push_back(&f);
+  }
   const std::vector<float>& pos = model.mesh().positions;
+  if (!boxed.empty()) {
+    double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+    for (size_t i = 0; i + 2 < pos.size(); i += 3) {
+      for (int k = 0; k < 3; ++k) {
+        const double c = pos[i + k];
+        lo[k] = std::min(lo[k], c);
+        hi[k] = std::max(hi[k], c);
+      }
+    }
+    for (CandidateFrame* f : boxed) {
+      const Vec3* axes[3] = {&f->u, &f->v, &f->d};
+      for (int a = 0; a < 3; ++a) {
+        int k = 0;
+        double sign = 1;
+        CoordinateOf(*axes[a], &k, &sign);
+        // The least -p_k is -(the largest p_k): negation is exact and reverses the order.
+        f->lo[a] = sign > 0 ? lo[k] : -hi[k];
+        f->hi[a] = sign > 0 ? hi[k] : -lo[k];
+      }
+    }
+  }
+  if (projected.empty()) return frames;
   for (size_t i = 0; i + 2 < pos.size(); i += 3) {
     const Vec3 p{pos[i], pos[i + 1], pos[i + 2]};
-    for (CandidateFrame& f : frames) {
-      const double c[3] = {p.Dot(f.u), p.Dot(f.v), p.Dot(f.d)};
+    for (CandidateFrame* f : projected) {
+      const double c[3] = {p.Dot(f->u), p.Dot(f->v), p.Dot(f->d)};
       for (int k = 0; k < 3; ++k) {
-        f.lo[k] = std::min(f.lo[k], c[k]);
-        f.hi[k] = std::max(f.hi[k], c[k]);
+        f->lo[k] = std::min(f->lo[k], c[k]);
+        f->hi[k] = std::max(f->hi[k], c[k]);
       }
     }
   }
@@ -412,6 +466,9 @@ void ScoreCandidate(const Model& model, const RayCaster& rays, const Params& par
   };
   std::vector<Segment> segments;
   std::vector<Ray> across;
+  // At most two segments a line, four rays each: sized once, not grown by doubling.
+  segments.reserve(2 * down.size());
+  across.reserve(8 * down.size());
   const Vec3 sideways[4] = {u, -u, v, -v};
   int lines_hit = 0;
   for (size_t l = 0; l < down.size(); ++l) {
