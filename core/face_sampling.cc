@@ -41,17 +41,22 @@ struct SpreadSet {
   std::vector<char> piece;   // a piece of the parent (0: the parent itself)
   std::vector<double> s, r;  // a piece's centroid: parent.a + s (b - a) + r (c - a)
   size_t n = 0;
+  size_t padded = 0;
 
-  // `count` points, their coordinates and areas padded with zeros; Set fills them.
+  // `count` points, their coordinates and areas padded with zeros; Set fills them. The
+  // arrays only grow (kept between faces: shrinking and growing them again zero-filled
+  // every element past the smaller size, each face); entries past `padded` are never read.
   void Reset(size_t count) {
-    const size_t padded = (count + kPadLanes - 1) / kPadLanes * kPadLanes;
+    padded = (count + kPadLanes - 1) / kPadLanes * kPadLanes;
     for (std::vector<double>* v : {&x, &y, &z, &area}) {
-      v->resize(padded);
-      std::fill(v->begin() + count, v->end(), 0.0);
+      if (v->size() < padded) v->resize(padded);
+      std::fill(v->begin() + count, v->begin() + padded, 0.0);
     }
-    for (std::vector<double>* v : {&s, &r}) v->resize(count);
-    parent.resize(count);
-    piece.resize(count);
+    for (std::vector<double>* v : {&s, &r}) {
+      if (v->size() < count) v->resize(count);
+    }
+    if (parent.size() < count) parent.resize(count);
+    if (piece.size() < count) piece.resize(count);
     n = count;
   }
   void Set(size_t i, const Vec3& p, double a, int parent_index, bool is_piece, double ps,
@@ -65,7 +70,7 @@ struct SpreadSet {
     s[i] = ps;
     r[i] = pr;
   }
-  size_t Padded() const { return x.size(); }
+  size_t Padded() const { return padded; }
   Vec3 Point(size_t i) const { return {x[i], y[i], z[i]}; }
 };
 
@@ -566,8 +571,9 @@ void FaceSampler::Choose(const TopoDS_Face& face, const BRepAdaptor_Surface& sur
   // Lloyd step.
   std::vector<double>& dist = sc.spread_dist;
   std::vector<int64_t>& label = sc.spread_label;
-  dist.resize(spread.Padded());
-  label.resize(spread.Padded());
+  // Grown only (every entry below Padded() is written by the first pass before any read).
+  if (dist.size() < spread.Padded()) dist.resize(spread.Padded());
+  if (label.size() < spread.Padded()) label.resize(spread.Padded());
   double far_d = 0;
   const SpreadKernels& kernels = ChosenSpreadKernels();
   int far = kernels.spread_step(spread, seed_point, 0, /*first=*/true, dist.data(),

@@ -808,7 +808,9 @@ class ModelBuilder {
     const int node_count = tri->NbNodes(), triangle_count = tri->NbTriangles();
     const size_t first_position = mesh->positions.size();
     const uint32_t base = static_cast<uint32_t>(first_position / 3);
-    nodes_.resize(node_count);
+    // Scratch grown only (shrinking and growing it again re-zeroed the difference each
+    // face); every entry below node_count is written before it is read.
+    if (nodes_.size() < static_cast<size_t>(node_count)) nodes_.resize(node_count);
     mesh->positions.resize(first_position + 3 * static_cast<size_t>(node_count));
     float* position = mesh->positions.data() + first_position;
     // gp_Pnt::Transform leaves a point alone under the identity, so the call is skipped.
@@ -824,7 +826,7 @@ class ModelBuilder {
     const bool has_uv = tri->HasUVNodes();
     // Each node's parameters read once (the triangles share their nodes).
     if (has_uv) {
-      uv_nodes_.resize(node_count);
+      if (uv_nodes_.size() < static_cast<size_t>(node_count)) uv_nodes_.resize(node_count);
       for (int i = 1; i <= node_count; ++i) uv_nodes_[i - 1] = tri->UVNode(i);
     }
     const size_t first_index = mesh->indices.size();
