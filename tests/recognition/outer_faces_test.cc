@@ -774,7 +774,9 @@ TEST(OuterFacesOnBoxShell, RootBlendsAndTheirCornerPatchesUnderALipAreFlange) {
       ASSERT_TRUE(s.outer.type[f].has_value()) << "face " << f;
       EXPECT_EQ(*s.outer.type[f], *type) << "face " << f;
     }
-    if (is_underside(f)) EXPECT_EQ(s.outer.type[f], FaceType::kFlange) << "underside " << f;
+    if (is_underside(f)) {
+      EXPECT_EQ(s.outer.type[f], FaceType::kFlange) << "underside " << f;
+    }
   }
 }
 
