@@ -1,11 +1,28 @@
 #include "tests/gen/dialect.h"
 
+#include <array>
 #include <cmath>
+#include <map>
+#include <tuple>
 #include <sstream>
 #include <string>
 #include <utility>
 
+#include <BRepBndLib.hxx>
+#include <BRepBuilderAPI_MakeEdge.hxx>
+#include <BRepBuilderAPI_MakeFace.hxx>
+#include <BRepBuilderAPI_MakeVertex.hxx>
 #include <BRepBuilderAPI_NurbsConvert.hxx>
+#include <BRepMesh_IncrementalMesh.hxx>
+#include <IMeshTools_Parameters.hxx>
+#include <BRepTools.hxx>
+#include <BRep_Builder.hxx>
+#include <Bnd_Box.hxx>
+#include <Poly_Triangulation.hxx>
+#include <TopoDS_Shell.hxx>
+#include <TopoDS_Solid.hxx>
+#include <TopoDS_Wire.hxx>
+#include <gp_Pln.hxx>
 #include <BRepAdaptor_Surface.hxx>
 #include <BRepCheck.hxx>
 #include <BRepCheck_Analyzer.hxx>
@@ -332,6 +349,137 @@ absl::StatusOr<LabeledShape> SplitLarge(const LabeledShape& s) {
   return Divide(s, divider, "dialect split_large");
 }
 
+// The part as the planar triangles of its mesh (BRepMesh with the kFaceted* sizes),
+// every triangle labeled with the face it was meshed from. BRepMesh discretizes each
+// edge once for both its faces, so the triangles of neighbouring faces meet node to
+// node: nodes are merged by position, every triangle side becomes one edge shared by
+// the two triangles on it, and the triangles (oriented outward as their faces were)
+// make a closed shell directly, without a sewing pass over thousands of faces.
+absl::StatusOr<LabeledShape> Facet(const LabeledShape& s) {
+  const std::string op = "dialect faceted";
+  Bnd_Box bounds;
+  BRepBndLib::Add(s.shape, bounds);
+  if (bounds.IsVoid()) return absl::InternalError(absl::StrCat(op, ": empty part"));
+  const double diagonal = std::sqrt(bounds.SquareExtent());
+  BRepTools::Clean(s.shape);
+  IMeshTools_Parameters mesh_params;
+  mesh_params.Deflection = kFacetedLinearDeflectionRel * diagonal;
+  mesh_params.Angle = kFacetedAngularDeflectionDeg * M_PI / 180.0;
+  mesh_params.InParallel = Standard_False;
+  // Small B-spline blends would otherwise be cut into thousands of slivers (curved-0's
+  // rib fillets: 10.7k triangles for 147 faces without it, 4.9k with it).
+  mesh_params.MinSize = kFacetedMinSizeRel * diagonal;
+  BRepMesh_IncrementalMesh mesh(s.shape, mesh_params);
+  // Nodes closer than this are one vertex (a shared edge's nodes coincide to rounding).
+  const double merge = 1e-6 * diagonal;
+  std::map<std::tuple<int64_t, int64_t, int64_t>, std::vector<int>> cells;
+  std::vector<gp_Pnt> points;
+  std::vector<TopoDS_Vertex> vertices;
+  auto vertex_of = [&](const gp_Pnt& p) {
+    const int64_t x = std::llround(p.X() / merge), y = std::llround(p.Y() / merge),
+                  z = std::llround(p.Z() / merge);
+    for (int64_t dx = -1; dx <= 1; ++dx) {
+      for (int64_t dy = -1; dy <= 1; ++dy) {
+        for (int64_t dz = -1; dz <= 1; ++dz) {
+          auto it = cells.find({x + dx, y + dy, z + dz});
+          if (it == cells.end()) continue;
+          for (int v : it->second) {
+            if (points[v].Distance(p) <= merge) return v;
+          }
+        }
+      }
+    }
+    const int v = static_cast<int>(points.size());
+    points.push_back(p);
+    vertices.push_back(BRepBuilderAPI_MakeVertex(p).Vertex());
+    cells[{x, y, z}].push_back(v);
+    return v;
+  };
+  std::map<std::pair<int, int>, TopoDS_Edge> edges;  // (low, high) vertex -> edge low->high
+  auto side = [&](int a, int b) {
+    const std::pair<int, int> key{std::min(a, b), std::max(a, b)};
+    auto it = edges.find(key);
+    if (it == edges.end()) {
+      it = edges
+               .emplace(key, BRepBuilderAPI_MakeEdge(vertices[key.first], vertices[key.second])
+                                 .Edge())
+               .first;
+    }
+    return a < b ? it->second : TopoDS::Edge(it->second.Reversed());
+  };
+  BRep_Builder builder;
+  TopoDS_Shell shell;
+  builder.MakeShell(shell);
+  LabeledShape out;
+  for (const TopoDS_Face& face : s.Faces()) {
+    const FaceRole* role = s.RoleOf(face);
+    if (role == nullptr) return absl::InternalError(absl::StrCat(op, ": face without a role"));
+    TopLoc_Location loc;
+    const Handle(Poly_Triangulation) tri = BRep_Tool::Triangulation(face, loc);
+    if (tri.IsNull() || tri->NbTriangles() == 0) {
+      return absl::InternalError(absl::StrCat(op, ": ", role->origin, " was not meshed"));
+    }
+    std::vector<int> node_vertex(tri->NbNodes() + 1);
+    for (int i = 1; i <= tri->NbNodes(); ++i) {
+      node_vertex[i] = vertex_of(tri->Node(i).Transformed(loc));
+    }
+    for (int i = 1; i <= tri->NbTriangles(); ++i) {
+      int n0, n1, n2;
+      tri->Triangle(i).Get(n0, n1, n2);
+      // The mesh's triangles follow the surface's parameterization; a reversed face's
+      // outward side is the other one.
+      if (face.Orientation() == TopAbs_REVERSED) std::swap(n1, n2);
+      const std::array<int, 3> v = {node_vertex[n0], node_vertex[n1], node_vertex[n2]};
+      // A triangle on a collapsed edge (a cone's apex, a pole) has two corners in one
+      // vertex: it has no area and no place in the shell.
+      if (v[0] == v[1] || v[1] == v[2] || v[2] == v[0]) continue;
+      const gp_Vec normal =
+          gp_Vec(points[v[0]], points[v[1]]).Crossed(gp_Vec(points[v[0]], points[v[2]]));
+      if (normal.Magnitude() <= merge * merge) {
+        return absl::InternalError(
+            absl::StrCat(op, ": a triangle of ", role->origin, " has no area"));
+      }
+      TopoDS_Wire wire;
+      builder.MakeWire(wire);
+      for (int k = 0; k < 3; ++k) builder.Add(wire, side(v[k], v[(k + 1) % 3]));
+      wire.Closed(Standard_True);
+      BRepBuilderAPI_MakeFace triangle(gp_Pln(points[v[0]], gp_Dir(normal)), wire,
+                                       /*Inside=*/Standard_True);
+      if (!triangle.IsDone()) {
+        return absl::InternalError(absl::StrCat(op, ": a triangle of ", role->origin,
+                                                " could not be made a face"));
+      }
+      builder.Add(shell, triangle.Face());
+      out.roles.emplace(triangle.Face(), *role);
+    }
+  }
+  // The triangulation lives on the input's faces (shared with the native part): drop it
+  // so nothing downstream meshes the native part at this deflection.
+  BRepTools::Clean(s.shape);
+  shell.Closed(Standard_True);
+  TopoDS_Solid solid;
+  builder.MakeSolid(solid);
+  builder.Add(solid, shell);
+  BRepLib::OrientClosedSolid(solid);
+  if (absl::Status st = CheckValidSolid(solid, op); !st.ok()) return st;
+  out.shape = solid;
+  if (absl::Status st = out.Validate(op); !st.ok()) return st;
+  return out;
+}
+
+// kFaceted, coplanar triangles of one face merged back into polygons (Unify refuses to
+// merge faces of different types: no boundary between types disappears).
+absl::StatusOr<LabeledShape> FacetMerged(const LabeledShape& s) {
+  absl::StatusOr<LabeledShape> faceted = Facet(s);
+  if (!faceted.ok()) return faceted.status();
+  absl::StatusOr<LabeledShape> merged = Unify(*faceted);
+  if (!merged.ok()) return merged.status();
+  if (absl::Status st = CheckValidSolid(merged->shape, "dialect faceted_merged"); !st.ok()) {
+    return st;
+  }
+  return merged;
+}
+
 }  // namespace
 
 std::string_view DialectName(Dialect d) {
@@ -340,6 +488,8 @@ std::string_view DialectName(Dialect d) {
     case Dialect::kNurbs: return "nurbs";
     case Dialect::kSplitClosed: return "split_closed";
     case Dialect::kSplitLarge: return "split_large";
+    case Dialect::kFaceted: return "faceted";
+    case Dialect::kFacetedMerged: return "faceted_merged";
   }
   return "unknown";
 }
@@ -355,7 +505,8 @@ bool ParseDialect(std::string_view name, Dialect* out) {
 }
 
 std::vector<Dialect> AllDialects() {
-  return {Dialect::kNative, Dialect::kNurbs, Dialect::kSplitClosed, Dialect::kSplitLarge};
+  return {Dialect::kNative,     Dialect::kNurbs,   Dialect::kSplitClosed,
+          Dialect::kSplitLarge, Dialect::kFaceted, Dialect::kFacetedMerged};
 }
 
 absl::StatusOr<LabeledShape> ApplyDialect(const LabeledShape& s, Dialect d) {
@@ -366,6 +517,8 @@ absl::StatusOr<LabeledShape> ApplyDialect(const LabeledShape& s, Dialect d) {
       case Dialect::kNurbs: return ToNurbs(s);
       case Dialect::kSplitClosed: return SplitClosed(s);
       case Dialect::kSplitLarge: return SplitLarge(s);
+      case Dialect::kFaceted: return Facet(s);
+      case Dialect::kFacetedMerged: return FacetMerged(s);
     }
   } catch (const Standard_Failure& e) {
     return absl::InternalError(

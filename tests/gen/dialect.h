@@ -14,6 +14,12 @@
 //  - kSplitLarge: faces larger than a fraction of the part's area split along parameter
 //    lines into a few pieces (ShapeUpgrade_ShapeDivideArea), as exporters that cap a
 //    face's size (or re-patch a large B-spline) do.
+//  - kFaceted: every face replaced by the planar triangles of its mesh, sewn into a
+//    closed solid, as STL-to-STEP converters and mesh modellers write a part (a fillet
+//    becomes a strip of narrow planes, a boss a polygonal prism).
+//  - kFacetedMerged: kFaceted with coplanar triangles of one face merged back into
+//    polygons (ShapeUpgrade_UnifySameDomain), as some mesh converters do: planes are
+//    whole again, curved faces stay strips of facets.
 // Every piece of a split or converted face takes that face's label; a face left without
 // a label is an error, never a silent gap.
 #ifndef SHELLSEG_TESTS_GEN_DIALECT_H_
@@ -29,9 +35,9 @@
 
 namespace shellseg::gen {
 
-enum class Dialect { kNative, kNurbs, kSplitClosed, kSplitLarge };
+enum class Dialect { kNative, kNurbs, kSplitClosed, kSplitLarge, kFaceted, kFacetedMerged };
 
-// "native", "nurbs", "split_closed", "split_large".
+// "native", "nurbs", "split_closed", "split_large", "faceted", "faceted_merged".
 std::string_view DialectName(Dialect d);
 // Inverse of DialectName; false for an unknown name.
 bool ParseDialect(std::string_view name, Dialect* out);
@@ -41,6 +47,17 @@ std::vector<Dialect> AllDialects();
 // kSplitLarge splits every face whose area exceeds this fraction of the part's total
 // face area (the bottoms and long walls of a box shell, not its features).
 inline constexpr double kSplitLargeAreaFraction = 0.08;
+
+// kFaceted's mesh: linear deflection as a fraction of the part's bounding-box diagonal
+// and angular deflection, degrees. The coarse end of what STL exports use (a 90-degree
+// fillet in ~5 strips, a boss in ~18 sides), and the recognizer's own tessellation
+// (Params::linear_deflection_rel / angular_deflection_deg), so a part stays a few
+// thousand triangles.
+inline constexpr double kFacetedLinearDeflectionRel = 0.002;
+inline constexpr double kFacetedAngularDeflectionDeg = 20.0;
+// Smallest triangle side, as a fraction of the diagonal (STL exporters' minimum facet
+// size): keeps a part below ~5k triangles.
+inline constexpr double kFacetedMinSizeRel = 0.002;
 
 // `s` re-expressed in dialect `d` (kNative returns `s` unchanged). The result is a valid
 // closed solid (BRepCheck_Analyzer) whose every face carries the role of the face it

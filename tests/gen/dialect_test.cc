@@ -8,6 +8,9 @@
 
 #include <BRepAdaptor_Surface.hxx>
 #include <BRepCheck_Analyzer.hxx>
+#include <BRepGProp.hxx>
+#include <GProp_GProps.hxx>
+#include <TopTools_IndexedDataMapOfShapeListOfShape.hxx>
 #include <BRepPrimAPI_MakeBox.hxx>
 #include <BRepPrimAPI_MakeCylinder.hxx>
 #include <BRep_Tool.hxx>
@@ -140,12 +143,73 @@ TEST(DialectTest, SplitLargeCutsTheBigPlateFacesAndEveryPieceKeepsItsLabel) {
   EXPECT_EQ(hole_faces, 1);
 }
 
+// The area of `s`'s faces whose role is exactly `type`.
+double AreaOf(const LabeledShape& s, T type) {
+  double area = 0;
+  for (const TopoDS_Face& f : s.Faces()) {
+    const FaceRole* r = s.RoleOf(f);
+    if (r == nullptr || r->accepted != std::vector<T>{type}) continue;
+    GProp_GProps props;
+    BRepGProp::SurfaceProperties(f, props);
+    area += props.Mass();
+  }
+  return area;
+}
+
+TEST(DialectTest, FacetedMakesEveryFaceALabeledTriangleOfAClosedSolid) {
+  const LabeledShape plate = PlateWithHole();
+  const double hole_area = AreaOf(plate, T::kThroughHole);
+  absl::StatusOr<LabeledShape> faceted = ApplyDialect(plate, Dialect::kFaceted);
+  ASSERT_TRUE(faceted.ok()) << faceted.status();
+  EXPECT_TRUE(BRepCheck_Analyzer(faceted->shape).IsValid());
+  TopTools_IndexedMapOfShape solids;
+  TopExp::MapShapes(faceted->shape, TopAbs_SOLID, solids);
+  EXPECT_EQ(solids.Extent(), 1);
+  // Closed: every edge is shared by exactly two triangles.
+  TopTools_IndexedDataMapOfShapeListOfShape edge_faces;
+  TopExp::MapShapesAndAncestors(faceted->shape, TopAbs_EDGE, TopAbs_FACE, edge_faces);
+  for (int i = 1; i <= edge_faces.Extent(); ++i) EXPECT_EQ(edge_faces(i).Extent(), 2);
+  int hole_triangles = 0;
+  for (const TopoDS_Face& f : faceted->Faces()) {
+    EXPECT_EQ(BRepAdaptor_Surface(f).GetType(), GeomAbs_Plane);
+    int sides = 0;
+    for (TopExp_Explorer ex(f, TopAbs_EDGE); ex.More(); ex.Next()) ++sides;
+    EXPECT_EQ(sides, 3);
+    const FaceRole* r = faceted->RoleOf(f);
+    ASSERT_NE(r, nullptr);
+    hole_triangles += r->accepted == std::vector<T>{T::kThroughHole};
+  }
+  // The r 3 hole at 20 degrees of angular deflection: a prism of 18 or more sides, two
+  // triangles each; its facets cover (nearly) the cylinder's area, so no triangle of the
+  // plate was given the hole's label or the other way round.
+  EXPECT_GE(hole_triangles, 36);
+  EXPECT_NEAR(AreaOf(*faceted, T::kThroughHole), hole_area, 0.03 * hole_area);
+  GProp_GProps volume;
+  BRepGProp::VolumeProperties(faceted->shape, volume);
+  EXPECT_GT(volume.Mass(), 0);  // outward triangles: the solid is not inside out
+}
+
+TEST(DialectTest, FacetedMergedMakesPlanesWholeAndLeavesTheHoleAPrism) {
+  const LabeledShape plate = PlateWithHole();
+  absl::StatusOr<LabeledShape> merged = ApplyDialect(plate, Dialect::kFacetedMerged);
+  ASSERT_TRUE(merged.ok()) << merged.status();
+  EXPECT_TRUE(BRepCheck_Analyzer(merged->shape).IsValid());
+  using Key = std::pair<GeomAbs_SurfaceType, T>;
+  const std::map<Key, int> census = Census(*merged);
+  // Top and bottom (each with a polygonal hole loop) and the four sides.
+  EXPECT_EQ(census.at(Key{GeomAbs_Plane, T::kInnerBottom}), 6);
+  // One quad per side of the prism: no two sides are coplanar.
+  EXPECT_GE(census.at(Key{GeomAbs_Plane, T::kThroughHole}), 18);
+  EXPECT_EQ(census.size(), 2u);
+}
+
 // A generated part in each dialect survives FinishPart's STEP round trip with a label
 // for every read-back face, and the read-back B-rep is in the dialect.
 TEST(DialectTest, GeneratedPartsRoundTripInEveryDialect) {
   absl::StatusOr<LabeledPart> native = GenerateInDialect("through_holes", 0, 7, Dialect::kNative);
   ASSERT_TRUE(native.ok()) << native.status();
-  for (Dialect d : {Dialect::kNurbs, Dialect::kSplitClosed, Dialect::kSplitLarge}) {
+  for (Dialect d : {Dialect::kNurbs, Dialect::kSplitClosed, Dialect::kSplitLarge,
+                    Dialect::kFaceted, Dialect::kFacetedMerged}) {
     SCOPED_TRACE(DialectName(d));
     absl::StatusOr<LabeledPart> part = ReexpressPart(*native, 0, d);
     ASSERT_TRUE(part.ok()) << part.status();
@@ -158,9 +222,18 @@ TEST(DialectTest, GeneratedPartsRoundTripInEveryDialect) {
     for (int i = 1; i <= faces.Extent(); ++i) {
       bspline += BRepAdaptor_Surface(TopoDS::Face(faces(i))).GetType() == GeomAbs_BSplineSurface;
     }
+    int planes = 0;
+    for (int i = 1; i <= faces.Extent(); ++i) {
+      planes += BRepAdaptor_Surface(TopoDS::Face(faces(i))).GetType() == GeomAbs_Plane;
+    }
     if (d == Dialect::kNurbs) {
       EXPECT_EQ(part->faces.size(), native->faces.size());
       EXPECT_EQ(bspline, faces.Extent());
+    } else if (d == Dialect::kFaceted || d == Dialect::kFacetedMerged) {
+      // Facets only, many more of them than B-rep faces, yet few enough for an eval.
+      EXPECT_EQ(planes, faces.Extent());
+      EXPECT_GT(part->faces.size(), 2 * native->faces.size());
+      EXPECT_LT(part->faces.size(), 5000u);
     } else {
       // The holes' cylinders (split_closed) / the big bottom and walls (split_large).
       EXPECT_GT(part->faces.size(), native->faces.size());
