@@ -23,8 +23,9 @@ std::optional<std::string> FacetedWarning(const FacetedReport& report) {
   return absl::StrCat(
       "the part looks faceted (", report.planar_triangles, " of ", report.faces,
       " faces are planar triangles, a mesh converted to a B-rep): the method reads B-rep "
-      "faces, so fillets made of facets are not recognized as fillets and inner walls, "
-      "bottoms and fillets may read as protrusions; send the CAD system's own B-rep export");
+      "faces, so fillets are read back from strips of facets (less surely than blend "
+      "faces) and inner walls, bottoms and fillets may read as protrusions; send the CAD "
+      "system's own B-rep export");
 }
 
 }  // namespace shellseg

@@ -2,8 +2,9 @@
 // and some mesh modellers export them. The paper's method reads B-rep faces (a fillet is one
 // blend face, paper 3; a wall is one face or a few pieces of one surface, 4.3); on a faceted
 // part a fillet is a strip of small planes meeting at small convex angles, so it is not
-// recognized as a fillet and the inner walls it carries are not grown from the rim (4.3.1).
-// The recognizer still types every face, and says so in a warning.
+// recognized as a fillet by core/fillets.h and the inner walls it carries are not grown
+// from the rim (4.3.1). The recognizer reads such strips back as fillets on a faceted part
+// (core/faceted_blends.h), types every face, and says so in a warning.
 #ifndef SHELLSEG_CORE_FACETED_H_
 #define SHELLSEG_CORE_FACETED_H_
 

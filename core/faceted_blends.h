@@ -1,0 +1,60 @@
+// Faceted blends: the fillets of a faceted part (core/faceted.h), read from its facets.
+// A mesh turns a blend face (paper 3: an EBF of radius <= r_max) into a strip of narrow
+// planes, each turned against the next by a small angle; the recognizer's fillet rules
+// (core/fillets.h) see only planes and sharp edges there. This unit reads such strips
+// back as virtual fillets:
+//
+//  - coplanar facets joined edge to edge (normals within Params::smooth_angle_deg) are
+//    one planar patch: a plane split into triangles, or one strip of a blend;
+//  - a "bend" is an edge between two patches whose normals differ by more than the
+//    smooth angle but at most kFacetBendMaxDeg, far below any sharp edge of a molded
+//    part (walls meet bottoms at ~90 deg, chamfers at 45 deg): a mesh's step over a
+//    curved surface;
+//  - a patch is a strip when all its bends turn the same way and it is narrow for them:
+//    its width across its bends (2 area / bend length), divided by the angle it turns
+//    (the mean of its bends), is a radius of curvature <= r_max, and the width is small
+//    against the part;
+//  - strips joined by bends of their own convexity form a chain. As for B-rep blends
+//    (core/fillets.h), a chain is a fillet only if it reaches at least two things
+//    outside it across its bends (planar patches, or other chains): a boss's or a
+//    bore's ring of facets reaches nothing but its own facets (and the one blend at its
+//    foot), so it stays a prism, as a cylinder stays a cylinder.
+//
+// Every facet of a fillet chain is reported as a Fillet (an EBF): radius the chain's
+// width over its turn, convexity of its bends, joins = the faces met across the chain's
+// outer bends. Only faceted parts are read this way (the caller checks DetectFaceted),
+// so nothing changes on B-rep parts.
+#ifndef SHELLSEG_CORE_FACETED_BLENDS_H_
+#define SHELLSEG_CORE_FACETED_BLENDS_H_
+
+#include <vector>
+
+#include "core/fillets.h"
+#include "core/model.h"
+#include "core/params.h"
+
+namespace shellseg {
+
+// Largest angle between two facets' normals read as a mesh's step over a curved surface,
+// degrees. Meshers step a curved surface by their angular deflection (15-20 deg for STL
+// exports, tests/gen/dialect.h); 30 leaves room for the linear deflection's uneven steps.
+inline constexpr double kFacetBendMaxDeg = 30.0;
+// A strip is at most this share of the part's bounding-box diagonal wide.
+inline constexpr double kFacetStripMaxWidthRel = 0.05;
+
+struct FacetedBlendReport {
+  int patches = 0;  // planar patches (coplanar facets)
+  int strips = 0;   // patches that are narrow strips of a curved surface
+  int chains = 0;   // chains of strips
+  int fillet_chains = 0;
+  int fillet_faces = 0;  // faces added to the fillet set
+};
+
+// Adds the virtual fillets of a faceted model to `fillets` (faces already fillets are
+// left as they are). Never fails.
+FacetedBlendReport AddFacetedBlends(const Model& model, const Params& params,
+                                    FilletSet* fillets);
+
+}  // namespace shellseg
+
+#endif  // SHELLSEG_CORE_FACETED_BLENDS_H_
