@@ -7,6 +7,7 @@
 #include "absl/strings/str_cat.h"
 #include "core/face_rays.h"
 #include "core/faceted.h"
+#include "core/faceted_blends.h"
 #include "core/fillets.h"
 #include "core/holes.h"
 #include "core/inner_faces.h"
@@ -76,10 +77,14 @@ absl::StatusOr<Recognition> RunStages(const Part& part, const Params& params,
   out.opening_direction_auto = oriented.automatic;
   out.opening_direction_confidence = oriented.automatic ? oriented.choice.confidence : 0.0;
   out.warnings = oriented.warnings;
-  if (auto faceted = FacetedWarning(DetectFaceted(model))) out.warnings.push_back(*faceted);
+  const FacetedReport faceted = DetectFaceted(model);
+  if (auto warning = FacetedWarning(faceted)) out.warnings.push_back(*warning);
 
   if (!clock.Begin("fillets", 0.30)) return cancelled;
-  const FilletSet fillets = RecognizeFillets(model, params);
+  FilletSet fillets = RecognizeFillets(model, params);
+  // A faceted part's blends are strips of facets (paper 3 reads blend faces): read them
+  // as fillets there only, so B-rep parts are untouched (core/faceted_blends.h).
+  if (faceted.faceted) AddFacetedBlends(model, params, &fillets);
   if (!clock.Begin("holes", 0.35)) return cancelled;
   const HoleSet holes = RecognizeHoles(model, fillets, params);
   if (!clock.Begin("bvh", 0.40)) return cancelled;

@@ -10,6 +10,8 @@
 #include "absl/strings/str_format.h"
 #include "absl/flags/marshalling.h"
 #include "core/face_rays.h"
+#include "core/faceted.h"
+#include "core/faceted_blends.h"
 #include "core/fillets.h"
 #include "core/holes.h"
 #include "core/inner_faces.h"
@@ -78,6 +80,8 @@ int main(int argc, char** argv) {
                                m.box().max.z);
   const gen::LabeledPart* part = &labeled;
   FilletSet fillets = RecognizeFillets(m, params);
+  // As core/recognize.cc: a faceted part's blends are read from its strips of facets.
+  if (DetectFaceted(m).faceted) AddFacetedBlends(m, params, &fillets);
   HoleSet holes = RecognizeHoles(m, fillets, params);
   FaceRays rays(m, *owned_rays, params.grazing_ray_lift_rel * m.Diagonal());
   const auto across = NeighboursAcrossFillets(m, fillets);
