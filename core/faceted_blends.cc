@@ -27,7 +27,18 @@ struct Patch {
   bool strip = false;
   bool convex = false;
   double radius_mm = 0;  // width / turn of a strip
+  Vec3 spine;             // direction of its longest bend: along the blend's spine
+  double spine_length = 0;
 };
+
+Vec3 EdgeDirection(const Model& model, const EdgeInfo& e) {
+  if (e.vertex0 < 0 || e.vertex1 < 0) return Vec3{};
+  const Vec3 d = model.vertex(e.vertex1) - model.vertex(e.vertex0);
+  const double n = std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
+  return n > 0 ? d * (1.0 / n) : Vec3{};
+}
+
+double AbsDot(const Vec3& a, const Vec3& b) { return std::abs(a.x * b.x + a.y * b.y + a.z * b.z); }
 
 }  // namespace
 
@@ -75,6 +86,10 @@ FacetedBlendReport AddFacetedBlends(const Model& model, const Params& params,
       p.bend_angle_length += ei.normal_angle_deg * kPi / 180.0 * ei.length;
       (ei.convexity == EdgeConvexity::kConvex ? p.convex_length : p.concave_length) +=
           ei.length;
+      if (ei.length > p.spine_length) {
+        p.spine_length = ei.length;
+        p.spine = EdgeDirection(model, ei);
+      }
     }
   }
   const double max_width = kFacetStripMaxWidthRel * model.Diagonal();
@@ -115,6 +130,22 @@ FacetedBlendReport AddFacetedBlends(const Model& model, const Params& params,
       chains.Union(patch_of[model.edge(e).face0], patch_of[model.edge(e).face1]);
     }
   }
+  // Runs: strips of a chain joined along their spines (a bend parallel to both strips'
+  // longest bends). A box's inner rounds are one chain (edge rounds and corner balls
+  // meet tangentially), but each edge round is its own run and blends the two faces
+  // along its own sides, as each blend face does in a B-rep (core/fillets.h's joins).
+  const double spine_cos = std::cos(25.0 * kPi / 180.0);
+  UnionFind runs(np);
+  for (int e : bends) {
+    if (!in_chain_bend(e)) continue;
+    const EdgeInfo& ei = model.edge(e);
+    const int a = patch_of[ei.face0], b = patch_of[ei.face1];
+    const Vec3 d = EdgeDirection(model, ei);
+    if (AbsDot(d, patches[a].spine) >= spine_cos && AbsDot(d, patches[b].spine) >= spine_cos) {
+      runs.Union(a, b);
+    }
+  }
+
   // What lies outside a chain: another chain, or a group of other patches joined by
   // bends (a plane with the facets of a saddle blend on it is one thing, not many).
   UnionFind others(np);
@@ -127,7 +158,7 @@ FacetedBlendReport AddFacetedBlends(const Model& model, const Params& params,
   // 4. Fillet chains: reaching two or more things across their bends (core/fillets.h's
   // rule: a ring of facets round a boss or a bore only reaches itself).
   std::vector<std::set<int>> reached(np);
-  std::vector<std::set<int>> joins(np);
+  std::vector<std::set<int>> joins(np), run_joins(np);
   std::set<int> chain_roots;
   for (int p = 0; p < np; ++p) {
     if (patches[p].strip) chain_roots.insert(chains.Find(p));
@@ -142,6 +173,7 @@ FacetedBlendReport AddFacetedBlends(const Model& model, const Params& params,
       if (patches[q].strip && chains.Find(q) == chain) continue;
       reached[chain].insert(thing_of(q));
       joins[chain].insert(g);
+      run_joins[runs.Find(p)].insert(g);
     }
   }
   report.chains = static_cast<int>(chain_roots.size());
@@ -155,19 +187,26 @@ FacetedBlendReport AddFacetedBlends(const Model& model, const Params& params,
     }
     std::nth_element(radii.begin(), radii.begin() + radii.size() / 2, radii.end());
     const double radius = radii[radii.size() / 2];
-    std::vector<int> chain_joins;
-    for (int g : joins[chain]) {
-      if (!fillets->IsFillet(g)) chain_joins.push_back(g);
-    }
+    auto joins_of = [&](const std::set<int>& faces) {
+      std::vector<int> out;
+      for (int g : faces) {
+        if (!fillets->IsFillet(g)) out.push_back(g);
+      }
+      return out;
+    };
+    const std::vector<int> chain_joins = joins_of(joins[chain]);
     for (int p = 0; p < np; ++p) {
       if (!patches[p].strip || chains.Find(p) != chain) continue;
+      // A run's own joins; a run that meets nothing outside (a corner ball's facet
+      // between edge rounds) takes the chain's.
+      std::vector<int> own = joins_of(run_joins[runs.Find(p)]);
       for (int f : patches[p].faces) {
         if (fillets->IsFillet(f)) continue;
         Fillet fl;
         fl.face = f;
         fl.vertex_blend = false;
         fl.radius_mm = radius;
-        fl.joins = chain_joins;
+        fl.joins = own.empty() ? chain_joins : own;
         fl.convex = patches[p].convex;
         fillets->fillet_of_face[f] = static_cast<int>(fillets->fillets.size());
         fillets->fillets.push_back(std::move(fl));

@@ -165,11 +165,21 @@ TEST(FacetedBlendsTest, StripsOfARoundedBlockAreConvexFilletsOfAboutTheirRadius)
     EXPECT_GT(r, 0.5 * 4.0);
     EXPECT_LE(r, Params{}.fillet_max_radius_mm);
   }
-  // Each fillet joins faces outside the chain: the block's planes.
+  // Each fillet joins faces outside the chain: the block's planes. The rounds meet each
+  // other through the corner balls (one chain), yet a facet of a vertical round joins
+  // only the two side walls along it, not the bottom, as the round's B-rep face would.
+  int vertical_round_facets = 0;
   for (const Fillet& fl : fillets.fillets) {
     ASSERT_FALSE(fl.joins.empty());
     for (int j : fl.joins) EXPECT_FALSE(fillets.IsFillet(j));
+    const FaceInfo& fi = model->face(fl.face);
+    if (std::abs(fi.primary.normal.z) > 0.05 || fi.centroid.z < 6 || fi.centroid.z > 18) {
+      continue;
+    }
+    ++vertical_round_facets;
+    for (int j : fl.joins) EXPECT_LT(std::abs(model->face(j).primary.normal.z), 0.05) << j;
   }
+  EXPECT_GT(vertical_round_facets, 8);
 }
 
 // A plate with a round boss (r 4, fillet r 1.5 at its foot, concave) and a bore (r 3):
