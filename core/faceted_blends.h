@@ -20,9 +20,11 @@
 //    bore's ring of facets reaches nothing but its own facets (and the one blend at its
 //    foot), so it stays a prism, as a cylinder stays a cylinder.
 //
-// Every facet of a fillet chain is reported as a Fillet (an EBF): radius the chain's
-// width over its turn, convexity of its bends, joins = the faces met across the chain's
-// outer bends. Only faceted parts are read this way (the caller checks DetectFaceted),
+// Every facet of a fillet chain is reported as a Fillet (an EBF): radius the median of
+// its strips' width over turn, convexity of its bends, joins = the faces met across the
+// outer bends of its run (the strips joined along their spines: one edge round, where the
+// chain may hold all the rounds of a box meeting at its corner balls), or of the chain
+// when the run meets nothing outside. Only faceted parts are read this way (the caller checks DetectFaceted),
 // so nothing changes on B-rep parts.
 #ifndef SHELLSEG_CORE_FACETED_BLENDS_H_
 #define SHELLSEG_CORE_FACETED_BLENDS_H_
