@@ -29,7 +29,7 @@ constexpr uint32_t kSeed = 7;
 // Families chosen for what each dialect changes: holes and bosses (closed cylinders),
 // walls split by outer ribs (one surface in several faces, B-spline planes), revolved
 // and conical walls with boss fillets (split tori and cones), a part open at both ends
-// (its bore walls split into pieces).
+// (its bore walls split into pieces); faceted parts (a mesh's triangles).
 std::vector<DialectCase> Cases() {
   using gen::Dialect;
   return {
@@ -63,6 +63,13 @@ std::vector<DialectCase> Cases() {
       // skirt is taken for bottom (reported to the lead).
       {Dialect::kNurbs, "revolved", 0.965},
       {Dialect::kSplitClosed, "revolved", 0.98},
+      // A mesh turned into a B-rep of triangles (STL to STEP): every face a fan or strip
+      // of facets, fillets read back from their strips (core/faceted_blends.h). Floors at
+      // what it reaches, far below B-rep parts (docs/DIALECTS.md, "faceted"): open_box
+      // 797 of 1594 (546 without the faceted blends: its rim rounds' strips read as
+      // protrusions), through_holes 1431 of 1600 (bores of facets are still holes).
+      {Dialect::kFaceted, "open_box", 0.49},
+      {Dialect::kFaceted, "through_holes", 0.885},
   };
 }
 
