@@ -24,6 +24,7 @@
 #include <gp_Pnt2d.hxx>
 #include <gp_Vec2d.hxx>
 
+#include "core/stage_context.h"
 #include "core/union_find.h"
 
 namespace shellseg {
@@ -470,6 +471,29 @@ FilletSet RecognizeFillets(const Model& model, const Params& params) {
   for (int root = 0; root < nf; ++root) {
     if (members[root] > 0 && chain_is_blend(root)) chain_ok[root] = 1;
   }
+  // A rib standing on a blend along its length (a grid's rib running beside the wall,
+  // within the wall-to-floor blend's width) cuts it lengthwise: the piece left beside it
+  // meets one of the two faces tangentially, the rib's side sharply. It lies on the
+  // surface of the blend's other pieces (one cylinder or cone, same sense): still that
+  // blend (section 3's EBF, paper 4.3: "a smooth face is often partitioned into many
+  // pieces"), and it joins what they join.
+  std::vector<std::set<int>> surface_chains(face_slots);  // by chain root
+  {
+    const std::vector<std::vector<int>> same_surface = SameSurfaceFaces(model);
+    for (int f = 0; f < nf; ++f) {
+      if (!candidate[f]) continue;
+      const int root = chains.Find(f);
+      if (chain_ok[root] || terminals[root].size() != 1) continue;
+      for (int g : same_surface[f]) {
+        if (candidate[g] && chain_ok[chains.Find(g)] && probe[g].convex == probe[f].convex) {
+          surface_chains[root].insert(chains.Find(g));
+        }
+      }
+    }
+    for (int root = 0; root < nf; ++root) {
+      if (!surface_chains[root].empty()) chain_ok[root] = 1;
+    }
+  }
   for (int f = 0; f < nf; ++f) edge_blend[f] = candidate[f] && chain_ok[chains.Find(f)];
 
   // 4. Vertex blends: curved faces with radius <= r_max meeting >= 3 EBFs at the
@@ -486,6 +510,18 @@ FilletSet RecognizeFillets(const Model& model, const Params& params) {
     }
     SortUnique(&met);
     vertex_blend[f] = static_cast<int>(met.size()) >= kVertexBlendMinFillets;
+    // A rib standing across the corner cuts the patch: it meets the ends of two of the
+    // corner's blends, the rib's sides sharply where the third was (still the corner's
+    // VBF, section 3). Two ends of one chain are a piece of that blend, no corner.
+    if (met.size() == 2 && chains.Find(met[0]) != chains.Find(met[1]) &&
+        probe[met[0]].convex == probe[f].convex && probe[met[1]].convex == probe[f].convex) {
+      const bool cut = std::any_of(model.face(f).edges.begin(), model.face(f).edges.end(),
+                                   [&](int e) {
+                                     const EdgeInfo& ei = model.edge(e);
+                                     return !ei.is_seam && ei.face1 >= 0 && !IsTangentEdge(ei);
+                                   });
+      vertex_blend[f] = vertex_blend[f] || cut;
+    }
   }
   std::vector<char> is_fillet(face_slots, 0);
   for (int f = 0; f < nf; ++f) is_fillet[f] = edge_blend[f] || vertex_blend[f];
@@ -548,6 +584,10 @@ FilletSet RecognizeFillets(const Model& model, const Params& params) {
         const std::vector<int>& sub = joins_of_chain(chains.Find(g));
         joins.insert(joins.end(), sub.begin(), sub.end());
       }
+    }
+    for (int other : surface_chains[root]) {
+      const std::vector<int>& sub = joins_of_chain(other);
+      joins.insert(joins.end(), sub.begin(), sub.end());
     }
     SortUnique(&joins);
     chain_joins[root] = std::move(joins);

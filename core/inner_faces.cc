@@ -323,10 +323,28 @@ void RecognizeBottoms(InnerState& s) {
         const EdgeInfo& ei = m.edge(e);
         loop_length += ei.length;
         if (ei.is_seam || ei.face1 < 0 || AdjacentToHole(ctx, e)) continue;
-        if (s.opening[ei.Other(f)]) continue;  // a large opening's edge, as above
-        if (ei.normal_angle_deg <= ctx.params.inclined_angle_deg) continue;  // as above
-        if (SunkInTheFloor(ctx, f, ei.Other(f), thickness)) continue;        // as above
-        if (ConnectedConvexly(ctx, f, ei.Other(f))) drop += ei.length;
+        const int g = ei.Other(f);
+        if (s.opening[g]) continue;  // a large opening's edge, as above
+        // A ledge's edge rounded by a small fillet is tangent and the fillet sunk no deeper
+        // than the shell: the drop is judged on the faces the fillet leads down to.
+        std::vector<int> below = {g};
+        if (ctx.IsFillet(g)) {
+          below.clear();
+          for (int j : ctx.fillets.Of(g).joins) {
+            // (a hole's bore behind its mouth's round is an opening, as above)
+            if (j != f && !ctx.IsFillet(j) && !ctx.holes.IsHoleFace(j)) below.push_back(j);
+          }
+        } else if (ei.normal_angle_deg <= ctx.params.inclined_angle_deg) {
+          continue;  // as above
+        }
+        // A floor-like face below (a dome or dish bulging out of the bottom, a thickness
+        // of shell under it) is no step wall either: a ledge drops to a layer of the wall.
+        const bool deep = std::any_of(below.begin(), below.end(), [&](int j) {
+          return !SunkInTheFloor(ctx, f, j, thickness) &&
+                 ctx.Theta(j) > ctx.params.inclined_angle_deg;
+        });
+        if (!deep) continue;
+        if (ConnectedConvexly(ctx, f, g)) drop += ei.length;
       }
       if (drop > 0.5 * loop_length) all_concave = false;
     }
@@ -382,14 +400,48 @@ void RecognizeBottoms(InnerState& s) {
     const Vec3 radial = rel - fi.axis_dir * rel.Dot(fi.axis_dir);
     return radial.Dot(fi.primary.normal) > 0;
   };
-  for (int f = 0; f < n; ++f) {
-    if (!s.Undetermined(f) || ctx.IsFillet(f) || g_rb.count(f) ||
-        ctx.face(f).surface == SurfaceKind::kPlane || bulges(f)) {
-      continue;
-    }
-    if (smooth_to(f, [&](int a) { return g_rb.count(a) > 0; }) &&
-        smooth_to(f, [&](int a) { return s.Is(a, FaceType::kInnerWall); })) {
-      g_rb.insert(f);
+  // A rib standing on such a blend along its length (a grid's rib beside the wall) cuts it
+  // lengthwise: each piece left meets only the wall or only the floor tangentially, yet
+  // the pieces lie on one surface (a cylinder or cone, paper 4.3: "a smooth face is often
+  // partitioned into many pieces") that meets both, the blend's. The corner patch between
+  // two such blends, cut by a rib too, meets their pieces. Repeated until nothing is added.
+  auto blend_candidate = [&](int f) {
+    return s.Undetermined(f) && !ctx.IsFillet(f) && !g_rb.count(f) &&
+           ctx.face(f).surface != SurfaceKind::kPlane && !bulges(f);
+  };
+  auto to_bottom = [&](int f) { return smooth_to(f, [&](int a) { return g_rb.count(a) > 0; }); };
+  auto to_wall = [&](int f) {
+    return smooth_to(f, [&](int a) { return s.Is(a, FaceType::kInnerWall); });
+  };
+  std::set<int> large_blends;
+  for (bool added = true; added;) {
+    added = false;
+    for (int f = 0; f < n; ++f) {
+      if (!blend_candidate(f)) continue;
+      const bool bottom = to_bottom(f), wall = to_wall(f);
+      bool surface_bottom = bottom, surface_wall = wall, piece = false;
+      for (int g : ctx.same_surface[f]) {
+        piece = piece || large_blends.count(g) > 0;
+        if (!piece && blend_candidate(g)) {
+          surface_bottom = surface_bottom || to_bottom(g);
+          surface_wall = surface_wall || to_wall(g);
+        }
+      }
+      int blend_neighbours = 0;
+      for (int e : ctx.face(f).edges) {
+        const EdgeInfo& ei = m.edge(e);
+        if (!ei.is_seam && ei.face1 >= 0 && ei.convexity == EdgeConvexity::kSmooth &&
+            large_blends.count(ei.Other(f))) {
+          ++blend_neighbours;
+        }
+      }
+      const bool on_blend = piece || (surface_bottom && surface_wall);
+      if ((bottom && wall) || (on_blend && (bottom || wall || blend_neighbours > 0)) ||
+          blend_neighbours >= 2) {
+        g_rb.insert(f);
+        large_blends.insert(f);
+        added = true;
+      }
     }
   }
   // (3) isolated bottom fillets between a wall and a rib.
@@ -478,6 +530,30 @@ void RecognizeStepWalls(InnerState& s) {
     it = shell_layer(*it) ? refs.erase(it) : std::next(it);
   }
   if (refs.empty()) return;
+  // (2) asks every sample: an inner face right behind a face means a rib's other side.
+  auto inner_behind = [&](int f) {
+    for (const RayHit& h : ctx.rays.SampleHits(f, RayDir::kAntiNormal)) {
+      if (h.hit() && s.Inner(h.face)) return true;
+    }
+    return false;
+  };
+  // A ledge drops convexly to the layer below it, with the skin behind; a rib grid's top
+  // touching the walls is a reference face too, but drops mostly to rib sides with the
+  // rib's other side behind (2). A piece of a rib side where the rib runs into the wall
+  // has the wall behind it: it hangs from the rib's top, no ledge, and is no layer.
+  std::set<int> rib_tops;
+  for (int r : refs) {
+    double drop = 0, to_ribs = 0;
+    for (int a : ctx.face(r).adjacent) {
+      if (!s.Undetermined(a) || refs.count(a) || ctx.IsFillet(a)) continue;
+      for (int e : ctx.model.EdgesBetween(r, a)) {
+        if (ctx.edge(e).convexity != EdgeConvexity::kConvex) continue;
+        drop += ctx.edge(e).length;
+        if (inner_behind(a)) to_ribs += ctx.edge(e).length;
+      }
+    }
+    if (drop > 0 && to_ribs > 0.5 * drop) rib_tops.insert(r);
+  }
   double h_r = -std::numeric_limits<double>::infinity();
   for (int f : refs) h_r = std::max(h_r, ctx.face(f).centroid.z);
   // (1) the other undetermined faces, grouped across convex connections.
@@ -530,9 +606,7 @@ void RecognizeStepWalls(InnerState& s) {
       // merges into the wall at one end has it behind only that end.
       bool behind_inner = false, has_layer = false;
       for (int f : g) {
-        for (const RayHit& h : ctx.rays.SampleHits(f, RayDir::kAntiNormal)) {
-          if (h.hit() && s.Inner(h.face)) behind_inner = true;
-        }
+        behind_inner = behind_inner || inner_behind(f);
         has_layer = has_layer || is_layer_wall(f);
       }
       if (behind_inner || !has_layer) continue;
@@ -544,15 +618,18 @@ void RecognizeStepWalls(InnerState& s) {
       // higher than that reference face, "higher than the neighboring wall faces" (4.3.3).
       double h_g = -std::numeric_limits<double>::infinity();
       double h_low = std::numeric_limits<double>::infinity();
+      bool from_ledge = false, from_rib_top = false;
       for (int f : g) {
         h_g = std::max(h_g, ctx.face(f).centroid.z);
         for (int a : ctx.face(f).adjacent) {
           if (refs.count(a) && ConnectedConvexly(ctx, f, a)) {
             h_low = std::min(h_low, ctx.face(a).centroid.z);
+            (rib_tops.count(a) ? from_rib_top : from_ledge) = true;
           }
         }
       }
-      if (h_g >= h_r || h_g >= h_low) continue;
+      if (h_g >= h_r || h_g >= h_low || (from_rib_top && !from_ledge)) continue;
+
       for (int f : g) {
         s.type[f] = FaceType::kInnerStepWall;
         step_wall_face[f] = 1;

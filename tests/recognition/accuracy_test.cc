@@ -67,16 +67,13 @@ const std::map<std::string, double>& Floors() {
       // core/surface_fit.cc RevolutionAsAnalytic, so its tangent edge to the inner wall is
       // convex and the wall is found, 4.3.1 (1)) are what it checks.
       {"revolved", 0.995},
-      // grids (seed 7, variants 0-1: 821 of 858 faces, 95.7 %; seed 7 x4 1313 of 1377, seed
-      // 1 x4 1684 of 1794): the misses are stage misses, reported in
-      // /work/notes/s15/families-misses.md: wall/bottom blend pieces between ribs that run
-      // into the walls at 45 / 60 deg read INNER_PROTRUSION (want INNER_BOTTOM, 4.3.2 (2),
-      // (3)); a tall honeycomb or diagonal grid whose top meets the walls like a ledge read
-      // INNER_STEP_WALL (want INNER_PROTRUSION, 4.3.3 (2)(a)); on variants 2-3 (not in this
-      // floor) coring-pocket floors read INNER_BOTTOM (blind holes, 4.3.4 (1)) and a floor
-      // round a dome bulging out of the bottom reads INNER_PROTRUSION (4.3.2 (1) looks at
-      // the outer loop only). The floor keeps a margin under what it reaches.
-      {"grids", 0.955},
+      // grids (seed 7, variants 0-1: 857 of 858 faces since session 16; 821 before):
+      // wall-to-floor blends that ribs beside the walls cut lengthwise are pieces of the
+      // blend (core/fillets.cc, 4.3.2 (2'), bottom by 4.3's priority), a tall grid's top
+      // touching the walls is no ledge (4.3.3 (2)). Left: a 0.01 mm^2 sliver of a corner
+      // patch on variant 1; on variants 2-3 (not in this floor) coring-pocket floors read
+      // INNER_BOTTOM (blind holes core/holes.cc does not take, 4.3.4 (1)).
+      {"grids", 0.995},
   };
   return *floors;
 }

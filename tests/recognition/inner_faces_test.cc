@@ -13,6 +13,8 @@
 #include <BRepBuilderAPI_MakePolygon.hxx>
 #include <BRepPrimAPI_MakeCone.hxx>
 #include <BRepPrimAPI_MakePrism.hxx>
+#include <BRepPrimAPI_MakeSphere.hxx>
+#include <BRepAlgoAPI_Common.hxx>
 #include <BRep_Builder.hxx>
 #include <TopExp_Explorer.hxx>
 #include <TopoDS.hxx>
@@ -132,7 +134,15 @@ INSTANTIATE_TEST_SUITE_P(
                       // Where two rib tops cross, the square between them meets only the
                       // tops' other pieces: the tops drop to the ribs' sides all round, no
                       // floor (4.3.2 (1)), the crossing square is the ribs' protrusion.
-                      InnerCase{{"ribs_bosses", 3, 21}, FaceType::kInnerProtrusion}),
+                      InnerCase{{"ribs_bosses", 3, 21}, FaceType::kInnerProtrusion},
+                      // A honeycomb grid whose ribs run beside the walls within the
+                      // wall-to-floor blend's width: the blend's pieces between rib and
+                      // wall meet only the wall tangentially, still the blend (section 3),
+                      // bottom by the priority rule (4.3); corner patches a rib cuts too.
+                      InnerCase{{"grids", 0, 7}, FaceType::kInnerBottom},
+                      // Ledge 2's drop to layer 3 is rounded by a small fillet: the ledge
+                      // still drops along its whole inner boundary (4.3.2 (1), Fig. 1b).
+                      InnerCase{{"step_wall", 2, 26}, FaceType::kInnerStepWall}),
     [](const ::testing::TestParamInfo<InnerCase>& info) { return SpecName(info.param.part); });
 
 // rim_details variant 1: one notch cut down to the floor. The floor then runs out
@@ -797,6 +807,119 @@ TEST(InnerFacesOnBoxShell, FloorBlendUnderABossRootFilletIsInnerBottom) {
       EXPECT_GE(root_fillets, 3);
     }
   }
+}
+
+// A rib grid taller than a third of the shell (grids-0 seed 1: honeycomb, top at half
+// the height) touches the walls at every rib end: its top is a reference face of 4.3.3,
+// but it drops to rib sides with the rib's other side behind them (4.3.3 (2)), no ledge;
+// the short pieces of rib side where a rib runs into the wall, the wall behind them, hang
+// from that top and are no layer. Every face of the grid is a protrusion (4.3.4).
+TEST(InnerFacesOnRibGrid, TallGridTouchingTheWallsIsAProtrusion) {
+  auto staged = stage_test::RunGenerated("grids", 0, 1);
+  ASSERT_TRUE(staged.ok()) << staged.status();
+  const StagedPart& s = **staged;
+  const std::vector<int> grid = stage_test::FacesWithOriginPrefix(s.labeled, "honeycomb rib grid");
+  ASSERT_GT(grid.size(), 50u) << s.labeled.name;
+  for (int f : grid) {
+    ASSERT_TRUE(s.inner.type[f].has_value()) << s.Describe(f);
+    EXPECT_EQ(*s.inner.type[f], FaceType::kInnerProtrusion) << s.Describe(f);
+  }
+}
+
+// The box shell with its floor outline and inner corners rounded (r 4) and a rib standing
+// on the +Y wall's blend along its length, 1.2 to 2.6 off the wall, crossed by a rib
+// across the floor. The rib cuts the blend lengthwise: the strip between it and the wall
+// meets only the wall tangentially, the strip in front of it only the floor, yet both lie
+// on the blend's cylinder: pieces of the wall-to-floor blend (section 3, paper 4.3: "a
+// smooth face is often partitioned into many pieces"), the inner bottom by the fillet
+// priority (4.3). With r 8, above r_max, they are no fillets: 4.3.2 (2') takes the
+// pieces on the surface of a blend that meets a wall and a bottom.
+TopoDS_Shape ShellWithARibAlongTheFloorBlend(double blend_r) {
+  stage_test::BoxShellDims dims;
+  dims.length = 80;
+  dims.width = 50;
+  dims.height = 30;
+  const double t = dims.thickness, hx = dims.length / 2, hy = dims.width / 2;
+  const double eps = 1e-6;
+  const TopoDS_Shape shell = stage_test::RoundEdges(
+      stage_test::BoxShell(dims), blend_r,
+      [&](double x0, double y0, double z0, double x1, double y1, double z1) {
+        const bool floor_outline = std::abs(z0 - t) < eps && std::abs(z1 - t) < eps;
+        const bool inner_corner = std::abs(x1 - x0) < eps && std::abs(y1 - y0) < eps &&
+                                  std::abs(x0) < hx - t / 2 && z0 < t + eps;
+        return floor_outline || inner_corner;
+      });
+  if (shell.IsNull()) return shell;
+  const double wall_y = hy - t, rib_top = 12;
+  const TopoDS_Shape along =
+      BRepPrimAPI_MakeBox(gp_Pnt(-20, wall_y - 0.32 * blend_r - 1.4, t / 2),
+                          gp_Pnt(20, wall_y - 0.32 * blend_r, rib_top))
+          .Shape();
+  TopoDS_Shape part = BRepAlgoAPI_Fuse(shell, along).Shape();
+  // Ribs across the floor into the +Y wall: at the rib's two ends (so the strips beside
+  // it meet the rest of the blend nowhere) and at its middle.
+  for (const double x : {-20.0, 0.0, 20.0}) {
+    const TopoDS_Shape across = BRepPrimAPI_MakeBox(gp_Pnt(x - 0.7, -hy + t + blend_r + 2, t / 2),
+                                                    gp_Pnt(x + 0.7, wall_y, rib_top))
+                                    .Shape();
+    part = BRepAlgoAPI_Fuse(part, across).Shape();
+  }
+  return part;
+}
+
+TEST(InnerFacesOnBoxShell, FloorBlendCutLengthwiseByARibIsInnerBottom) {
+  const double t = stage_test::BoxShellDims{}.thickness;
+  for (const double blend_r : {4.0, 8.0}) {
+    SCOPED_TRACE("blend radius " + std::to_string(blend_r));
+    const TopoDS_Shape part = ShellWithARibAlongTheFloorBlend(blend_r);
+    ASSERT_FALSE(part.IsNull()) << "OCCT could not model the shell";
+    auto staged = stage_test::RunStages(part);
+    ASSERT_TRUE(staged.ok()) << staged.status();
+    const StagedPart& s = **staged;
+    const double wall_y = 25 - t;
+    int pieces = 0;
+    for (int f = 0; f < s.FaceCount(); ++f) {
+      const FaceInfo& fi = s.model->face(f);
+      if (s.sep.side[f] != Side::kInner || fi.surface != SurfaceKind::kCylinder) continue;
+      // The +Y wall's blend between the two ends of the rib along it.
+      if (fi.box.max.z > t + blend_r + 1e-3 || fi.box.min.y < wall_y - blend_r - 1e-3 ||
+          fi.box.min.x < -19.3 - 1e-3 || fi.box.max.x > 19.3 + 1e-3) {
+        continue;
+      }
+      ++pieces;
+      // Below r_max a piece of the blend is an EBF joining what the blend joins.
+      if (blend_r <= s.params.fillet_max_radius_mm) EXPECT_TRUE(s.fillets.IsFillet(f)) << f;
+      ASSERT_TRUE(s.inner.type[f].has_value()) << s.Describe(f);
+      EXPECT_EQ(*s.inner.type[f], FaceType::kInnerBottom) << s.Describe(f);
+    }
+    // Between the wall and the rib, and in front of it, on either side of the cross rib.
+    EXPECT_GE(pieces, 4);
+  }
+}
+
+// A floor round a shallow dome bulging out of the bottom (a speaker grille's): a spherical
+// shell of the wall thickness, 2.5 deep below the outer bottom, more than the shell is
+// thick. The floor drops convexly onto it along its inner loop, but onto a floor-like face
+// with the skin a thickness under it, no step wall: no ledge, the floor is the inner
+// bottom (4.3.2 (1); a ledge drops to a layer of the wall, Fig. 1b).
+TEST(InnerFacesOnBoxShell, FloorRoundADomeBulgingOutOfTheBottomIsInnerBottom) {
+  stage_test::BoxShellDims dims;
+  const double t = dims.thickness, R = 30, rim = 12;
+  const double depth = R - std::sqrt(R * R - rim * rim);  // 2.5
+  const gp_Pnt centre(0, 0, R - depth);
+  const TopoDS_Shape slab = BRepPrimAPI_MakeBox(gp_Pnt(-20, -20, -5), gp_Pnt(20, 20, t)).Shape();
+  const TopoDS_Shape outer_cap =
+      BRepAlgoAPI_Common(BRepPrimAPI_MakeSphere(centre, R).Shape(), slab).Shape();
+  const TopoDS_Shape inner_cap =
+      BRepAlgoAPI_Common(BRepPrimAPI_MakeSphere(centre, R - t).Shape(), slab).Shape();
+  const TopoDS_Shape part = stage_test::Unified(BRepAlgoAPI_Cut(
+      BRepAlgoAPI_Fuse(stage_test::BoxShell(dims), outer_cap).Shape(), inner_cap).Shape());
+  auto staged = stage_test::RunStages(part);
+  ASSERT_TRUE(staged.ok()) << staged.status();
+  const StagedPart& s = **staged;
+  const std::vector<FaceType> floor = FloorTypesAt(s, t);
+  ASSERT_EQ(floor.size(), 1u);
+  EXPECT_EQ(floor[0], FaceType::kInnerBottom);
 }
 
 }  // namespace
