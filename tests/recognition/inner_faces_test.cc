@@ -888,7 +888,9 @@ TEST(InnerFacesOnBoxShell, FloorBlendCutLengthwiseByARibIsInnerBottom) {
       }
       ++pieces;
       // Below r_max a piece of the blend is an EBF joining what the blend joins.
-      if (blend_r <= s.params.fillet_max_radius_mm) EXPECT_TRUE(s.fillets.IsFillet(f)) << f;
+      if (blend_r <= s.params.fillet_max_radius_mm) {
+        EXPECT_TRUE(s.fillets.IsFillet(f)) << f;
+      }
       ASSERT_TRUE(s.inner.type[f].has_value()) << s.Describe(f);
       EXPECT_EQ(*s.inner.type[f], FaceType::kInnerBottom) << s.Describe(f);
     }
