@@ -32,6 +32,7 @@
 #include "core/fillets.h"
 #include "core/recognition.h"
 #include "gtest/gtest.h"
+#include "tests/core/faceted_fixture.h"
 #include "tests/core/model_fixture.h"
 
 namespace shellseg {
@@ -52,36 +53,13 @@ Key KeyOf(const gp_Pnt& p) {
 // STL-like deflections) as planar faces sewn into a solid; `sources` gets, per triangle
 // centroid, the kind of face it was meshed from.
 TopoDS_Shape Faceted(const TopoDS_Shape& shape, double diagonal, std::map<Key, Source>* sources) {
-  BRepMesh_IncrementalMesh mesh(shape, 0.002 * diagonal, false, 20.0 * M_PI / 180.0);
-  BRepBuilderAPI_Sewing sewing(1e-4);
-  for (TopExp_Explorer ex(shape, TopAbs_FACE); ex.More(); ex.Next()) {
-    const TopoDS_Face face = TopoDS::Face(ex.Current());
-    const GeomAbs_SurfaceType type = BRepAdaptor_Surface(face).GetType();
-    TopLoc_Location loc;
-    const Handle(Poly_Triangulation) tri = BRep_Tool::Triangulation(face, loc);
-    if (tri.IsNull()) continue;
-    for (int i = 1; i <= tri->NbTriangles(); ++i) {
-      int a, b, c;
-      tri->Triangle(i).Get(a, b, c);
-      if (face.Orientation() == TopAbs_REVERSED) std::swap(b, c);
-      const gp_Pnt pa = tri->Node(a).Transformed(loc);
-      const gp_Pnt pb = tri->Node(b).Transformed(loc);
-      const gp_Pnt pc = tri->Node(c).Transformed(loc);
-      if (pa.Distance(pb) < 1e-6 || pb.Distance(pc) < 1e-6 || pc.Distance(pa) < 1e-6) continue;
-      BRepBuilderAPI_MakeFace triangle(BRepBuilderAPI_MakePolygon(pa, pb, pc, true).Wire(), true);
-      if (!triangle.IsDone()) continue;
-      sewing.Add(triangle.Face());
-      const gp_Pnt centroid((pa.XYZ() + pb.XYZ() + pc.XYZ()) / 3.0);
-      (*sources)[KeyOf(centroid)] = Source{type != GeomAbs_Plane, type == GeomAbs_Cylinder};
-    }
-  }
-  sewing.Perform();
-  TopExp_Explorer shell(sewing.SewedShape(), TopAbs_SHELL);
-  if (!shell.More()) return TopoDS_Shape();
-  ShapeFix_Solid fix;
-  fix.Init(BRepBuilderAPI_MakeSolid(TopoDS::Shell(shell.Current())).Solid());
-  fix.Perform();
-  return fix.Solid();
+  return faceted_test::FacetedSolid(
+      shape, 0.002 * diagonal, 20.0 * M_PI / 180.0,
+      [&](const TopoDS_Face& face, const gp_Pnt& pa, const gp_Pnt& pb, const gp_Pnt& pc) {
+        const GeomAbs_SurfaceType type = BRepAdaptor_Surface(face).GetType();
+        const gp_Pnt centroid((pa.XYZ() + pb.XYZ() + pc.XYZ()) / 3.0);
+        (*sources)[KeyOf(centroid)] = Source{type != GeomAbs_Plane, type == GeomAbs_Cylinder};
+      });
 }
 
 const Source* SourceOf(const Model& model, int f, const std::map<Key, Source>& sources) {

@@ -27,6 +27,7 @@
 
 #include "core/recognition.h"
 #include "core/step_loader.h"
+#include "tests/core/faceted_fixture.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 #include "tests/core/corpus.h"
@@ -81,35 +82,7 @@ TopoDS_Shape RoundedOpenBox() {
 // The triangles of the shape's mesh as planar faces, sewn into a solid: what an STL
 // converted to STEP looks like.
 TopoDS_Shape Faceted(const TopoDS_Shape& shape) {
-  BRepMesh_IncrementalMesh mesh(shape, 0.05, false, 0.25);
-  BRepBuilderAPI_Sewing sewing(1e-4);
-  for (TopExp_Explorer ex(shape, TopAbs_FACE); ex.More(); ex.Next()) {
-    const TopoDS_Face face = TopoDS::Face(ex.Current());
-    TopLoc_Location loc;
-    const Handle(Poly_Triangulation) tri = BRep_Tool::Triangulation(face, loc);
-    if (tri.IsNull()) continue;
-    for (int i = 1; i <= tri->NbTriangles(); ++i) {
-      int a, b, c;
-      tri->Triangle(i).Get(a, b, c);
-      if (face.Orientation() == TopAbs_REVERSED) std::swap(b, c);
-      const gp_Pnt pa = tri->Node(a).Transformed(loc);
-      const gp_Pnt pb = tri->Node(b).Transformed(loc);
-      const gp_Pnt pc = tri->Node(c).Transformed(loc);
-      if (pa.Distance(pb) < 1e-6 || pb.Distance(pc) < 1e-6 || pc.Distance(pa) < 1e-6) continue;
-      BRepBuilderAPI_MakeFace triangle(BRepBuilderAPI_MakePolygon(pa, pb, pc, true).Wire(), true);
-      if (triangle.IsDone()) {
-        const TopoDS_Face f = triangle.Face();
-        sewing.Add(f);
-      }
-    }
-  }
-  sewing.Perform();
-  TopExp_Explorer shell(sewing.SewedShape(), TopAbs_SHELL);
-  if (!shell.More()) return TopoDS_Shape();
-  ShapeFix_Solid fix;
-  fix.Init(BRepBuilderAPI_MakeSolid(TopoDS::Shell(shell.Current())).Solid());
-  fix.Perform();
-  return fix.Solid();
+  return faceted_test::FacetedSolid(shape, 0.05, 0.25);
 }
 
 TEST(FacetedTest, MeshTurnedIntoASolidIsFlaggedAndWarned) {

@@ -735,6 +735,21 @@ TopoDS_Shape WithFacesReversed(const TopoDS_Shape& solid) {
   return out;
 }
 
+// A box shell whose floor outline and inner vertical corners are rounded (r blend_r): the
+// wall-to-floor blends and the corner patches where they meet.
+TopoDS_Shape ShellWithRoundedFloor(const stage_test::BoxShellDims& dims, double blend_r) {
+  const double t = dims.thickness, hx = dims.length / 2;
+  const double eps = 1e-6;
+  return stage_test::RoundEdges(
+      stage_test::BoxShell(dims), blend_r,
+      [&](double x0, double y0, double z0, double x1, double y1, double z1) {
+        const bool floor_outline = std::abs(z0 - t) < eps && std::abs(z1 - t) < eps;
+        const bool inner_corner = std::abs(x1 - x0) < eps && std::abs(y1 - y0) < eps &&
+                                  std::abs(x0) < hx - t / 2 && z0 < t + eps;
+        return floor_outline || inner_corner;
+      });
+}
+
 // A box shell whose floor and inner corners are rounded (r 6: wall-to-floor blends,
 // corner patches at the floor's corners) and a boss standing in the +Y wall's blend with
 // a strip of the blend running on below it (a conical screw boss merged into the wall,
@@ -750,16 +765,9 @@ TopoDS_Shape ShellWithABossInTheFloorBlend(bool conical, double blend_r, double 
   dims.length = 60;
   dims.width = 40;
   dims.height = 25;
-  const double t = dims.thickness, hx = dims.length / 2, hy = dims.width / 2;
+  const double t = dims.thickness, hy = dims.width / 2;
   const double eps = 1e-6;
-  const TopoDS_Shape shell = stage_test::RoundEdges(
-      stage_test::BoxShell(dims), blend_r,
-      [&](double x0, double y0, double z0, double x1, double y1, double z1) {
-        const bool floor_outline = std::abs(z0 - t) < eps && std::abs(z1 - t) < eps;
-        const bool inner_corner = std::abs(x1 - x0) < eps && std::abs(y1 - y0) < eps &&
-                                  std::abs(x0) < hx - t / 2 && z0 < t + eps;
-        return floor_outline || inner_corner;
-      });
+  const TopoDS_Shape shell = ShellWithRoundedFloor(dims, blend_r);
   if (shell.IsNull()) return shell;
   // A cone of radius 2.8 at its foot (its axis 1.5 in from the wall), or a block 10 wide
   // and 2 deep standing 1.2 off the wall, its front and back running along the blend.
@@ -839,16 +847,8 @@ TopoDS_Shape ShellWithARibAlongTheFloorBlend(double blend_r) {
   dims.length = 80;
   dims.width = 50;
   dims.height = 30;
-  const double t = dims.thickness, hx = dims.length / 2, hy = dims.width / 2;
-  const double eps = 1e-6;
-  const TopoDS_Shape shell = stage_test::RoundEdges(
-      stage_test::BoxShell(dims), blend_r,
-      [&](double x0, double y0, double z0, double x1, double y1, double z1) {
-        const bool floor_outline = std::abs(z0 - t) < eps && std::abs(z1 - t) < eps;
-        const bool inner_corner = std::abs(x1 - x0) < eps && std::abs(y1 - y0) < eps &&
-                                  std::abs(x0) < hx - t / 2 && z0 < t + eps;
-        return floor_outline || inner_corner;
-      });
+  const double t = dims.thickness, hy = dims.width / 2;
+  const TopoDS_Shape shell = ShellWithRoundedFloor(dims, blend_r);
   if (shell.IsNull()) return shell;
   const double wall_y = hy - t, rib_top = 12;
   const TopoDS_Shape along =
