@@ -34,8 +34,12 @@ ABSL_FLAG(int, solid, 0, "with --step: which solid");
 ABSL_FLAG(std::string, dialect, "native",
           "CAD-exporter dialect of the generated part (tests/gen/dialect.h): native, nurbs, "
           "split_closed, split_large");
+ABSL_FLAG(double, scale, 1.0,
+          "scale the part by this factor and r_max, l_max, d_w with it (see shellseg-eval)");
 ABSL_FLAG(bool, auto_opening, true,
           "choose the mold opening direction (Params::auto_opening_direction); false keeps +Z");
+ABSL_FLAG(std::vector<std::string>, edges, {},
+          "face indices whose edges (neighbour, convexity, continuity, angle, length) are printed");
 ABSL_FLAG(std::vector<std::string>, rays, {},
           "face indices whose per-sample ray hits (all 8 directions) are printed");
 
@@ -60,6 +64,15 @@ int main(int argc, char** argv) {
     return 1;
   }
   labeled = std::move(*loaded);
+  if (absl::GetFlag(FLAGS_scale) != 1) {
+    auto scaled = eval::ScaledPart(labeled, absl::GetFlag(FLAGS_scale));
+    if (!scaled.ok()) {
+      std::cerr << scaled.status() << "\n";
+      return 1;
+    }
+    labeled = std::move(*scaled);
+    params = eval::ScaledParams(params, absl::GetFlag(FLAGS_scale));
+  }
   auto oriented = BuildOrientedModel(labeled.part.shape, params);
   if (!oriented.ok()) {
     std::cerr << oriented.status() << "\n";
@@ -129,6 +142,20 @@ int main(int argc, char** argv) {
         side[static_cast<int>(sep.side[f])], fillets.IsFillet(f) ? "F" : "",
         type, label,
         f < static_cast<int>(part->faces.size()) ? part->faces[f].origin.substr(0, 60) : "");
+  }
+  const char* convexity_names[] = {"convex", "concave", "smooth"};
+  for (const std::string& fs : absl::GetFlag(FLAGS_edges)) {
+    int f = -1;
+    if (!absl::SimpleAtoi(fs, &f) || f < 0 || f >= m.FaceCount()) continue;
+    std::cout << absl::StrFormat("edges of face %d (max curvature %.4g):\n", f,
+                                 m.face(f).max_curvature);
+    for (int e : m.face(f).edges) {
+      const EdgeInfo& ei = m.edge(e);
+      std::cout << absl::StrFormat("  edge %d -> face %d: %s G%d angle %.2f length %.4g%s\n", e,
+                                   ei.Other(f), convexity_names[static_cast<int>(ei.convexity)],
+                                   static_cast<int>(ei.continuity), ei.normal_angle_deg,
+                                   ei.length, IsTangentEdge(ei) ? " tangent" : "");
+    }
   }
   const char* dir_names[] = {"+X", "-X", "+Y", "-Y", "+Z", "-Z", "n", "-n"};
   for (const std::string& fs : absl::GetFlag(FLAGS_rays)) {

@@ -1,6 +1,7 @@
 // shellseg-eval: runs the recognizer over generated labeled parts (and the real
 // corpus) and writes the accuracy report, docs/ACCURACY.md.
 #include <chrono>
+#include <cmath>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -15,6 +16,7 @@
 #include "core/recognition.h"
 #include "core/step_loader.h"
 #include "tests/eval/accuracy.h"
+#include "tests/eval/part_source.h"
 #include "tests/gen/dialect.h"
 #include "tests/gen/generator.h"
 
@@ -26,6 +28,9 @@ ABSL_FLAG(std::string, out, "", "write the markdown report here (default: stdout
 ABSL_FLAG(std::string, dialect, "native",
           "CAD-exporter dialect the generated parts are re-expressed in before their STEP "
           "round trip (tests/gen/dialect.h): native, nurbs, split_closed, split_large");
+ABSL_FLAG(double, scale, 1.0,
+          "scale every generated part by this factor (STEP round trip after) and the "
+          "length thresholds r_max, l_max, d_w with it: a size-invariance check");
 ABSL_FLAG(bool, verbose, false, "print every mismatching face");
 
 namespace shellseg {
@@ -100,6 +105,11 @@ int Main() {
     std::cerr << "unknown --dialect " << absl::GetFlag(FLAGS_dialect) << "\n";
     return 2;
   }
+  const double scale = absl::GetFlag(FLAGS_scale);
+  if (!(scale > 0) || !std::isfinite(scale)) {
+    std::cerr << "--scale must be a positive number\n";
+    return 2;
+  }
   std::vector<std::string> families;
   if (absl::GetFlag(FLAGS_families) == "all") {
     families = gen::FamilyNames();
@@ -111,13 +121,14 @@ int Main() {
   for (const std::string& family : families) {
     for (int v = 0; v < absl::GetFlag(FLAGS_variants); ++v) {
       auto part = gen::GenerateInDialect(family, v, absl::GetFlag(FLAGS_seed), dialect);
+      if (part.ok() && scale != 1) part = eval::ScaledPart(*part, scale);
       if (!part.ok()) {
         std::cerr << family << "-" << v << ": generator failed: " << part.status() << "\n";
         ++errors;
         continue;
       }
       const auto t0 = std::chrono::steady_clock::now();
-      auto r = Recognize(part->part, Params{});
+      auto r = Recognize(part->part, eval::ScaledParams(Params{}, scale));
       const double ms = Ms(t0);
       if (!r.ok()) {
         std::cerr << part->name << ": recognizer failed: " << r.status() << "\n";
@@ -147,6 +158,8 @@ int Main() {
           ? std::string()
           : absl::StrCat(", re-expressed in the `", std::string(gen::DialectName(dialect)),
                          "` exporter dialect (tests/gen/dialect.h)"),
+      scale == 1 ? std::string()
+                 : absl::StrCat(", scaled by ", scale, " (r_max, l_max, d_w with it)"),
       ", default Params. Columns as in the paper's Table 1: "
       "`total/failed` per label type; a face is right when its recognized type is in its "
       "label's accepted set.\n\n",
