@@ -4,6 +4,10 @@
 #include <cmath>
 #include <set>
 
+#include <BRepAdaptor_Curve.hxx>
+#include <GeomAbs_CurveType.hxx>
+#include <Standard_Failure.hxx>
+
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
 
@@ -423,13 +427,35 @@ std::set<int> RimZone(const StageContext& ctx, const SeparationResult& sep,
   }
   // Rim features also lie within a ridge width of the parting line across: the tops of
   // ribs and bosses at rim height further in (a shallow tray) are no part of the rim.
-  // The parting line as a polyline in plan (vertex, midpoint, vertex per edge).
+  // The parting line as a polyline in plan: vertex, midpoint, vertex per straight or
+  // short edge; a long curved edge sampled every half ridge width (a flange's round rim,
+  // one arc most of the way round: its two chords run a third of the radius inside it).
   std::vector<std::pair<Vec3, Vec3>> segments;
   for (int e : sep.parting_line) {
     const EdgeInfo& ei = ctx.edge(e);
     const Vec3 mid = ei.midpoint;
     const Vec3 a = ei.vertex0 >= 0 ? ctx.model.vertex(ei.vertex0) : mid;
     const Vec3 b = ei.vertex1 >= 0 ? ctx.model.vertex(ei.vertex1) : mid;
+    const int pieces = static_cast<int>(
+        std::min(64.0, std::ceil(ei.length / (0.5 * ctx.params.ridge_max_width_mm))));
+    if (pieces > 2) {
+      try {
+        BRepAdaptor_Curve curve(ctx.model.occ_edge(e));
+        if (curve.GetType() != GeomAbs_Line) {
+          const double t0 = curve.FirstParameter(), t1 = curve.LastParameter();
+          Vec3 prev;
+          for (int i = 0; i <= pieces; ++i) {
+            const gp_Pnt p = curve.Value(t0 + (t1 - t0) * i / pieces);
+            const Vec3 q{p.X(), p.Y(), p.Z()};
+            if (i > 0) segments.push_back({prev, q});
+            prev = q;
+          }
+          continue;
+        }
+      } catch (const Standard_Failure&) {
+        // fall back to the chords below
+      }
+    }
     segments.push_back({a, mid});
     segments.push_back({mid, b});
   }

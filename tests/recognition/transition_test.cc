@@ -6,13 +6,17 @@
 #include <BRepAdaptor_Curve.hxx>
 #include <BRepAlgoAPI_Cut.hxx>
 #include <BRepAlgoAPI_Fuse.hxx>
+#include <BRepBuilderAPI_MakeFace.hxx>
+#include <BRepBuilderAPI_MakePolygon.hxx>
 #include <BRepFilletAPI_MakeFillet.hxx>
 #include <BRepPrimAPI_MakeBox.hxx>
 #include <BRepPrimAPI_MakeCylinder.hxx>
+#include <BRepPrimAPI_MakeRevol.hxx>
 #include <BRepPrimAPI_MakeSphere.hxx>
 #include <ShapeUpgrade_UnifySameDomain.hxx>
 #include <TopExp_Explorer.hxx>
 #include <TopoDS.hxx>
+#include <gp_Ax1.hxx>
 
 #include <cmath>
 #include <string>
@@ -526,6 +530,58 @@ TEST(TransitionOnAPlate, TopOfAPlateWithNoWallsIsTheFloorNotTheRim) {
   EXPECT_FALSE(s.transition.is_transition[top]);
   EXPECT_EQ(types[top], FaceType::kInnerBottom);
   EXPECT_EQ(types[under], FaceType::kOuterBottom);
+}
+
+// A round cup with a wide flat flange round its mouth (the corpus' trackball carrying
+// case bowl: a 7.7 mm flange top with a short vertical edge band, its underside sloping
+// in under it to the bowl). The band faces no outer face (its neighbour below slopes,
+// Region II), so 4.1 keeps it inner and the parting line runs round the band's foot: the
+// band is the transition there, and the flange top is the rim top behind it (4.2.4, a
+// simple transition "a line or a line and arcs": the face joining the inner wall to the
+// outer side). The rim zone measures how far a face lies from the parting line in plan;
+// a circle read as its vertex and midpoint is a diameter, and the flange top, all of it
+// within a ridge width of the circle, lay "far" from it: it read INNER_PROTRUSION and,
+// with no rim to hang from, the cup's inner wall too.
+TEST(TransitionOnAFlangedCup, FlangeTopIsTheRimAndTheCupHangsFromIt) {
+  const double r_in = 18, r_out = 20, r_flange = 28, height = 20, floor = 2;
+  const double band = 1.5, under_r = r_out, under_z = 12;
+  BRepBuilderAPI_MakePolygon profile;
+  for (const auto& [r, z] : std::vector<std::pair<double, double>>{
+           {0, 0}, {r_out, 0}, {under_r, under_z}, {r_flange, height - band},
+           {r_flange, height}, {r_in, height}, {r_in, floor}, {0, floor}}) {
+    profile.Add(gp_Pnt(r, 0, z));
+  }
+  profile.Close();
+  BRepBuilderAPI_MakeFace section(profile.Wire(), /*OnlyPlane=*/true);
+  ASSERT_TRUE(section.IsDone());
+  TopoDS_Shape cup = BRepPrimAPI_MakeRevol(section.Face(), gp_Ax1(gp_Pnt(0, 0, 0), gp::DZ()))
+                         .Shape();
+  Params params;
+  params.auto_opening_direction = false;  // +Z: the cup's mouth
+  auto staged = stage_test::RunStages(cup, params);
+  ASSERT_TRUE(staged.ok()) << staged.status();
+  const StagedPart& s = **staged;
+  const std::vector<FaceType> types = s.CombinedTypes();
+  int tops = 0, walls = 0;
+  for (int f = 0; f < s.FaceCount(); ++f) {
+    const FaceInfo& fi = s.model->face(f);
+    if (fi.surface == SurfaceKind::kPlane && fi.primary.theta_deg < 1 &&
+        fi.box.min.z > height - 1e-3) {
+      ++tops;  // the flange top
+      EXPECT_EQ(types[f], FaceType::kTransition) << "flange top " << f;
+    }
+    if (fi.surface == SurfaceKind::kCylinder && fi.box.Size().z > height - floor - 1e-3) {
+      ++walls;  // the cup's inner wall, from the flange top down to the floor
+      EXPECT_EQ(types[f], FaceType::kInnerWall) << "inner wall " << f;
+    }
+    if (fi.surface == SurfaceKind::kPlane && fi.primary.theta_deg < 1 &&
+        std::abs(fi.centroid.z - floor) < 1e-3) {
+      EXPECT_EQ(types[f], FaceType::kInnerBottom) << "floor " << f;
+    }
+  }
+  EXPECT_GE(tops, 1);
+  EXPECT_GE(walls, 1);
+  EXPECT_EQ(s.transition.type, TransitionType::kSimple);
 }
 
 }  // namespace
