@@ -162,6 +162,31 @@ TEST(CorpusCarryingCase, EngravedLettersLeaveTheWallsOuterWall) {
   EXPECT_GE(large, 2);  // the front and the back
 }
 
+// The Endgame trackball carrying case bowl (Onshape, solid 0): a round bowl whose mouth
+// carries a flat flange top 7.7 mm wide with three nut traps, a short vertical edge band
+// round it and a large round under it. The parting line runs round the band's foot
+// (mostly two long arcs); the flange top is the rim behind it (4.2.4) and the bowl hangs
+// from it: no large inner face is a protrusion. Both read INNER_PROTRUSION while the rim
+// zone measured the plan distance to the arcs by their chords
+// (tests/recognition/transition_test.cc builds a flanged cup).
+TEST(CorpusCarryingCase, FlangeTopOfTheBowlIsTheRim) {
+  auto solid = RecognizeCorpusSolid("endgame-trackball-carrying-case-onshape.step", 0);
+  ASSERT_TRUE(solid.ok()) << solid.status();
+  const Recognition& r = solid->recognition;
+  const std::vector<double> areas = FaceAreas(solid->part);
+  ASSERT_EQ(areas.size(), r.faces.size());
+  int large = 0, rim = 0;
+  for (size_t f = 0; f < areas.size(); ++f) {
+    const FaceResult& fr = r.faces[f];
+    if (fr.side != Side::kInner || areas[f] < 1000) continue;  // mm²: flange top, bowl
+    ++large;
+    EXPECT_NE(fr.type, FaceType::kInnerProtrusion) << "face " << f << " (" << areas[f] << " mm²)";
+    rim += fr.type == FaceType::kTransition ? 1 : 0;
+  }
+  EXPECT_GE(large, 2);
+  EXPECT_EQ(rim, 1);  // the flange top
+}
+
 INSTANTIATE_TEST_SUITE_P(RealParts, CorpusTest, ::testing::ValuesIn(CorpusFiles()),
                          [](const auto& info) {
                            std::string n = info.param;
