@@ -57,6 +57,8 @@ const std::vector<Family>& Families() {
       {"handheld", &BuildHandheld},  // also on the block kit
       {"clips", &BuildClips},  // also on the block kit
       {"grids", &BuildGrids},  // also on the block kit
+      {"chamfered", &BuildChamfered},  // also on the block kit
+      {"sloped_floor", &BuildSlopedFloor},  // also on the block kit
 #endif
       {"revolved", &BuildRevolved},
   };
