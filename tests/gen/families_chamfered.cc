@@ -121,6 +121,10 @@ bool HasPrefix(const FaceRole& r, absl::string_view prefix) {
   return absl::StartsWith(r.origin, prefix);
 }
 
+absl::Status Context(const absl::Status& s, absl::string_view what) {
+  return absl::Status(s.code(), absl::StrCat(what, ": ", s.message()));
+}
+
 absl::Status Named(const absl::Status& s, int variant) {
   return absl::Status(s.code(), absl::StrCat("chamfered-", variant, ": ", s.message()));
 }
@@ -322,12 +326,14 @@ absl::StatusOr<LabeledShape> BuildShape(const ChamferedPlan& p) {
   }
   if (p.rim_chamfer > 0) {
     std::vector<FilletEdge> edges;
-    for (const TopoDS_Edge& e : EdgesBetween(*part, FaceType::kTransition, FaceType::kInnerWall)) {
+    for (const TopoDS_Edge& e :
+         EdgesBetween(*part, FaceType::kTransition, FaceType::kInnerWall)) {
       edges.push_back({e, p.rim_chamfer});
     }
     part = ChamferEdges(*part, edges,
                         Role(FaceType::kTransition,
-                             absl::StrCat(kRimChamfer, " (part of the rim, as a rim fillet, 4.2.4)")));
+                             absl::StrCat(kRimChamfer,
+                                          " (part of the rim, as a rim fillet, 4.2.4)")));
     if (!part.ok()) return part.status();
   }
 
@@ -340,7 +346,7 @@ absl::StatusOr<LabeledShape> BuildShape(const ChamferedPlan& p) {
   absl::StatusOr<LabeledShape> mid =
       ChamferedBlock(p, t / 2, d.height + 5, buried("side"), buried("bottom"),
                      buried("cap"), buried("corner"), buried("bottom chamfer"));
-  if (!mid.ok()) return absl::Status(mid.status().code(), absl::StrCat("mid-surface solid: ", mid.status().message()));
+  if (!mid.ok()) return Context(mid.status(), "mid-surface solid");
   const double far = d.plan.half_x + d.plan.half_y + 10;
   std::vector<LabeledShape> inside;
   for (size_t i = 0; i < p.ribs.size(); ++i) {
@@ -350,7 +356,7 @@ absl::StatusOr<LabeledShape> BuildShape(const ChamferedPlan& p) {
   }
   for (size_t i = 0; i < p.bosses.size(); ++i) {
     absl::StatusOr<LabeledShape> boss = Boss(p.bosses[i], static_cast<int>(i), t / 2);
-    if (!boss.ok()) return absl::Status(boss.status().code(), absl::StrCat("boss: ", boss.status().message()));
+    if (!boss.ok()) return Context(boss.status(), "boss");
     inside.push_back(*std::move(boss));
   }
   if (!inside.empty()) {
@@ -402,14 +408,15 @@ absl::StatusOr<LabeledShape> BuildShape(const ChamferedPlan& p) {
     if (!part.ok()) return part.status();
     std::vector<FilletEdge> edges;
     for (const TopoDS_Edge& e : EdgesWhere(*part, [&](const FaceRole& a, const FaceRole& b) {
-           return absl::StrContains(a.origin, "screw hole") && absl::StrContains(b.origin, " top (");
+           return absl::StrContains(a.origin, "screw hole") &&
+                  absl::StrContains(b.origin, " top (");
          })) {
       edges.push_back({e, p.bosses[0].hole_chamfer});
     }
     part = ChamferEdges(*part, edges,
                         Role(FaceType::kInnerProtrusion,
                              "chamfered boss countersink (of its blind hole, 4.3.4 (1))"));
-    if (!part.ok()) return absl::Status(part.status().code(), absl::StrCat("countersinks: ", part.status().message()));
+    if (!part.ok()) return Context(part.status(), "countersinks");
   }
   // Holes through the flat bottom, then their chamfers (part of the opening, paper 3).
   cuts.clear();
@@ -450,7 +457,7 @@ absl::StatusOr<LabeledShape> BuildShape(const ChamferedPlan& p) {
     part = ChamferEdges(*part, edges,
                         Role(FaceType::kThroughHole,
                              "chamfered hole chamfer (part of the opening, paper 3)"));
-    if (!part.ok()) return absl::Status(part.status().code(), absl::StrCat("hole chamfers: ", part.status().message()));
+    if (!part.ok()) return Context(part.status(), "hole chamfers");
   }
   return part;
 }

@@ -98,7 +98,7 @@ inline constexpr char kOuterCornerChamfer[] = "outer corner chamfer";
 inline constexpr char kOuterBottomChamfer[] = "outer bottom chamfer";
 inline constexpr char kRimChamfer[] = "rim chamfer";
 std::string ChamferedRibName(int index);   // "chamfered rib 0"
-std::string ChamferedBossName(int index);  // "chamfered boss 0" / "chamfered standoff 0"
+std::string ChamferedBossName(int index);  // "chamfered boss 0" (round or square)
 std::string ChamferedHoleName(int index);  // "chamfered hole 0"
 
 }  // namespace shellseg::gen

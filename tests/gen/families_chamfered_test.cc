@@ -100,8 +100,9 @@ TEST(ChamferedTest, PartsAreValidLabeledSolidsWithEveryPlannedChamfer) {
         const FaceLabel& l = part->faces[i];
         // " chamfer" as a word ("chamfered ..." names the family's features).
         const size_t at = l.origin.find(" chamfer");
-        const bool chamfer = (at != std::string::npos && l.origin.compare(at, 10, " chamfered") != 0) ||
-                             l.origin.find("countersink") != std::string::npos;
+        const bool chamfer =
+            (at != std::string::npos && l.origin.compare(at, 10, " chamfered") != 0) ||
+            l.origin.find("countersink") != std::string::npos;
         // Fillets named after the chamfers they blend (the rounded corners) are blends.
         if (!chamfer || testing::StartsWith(l.origin, "fillet between") ||
             testing::StartsWith(l.origin, "corner blend") ||
