@@ -541,11 +541,13 @@ void RecognizeStepWalls(InnerState& s) {
   // touching the walls is a reference face too, but drops mostly to rib sides with the
   // rib's other side behind (2). A piece of a rib side where the rib runs into the wall
   // has the wall behind it: it hangs from the rib's top, no ledge, and is no layer.
+  // The rib sides it drops to may be reference faces themselves (a rib running into the
+  // wall meets it across the wall-to-floor blend): what lies behind them decides.
   std::set<int> rib_tops;
   for (int r : refs) {
     double drop = 0, to_ribs = 0;
     for (int a : ctx.face(r).adjacent) {
-      if (!s.Undetermined(a) || refs.count(a) || ctx.IsFillet(a)) continue;
+      if (!s.Undetermined(a) || ctx.IsFillet(a)) continue;
       for (int e : ctx.model.EdgesBetween(r, a)) {
         if (ctx.edge(e).convexity != EdgeConvexity::kConvex) continue;
         drop += ctx.edge(e).length;
@@ -553,6 +555,15 @@ void RecognizeStepWalls(InnerState& s) {
       }
     }
     if (drop > 0 && to_ribs > 0.5 * drop) rib_tops.insert(r);
+  }
+  // A grid's top is one plane written in pieces (paper 4.3: "a smooth face is often
+  // partitioned into many pieces"): a piece cut off where a rib is buried in a wall corner
+  // (a solid triangle between the rib and the corner) drops only to that rib's side, the
+  // corner's skin behind it, like a ledge to its layer, yet it is the grid's top.
+  for (int r : std::vector<int>(rib_tops.begin(), rib_tops.end())) {
+    for (int g : ctx.same_surface[r]) {
+      if (refs.count(g)) rib_tops.insert(g);
+    }
   }
   double h_r = -std::numeric_limits<double>::infinity();
   for (int f : refs) h_r = std::max(h_r, ctx.face(f).centroid.z);

@@ -924,5 +924,65 @@ TEST(InnerFacesOnBoxShell, FloorRoundADomeBulgingOutOfTheBottomIsInnerBottom) {
   EXPECT_EQ(floor[0], FaceType::kInnerBottom);
 }
 
+// A square rib grid on the box shell's floor, its ribs (top z 12) running into the walls,
+// and in the -X -Y corner a diagonal rib buried in the corner: a solid triangle between it
+// and the walls, its top a separate piece of the grid's top plane, joined to the grid by a
+// lower rib (top z 8). The triangle's top meets both walls concavely and drops convexly to
+// the diagonal side only, the corner's skin behind that: a ledge over a wall layer by
+// those faces alone, yet it is a piece of the grid's top (paper 4.3: "a smooth face is
+// often partitioned into many pieces"), which drops to rib sides with the ribs' other
+// sides behind (4.3.3 (2)). No step wall (4.3.3): the grid, triangle and all, is a
+// protrusion (4.3.4).
+TEST(InnerFacesOnRibGrid, RibBuriedInAWallCornerIsNoStepWall) {
+  const stage_test::BoxShellDims dims;  // 100 x 60 x 40, t 2: inner walls at x +-48, y +-28
+  const double t = dims.thickness, w = 1.4, top = 12, low_top = 8, leg = 7;
+  TopoDS_Shape grid;
+  auto add = [](TopoDS_Shape* shape, const TopoDS_Shape& piece) {
+    *shape = shape->IsNull() ? piece : BRepAlgoAPI_Fuse(*shape, piece).Shape();
+  };
+  // Ribs x = -36, -24, ..., 36 and y = -16, -4, 8, 20, into the walls (to the outer skin's
+  // mid-plane), from inside the floor up to the top.
+  for (double x = -36; x <= 36; x += 12) {
+    add(&grid, BRepPrimAPI_MakeBox(gp_Pnt(x - w / 2, -29, t / 2), gp_Pnt(x + w / 2, 29, top)).Shape());
+  }
+  for (double y = -16; y <= 20; y += 12) {
+    add(&grid, BRepPrimAPI_MakeBox(gp_Pnt(-49, y - w / 2, t / 2), gp_Pnt(49, y + w / 2, top)).Shape());
+  }
+  TopoDS_Shape part = stage_test::Unified(BRepAlgoAPI_Fuse(stage_test::BoxShell(dims), grid).Shape());
+  // The corner triangle: legs `leg` along the inner walls from the inner corner (-48, -28),
+  // buried a millimetre into the walls.
+  BRepBuilderAPI_MakePolygon triangle(gp_Pnt(-49, -29, t / 2), gp_Pnt(-47 + leg, -29, t / 2),
+                                      gp_Pnt(-49, -27 + leg, t / 2), true);
+  const TopoDS_Shape block =
+      BRepPrimAPI_MakePrism(BRepBuilderAPI_MakeFace(triangle.Wire()).Face(),
+                            gp_Vec(0, 0, top - t / 2))
+          .Shape();
+  part = BRepAlgoAPI_Fuse(part, block).Shape();
+  // The lower rib from the triangle's diagonal side to the grid's rib x = -36.
+  part = BRepAlgoAPI_Fuse(part, BRepPrimAPI_MakeBox(gp_Pnt(-46, -25 - w / 2, t / 2),
+                                                    gp_Pnt(-36, -25 + w / 2, low_top))
+                                    .Shape())
+             .Shape();
+  ASSERT_FALSE(part.IsNull()) << "OCCT could not model the shell";
+  auto staged = stage_test::RunStages(part);
+  ASSERT_TRUE(staged.ok()) << staged.status();
+  const StagedPart& s = **staged;
+  int triangle_faces = 0, grid_tops = 0;
+  for (int f = 0; f < s.FaceCount(); ++f) {
+    const FaceInfo& fi = s.model->face(f);
+    if (s.sep.side[f] != Side::kInner || fi.box.max.z < t + 1e-3) continue;  // not the floor
+    ASSERT_TRUE(s.inner.type[f].has_value()) << s.Describe(f);
+    // No face of the grid is a step wall.
+    EXPECT_NE(*s.inner.type[f], FaceType::kInnerStepWall) << s.Describe(f);
+    const bool in_corner = fi.box.max.x < -48 + leg + 1e-3 && fi.box.max.y < -28 + leg + 1e-3;
+    if (std::abs(fi.box.max.z - top) < 1e-3 && fi.primary.normal.z > 0.99) ++grid_tops;
+    if (!in_corner) continue;
+    ++triangle_faces;  // its top and its diagonal side
+    EXPECT_EQ(*s.inner.type[f], FaceType::kInnerProtrusion) << s.Describe(f);
+  }
+  EXPECT_EQ(triangle_faces, 2);
+  EXPECT_GE(grid_tops, 2);  // the grid's top and the triangle's, apart
+}
+
 }  // namespace
 }  // namespace shellseg
