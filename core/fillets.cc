@@ -52,11 +52,8 @@ constexpr double kSlotEndSpanDeg = 175.0;
 // at a vertex).
 constexpr int kVertexBlendMinFillets = 3;
 // A chain's terminal joins it only along at least this share of the longest terminal's
-// run along its sides (step 5), unless it lies at an end of the blend's turn.
+// run along its sides (step 5).
 constexpr double kJoinMinSideShare = 0.1;
-// A short terminal lies inside the blend's turn when its normal is more than this nearer
-// to each of two longer terminals than they are to each other (step 5).
-constexpr double kInsideTurnMarginDeg = 5.0;
 // Faces of one blend chain have radii within this factor of each other (step 3).
 constexpr double kChainMaxRadiusRatio = 3.0;
 // Faces whose curvature at their primary point is below this share of 1/r_max (radius
@@ -373,8 +370,6 @@ FilletSet RecognizeFillets(const Model& model, const Params& params) {
   std::vector<int> concave_members(face_slots, 0), members(face_slots, 0);
   // Length of the chain's sides each terminal runs along (for the joins, step 5).
   std::vector<std::map<int, double>> terminal_length(face_slots);
-  // The chain's outward normal where it meets each terminal (the first side edge seen).
-  std::vector<std::map<int, Vec3>> terminal_normal(face_slots);
   // Blend terminals whose joins the chain takes on (step 5): those at most
   // kChainMaxRadiusRatio times smaller than the member they meet.
   std::vector<std::set<int>> continuing_blends(face_slots);
@@ -383,7 +378,6 @@ FilletSet RecognizeFillets(const Model& model, const Params& params) {
       terminals[f].clear();
       terminal_normals[f].clear();
       terminal_length[f].clear();
-      terminal_normal[f].clear();
       continuing_blends[f].clear();
       concave_members[f] = members[f] = 0;
     }
@@ -400,7 +394,6 @@ FilletSet RecognizeFillets(const Model& model, const Params& params) {
           terminals[root].push_back(g);
           terminal_normals[root].push_back(side_normal[e][ei.face0 == f ? 0 : 1]);
           terminal_length[root][g] += ei.length;
-          terminal_normal[root].emplace(g, side_normal[e][ei.face0 == f ? 0 : 1]);
           // A blend many times smaller met along the side rounds the edge of a feature
           // standing on this one (a boss's or a rib top's root fillet): the feature is no
           // face this chain rounds. A larger blend met there is one (an outer bottom's
@@ -581,30 +574,10 @@ FilletSet RecognizeFillets(const Model& model, const Params& params) {
     // A face running along a sliver of the blend's sides (a rib crossing a wall-to-bottom
     // blend, with its top's own small fillet tangent to it over the rib's width) is a
     // feature crossing the blend, not a face it joins: the blend's faces run along it.
-    // Such a face meets the blend inside its turn, between two faces it rounds. A short
-    // face at an end of the turn is one it rounds (the floor's corner left between two
-    // diagonal ribs that cross just in front of the wall, where the blend between them
-    // runs along the wall over a long side and along the floor over a short one).
     double longest = 0;
     for (const auto& [g, len] : terminal_length[root]) longest = std::max(longest, len);
-    std::vector<Vec3> long_normals;
-    for (const auto& [g, len] : terminal_length[root]) {
-      if (len >= kJoinMinSideShare * longest) long_normals.push_back(terminal_normal[root][g]);
-    }
-    auto inside_the_turn = [&](int g) {
-      const Vec3& n = terminal_normal[root][g];
-      for (size_t i = 0; i < long_normals.size(); ++i) {
-        for (size_t j = i + 1; j < long_normals.size(); ++j) {
-          const double turn = AngleDeg(long_normals[i], long_normals[j]) - kInsideTurnMarginDeg;
-          if (AngleDeg(n, long_normals[i]) < turn && AngleDeg(n, long_normals[j]) < turn) {
-            return true;
-          }
-        }
-      }
-      return false;
-    };
     for (int g : terminals[root]) {
-      if (terminal_length[root][g] < kJoinMinSideShare * longest && inside_the_turn(g)) continue;
+      if (terminal_length[root][g] < kJoinMinSideShare * longest) continue;
       if (!is_fillet[g]) {
         joins.push_back(g);
       } else if (edge_blend[g] && continuing_blends[root].count(g)) {
