@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <set>
 #include <vector>
 
@@ -134,8 +135,13 @@ FacetedBlendReport AddFacetedBlends(const Model& model, const Params& params,
   // longest bends). A box's inner rounds are one chain (edge rounds and corner balls
   // meet tangentially), but each edge round is its own run and blends the two faces
   // along its own sides, as each blend face does in a B-rep (core/fillets.h's joins).
+  // Blends: runs, and strips of a chain that meet across a bend far below the mesher's
+  // step (kFacetRowBendMaxDeg): pieces of one row of a blend's mesh that small facets
+  // leave slightly out of plane, whose spines (longest bends) may run across the blend
+  // and so keep them out of the runs. A blend is what a B-rep blend face would be, the
+  // unit UnifyFacetedRuns types (the joins stay the runs').
   const double spine_cos = std::cos(25.0 * kPi / 180.0);
-  UnionFind runs(np);
+  UnionFind runs(np), blends(np);
   for (int e : bends) {
     if (!in_chain_bend(e)) continue;
     const EdgeInfo& ei = model.edge(e);
@@ -143,6 +149,9 @@ FacetedBlendReport AddFacetedBlends(const Model& model, const Params& params,
     const Vec3 d = EdgeDirection(model, ei);
     if (AbsDot(d, patches[a].spine) >= spine_cos && AbsDot(d, patches[b].spine) >= spine_cos) {
       runs.Union(a, b);
+      blends.Union(a, b);
+    } else if (ei.normal_angle_deg < kFacetRowBendMaxDeg) {
+      blends.Union(a, b);
     }
   }
 
@@ -195,8 +204,10 @@ FacetedBlendReport AddFacetedBlends(const Model& model, const Params& params,
       return out;
     };
     const std::vector<int> chain_joins = joins_of(joins[chain]);
+    std::map<int, std::vector<int>> run_faces;
     for (int p = 0; p < np; ++p) {
       if (!patches[p].strip || chains.Find(p) != chain) continue;
+      std::vector<int>& run = run_faces[blends.Find(p)];
       // A run's own joins; a run that meets nothing outside (a corner ball's facet
       // between edge rounds) takes the chain's.
       std::vector<int> own = joins_of(run_joins[runs.Find(p)]);
@@ -211,10 +222,41 @@ FacetedBlendReport AddFacetedBlends(const Model& model, const Params& params,
         fillets->fillet_of_face[f] = static_cast<int>(fillets->fillets.size());
         fillets->fillets.push_back(std::move(fl));
         ++report.fillet_faces;
+        run.push_back(f);
       }
+    }
+    for (auto& [root, faces] : run_faces) {
+      if (!faces.empty()) report.runs.push_back(std::move(faces));
     }
   }
   return report;
+}
+
+void UnifyFacetedRuns(const Model& model, const FacetedBlendReport& report,
+                      const std::vector<int>& parting_line, std::vector<FaceType>* types) {
+  std::vector<int> run_of(model.FaceCount(), -1);
+  for (size_t r = 0; r < report.runs.size(); ++r) {
+    for (int f : report.runs[r]) run_of[f] = static_cast<int>(r);
+  }
+  // Runs the parting line passes through: it runs along an edge between two of its facets,
+  // where a B-rep part's parting line runs along the blend face's side (4.1.5).
+  std::vector<bool> split(report.runs.size(), false);
+  for (int e : parting_line) {
+    const EdgeInfo& ei = model.edge(e);
+    if (ei.face1 < 0) continue;
+    const int r = run_of[ei.face0];
+    if (r >= 0 && r == run_of[ei.face1]) split[r] = true;
+  }
+  for (size_t r = 0; r < report.runs.size(); ++r) {
+    if (!split[r]) continue;
+    const std::vector<int>& run = report.runs[r];
+    // 4.2.4: the rim's fillets are the transition's; the round's upper strips got it.
+    const bool transition = std::any_of(run.begin(), run.end(), [&](int f) {
+      return (*types)[f] == FaceType::kTransition;
+    });
+    if (!transition) continue;
+    for (int f : run) (*types)[f] = FaceType::kTransition;
+  }
 }
 
 }  // namespace shellseg

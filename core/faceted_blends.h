@@ -31,6 +31,7 @@
 
 #include <vector>
 
+#include "core/face_type.h"
 #include "core/fillets.h"
 #include "core/model.h"
 #include "core/params.h"
@@ -41,6 +42,10 @@ namespace shellseg {
 // degrees. Meshers step a curved surface by their angular deflection (15-20 deg for STL
 // exports, tests/gen/dialect.h); 30 leaves room for the linear deflection's uneven steps.
 inline constexpr double kFacetBendMaxDeg = 30.0;
+// Strips of one chain meeting across a bend below this angle, degrees, are pieces of one
+// row of the blend's mesh (small facets leave a row a few degrees out of plane), far below
+// the mesher's step between rows (15-20 deg).
+inline constexpr double kFacetRowBendMaxDeg = 6.0;
 // A strip is at most this share of the part's bounding-box diagonal wide.
 inline constexpr double kFacetStripMaxWidthRel = 0.05;
 
@@ -50,12 +55,24 @@ struct FacetedBlendReport {
   int chains = 0;   // chains of strips
   int fillet_chains = 0;
   int fillet_faces = 0;  // faces added to the fillet set
+  // The facets of each run of a fillet chain (one edge round, or one patch of a corner
+  // ball), the facets a B-rep blend face would be (UnifyFacetedRuns).
+  std::vector<std::vector<int>> runs;
 };
 
 // Adds the virtual fillets of a faceted model to `fillets` (faces already fillets are
 // left as they are). Never fails.
 FacetedBlendReport AddFacetedBlends(const Model& model, const Params& params,
                                     FilletSet* fillets);
+
+// The stages type a faceted blend facet by facet, where a B-rep blend is one face and takes
+// one type (paper 3). The rim round a B-rep part has on its parting line is one inner
+// face, TRANSITION with the rim (4.2.4: the rim's fillets are the transition's); meshed,
+// the parting line runs between its strips and its lower strips read OUTER_WALL. Every
+// facet of a run the parting line runs through (along an edge between two of its facets)
+// becomes TRANSITION when some of them are. `parting_line`: its edges (4.1.5).
+void UnifyFacetedRuns(const Model& model, const FacetedBlendReport& report,
+                      const std::vector<int>& parting_line, std::vector<FaceType>* types);
 
 }  // namespace shellseg
 

@@ -17,6 +17,10 @@
 #include <BRepBuilderAPI_MakeSolid.hxx>
 #include <BRepBuilderAPI_Sewing.hxx>
 #include <BRepFilletAPI_MakeFillet.hxx>
+#include <BRepOffsetAPI_MakeThickSolid.hxx>
+#include <TopTools_ListOfShape.hxx>
+#include <Bnd_Box.hxx>
+#include <BRepBndLib.hxx>
 #include <BRepMesh_IncrementalMesh.hxx>
 #include <BRepPrimAPI_MakeBox.hxx>
 #include <BRepPrimAPI_MakeCylinder.hxx>
@@ -192,6 +196,81 @@ TEST(FacetedBlendsTest, PrismsOfABossAndABoreStayWallsTheFootRoundIsConcave) {
   EXPECT_EQ(c.cylinder_fillets, 0);
   EXPECT_EQ(c.plane_fillets, 0);
   EXPECT_EQ(c.convex, 0);
+}
+
+// An open box 60 x 40 x 25 mm, walls 2 mm, outer edges rounded (r 4) and the rim's outer
+// edge rounded (r 1.2): the rim round a B-rep part has on its parting line.
+TopoDS_Shape RimRoundedOpenBox() {
+  TopoDS_Shape box = BRepPrimAPI_MakeBox(gp_Pnt(-30, -20, 0), gp_Pnt(30, 20, 25)).Shape();
+  BRepFilletAPI_MakeFillet rounds(box);
+  for (TopExp_Explorer ex(box, TopAbs_EDGE); ex.More(); ex.Next()) {
+    Bnd_Box b;
+    BRepBndLib::Add(ex.Current(), b);
+    if (b.CornerMin().Z() < 24.9) rounds.Add(4.0, TopoDS::Edge(ex.Current()));
+  }
+  const TopoDS_Shape rounded = rounds.Shape();
+  TopTools_ListOfShape removed;
+  for (TopExp_Explorer ex(rounded, TopAbs_FACE); ex.More(); ex.Next()) {
+    Bnd_Box b;
+    BRepBndLib::Add(ex.Current(), b);
+    if (b.CornerMin().Z() > 24.9) removed.Append(ex.Current());
+  }
+  BRepOffsetAPI_MakeThickSolid thick;
+  thick.MakeThickSolidByJoin(rounded, removed, -2.0, 1e-4);
+  const TopoDS_Shape shell = thick.Shape();
+  // The rim face's outer edges: at the top, on the outer skin (outside the inner one).
+  BRepFilletAPI_MakeFillet rim(shell);
+  for (TopExp_Explorer ex(shell, TopAbs_EDGE); ex.More(); ex.Next()) {
+    Bnd_Box b;
+    BRepBndLib::Add(ex.Current(), b);
+    const bool top = b.CornerMin().Z() > 24.9;
+    const bool outer = b.CornerMin().X() < -29.5 || b.CornerMax().X() > 29.5 ||
+                       b.CornerMin().Y() < -19.5 || b.CornerMax().Y() > 19.5;
+    if (top && outer) rim.Add(1.2, TopoDS::Edge(ex.Current()));
+  }
+  return rim.Shape();
+}
+
+// 4.2.4 (the rim's fillets are the transition's) on a faceted part: the parting line runs
+// through the rim round's strips, yet every facet of the round is TRANSITION, as the
+// round's B-rep face is, not its lower strips OUTER_WALL.
+TEST(FacetedBlendsTest, FacetsOfTheRimRoundAreAllTransition) {
+  const TopoDS_Shape brep = RimRoundedOpenBox();
+  ASSERT_FALSE(brep.IsNull());
+  // The rim round's faces: curved, all within the round's radius of the top.
+  std::map<Key, bool> rim_round;  // triangle centroid -> meshed from the rim round
+  const TopoDS_Shape faceted = faceted_test::FacetedSolid(
+      brep, 0.002 * std::sqrt(60. * 60 + 40 * 40 + 25 * 25), 20.0 * M_PI / 180.0,
+      [&](const TopoDS_Face& face, const gp_Pnt& pa, const gp_Pnt& pb, const gp_Pnt& pc) {
+        Bnd_Box b;
+        BRepBndLib::Add(face, b);
+        const bool round = BRepAdaptor_Surface(face).GetType() != GeomAbs_Plane &&
+                           b.CornerMin().Z() > 25 - 1.2 - 0.1;
+        rim_round[KeyOf(gp_Pnt((pa.XYZ() + pb.XYZ() + pc.XYZ()) / 3.0))] = round;
+      });
+  ASSERT_FALSE(faceted.IsNull());
+  Part part;
+  part.shape = faceted;
+  auto r = Recognize(part, Params{}, Progress{});
+  ASSERT_TRUE(r.ok()) << r.status();
+  auto model = model_test::BuildOrDie(faceted);
+  ASSERT_NE(model, nullptr);
+  ASSERT_EQ(r->faces.size(), static_cast<size_t>(model->FaceCount()));
+  int round_facets = 0, transition = 0;
+  for (int f = 0; f < model->FaceCount(); ++f) {
+    const FaceInfo& fi = model->face(f);
+    if (fi.vertices.size() != 3) continue;
+    gp_XYZ sum(0, 0, 0);
+    for (int v : fi.vertices) {
+      sum += gp_XYZ(model->vertex(v).x, model->vertex(v).y, model->vertex(v).z);
+    }
+    auto it = rim_round.find(KeyOf(gp_Pnt(sum / 3.0)));
+    if (it == rim_round.end() || !it->second) continue;
+    ++round_facets;
+    transition += r->faces[f].type == FaceType::kTransition;
+  }
+  ASSERT_GT(round_facets, 100);
+  EXPECT_GE(transition, 0.95 * round_facets) << transition << " of " << round_facets;
 }
 
 // Recognize reads faceted blends on a faceted part only: on the B-rep it was meshed from
