@@ -84,7 +84,8 @@ absl::StatusOr<Recognition> RunStages(const Part& part, const Params& params,
   FilletSet fillets = RecognizeFillets(model, params);
   // A faceted part's blends are strips of facets (paper 3 reads blend faces): read them
   // as fillets there only, so B-rep parts are untouched (core/faceted_blends.h).
-  if (faceted.faceted) AddFacetedBlends(model, params, &fillets);
+  FacetedBlendReport faceted_blends;
+  if (faceted.faceted) faceted_blends = AddFacetedBlends(model, params, &fillets);
   if (!clock.Begin("holes", 0.35)) return cancelled;
   const HoleSet holes = RecognizeHoles(model, fillets, params);
   if (!clock.Begin("bvh", 0.40)) return cancelled;
@@ -128,6 +129,8 @@ absl::StatusOr<Recognition> RunStages(const Part& part, const Params& params,
       ++unsettled;
     }
   }
+  // A faceted blend's facets take one type, as its B-rep blend face would.
+  if (faceted.faceted) UnifyFacetedRuns(model, faceted_blends, sep.parting_line, &types);
   if (unsettled > 0) {
     out.warnings.push_back(absl::StrCat(unsettled, " face(s) left untyped by the rules were "
                                                    "reported as protrusions"));
