@@ -81,7 +81,9 @@ int main(int argc, char** argv) {
   const gen::LabeledPart* part = &labeled;
   FilletSet fillets = RecognizeFillets(m, params);
   // As core/recognize.cc: a faceted part's blends are read from its strips of facets.
-  if (DetectFaceted(m).faceted) AddFacetedBlends(m, params, &fillets);
+  const bool faceted = DetectFaceted(m).faceted;
+  FacetedBlendReport faceted_blends;
+  if (faceted) faceted_blends = AddFacetedBlends(m, params, &fillets);
   HoleSet holes = RecognizeHoles(m, fillets, params);
   FaceRays rays(m, *owned_rays, params.grazing_ray_lift_rel * m.Diagonal());
   const auto across = NeighboursAcrossFillets(m, fillets);
@@ -110,13 +112,26 @@ int main(int argc, char** argv) {
   std::cout << "\ng_dtr:";
   for (int f : tr.g_dtr) std::cout << " " << f;
   std::cout << "\n";
+  // As Recognize merges them: a large opening's lining is TRANSITION on either side, and
+  // a faceted blend's facets take one type.
+  std::vector<FaceType> types(m.FaceCount(), FaceType::kInnerProtrusion);
+  std::vector<bool> typed(m.FaceCount(), false);
+  for (int f = 0; f < m.FaceCount(); ++f) {
+    std::optional<FaceType> t = inner.type[f];
+    if (outer.type[f]) t = outer.type[f];
+    if (f < static_cast<int>(tr.is_opening.size()) && tr.is_opening[f]) t = FaceType::kTransition;
+    if (t) {
+      types[f] = *t;
+    } else if (sep.side[f] != Side::kInner) {
+      types[f] = sep.side[f] == Side::kThroughHole ? FaceType::kThroughHole
+                                                   : FaceType::kOuterProtrusion;
+    }
+    typed[f] = t.has_value();
+  }
+  if (faceted) UnifyFacetedRuns(m, faceted_blends, sep.parting_line, &types);
   for (int f = 0; f < m.FaceCount(); ++f) {
     const FaceInfo& fi = m.face(f);
-    std::string type = "-";
-    if (inner.type[f]) type = std::string(FaceTypeName(*inner.type[f]));
-    if (outer.type[f]) type = std::string(FaceTypeName(*outer.type[f]));
-    // As Recognize merges them: a large opening's lining is TRANSITION on either side.
-    if (f < static_cast<int>(tr.is_opening.size()) && tr.is_opening[f]) type = "TRANSITION";
+    const std::string type = typed[f] ? std::string(FaceTypeName(types[f])) : "-";
     std::string label;
     if (f < static_cast<int>(part->faces.size())) {
       for (FaceType t : part->faces[f].accepted) label += std::string(FaceTypeName(t)) + " ";
