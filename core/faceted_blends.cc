@@ -248,8 +248,11 @@ void UnifyFacetedRuns(const Model& model, const FacetedBlendReport& report,
     if (r >= 0 && r == run_of[ei.face1]) split[r] = true;
   }
   for (size_t r = 0; r < report.runs.size(); ++r) {
-    if (!split[r]) continue;
     const std::vector<int>& run = report.runs[r];
+    // A blend read as one face runs along its spine over many rows of the mesh; a run of
+    // a handful of facets is a piece of a corner the grouping left, too little to say
+    // which side the blend is on.
+    if (!split[r] || run.size() < kFacetRunMinFacets) continue;
     // 4.2.4: the rim's fillets are the transition's; the round's upper strips got it.
     const bool transition = std::any_of(run.begin(), run.end(), [&](int f) {
       return (*types)[f] == FaceType::kTransition;

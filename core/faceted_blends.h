@@ -46,6 +46,8 @@ inline constexpr double kFacetBendMaxDeg = 30.0;
 // row of the blend's mesh (small facets leave a row a few degrees out of plane), far below
 // the mesher's step between rows (15-20 deg).
 inline constexpr double kFacetRowBendMaxDeg = 6.0;
+// UnifyFacetedRuns moves runs of at least this many facets only.
+inline constexpr size_t kFacetRunMinFacets = 10;
 // A strip is at most this share of the part's bounding-box diagonal wide.
 inline constexpr double kFacetStripMaxWidthRel = 0.05;
 
