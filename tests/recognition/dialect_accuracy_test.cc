@@ -66,9 +66,10 @@ std::vector<DialectCase> Cases() {
       // A mesh turned into a B-rep of triangles (STL to STEP): every face a fan or strip
       // of facets, fillets read back from their strips (core/faceted_blends.h). Floors at
       // what it reaches, far below B-rep parts (docs/DIALECTS.md, "faceted"): open_box
-      // 797 of 1594 (546 without the faceted blends: its rim rounds' strips read as
-      // protrusions), through_holes 1431 of 1600 (bores of facets are still holes).
-      {Dialect::kFaceted, "open_box", 0.49},
+      // 1141 of 1594 (797 with the rim round's strips typed one by one, its lower strips
+      // OUTER_WALL; 546 without the faceted blends), through_holes 1431 of 1600 (bores of
+      // facets are still holes).
+      {Dialect::kFaceted, "open_box", 0.71},
       {Dialect::kFaceted, "through_holes", 0.885},
   };
 }
