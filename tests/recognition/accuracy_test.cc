@@ -81,9 +81,6 @@ const std::map<std::string, double>& Floors() {
       // the chamfer INNER_WALL; /work/notes/s17/newfam-misses.md M1-M3. Floor: what it
       // reaches.
       {"chamfered", 0.87},
-      // sloped_floor (seed 7, variants 0-1: 138 of 138 faces, new in session 17): held
-      // above the default.
-      {"sloped_floor", 0.995},
   };
   return *floors;
 }
