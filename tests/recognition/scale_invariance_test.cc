@@ -80,7 +80,9 @@ TEST_P(ScaleInvarianceTest, ScaledPartReadsAsTheOriginal) {
   // (not the part's) mends the pole of curved-0's 0.12 mm spindle-torus boss-foot pieces:
   // their edge to the floor then reads as a 90 deg corner and the 4 pieces are no longer
   // fillets (their types stay right); left as a known limit, docs/ACCURACY.md.
-  if (c.factor >= 1) EXPECT_EQ(base->fillets.size(), other->fillets.size());
+  if (c.factor >= 1) {
+    EXPECT_EQ(base->fillets.size(), other->fillets.size());
+  }
   EXPECT_EQ(base->protrusion_groups.size(), other->protrusion_groups.size());
 }
 
