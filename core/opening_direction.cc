@@ -529,6 +529,130 @@ void Footprints(const Model& model, const std::vector<Vec3>& axes, std::vector<d
   for (double& sum : sums) sum = 0.25 * sum;
 }
 
+// The draw direction the walls are drafted about. Paper 4.1 reads the part with its
+// walls along the opening, drafted by ε (3°); 4.3.1 lets inner bottoms (and so the
+// outer bottom under them) incline by up to θ_t = 10°. A wedge housing whose floor
+// falls a few degrees towards one end (a desk stand, a keyboard case) has its largest
+// face, the sloped bottom, inclined to the opening, and that plane's normal looks into
+// the cavity about as deep as the opening does (it often scores a little more: the
+// floor is level seen along it). The walls settle it: they are square to, or drafted a
+// few degrees from, the draw direction all round, while about the floor's normal the
+// walls across the slope lean by the slope angle, one side each way.
+//
+// A candidate this close to the walls' draw direction looks into the cavity through the
+// same mouth (the bottom's normal tilted by up to θ_t, with margin).
+constexpr double kSameDrawDeg = 30.0;
+// Walls seen from a candidate: the faces (triangles) whose normals lie within this of
+// square to it: walls drafted a few degrees seen from a candidate up to θ_t off their
+// draw direction (4 + 10 deg), not the bottom, the tops of ribs and bosses, nor most of
+// a bottom blend (whose normals turn towards the bottom's and would only add spread).
+constexpr double kWallBandDeg = 15.0;
+// The walls' direction is adopted when it looks into the cavity at least this share as
+// deep as the best candidate: the same cavity through the same mouth. Seen along the
+// draw direction the air under a sloped bottom is walled in where the bottom falls away
+// (the sideways rays meet it) and counts against the cavity, while along the bottom's
+// normal none is: a 4-8 deg slope costs the draw direction 5-10 % of the score.
+constexpr double kDrawScoreShare = 0.85;
+// ... and when the walls are clearly squarer to it: their area-weighted mean (n . d)^2
+// (the draft's sine squared, 0 for vertical walls) at most this share of that about the
+// best candidate: the lean explains most of the walls' spread about the best candidate
+// (the generated wedges: 0.2-0.65). A part whose walls are drafted evenly about the best
+// candidate has no lean; curved or styled walls that lean the estimate leave most of
+// their spread about it too (the corpus' domed trackball tops: 0.95 and more), and keep
+// the best candidate.
+constexpr double kDrawFitShare = 0.75;
+
+// Area-weighted scatter of the normals of the triangles within kWallBandDeg of square
+// to `d` (sum of area * n n^T), its area, and its least eigenvector: the direction
+// most nearly square to those walls.
+struct WallScatter {
+  double s[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+  double area = 0;
+  // Area-weighted mean of (n . a)^2 over the same triangles.
+  double MeanSquaredSine(const Vec3& a) const {
+    if (!(area > 0)) return 0;
+    const double c[3] = {a.x, a.y, a.z};
+    double sum = 0;
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) sum += c[i] * s[i][j] * c[j];
+    }
+    return sum / area;
+  }
+  Vec3 LeastAxis() const {
+    double a[3][3], vec[3][3];
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) a[i][j] = s[i][j];
+    }
+    SymmetricEigenvectors(a, vec);
+    int least = 0;
+    for (int k = 1; k < 3; ++k) {
+      if (a[k][k] < a[least][least]) least = k;
+    }
+    return Vec3{vec[0][least], vec[1][least], vec[2][least]}.Normalized();
+  }
+};
+
+WallScatter WallsAround(const Mesh& mesh, const Vec3& d) {
+  WallScatter out;
+  const double band = std::sin(kWallBandDeg * M_PI / 180.0);
+  for (size_t t = 0; t < mesh.TriangleCount(); ++t) {
+    auto p = [&](int k) {
+      const uint32_t i = mesh.indices[3 * t + k];
+      return Vec3{mesh.positions[3 * i], mesh.positions[3 * i + 1], mesh.positions[3 * i + 2]};
+    };
+    const Vec3 doubled_normal = (p(1) - p(0)).Cross(p(2) - p(0));
+    const double doubled_area = doubled_normal.Norm();
+    if (!(doubled_area > 0)) continue;
+    const Vec3 n = doubled_normal * (1.0 / doubled_area);
+    if (std::abs(n.Dot(d)) >= band) continue;
+    const double area = 0.5 * doubled_area;
+    const double c[3] = {n.x, n.y, n.z};
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) out.s[i][j] += area * c[i] * c[j];
+    }
+    out.area += area;
+  }
+  return out;
+}
+
+// The walls' draw direction near `d`: the direction most nearly square to the walls
+// seen from d, the band re-centred on it twice (a wall leaning by the slope about d
+// sits in the band of both). Signed like d. *walls gets the walls seen from d.
+Vec3 WallsDrawAxis(const Mesh& mesh, const Vec3& d, WallScatter* walls) {
+  *walls = WallsAround(mesh, d);
+  if (!(walls->area > 0)) return d;
+  Vec3 axis = walls->LeastAxis();
+  for (int pass = 0; pass < 2; ++pass) {
+    const WallScatter around = WallsAround(mesh, axis);
+    if (!(around.area > 0)) break;
+    axis = around.LeastAxis();
+  }
+  return axis.Dot(d) < 0 ? -axis : axis;
+}
+
+// An exact direction for the walls' estimated one: the nearest model axis or planar face
+// normal (a flat rim, the level tops of ribs and bosses) within merge_deg of it; the
+// estimate itself if none is (uneven walls lean it a little: a wedge's walls are taller
+// at its low end). Signed like `estimate`.
+Vec3 ExactDrawAxis(const Model& model, const Vec3& estimate, double merge_deg) {
+  Vec3 best = estimate;
+  double best_angle = merge_deg;
+  const auto consider = [&](const Vec3& axis) {
+    if (!(axis.Norm() > 0)) return;
+    const double angle = LineAngleDeg(axis, estimate);
+    if (angle < best_angle) {
+      best_angle = angle;
+      best = axis.Dot(estimate) < 0 ? -axis.Normalized() : axis.Normalized();
+    }
+  };
+  for (const Vec3& axis : {Vec3{0, 0, 1}, Vec3{1, 0, 0}, Vec3{0, 1, 0}}) consider(axis);
+  for (int f = 0; f < model.FaceCount(); ++f) {
+    const FaceInfo& fi = model.face(f);
+    if (fi.surface == SurfaceKind::kPlane && fi.area > 0) consider(fi.primary.normal);
+  }
+  return best;
+}
+
 }  // namespace
 
 gp_Trsf RotationToPlusZ(const Vec3& direction) {
@@ -632,6 +756,52 @@ OpeningChoice ChooseOpeningDirection(const Model& model, const RayCaster& rays,
       }
     }
   }
+  // The walls' draw direction (see kSameDrawDeg; paper 4.1, 4.3.1): when the best
+  // candidate is not the direction its walls are drafted about (that direction leans
+  // from it by at least the merge angle), but that direction lies within kSameDrawDeg of
+  // it, looks into the cavity nearly as deep and makes the walls clearly squarer, it is
+  // the opening (a wedge housing's sloped bottom outscores its draw direction by up to
+  // a tenth). Candidates within kSameDrawDeg of the chosen one then look through the
+  // same mouth and are no rivals for the confidence.
+  bool walls_draw = false;
+  if (std::abs(choice.candidates[0].score) >= params.opening_min_score) {
+    const OpeningCandidate& top_candidate = choice.candidates[0];
+    const Vec3 top_direction = top_candidate.score >= 0 ? top_candidate.axis : -top_candidate.axis;
+    WallScatter walls;
+    const Vec3 estimate = WallsDrawAxis(model.mesh(), top_direction, &walls);
+    const double lean = LineAngleDeg(estimate, top_direction);
+    if (walls.area > 0 && lean >= params.opening_merge_angle_deg && lean < kSameDrawDeg) {
+      const Vec3 draw = ExactDrawAxis(model, estimate, params.opening_merge_angle_deg);
+      const bool squarer =
+          walls.MeanSquaredSine(draw) <= kDrawFitShare * walls.MeanSquaredSine(top_direction);
+      // The walls' direction as a candidate: an earlier one on its line, else scored now
+      // (and listed only if it is taken, so the others' order stays).
+      size_t index = choice.candidates.size();
+      for (size_t i = 0; i < choice.candidates.size(); ++i) {
+        if (LineAngleDeg(choice.candidates[i].axis, draw) < 1e-9) index = i;
+      }
+      OpeningCandidate drawn{draw, "draw"};
+      if (squarer && index == choice.candidates.size()) {
+        const std::vector<CandidateFrame> drawn_frame =
+            CandidateFrames(model, surface, {drawn}, params.opening_merge_angle_deg);
+        ScoreCandidate(model, rays, params, drawn_frame[0], &drawn);
+      }
+      const OpeningCandidate& c =
+          index < choice.candidates.size() ? choice.candidates[index] : drawn;
+      // Its cavity on the same side as the top candidate's.
+      const double signed_score = c.axis.Dot(top_direction) >= 0 ? c.score : -c.score;
+      const bool as_deep = signed_score >= kDrawScoreShare * std::abs(top_candidate.score);
+      if (squarer && as_deep) {
+        walls_draw = true;
+        if (index < choice.candidates.size()) {
+          std::rotate(choice.candidates.begin(), choice.candidates.begin() + index,
+                      choice.candidates.begin() + index + 1);
+        } else {
+          choice.candidates.insert(choice.candidates.begin(), drawn);
+        }
+      }
+    }
+  }
   const OpeningCandidate& best = choice.candidates[0];
   const double best_score = std::abs(best.score);
   const double runner_up = choice.candidates.size() > 1 ? std::abs(choice.candidates[1].score) : 0;
@@ -672,7 +842,15 @@ OpeningChoice ChooseOpeningDirection(const Model& model, const RayCaster& rays,
   choice.chosen = true;
   // Confidence: the margin over the best other axis, and how deep the cavity is (a
   // score of 0.2, a cavity a fifth of the part's depth over its footprint, is clear).
-  const double other = LineAngleDeg(choice.direction, best.axis) < 1e-9 ? runner_up : best_score;
+  double other = LineAngleDeg(choice.direction, best.axis) < 1e-9 ? runner_up : best_score;
+  if (walls_draw) {
+    other = 0;
+    for (const OpeningCandidate& c : choice.candidates) {
+      if (LineAngleDeg(c.axis, choice.direction) >= kSameDrawDeg) {
+        other = std::max(other, std::abs(c.score));
+      }
+    }
+  }
   const double margin = choice.score > 0 ? std::clamp((choice.score - other) / choice.score, 0.0, 1.0) : 0.0;
   constexpr double kClearScore = 0.2;
   // When the footprint broke a tie, its clarity stands for the margin.
@@ -680,6 +858,9 @@ OpeningChoice ChooseOpeningDirection(const Model& model, const RayCaster& rays,
   choice.confidence = std::max(margin, footprint_margin) * std::min(1.0, choice.score / kClearScore);
   choice.reason = absl::StrFormat("cavity opens towards %s: score %.3f, next axis %.3f, confidence %.2f",
                                   Format(choice.direction), choice.score, other, choice.confidence);
+  if (walls_draw) {
+    absl::StrAppend(&choice.reason, " (the walls' draw direction)");
+  }
   if (footprint_ratio > 0) {
     absl::StrAppend(&choice.reason,
                     absl::StrFormat(" (near tie settled by the footprint, %.1fx the other's)",

@@ -30,7 +30,12 @@
 // two estimated ones (walls, principal) merge within 6° of an exact one, which keys or
 // ribs lean them off. A candidate off the model axes is scored in the part's own
 // horizontal axes (the grid and the sideways rays square to its walls), so a part
-// turned off the axes scores as it does upright.
+// turned off the axes scores as it does upright. Last, the best candidate gives way to
+// the walls' draw direction when that lies within 30° of it, scores nearly as well and
+// the walls are clearly squarer to it: a wedge housing's sloped bottom (inclined below
+// θ_t) looks into the cavity as deep as the opening does, but its walls are drafted
+// about the opening, not about the bottom's normal (source "draw" when no earlier
+// candidate is that direction).
 #ifndef SHELLSEG_CORE_OPENING_DIRECTION_H_
 #define SHELLSEG_CORE_OPENING_DIRECTION_H_
 
@@ -52,8 +57,8 @@ namespace shellseg {
 struct OpeningCandidate {
   Vec3 axis;           // unit, model frame; the candidate is the line ±axis
   // "axis", "plane" (a large planar face's normal), "revolution" (axis of large
-  // cylindrical/conical faces), "walls" (square to a part that is nearly all wall) or
-  // "principal"
+  // cylindrical/conical faces), "walls" (square to a part that is nearly all wall),
+  // "principal" or "draw" (the walls' draw direction near the best one)
   const char* source;
   // Signed cavity score of +axis in [-1, 1] (see above); -axis scores the negative.
   double score = 0;

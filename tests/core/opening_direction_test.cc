@@ -25,6 +25,7 @@
 #include <gp_Ax2.hxx>
 #include <gp_Vec.hxx>
 
+#include "absl/strings/str_format.h"
 #include "core/step_loader.h"
 #include "gtest/gtest.h"
 #include "tests/core/corpus.h"
@@ -332,6 +333,53 @@ TEST(ChooseOpeningDirectionTest, ShallowLidWithTallRimHooksOpensAlongItsAxis) {
     EXPECT_LT(AngleDeg(r.choice.direction, expected), 1e-9) << r.choice.reason;
     EXPECT_GE(r.choice.confidence, 0.3) << r.choice.reason;
     EXPECT_TRUE(r.choice.warnings.empty()) << r.choice.reason;
+  }
+}
+
+// A wedge housing (a desk stand's case): 120 x 80 mm, walls drafted 2 deg, 2.5 mm thick,
+// its flat rim at z = 40 and its floor, inside and out, falling `slope_deg` along -X
+// (paper 4.3.1 allows an inner bottom inclined below θ_t = 10°). The sloped outer
+// bottom is the largest face; its normal looks into the cavity as deep as the opening.
+TopoDS_Shape SlopedFloorHousing(double slope_deg) {
+  constexpr double kDraft = 2.0, t = 2.5, h = 40, hx = 60, hy = 40;
+  const double s = slope_deg * M_PI / 180;
+  // Everything below the plane z = z0 + x tan(s): a large box turned about Y.
+  const auto below = [&](double z0) {
+    gp_Trsf turn = Rotation(gp_Dir(0, 1, 0), -slope_deg);
+    gp_Trsf lift;
+    lift.SetTranslation(gp_Vec(0, 0, z0));
+    lift.Multiply(turn);
+    return BRepPrimAPI_MakeBox(gp_Pnt(-500, -500, -500), gp_Pnt(500, 500, 0))
+        .Shape()
+        .Moved(TopLoc_Location(lift));
+  };
+  const double z0 = hx * std::tan(s);  // the outer bottom's low end at z = 0
+  const TopoDS_Shape outer =
+      BRepAlgoAPI_Cut(DraftedBlock(-hx, -hy, hx, hy, 0, h, kDraft), below(z0)).Shape();
+  const TopoDS_Shape cavity =
+      BRepAlgoAPI_Cut(DraftedBlock(-hx + t, -hy + t, hx - t, hy - t, 0, h + 1, kDraft),
+                      below(z0 + t / std::cos(s)))
+          .Shape();
+  return BRepAlgoAPI_Cut(outer, cavity).Shape();
+}
+
+// The walls' draw direction, not the sloped bottom's normal, is the opening: upright the
+// default +Z exactly (not the floor's normal 6 deg off it), and turned off the axes
+// within a fraction of the draft (no model axis is the opening then; the rim's normal is).
+TEST(ChooseOpeningDirectionTest, SlopedFloorHousingOpensAlongItsWallsNotItsFloor) {
+  for (const double slope : {4.0, 6.0, 8.0}) {
+    for (const auto& [name, turn] :
+         {std::pair{"upright", gp_Trsf()}, std::pair{"turned", Rotation(gp_Dir(1, 2, 3), 37)},
+          std::pair{"on its side", Rotation(gp_Dir(0, 1, 0), 90)}}) {
+      SCOPED_TRACE(absl::StrFormat("slope %.0f deg, %s", slope, name));
+      const Chosen r = Choose(SlopedFloorHousing(slope).Moved(TopLoc_Location(turn)));
+      ASSERT_NE(r.model, nullptr);
+      const Vec3 expected = Apply(turn, {0, 0, 1});
+      EXPECT_TRUE(r.choice.chosen) << r.choice.reason;
+      EXPECT_LT(AngleDeg(r.choice.direction, expected), turn.Form() == gp_Identity ? 1e-9 : 0.5)
+          << r.choice.reason;
+      EXPECT_NEAR(r.choice.x_axis.Dot(r.choice.direction), 0.0, 1e-9);
+    }
   }
 }
 
