@@ -21,7 +21,8 @@ if(SHELLSEG_GEN_SKIP_OPTIONAL_FAMILIES)
        ${CMAKE_CURRENT_SOURCE_DIR}/families_handheld.cc
        ${CMAKE_CURRENT_SOURCE_DIR}/families_clips.cc
        ${CMAKE_CURRENT_SOURCE_DIR}/families_grids.cc
-       ${CMAKE_CURRENT_SOURCE_DIR}/families_chamfered.cc)
+       ${CMAKE_CURRENT_SOURCE_DIR}/families_chamfered.cc
+       ${CMAKE_CURRENT_SOURCE_DIR}/families_sloped_floor.cc)
 endif()
 add_library(shellseg_gen STATIC ${SHELLSEG_GEN_SOURCES})
 target_include_directories(shellseg_gen PUBLIC ${PROJECT_SOURCE_DIR})

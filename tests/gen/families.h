@@ -81,6 +81,11 @@ absl::StatusOr<LabeledPart> BuildGrids(int variant, uint32_t seed);
 // chamfered tops and roots, holes with chamfered edges; plan and labels in
 // families_chamfered.h; on the block kit of families_outer.cc)
 absl::StatusOr<LabeledPart> BuildChamfered(int variant, uint32_t seed);
+// families_sloped_floor.cc (wedge housings: a floor inclined 3-8 deg to the flat rim
+// along X, Y or a diagonal, vertical bosses and horizontal-topped ribs standing on it,
+// holes drilled along +Z through it; plan and labels in families_sloped_floor.h; on the
+// block kit of families_outer.cc)
+absl::StatusOr<LabeledPart> BuildSlopedFloor(int variant, uint32_t seed);
 
 // GEN-B (families_outer.cc: compiled when it exists, SHELLSEG_GEN_HAS_OUTER)
 absl::StatusOr<LabeledPart> BuildOuterSparse(int variant, uint32_t seed);

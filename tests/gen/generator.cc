@@ -58,6 +58,7 @@ const std::vector<Family>& Families() {
       {"clips", &BuildClips},  // also on the block kit
       {"grids", &BuildGrids},  // also on the block kit
       {"chamfered", &BuildChamfered},  // also on the block kit
+      {"sloped_floor", &BuildSlopedFloor},  // also on the block kit
 #endif
       {"revolved", &BuildRevolved},
   };

@@ -81,6 +81,10 @@ const std::map<std::string, double>& Floors() {
       // the chamfer INNER_WALL; /work/notes/s17/newfam-misses.md M1-M3. Floor: what it
       // reaches.
       {"chamfered", 0.87},
+      // sloped_floor (seed 7, variants 0-1: 138 of 138 faces; seeds 1 and 7 x4: every
+      // face; new in session 18, its opening found by the walls' draw direction, not the
+      // sloped bottom's normal): held above the default.
+      {"sloped_floor", 0.995},
   };
   return *floors;
 }
