@@ -52,8 +52,13 @@ constexpr double kSlotEndSpanDeg = 175.0;
 // at a vertex).
 constexpr int kVertexBlendMinFillets = 3;
 // A chain's terminal joins it only along at least this share of the longest terminal's
-// run along its sides (step 5).
+// run along its sides (step 5), unless it is the face at the far end of the turn of a
+// blend that runs along one long face only.
 constexpr double kJoinMinSideShare = 0.1;
+// A terminal lies at the far end of a blend's turn from another when the chain's normals
+// where it meets the two make more than this (0 on one side of the blend; a wall-to-floor
+// blend turns through nearly 90 degrees).
+constexpr double kFarEndMinTurnDeg = 45.0;
 // Faces of one blend chain have radii within this factor of each other (step 3).
 constexpr double kChainMaxRadiusRatio = 3.0;
 // Faces whose curvature at their primary point is below this share of 1/r_max (radius
@@ -370,6 +375,8 @@ FilletSet RecognizeFillets(const Model& model, const Params& params) {
   std::vector<int> concave_members(face_slots, 0), members(face_slots, 0);
   // Length of the chain's sides each terminal runs along (for the joins, step 5).
   std::vector<std::map<int, double>> terminal_length(face_slots);
+  // The chain's outward normal where it meets each terminal (the first side edge seen).
+  std::vector<std::map<int, Vec3>> terminal_normal(face_slots);
   // Blend terminals whose joins the chain takes on (step 5): those at most
   // kChainMaxRadiusRatio times smaller than the member they meet.
   std::vector<std::set<int>> continuing_blends(face_slots);
@@ -378,6 +385,7 @@ FilletSet RecognizeFillets(const Model& model, const Params& params) {
       terminals[f].clear();
       terminal_normals[f].clear();
       terminal_length[f].clear();
+      terminal_normal[f].clear();
       continuing_blends[f].clear();
       concave_members[f] = members[f] = 0;
     }
@@ -394,6 +402,7 @@ FilletSet RecognizeFillets(const Model& model, const Params& params) {
           terminals[root].push_back(g);
           terminal_normals[root].push_back(side_normal[e][ei.face0 == f ? 0 : 1]);
           terminal_length[root][g] += ei.length;
+          terminal_normal[root].emplace(g, side_normal[e][ei.face0 == f ? 0 : 1]);
           // A blend many times smaller met along the side rounds the edge of a feature
           // standing on this one (a boss's or a rib top's root fillet): the feature is no
           // face this chain rounds. A larger blend met there is one (an outer bottom's
@@ -558,6 +567,40 @@ FilletSet RecognizeFillets(const Model& model, const Params& params) {
     if (vertex_blend[f]) edge_blend[f] = 0;
   }
 
+  // Members of each chain, by root (for the sharp side edges of step 5).
+  std::vector<std::vector<int>> members_of(face_slots);
+  for (int f = 0; f < nf; ++f) {
+    if (edge_blend[f]) members_of[chains.Find(f)].push_back(f);
+  }
+  // Whether a face other than `long_face` and `short_face` runs along the chain's sides
+  // over at least `min_run` across sharp edges (a side edge that is not tangent: the
+  // blend runs out there into another face). Edges across a cross-section (a rib's side
+  // cutting the blend) are ends, no sides. Only asked of the few chains step 5's far-end
+  // rule looks at, so their sharp edges are classified here, not in step 2.
+  auto sharp_side_run = [&](int root, int long_face, int short_face, double min_run) {
+    std::map<int, double> run;
+    for (int f : members_of[root]) {
+      const TopoDS_Face& face = model.occ_face(f);
+      for (int e : model.face(f).edges) {
+        const EdgeInfo& ei = model.edge(e);
+        if (IsTangentEdge(ei) || ei.is_seam || ei.is_degenerate || ei.face0 < 0 ||
+            ei.face1 < 0 || ei.length <= 0) {
+          continue;
+        }
+        const int g = ei.Other(f);
+        if (g == long_face || g == short_face || chains.Find(g) == root) continue;
+        try {
+          const EdgeOnBlend c =
+              ClassifyEdge(model.occ_edge(e), face, surface_of(f), orientation[f]);
+          if (c.valid && c.side && (run[g] += ei.length) >= min_run) return true;
+        } catch (const Standard_Failure&) {
+          continue;
+        }
+      }
+    }
+    return false;
+  };
+
   // 5. Joins. An EBF chain joins the faces along its long sides (section 3's EBF), with
   // blend terminals replaced by what they join in turn (a blend running into the side
   // of another blend), except the much smaller ones: a boss's root fillet running along
@@ -576,8 +619,33 @@ FilletSet RecognizeFillets(const Model& model, const Params& params) {
     // feature crossing the blend, not a face it joins: the blend's faces run along it.
     double longest = 0;
     for (const auto& [g, len] : terminal_length[root]) longest = std::max(longest, len);
+    std::vector<int> long_terminals;
+    for (const auto& [g, len] : terminal_length[root]) {
+      if (len >= kJoinMinSideShare * longest) long_terminals.push_back(g);
+    }
+    // Except where the blend runs along one long face only, the short face lies at the far
+    // end of its turn, and nothing else runs along its sides: the blend between a wall and
+    // the floor's corner left between two diagonal ribs crossing just in front of the wall
+    // (their sides cut the blend across, ends of it) runs along the wall over a long side
+    // and along the floor over a short one. It still rounds the edge of the wall and the
+    // floor (section 3's EBF joins the two faces it blends; 4.3's fillet priority then
+    // makes it the floor's, as the blend's pieces beside it). A short face on the long
+    // one's side of the blend (a sliver of a tab's face where the root fillet the tab's
+    // round runs along ends) makes no turn with it; where the blend's far side runs along
+    // another face across a sharp edge (a rim round running out into the inner wall, rib
+    // tops tangent to it beside), the short face is a feature's, not the face it rounds.
+    auto far_end_of_the_turn = [&](int g) {
+      if (long_terminals.size() != 1 || is_fillet[g]) return false;
+      const int h = long_terminals.front();
+      if (AngleDeg(terminal_normal[root][g], terminal_normal[root][h]) <= kFarEndMinTurnDeg) {
+        return false;
+      }
+      return !sharp_side_run(root, h, g, kJoinMinSideShare * longest);
+    };
     for (int g : terminals[root]) {
-      if (terminal_length[root][g] < kJoinMinSideShare * longest) continue;
+      if (terminal_length[root][g] < kJoinMinSideShare * longest && !far_end_of_the_turn(g)) {
+        continue;
+      }
       if (!is_fillet[g]) {
         joins.push_back(g);
       } else if (edge_blend[g] && continuing_blends[root].count(g)) {

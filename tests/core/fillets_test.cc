@@ -12,6 +12,8 @@
 #include <GeomAPI_ProjectPointOnSurf.hxx>
 #include <Geom_Surface.hxx>
 #include <BRepBuilderAPI_NurbsConvert.hxx>
+#include <BRepBuilderAPI_Transform.hxx>
+#include <gp_Trsf.hxx>
 #include <BRepFilletAPI_MakeFillet.hxx>
 #include <BRepPrimAPI_MakeBox.hxx>
 #include <BRepPrimAPI_MakeCylinder.hxx>
@@ -282,6 +284,56 @@ TEST(FilletsTest, BlendPieceCutOffAlongTheFloorOnlyJoinsTheFloorAndTheWall) {
     EXPECT_EQ(fillet.joins.size(), 2u) << "blend piece " << f;
   }
   EXPECT_EQ(pieces, 2);
+}
+
+// Two ribs of a diagonal grid crossing in an X just in front of the L-block's wall, their
+// inner sides meeting 0.2 mm short of the blend's floor tangent line: between them the
+// blend runs along the wall over 8.4 mm and along the floor over 0.4 mm only, the floor's
+// corner there a sliver. That short side is at the far end of the blend's turn from the
+// wall, the one long face it runs along, and the ribs' sides cut it across (ends, no
+// sides): the piece joins the floor and the wall (section 3's EBF), as the pieces beside
+// it do (4.3's fillet priority then makes it the floor's; joining the wall alone it read
+// INNER_WALL).
+TEST(FilletsTest, BlendPieceMeetingTheFloorAlongAShortSideStillJoinsTheFloor) {
+  constexpr double kRadius = 4.0, kWidth = 1.4, kShort = 0.2;
+  const TopoDS_Shape blended = FilletedLBlock(kRadius);
+  // Inner sides' apex at y = 10 - r - kShort; the ribs' centre lines cross w/2 sqrt2 lower.
+  const double y_cross = 10 - kRadius - kShort - 0.5 * kWidth * std::sqrt(2.0);
+  TopoDS_Shape shape = blended;
+  for (const double angle : {M_PI / 4, -M_PI / 4}) {
+    const TopoDS_Shape bar =
+        BRepPrimAPI_MakeBox(gp_Pnt(-12, -0.5 * kWidth, 14), gp_Pnt(12, 0.5 * kWidth, 24)).Shape();
+    gp_Trsf turn, move;
+    turn.SetRotation(gp_Ax1(gp_Pnt(0, 0, 0), gp_Dir(0, 0, 1)), angle);
+    move.SetTranslation(gp_Vec(20, y_cross, 0));
+    const TopoDS_Shape rib = BRepBuilderAPI_Transform(bar, move * turn, true).Shape();
+    BRepAlgoAPI_Fuse fuse(shape, rib);
+    ASSERT_TRUE(fuse.IsDone());
+    shape = fuse.Shape();
+  }
+  auto m = BuildOrDie(shape);
+  ASSERT_NE(m, nullptr);
+  const FilletSet fs = RecognizeFillets(*m, Params{});
+  int pieces = 0, short_pieces = 0;
+  for (int f = 0; f < m->FaceCount(); ++f) {
+    const FaceInfo& fi = m->face(f);
+    if (fi.surface != SurfaceKind::kCylinder || fi.area < 1e-3) continue;
+    ++pieces;
+    ASSERT_TRUE(fs.IsFillet(f)) << "blend piece " << f << " (area " << fi.area << ")";
+    // The piece between the ribs on the wall's side: its floor side is the short one.
+    if (fi.box.min.x > 20 - 5 && fi.box.max.x < 20 + 5 && fi.box.min.y > y_cross) ++short_pieces;
+    bool floor = false, wall = false;
+    for (int j : fs.Of(f).joins) {
+      const FaceInfo& fj = m->face(j);
+      floor |= AngleDeg(fj.primary.normal, {0, 0, 1}) < 1e-3 &&
+               std::abs(fj.primary.point.z - 15) < 1e-6;
+      wall |= AngleDeg(fj.primary.normal, {0, -1, 0}) < 1e-3 &&
+              std::abs(fj.primary.point.y - 10) < 1e-6;
+    }
+    EXPECT_TRUE(floor && wall) << "blend piece " << f << " (area " << fi.area << ")";
+  }
+  EXPECT_EQ(short_pieces, 1);
+  EXPECT_EQ(pieces, 3);  // either side of the ribs, and between them
 }
 
 TEST(FilletsTest, RoundLargerThanRmaxIsNotAFillet) {

@@ -1,12 +1,17 @@
 // Every real part of ../shared/corpus/real runs through the recognizer without error,
 // every face gets one type and the counts add up; sane structure (a parting line on
 // shells, groups that are connected protrusion sets).
+#include <cmath>
 #include <fstream>
 #include <string>
 #include <vector>
 #include <sstream>
 
+#include <BRepAdaptor_Surface.hxx>
+#include <BRepBndLib.hxx>
 #include <BRepGProp.hxx>
+#include <Bnd_Box.hxx>
+#include <TopoDS.hxx>
 #include <GProp_GProps.hxx>
 #include <TopAbs_ShapeEnum.hxx>
 #include <TopExp.hxx>
@@ -185,6 +190,42 @@ TEST(CorpusCarryingCase, FlangeTopOfTheBowlIsTheRim) {
   }
   EXPECT_GE(large, 2);
   EXPECT_EQ(rim, 1);  // the flange top
+}
+
+// The Endgame trackball bottom (Onshape, solid 0): a mounting tab stands on the floor
+// against a wall, its vertical edge rounded (convex, r 1 mm) and run into the wall by a
+// concave root fillet (r 2 mm), the round standing on a foot patch. At the top a sliver
+// of the tab's face (0.9 mm²) meets the round over 0.16 mm where the root fillet ends: on
+// the root fillet's side of the round, not at the far end of its turn, so the round does
+// not join it (fillets, step 5); joining it (session 17's reverted rule), the round and
+// its foot patch read TRANSITION. The tab's round stays its protrusion's (4.3.4).
+TEST(CorpusTrackballBottom, TabRoundStaysProtrusion) {
+  auto solid = RecognizeCorpusSolid("endgame-trackball-bottom-onshape.step", 0);
+  ASSERT_TRUE(solid.ok()) << solid.status();
+  const Recognition& r = solid->recognition;
+  TopTools_IndexedMapOfShape faces;
+  TopExp::MapShapes(solid->part.shape, TopAbs_FACE, faces);
+  ASSERT_EQ(static_cast<size_t>(faces.Extent()), r.faces.size());
+  int rounds = 0;
+  for (int i = 1; i <= faces.Extent(); ++i) {
+    BRepAdaptor_Surface surface(TopoDS::Face(faces(i)));
+    if (surface.GetType() != GeomAbs_Cylinder) continue;
+    const gp_Cylinder cylinder = surface.Cylinder();
+    if (std::abs(cylinder.Radius() - 1.0) > 1e-6 ||
+        cylinder.Axis().Direction().IsParallel(gp_Dir(0, 0, 1), 1e-6) == false) {
+      continue;
+    }
+    Bnd_Box box;
+    BRepBndLib::Add(faces(i), box);
+    double x0, y0, z0, x1, y1, z1;
+    box.Get(x0, y0, z0, x1, y1, z1);
+    // The round standing on its foot patch (2 mm above the floor) up to the tab's top.
+    const FaceResult& fr = r.faces[i - 1];
+    if (fr.side != Side::kInner || z0 < 1.0 || z0 > 2.5 || z1 < 12.5) continue;
+    ++rounds;
+    EXPECT_EQ(fr.type, FaceType::kInnerProtrusion) << "face " << i - 1;
+  }
+  EXPECT_EQ(rounds, 1);
 }
 
 INSTANTIATE_TEST_SUITE_P(RealParts, CorpusTest, ::testing::ValuesIn(CorpusFiles()),

@@ -147,7 +147,15 @@ INSTANTIATE_TEST_SUITE_P(
                       // their sides touch the wall across the blend, reference faces of
                       // 4.3.3 themselves, yet rib sides, so the stubs' tops are rib tops,
                       // no ledges (4.3.3 (2)).
-                      InnerCase{{"grids", 0, 32}, FaceType::kInnerProtrusion}),
+                      InnerCase{{"grids", 0, 32}, FaceType::kInnerProtrusion},
+                      // Diagonal ribs crossing just in front of the wall: the floor blend
+                      // between them meets the floor along a short side only, at the far
+                      // end of its turn from the wall, still the floor's (fillets, section
+                      // 3; 4.3); a rib buried in a corner is the grid's, no step wall
+                      // (4.3.3).
+                      InnerCase{{"grids", 1, 31}, FaceType::kInnerBottom},
+                      // The same between a honeycomb grid's ribs running into the wall.
+                      InnerCase{{"grids", 0, 31}, FaceType::kInnerBottom}),
     [](const ::testing::TestParamInfo<InnerCase>& info) { return SpecName(info.param.part); });
 
 // rim_details variant 1: one notch cut down to the floor. The floor then runs out
