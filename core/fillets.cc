@@ -629,4 +629,140 @@ FilletSet RecognizeFillets(const Model& model, const Params& params) {
   return result;
 }
 
+namespace {
+
+// Chamfer blends (RecognizeChamferBlends). The two sides run along the edge the chamfer
+// replaces: parallel within 5 degrees (straight edges, chords within 1% of their length).
+constexpr double kChamferParallelCos = 0.9962;  // cos 5 deg
+constexpr double kChamferStraightShare = 0.99;
+// The chamfer's normal makes nearly equal angles with the two faces' (a 1 x 1.5 chamfer
+// of a right angle is 11 degrees off equal), and lies between them (the two angles add
+// up to the angle between the faces' normals).
+constexpr double kChamferMaxAngleDiffDeg = 15.0;
+constexpr double kChamferBetweenTolDeg = 2.0;
+// The faces it joins meet at an edge (not parallel: a rib's top between its sides is
+// no chamfer) and it cuts across that edge at less than a right angle to each.
+constexpr double kChamferMinEdgeAngleDeg = 20.0;
+constexpr double kChamferMaxSideAngleDeg = 80.0;
+// Each face a chamfer joins has at least this many times its area.
+constexpr double kChamferMinJoinedAreaRatio = 1.5;
+
+}  // namespace
+
+std::vector<Fillet> RecognizeChamferBlends(const Model& model, const FilletSet& fillets,
+                                           const Params& params) {
+  std::vector<Fillet> out;
+  const double r_max = params.fillet_max_radius_mm;
+  struct Side {
+    int face;
+    EdgeConvexity convexity;
+    Vec3 dir, mid;
+    double length;
+  };
+  for (int f = 0; f < model.FaceCount(); ++f) {
+    const FaceInfo& fi = model.face(f);
+    if (fi.surface != SurfaceKind::kPlane || fillets.IsFillet(f)) continue;
+    // The straight sharp edges of f onto other planes that are not fillets.
+    std::vector<Side> sides;
+    for (int e : fi.edges) {
+      const EdgeInfo& ei = model.edge(e);
+      if (ei.is_seam || ei.is_degenerate || ei.face0 < 0 || ei.face1 < 0 ||
+          ei.face0 == ei.face1 || ei.vertex0 < 0 || ei.vertex1 < 0 || ei.length <= 0 ||
+          IsTangentEdge(ei) || ei.convexity == EdgeConvexity::kSmooth) {
+        continue;
+      }
+      const int g = ei.Other(f);
+      if (model.face(g).surface != SurfaceKind::kPlane || fillets.IsFillet(g)) continue;
+      // A blend is smaller than the faces it blends: a strip of a faceted (polygonal)
+      // surface between two like strips is none.
+      if (model.face(g).area < kChamferMinJoinedAreaRatio * fi.area) continue;
+      const Vec3 chord = model.vertex(ei.vertex1) - model.vertex(ei.vertex0);
+      if (chord.Norm() < kChamferStraightShare * ei.length) continue;
+      sides.push_back({g, ei.convexity, chord.Normalized(), ei.midpoint, ei.length});
+    }
+    if (sides.size() < 2) continue;
+    // Where the face reaches: its edges' ends and middles.
+    std::vector<Vec3> points;
+    for (int e : fi.edges) {
+      const EdgeInfo& ei = model.edge(e);
+      points.push_back(ei.midpoint);
+      for (int v : {ei.vertex0, ei.vertex1}) {
+        if (v >= 0) points.push_back(model.vertex(v));
+      }
+    }
+    const Vec3& n = fi.primary.normal;
+    int best_a = -1, best_b = -1;
+    double best_len = 0, best_width = 0;
+    EdgeConvexity best_convexity = EdgeConvexity::kSmooth;
+    for (size_t i = 0; i < sides.size(); ++i) {
+      for (size_t j = i + 1; j < sides.size(); ++j) {
+        const Side& a = sides[i];
+        const Side& b = sides[j];
+        if (a.face == b.face || a.convexity != b.convexity) continue;
+        if (std::abs(a.dir.Dot(b.dir)) < kChamferParallelCos) continue;
+        const Vec3& na = model.face(a.face).primary.normal;
+        const Vec3& nb = model.face(b.face).primary.normal;
+        const double edge_angle = AngleDeg(na, nb);
+        if (edge_angle < kChamferMinEdgeAngleDeg ||
+            edge_angle > 180.0 - kChamferMinEdgeAngleDeg) {
+          continue;
+        }
+        const Vec3 edge_dir = na.Cross(nb).Normalized();
+        if (std::abs(edge_dir.Dot(a.dir)) < kChamferParallelCos) continue;
+        const double alpha_a = AngleDeg(n, na), alpha_b = AngleDeg(n, nb);
+        if (std::abs(alpha_a - alpha_b) > kChamferMaxAngleDiffDeg ||
+            std::abs(alpha_a + alpha_b - edge_angle) > kChamferBetweenTolDeg ||
+            std::max(alpha_a, alpha_b) > kChamferMaxSideAngleDeg) {
+          continue;
+        }
+        const Vec3 d = b.mid - a.mid;
+        const double width = (d - a.dir * d.Dot(a.dir)).Norm();
+        if (width > r_max) continue;
+        // The face is the strip between the two sides: across them it reaches no
+        // further (a wall between the root chamfers of a rib running into it meets them
+        // along two parallel edges too, but spans the whole wall).
+        const Vec3 across = n.Cross(a.dir).Normalized();
+        const double tol = 0.05 * width + 1e-4 * model.Diagonal();
+        const double lo = std::min(a.mid.Dot(across), b.mid.Dot(across)) - tol;
+        const double hi = std::max(a.mid.Dot(across), b.mid.Dot(across)) + tol;
+        const bool strip = std::all_of(points.begin(), points.end(), [&](const Vec3& p) {
+          const double u = p.Dot(across);
+          return u >= lo && u <= hi;
+        });
+        if (!strip) continue;
+        const double len = std::min(a.length, b.length);
+        if (len > best_len) {
+          best_len = len;
+          best_a = a.face;
+          best_b = b.face;
+          best_width = width;
+          best_convexity = a.convexity;
+        }
+      }
+    }
+    if (best_a < 0) continue;
+    Fillet chamfer;
+    chamfer.face = f;
+    chamfer.chamfer = true;
+    chamfer.radius_mm = best_width;
+    chamfer.convex = best_convexity == EdgeConvexity::kConvex;
+    chamfer.joins = {std::min(best_a, best_b), std::max(best_a, best_b)};
+    out.push_back(std::move(chamfer));
+  }
+  return out;
+}
+
+FilletSet WithChamferBlends(const FilletSet& fillets, const std::vector<Fillet>& chamfers) {
+  FilletSet out = fillets;
+  for (const Fillet& c : chamfers) {
+    if (c.face < 0 || c.face >= static_cast<int>(out.fillet_of_face.size()) ||
+        out.IsFillet(c.face)) {
+      continue;
+    }
+    out.fillet_of_face[c.face] = static_cast<int>(out.fillets.size());
+    out.fillets.push_back(c);
+  }
+  return out;
+}
+
 }  // namespace shellseg

@@ -38,6 +38,9 @@ struct Fillet {
   // True when the blend rounds a convex edge (material on the centre-of-curvature
   // side, outward normals diverge), false for a concave (internal corner) blend.
   bool convex = false;
+  // A chamfer blend (RecognizeChamferBlends): a narrow plane standing where the blend
+  // would, its sides sharp edges. radius_mm is then its width.
+  bool chamfer = false;
 };
 
 struct FilletSet {
@@ -56,6 +59,25 @@ bool IsTangentEdge(const EdgeInfo& edge);
 // Recognizes every EBF and VBF of the model. Never fails: a face whose geometry OCCT
 // cannot evaluate (Standard_Failure) is treated as not a fillet.
 FilletSet RecognizeFillets(const Model& model, const Params& params);
+
+// Chamfer blends (paper 3's EBF read for chamfers; 4.3 intro: "when fillets exist, they
+// must be regarded as either wall, bottom or protrusion faces in accordance with the
+// adjacency relationship"). A chamfer is a plane cut across an edge of two planes A and
+// B where a round would blend them: it meets A and B along two straight, sharp edges of
+// the same convexity, parallel to each other and to the edge A and B would meet in; its
+// normal lies between theirs at (nearly) equal angles to both (an equal-distance chamfer,
+// asymmetric ones up to 15 degrees apart); it is the strip between those two edges (it
+// reaches no further across them); and it is narrow, their distance at most r_max
+// (Params::fillet_max_radius_mm, the paper's bound on a blend). Such a face is returned as an EBF joining A and B (chamfer = true, radius
+// the width, convex as its edges), so the inner-face rules (4.3) can read a chamfered
+// part as the filleted part it stands for. Faces that are fillets already are skipped, and
+// so are strips between faces less than 1.5 times their area (a blend is smaller than
+// what it blends; a faceted surface's strips lie between like strips).
+std::vector<Fillet> RecognizeChamferBlends(const Model& model, const FilletSet& fillets,
+                                           const Params& params);
+
+// `fillets` with the chamfer blends `chamfers` added (faces already fillets skipped).
+FilletSet WithChamferBlends(const FilletSet& fillets, const std::vector<Fillet>& chamfers);
 
 }  // namespace shellseg
 

@@ -447,6 +447,10 @@ void RecognizeBottoms(InnerState& s) {
   // (3) isolated bottom fillets between a wall and a rib.
   for (int f = 0; f < n; ++f) {
     if (!s.Undetermined(f) || !ctx.IsFillet(f) || g_rb.count(f)) continue;
+    // A bottom fillet rounds an internal corner: a convex chamfer blend is a rib top's
+    // (a 45 degree chamfer along a rib's top, its ends against the walls, sits at the
+    // tilt limit below exactly).
+    if (ctx.fillets.Of(f).chamfer && ctx.fillets.Of(f).convex) continue;
     bool wall = false, rib = false;
     for (int a : ctx.face(f).adjacent) {
       wall |= s.Is(a, FaceType::kInnerWall);
@@ -761,8 +765,39 @@ void ApplyFilletPriority(InnerState& s) {
 
 }  // namespace
 
-InnerResult RecognizeInnerFaces(const StageContext& ctx, const SeparationResult& sep,
+InnerResult RecognizeInnerFaces(const StageContext& stage_ctx, const SeparationResult& sep,
                                 const TransitionResult& transition) {
+  // Chamfers read as the blends they stand for (core/fillets.h RecognizeChamferBlends;
+  // 4.3 intro: a fillet takes its type from the faces it blends, protrusion > bottom >
+  // wall). A part chamfered where another is rounded (the floor's edge, a rib's root up
+  // the wall) is the same shell: the chamfer strip at the floor is what the floor's blend
+  // would be, bottom (4.3.2 (2)); a rib's root chamfer up a wall is no wall layer but,
+  // as a root fillet, the rib's (4.3.3 (1) leaves blends to the priority, and the rib's
+  // side sees the wall across it). Only this stage reads them so: holes, separation and
+  // the outer faces keep the fillets the model has. Holes' faces stay the holes'.
+  std::vector<Fillet> chamfers =
+      RecognizeChamferBlends(stage_ctx.model, stage_ctx.fillets, stage_ctx.params);
+  chamfers.erase(std::remove_if(chamfers.begin(), chamfers.end(),
+                                [&](const Fillet& c) {
+                                  return stage_ctx.holes.IsHoleFace(c.face) ||
+                                         std::any_of(c.joins.begin(), c.joins.end(),
+                                                     [&](int j) {
+                                                       return stage_ctx.holes.IsHoleFace(j);
+                                                     });
+                                }),
+                 chamfers.end());
+  const FilletSet blends = WithChamferBlends(stage_ctx.fillets, chamfers);
+  const std::vector<std::vector<int>> across =
+      chamfers.empty() ? std::vector<std::vector<int>>()
+                       : NeighboursAcrossFillets(stage_ctx.model, blends);
+  const StageContext ctx{stage_ctx.model,
+                         chamfers.empty() ? stage_ctx.fillets : blends,
+                         stage_ctx.holes,
+                         stage_ctx.rays,
+                         stage_ctx.params,
+                         chamfers.empty() ? stage_ctx.across_fillets : across,
+                         stage_ctx.same_surface,
+                         stage_ctx.cancelled};
   std::vector<bool> opening = transition.is_opening;
   opening.resize(ctx.FaceCount(), false);
   InnerState s{ctx, sep, opening, Types(ctx.FaceCount()), sep.shell_thickness,

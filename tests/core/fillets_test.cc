@@ -12,6 +12,7 @@
 #include <GeomAPI_ProjectPointOnSurf.hxx>
 #include <Geom_Surface.hxx>
 #include <BRepBuilderAPI_NurbsConvert.hxx>
+#include <BRepFilletAPI_MakeChamfer.hxx>
 #include <BRepFilletAPI_MakeFillet.hxx>
 #include <BRepPrimAPI_MakeBox.hxx>
 #include <BRepPrimAPI_MakeCylinder.hxx>
@@ -31,6 +32,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/stage_context.h"
 #include "core/step_loader.h"
 #include "gtest/gtest.h"
 #include "tests/core/model_fixture.h"
@@ -294,6 +296,97 @@ TEST(FilletsTest, RoundLargerThanRmaxIsNotAFillet) {
   Params wide;
   wide.fillet_max_radius_mm = 12;
   EXPECT_EQ(RecognizeFillets(*m, wide).fillets.size(), 4u);
+}
+
+// Chamfers every edge of `shape` whose middle keep() accepts (distance d, 45 degrees).
+TopoDS_Shape ChamferEdgesWhere(const TopoDS_Shape& shape, double d,
+                               const std::function<bool(const gp_Pnt&)>& keep) {
+  BRepFilletAPI_MakeChamfer mk(shape);
+  TopTools_IndexedMapOfShape edges;
+  TopExp::MapShapes(shape, TopAbs_EDGE, edges);
+  for (int i = 1; i <= edges.Extent(); ++i) {
+    const TopoDS_Edge& e = TopoDS::Edge(edges(i));
+    TopoDS_Vertex a, b;
+    TopExp::Vertices(e, a, b);
+    const gp_Pnt pa = BRep_Tool::Pnt(a), pb = BRep_Tool::Pnt(b);
+    if (keep(gp_Pnt((pa.XYZ() + pb.XYZ()) * 0.5))) mk.Add(d, e);
+  }
+  mk.Build();
+  EXPECT_TRUE(mk.IsDone());
+  return mk.Shape();
+}
+
+// A box's four vertical edges chamfered: four convex chamfer blends, each joining the two
+// walls it cuts across, width d sqrt 2; no other face is one, and none is a fillet.
+TEST(FilletsTest, ChamferBlendsOfABoxsVerticalEdges) {
+  const double d = 2.0;
+  const TopoDS_Shape shape = ChamferEdgesWhere(BRepPrimAPI_MakeBox(40, 30, 20).Shape(), d,
+                                               [](const gp_Pnt& p) { return VerticalEdge(p, 20); });
+  auto m = BuildOrDie(shape);
+  ASSERT_NE(m, nullptr);
+  ASSERT_EQ(m->FaceCount(), 10);
+  const FilletSet fs = RecognizeFillets(*m, Params{});
+  EXPECT_TRUE(fs.fillets.empty());
+  const std::vector<Fillet> chamfers = RecognizeChamferBlends(*m, fs, Params{});
+  ASSERT_EQ(chamfers.size(), 4u);
+  const int xm = PlaneWithNormal(*m, {-1, 0, 0}), xp = PlaneWithNormal(*m, {1, 0, 0});
+  const int ym = PlaneWithNormal(*m, {0, -1, 0}), yp = PlaneWithNormal(*m, {0, 1, 0});
+  ASSERT_TRUE(xm >= 0 && xp >= 0 && ym >= 0 && yp >= 0);
+  std::vector<std::vector<int>> joins;
+  for (const Fillet& c : chamfers) {
+    EXPECT_TRUE(c.chamfer);
+    EXPECT_TRUE(c.convex);
+    EXPECT_FALSE(c.vertex_blend);
+    EXPECT_NEAR(c.radius_mm, d * std::sqrt(2.0), 1e-6);
+    joins.push_back(c.joins);
+  }
+  std::sort(joins.begin(), joins.end());
+  std::vector<std::vector<int>> expected = {Sorted({xm, ym}), Sorted({xm, yp}),
+                                            Sorted({xp, ym}), Sorted({xp, yp})};
+  std::sort(expected.begin(), expected.end());
+  EXPECT_EQ(joins, expected);
+  // Read as blends: the set with them has them as fillets, and the walls across them are
+  // neighbours of each other.
+  const FilletSet with = WithChamferBlends(fs, chamfers);
+  for (const Fillet& c : chamfers) EXPECT_TRUE(with.IsFillet(c.face));
+  const std::vector<std::vector<int>> across = NeighboursAcrossFillets(*m, with);
+  EXPECT_TRUE(std::binary_search(across[xm].begin(), across[xm].end(), ym));
+  // Wider than r_max (the paper's bound on a blend): no chamfer blend.
+  Params narrow;
+  narrow.fillet_max_radius_mm = 2.5;
+  EXPECT_TRUE(RecognizeChamferBlends(*m, fs, narrow).empty());
+}
+
+// A wall (40 x 4, 20 high) with a rib standing out of it (2 thick, 10 long, 10 high), the
+// rib's two vertical root edges chamfered (d = 1): two concave chamfer blends, each joining
+// the wall and one rib side. The wall meets both chamfers along parallel edges 4 mm apart
+// at 45 degrees, yet reaches far beyond them: it is no chamfer between them; nor is the
+// rib's end (its sides are parallel).
+TEST(FilletsTest, RibRootChamfersAreBlendsTheWallBetweenThemIsNot) {
+  const TopoDS_Shape wall = BRepPrimAPI_MakeBox(gp_Pnt(0, 0, 0), gp_Pnt(40, 4, 20)).Shape();
+  const TopoDS_Shape rib = BRepPrimAPI_MakeBox(gp_Pnt(19, 3, 0), gp_Pnt(21, 14, 10)).Shape();
+  const TopoDS_Shape part = BRepAlgoAPI_Fuse(wall, rib).Shape();
+  const TopoDS_Shape shape = ChamferEdgesWhere(part, 1.0, [](const gp_Pnt& p) {
+    return std::abs(p.Y() - 4) < 1e-6 && std::abs(p.Z() - 5) < 1e-6 &&
+           (std::abs(p.X() - 19) < 1e-6 || std::abs(p.X() - 21) < 1e-6);
+  });
+  auto m = BuildOrDie(shape);
+  ASSERT_NE(m, nullptr);
+  const FilletSet fs = RecognizeFillets(*m, Params{});
+  const std::vector<Fillet> chamfers = RecognizeChamferBlends(*m, fs, Params{});
+  const int wall_face = PlaneWithNormal(*m, {0, 1, 0});
+  ASSERT_GE(wall_face, 0);
+  ASSERT_LT(m->face(wall_face).centroid.y, 4 + 1e-6);
+  ASSERT_EQ(chamfers.size(), 2u);
+  for (const Fillet& c : chamfers) {
+    EXPECT_FALSE(c.convex);
+    EXPECT_NEAR(c.radius_mm, std::sqrt(2.0), 1e-6);
+    ASSERT_EQ(c.joins.size(), 2u);
+    EXPECT_TRUE(std::count(c.joins.begin(), c.joins.end(), wall_face) == 1) << c.face;
+    const int side = c.joins[0] == wall_face ? c.joins[1] : c.joins[0];
+    EXPECT_NEAR(std::abs(m->face(side).primary.normal.x), 1.0, 1e-6) << side;
+    EXPECT_NE(c.face, wall_face);
+  }
 }
 
 TEST(FilletsTest, HoleCylindersAreNotFillets) {

@@ -74,13 +74,6 @@ const std::map<std::string, double>& Floors() {
       // patch on variant 1; on variants 2-3 (not in this floor) coring-pocket floors read
       // INNER_BOTTOM (blind holes core/holes.cc does not take, 4.3.4 (1)).
       {"grids", 0.995},
-      // chamfered (seed 7, variants 0-1: 236 of 270 faces, new in session 17): the inner
-      // bottom chamfer (a 45 deg plane where other parts have the inner bottom blend)
-      // reads INNER_PROTRUSION when ribs run into it (4.3.4 (1) groups it with them), rib
-      // root chamfers up the walls read INNER_STEP_WALL (4.3.3), the corner patches over
-      // the chamfer INNER_WALL; /work/notes/s17/newfam-misses.md M1-M3. Floor: what it
-      // reaches.
-      {"chamfered", 0.87},
   };
   return *floors;
 }

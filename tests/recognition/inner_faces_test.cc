@@ -97,6 +97,12 @@ INSTANTIATE_TEST_SUITE_P(
                       // root fillets (4.3.2 (2) (b) is for tiny faces), and the blend
                       // stays bottom (its joins are the wall and the floor only).
                       InnerCase{{"ribs_bosses", 0, 32}, FaceType::kInnerProtrusion},
+                      // Chamfers where other parts have rounds (core/fillets.h chamfer
+                      // blends): 0/s7, two ribs cut the floor's chamfer strip (bottom,
+                      // 4.3.2 (2)) and the ribs' top chamfers run into the walls (no
+                      // bottom fillets between wall and rib, 4.3.2 (3): the rib's top is
+                      // its group's). Root chamfers: RibRootChamfersUpTheWallsAreTheRibs.
+                      InnerCase{{"chamfered", 0, 7}, FaceType::kInnerProtrusion},
                       InnerCase{{"large", 1, 33}, FaceType::kInnerProtrusion},
                       // A rim sloping along the long wall: the wall's top edge runs across
                       // most of its height, yet the wall hangs from it (4.3.1 (1)).
@@ -389,6 +395,107 @@ TEST(InnerFacesOnBoxShell, FloorRunningOutToAChamferedPlateEdgeIsInnerBottom) {
   const std::vector<FaceType> rib_top = FloorTypesAt(s, t + 6);
   ASSERT_EQ(rib_top.size(), 1u);
   EXPECT_EQ(rib_top[0], FaceType::kInnerProtrusion);
+}
+
+// A box shell chamfered where others are rounded (families_chamfered): the cavity's floor
+// edges chamfered all round (a 45 degree strip where the wall-to-floor blend would be)
+// and a rib from wall to wall across the floor, cutting the strip. The strip's pieces
+// are chamfer blends of the floor and the walls (core/fillets.h RecognizeChamferBlends),
+// bottom as the blend they stand for (4.3.2 (2), 4.3 intro's priority), not faces of the
+// rib's group (4.3.4 (1) grouped them with the rib they touch: a protrusion).
+TEST(InnerFacesOnBoxShell, FloorChamferCutByARibIsBottom) {
+  const stage_test::BoxShellDims dims;
+  const double t = dims.thickness, hx = dims.length / 2, hy = dims.width / 2;
+  const TopoDS_Shape cavity = stage_test::ChamferEdges(
+      stage_test::BoxShellCavity(dims), 3.0,
+      [&](double, double, double z0, double, double, double z1) {
+        return std::abs(z0 - t) < 1e-6 && std::abs(z1 - t) < 1e-6;
+      });
+  ASSERT_FALSE(cavity.IsNull());
+  TopoDS_Shape part = BRepAlgoAPI_Cut(stage_test::BoxShellOuter(dims), cavity).Shape();
+  const TopoDS_Shape rib =
+      BRepPrimAPI_MakeBox(gp_Pnt(-1, -hy + t / 2, t / 2), gp_Pnt(1, hy - t / 2, 20)).Shape();
+  part = stage_test::Unified(BRepAlgoAPI_Fuse(part, rib).Shape());
+  Params params;
+  params.auto_opening_direction = false;  // the rules under test, not the direction
+  auto staged = stage_test::RunStages(part, params);
+  ASSERT_TRUE(staged.ok()) << staged.status();
+  const StagedPart& s = **staged;
+  int strips = 0, rib_faces = 0;
+  for (int f = 0; f < s.FaceCount(); ++f) {
+    const FaceInfo& fi = s.model->face(f);
+    if (s.sep.side[f] != Side::kInner || fi.surface != SurfaceKind::kPlane) continue;
+    ASSERT_TRUE(s.inner.type[f].has_value()) << "face " << f;
+    const double tilt = AngleDeg(fi.primary.normal, {0, 0, 1});
+    if (tilt > 30 && tilt < 60 && fi.centroid.z < t + 3) {
+      ++strips;
+      EXPECT_EQ(*s.inner.type[f], FaceType::kInnerBottom) << "floor chamfer " << f;
+    } else if (fi.box.max.x < 1 + 1e-6 && fi.box.min.x > -1 - 1e-6) {
+      ++rib_faces;
+      EXPECT_EQ(*s.inner.type[f], FaceType::kInnerProtrusion) << "rib face " << f;
+    } else if (std::abs(tilt - 90) < 1) {
+      EXPECT_EQ(*s.inner.type[f], FaceType::kInnerWall) << "wall " << f;
+    } else if (tilt < 1 && std::abs(fi.centroid.z - t) < 1e-6) {
+      EXPECT_EQ(*s.inner.type[f], FaceType::kInnerBottom) << "floor " << f;
+    }
+  }
+  EXPECT_GE(strips, 6);  // four sides, two of them cut by the rib
+  EXPECT_GE(rib_faces, 3);
+  (void)hx;
+}
+
+// The rib of the box shell above (no floor chamfer), its top edges chamfered, with its
+// root edges up the walls chamfered, a 45 degree "weld" where a root fillet would be.
+// The root chamfers stand upright in front of the walls with the skin behind them and
+// end under the small pieces where they meet the rib's top chamfers, which touch the
+// wall as a ledge would: yet they are no wall layer (4.3.3). As the root fillets they
+// stand for, they are the rib's (4.3 intro: protrusion first), and the walls stay walls.
+TEST(InnerFacesOnBoxShell, RibRootChamfersUpTheWallsAreTheRibs) {
+  const stage_test::BoxShellDims dims;
+  const double t = dims.thickness, hy = dims.width / 2;
+  const TopoDS_Shape rib = stage_test::ChamferEdges(
+      BRepPrimAPI_MakeBox(gp_Pnt(-1, -hy + t / 2, t / 2), gp_Pnt(1, hy - t / 2, 20)).Shape(),
+      0.5, [](double x0, double, double z0, double x1, double, double z1) {
+        return std::abs(z0 - 20) < 1e-6 && std::abs(z1 - 20) < 1e-6 && std::abs(x0 - x1) < 1e-6;
+      });
+  ASSERT_FALSE(rib.IsNull());
+  const TopoDS_Shape part =
+      stage_test::Unified(BRepAlgoAPI_Fuse(stage_test::BoxShell(dims), rib).Shape());
+  const TopoDS_Shape chamfered = stage_test::ChamferEdges(
+      part, 1.0, [&](double x0, double y0, double z0, double x1, double y1, double z1) {
+        return std::abs(x0 - x1) < 1e-6 && std::abs(std::abs(x0) - 1) < 1e-6 &&
+               std::abs(y0 - y1) < 1e-6 && std::abs(std::abs(y0) - (hy - t)) < 1e-6 &&
+               z1 - z0 > 10;
+      });
+  ASSERT_FALSE(chamfered.IsNull());
+  Params params;
+  params.auto_opening_direction = false;
+  auto staged = stage_test::RunStages(chamfered, params);
+  ASSERT_TRUE(staged.ok()) << staged.status();
+  const StagedPart& s = **staged;
+  int roots = 0, walls = 0, rib_faces = 0;
+  for (int f = 0; f < s.FaceCount(); ++f) {
+    const FaceInfo& fi = s.model->face(f);
+    if (s.sep.side[f] != Side::kInner || fi.surface != SurfaceKind::kPlane) continue;
+    ASSERT_TRUE(s.inner.type[f].has_value()) << "face " << f;
+    const Vec3& n = fi.primary.normal;
+    if (std::abs(n.x) > 0.3 && std::abs(n.y) > 0.3) {
+      roots += std::abs(n.z) < 1e-6 ? 1 : 0;
+      EXPECT_EQ(*s.inner.type[f], FaceType::kInnerProtrusion) << "root chamfer " << f;
+    } else if (std::abs(n.z) < 1e-6 && std::abs(n.y) > 0.99) {
+      ++walls;
+      EXPECT_EQ(*s.inner.type[f], FaceType::kInnerWall) << "wall " << f;
+    } else if (std::abs(fi.centroid.x) < 1 + 1e-3 && fi.centroid.z > t + 1 &&
+               fi.centroid.z < 20 + 1e-3) {
+      // The rib's sides, top and top chamfers: its group, a protrusion (4.3.4); its top
+      // chamfers are no bottom fillets between the walls and the rib (4.3.2 (3)).
+      ++rib_faces;
+      EXPECT_EQ(*s.inner.type[f], FaceType::kInnerProtrusion) << "rib face " << f;
+    }
+  }
+  EXPECT_EQ(roots, 4);
+  EXPECT_GE(walls, 2);
+  EXPECT_GE(rib_faces, 5);
 }
 
 // Through holes in the floor with their top edge chamfered (countersunk screw holes,
