@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <deque>
 #include <cmath>
 #include <numeric>
 
@@ -444,23 +445,34 @@ class HoleFinder {
   // ribs stand on, divided by them: it lies in the plane of the floor beyond its ribs
   // (RejectRibCells). A coring pocket's floor is a face of its own, above or below the
   // floor round the feature it is cored into.
+  // Steps are counted over faces that are no fillets: a blend is crossed for free (paper
+  // section 3: fillet data "enable the evaluation of faces across any EBF or VBF"). Ribs
+  // with root fillets put one more face between a cell's rib side and the next cell's
+  // floor (rib top, the rib's other side, its root fillet, the floor) than ribs without:
+  // counting it took the smallest cell of a filleted grid (the one under l_max, with a
+  // boss and a hole in it; large-0, seed 38) for a pocket and its floor for the pocket's.
   std::vector<int> CoplanarFacesNearTheFloor(const std::vector<int>& faces, const Vec3& axis) const {
     const double tol = 1e-5 * model_.Diagonal();
+    constexpr int kSteps = 3;
     std::vector<int> depth(model_.FaceCount(), -1);
-    std::vector<int> frontier = faces;
+    std::deque<int> queue(faces.begin(), faces.end());
     for (int f : faces) depth[f] = 0;
     std::vector<int> near;  // faces one to three steps outside the hole
-    for (int step = 1; step <= 3; ++step) {
-      std::vector<int> next;
-      for (int f : frontier) {
-        for (int a : model_.face(f).adjacent) {
-          if (depth[a] >= 0) continue;
-          depth[a] = step;
-          next.push_back(a);
-          near.push_back(a);
+    while (!queue.empty()) {
+      const int f = queue.front();
+      queue.pop_front();
+      for (int a : model_.face(f).adjacent) {
+        const bool free = fillets_.IsFillet(a);
+        const int d = depth[f] + (free ? 0 : 1);
+        if (d > kSteps || (depth[a] >= 0 && depth[a] <= d)) continue;
+        if (depth[a] < 0) near.push_back(a);
+        depth[a] = d;
+        if (free) {
+          queue.push_front(a);
+        } else {
+          queue.push_back(a);
         }
       }
-      frontier = std::move(next);
     }
     std::vector<int> out;
     for (int g : near) {

@@ -12,6 +12,8 @@
 #include <vector>
 
 #include <BRepAdaptor_Surface.hxx>
+#include <BRepBndLib.hxx>
+#include <Bnd_Box.hxx>
 #include <gp_Cylinder.hxx>
 
 #include "core/params.h"
@@ -193,6 +195,27 @@ std::vector<CornerFillet> VerticalCornerFillets(const LabeledPart& part, double 
     out.push_back({outer, radial.Dot(gp_Vec(g.normal)) > 0, g.centroid.X(), g.centroid.Y()});
   }
   return out;
+}
+
+// Outlines-3 (octagon), seed 34: OCCT's root fillets of all the features at once gave
+// faces reaching 17 mm under the part, and the rim fillets after them an invalid solid
+// (the part was skipped). FilletEdges refuses a blend that reaches past the solid's
+// bounds, so AddInnerFeatures falls back (boss feet only, else none) and the part is a
+// valid solid within its blank: the footprint swept to the rim height.
+TEST(OutlinesTest, RootFilletsReachingOutOfThePartAreLeftOut) {
+  const OutlinesPlan plan = PlanOutlines(3, 34);
+  ASSERT_GT(plan.foot_fillet, 0);
+  const LabeledPart* part = testing::CachedPart("outlines", 3, 34);
+  ASSERT_NE(part, nullptr);
+  testing::ExpectWellFormed(*part);
+  Bnd_Box box;
+  BRepBndLib::AddOptimal(part->part.shape, box, /*useTriangulation=*/false,
+                         /*useShapeTolerance=*/false);
+  double x0, y0, z0, x1, y1, z1;
+  box.Get(x0, y0, z0, x1, y1, z1);
+  const double tol = 1e-3 * plan.height;
+  EXPECT_GE(z0, -tol);
+  EXPECT_LE(z1, plan.height + tol);
 }
 
 TEST(OutlinesTest, ConcaveCornersOfTheOutlineAreWhereThePlanHasThem) {

@@ -4,6 +4,9 @@
 #include <cmath>
 #include <set>
 
+#include <BRepBndLib.hxx>
+#include <Bnd_Box.hxx>
+
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 #include "tests/gen/box_shell.h"
@@ -378,6 +381,29 @@ TEST(CurvedTest, CupAndObroundSkinsAndFeatures) {
     ExpectProtrusionsBuried(*part);
   }
   EXPECT_TRUE(cup && obround);
+}
+
+// Curved-0, seed 38: OCCT's root fillets where the eight radial ribs meet round the
+// central boss came out with blend faces tens of millimetres long hanging under the cup,
+// in a solid BRepCheck passes; they hid the whole outer bottom from the recognizer's
+// ±X/±Y lines (4.4.1). FilletEdges refuses a blend that reaches past the solid's bounds,
+// and AddInnerFeatures falls back as for a failed blend: the part stays inside the cup.
+TEST(CurvedTest, RootFilletsStayInsideTheCup) {
+  const CurvedPlan c = PlanCurved(0, 38);
+  ASSERT_EQ(c.kind, CurvedPlan::Kind::kCup);
+  ASSERT_GT(c.foot_fillet, 0);
+  const LabeledPart* part = testing::CachedPart("curved", 0, 38);
+  ASSERT_NE(part, nullptr);
+  Bnd_Box box;
+  BRepBndLib::AddOptimal(part->part.shape, box, /*useTriangulation=*/false,
+                         /*useShapeTolerance=*/false);
+  double x0, y0, z0, x1, y1, z1;
+  box.Get(x0, y0, z0, x1, y1, z1);
+  const double tol = 1e-3 * (c.radius + c.height);
+  const double top_radius = c.radius + c.height * std::tan(c.draft_deg * M_PI / 180);
+  EXPECT_GE(z0, -tol);
+  EXPECT_LE(z1, c.height + tol);
+  for (double v : {x0, y0, x1, y1}) EXPECT_LE(std::abs(v), top_radius + tol);
 }
 
 TEST(LargeTest, BenchmarkSizedWithEveryFeatureLabeled) {

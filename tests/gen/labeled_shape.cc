@@ -345,6 +345,30 @@ absl::StatusOr<LabeledShape> FilletEdges(const LabeledShape& s,
       return absl::InternalError(absl::StrCat("FilletEdges: fillet of ", edges.size(),
                                               " edge(s) gave an invalid solid"));
     }
+    // A blend only rounds material off (a convex edge) or fills a corner in (a concave
+    // one): it never reaches past the solid's bounds. MakeFillet can also report success,
+    // with a solid BRepCheck passes, where some blend faces came out wrong: the foot
+    // fillets where many ribs meet round a boss (curved-0, seed 38) gave faces tens of
+    // millimetres long hanging under the part, which hid its whole outer bottom from
+    // the recognizer's rays. Exact bounds (the surfaces over their trimmed domains, no
+    // tolerances) must stay within the input's, up to a small fraction of its size.
+    {
+      Bnd_Box before, after;
+      BRepBndLib::AddOptimal(s.shape, before, /*useTriangulation=*/false,
+                             /*useShapeTolerance=*/false);
+      BRepBndLib::AddOptimal(result, after, /*useTriangulation=*/false,
+                             /*useShapeTolerance=*/false);
+      double b[6], a[6];
+      before.Get(b[0], b[1], b[2], b[3], b[4], b[5]);
+      after.Get(a[0], a[1], a[2], a[3], a[4], a[5]);
+      const double slack = 1e-3 * std::sqrt(before.SquareExtent());
+      for (int k = 0; k < 3; ++k) {
+        if (a[k] < b[k] - slack || a[k + 3] > b[k + 3] + slack) {
+          return absl::InternalError(absl::StrCat("FilletEdges: fillet of ", edges.size(),
+                                                  " edge(s) reaches outside the solid's bounds"));
+        }
+      }
+    }
     const TopTools_IndexedMapOfShape result_faces = FaceMap(result);
     FaceRoleMap roles;
     if (absl::Status st = CarryRoles(s, fillet, result_faces, "FilletEdges", &roles);

@@ -147,7 +147,12 @@ INSTANTIATE_TEST_SUITE_P(
                       // their sides touch the wall across the blend, reference faces of
                       // 4.3.3 themselves, yet rib sides, so the stubs' tops are rib tops,
                       // no ledges (4.3.3 (2)).
-                      InnerCase{{"grids", 0, 32}, FaceType::kInnerProtrusion}),
+                      InnerCase{{"grids", 0, 32}, FaceType::kInnerProtrusion},
+                      // The smallest cell of a rib grid with root fillets, a boss and a
+                      // through hole in it, is under l_max: no pocket (holes.cc, rib cells)
+                      // but floor, though its neighbours' floors lie four faces away across
+                      // the ribs' fillets (4.3.2 (1); fillets are crossed, section 3).
+                      InnerCase{{"large", 0, 38}, FaceType::kInnerBottom}),
     [](const ::testing::TestParamInfo<InnerCase>& info) { return SpecName(info.param.part); });
 
 // rim_details variant 1: one notch cut down to the floor. The floor then runs out
