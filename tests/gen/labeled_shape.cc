@@ -350,22 +350,40 @@ absl::StatusOr<LabeledShape> FilletEdges(const LabeledShape& s,
     // with a solid BRepCheck passes, where some blend faces came out wrong: the foot
     // fillets where many ribs meet round a boss (curved-0, seed 38) gave faces tens of
     // millimetres long hanging under the part, which hid its whole outer bottom from
-    // the recognizer's rays. Exact bounds (the surfaces over their trimmed domains, no
-    // tolerances) must stay within the input's, up to a small fraction of its size.
+    // the recognizer's rays. The blend faces' exact bounds (their surfaces over their
+    // trimmed domains) must lie within the input's bounds (BRepBndLib's quick ones, which
+    // only ever enclose the exact), up to a small fraction of its size.
     {
-      Bnd_Box before, after;
-      BRepBndLib::AddOptimal(s.shape, before, /*useTriangulation=*/false,
-                             /*useShapeTolerance=*/false);
-      BRepBndLib::AddOptimal(result, after, /*useTriangulation=*/false,
-                             /*useShapeTolerance=*/false);
-      double b[6], a[6];
-      before.Get(b[0], b[1], b[2], b[3], b[4], b[5]);
-      after.Get(a[0], a[1], a[2], a[3], a[4], a[5]);
-      const double slack = 1e-3 * std::sqrt(before.SquareExtent());
-      for (int k = 0; k < 3; ++k) {
-        if (a[k] < b[k] - slack || a[k + 3] > b[k + 3] + slack) {
-          return absl::InternalError(absl::StrCat("FilletEdges: fillet of ", edges.size(),
-                                                  " edge(s) reaches outside the solid's bounds"));
+      Bnd_Box input, blends;
+      BRepBndLib::Add(s.shape, input, /*useTriangulation=*/false);
+      TopTools_IndexedMapOfShape blend_faces;
+      for (int ic = 1; ic <= fillet.NbContours(); ++ic) {
+        for (int j = 1; j <= fillet.NbEdges(ic); ++j) {
+          const TopoDS_Edge& edge = fillet.Edge(ic, j);
+          for (const TopoDS_Shape& g : fillet.Generated(edge)) {
+            if (g.ShapeType() == TopAbs_FACE) blend_faces.Add(g);
+          }
+          for (TopExp_Explorer v(edge, TopAbs_VERTEX); v.More(); v.Next()) {
+            for (const TopoDS_Shape& g : fillet.Generated(v.Current())) {
+              if (g.ShapeType() == TopAbs_FACE) blend_faces.Add(g);
+            }
+          }
+        }
+      }
+      for (int k = 1; k <= blend_faces.Extent(); ++k) {
+        BRepBndLib::AddOptimal(blend_faces(k), blends, /*useTriangulation=*/false,
+                               /*useShapeTolerance=*/false);
+      }
+      if (!blends.IsVoid() && !input.IsVoid()) {
+        double b[6], a[6];
+        input.Get(b[0], b[1], b[2], b[3], b[4], b[5]);
+        blends.Get(a[0], a[1], a[2], a[3], a[4], a[5]);
+        const double slack = 1e-3 * std::sqrt(input.SquareExtent());
+        for (int k = 0; k < 3; ++k) {
+          if (a[k] < b[k] - slack || a[k + 3] > b[k + 3] + slack) {
+            return absl::InternalError(absl::StrCat("FilletEdges: fillet of ", edges.size(),
+                                                    " edge(s) reaches outside the solid's bounds"));
+          }
         }
       }
     }
