@@ -753,49 +753,6 @@ std::vector<int> RimRisersAcrossTheWall(const StageContext& ctx, const Separatio
   return out;
 }
 
-// 4.2.4 (simple transition): "fillets may exist on one or both sides [of the face along
-// the thickness direction] ... they should be included as transition faces also", and a
-// transition face is one that "directly connects to inner and outer wall faces" (paper
-// 3). A convex blend rounding an inner face of the parting loop onto the outer skin is
-// such a fillet. Most of them face up or sideways and 4.1.1 makes them candidate inner
-// faces with the rim; but where the rim jumps in height, the blend down the outer edge
-// of the riser between the two levels is vertical and leans out with the wall's draft
-// (Region II, its ±X/±Y lines escape: a candidate wall), so steps 3-4 run the parting
-// line between it and the riser and it ends on the outer side. Such a blend goes to the
-// inner side: it is outer, a convex EBF, meets an inner face that is no fillet (and no
-// hole face) across an edge of the parting loop and blends it, and blends an outer face
-// too. The rim's own faces and the outer walls keep their sides; the parting line then
-// runs along the blend's outer edge, as it does along the rim's other outer blends.
-std::vector<int> BlendsOfTheRimOntoTheOuterSkin(const StageContext& ctx,
-                                               const SeparationResult& r) {
-  const Model& m = ctx.model;
-  std::vector<int> out;
-  if (r.loops.empty()) return out;
-  std::set<int> on_parting_loop(r.loops[0].begin(), r.loops[0].end());
-  for (int f = 0; f < m.FaceCount(); ++f) {
-    if (r.side[f] != Side::kOuter || !ctx.IsFillet(f) || ctx.IsThroughHole(f)) continue;
-    const Fillet& fl = ctx.fillets.Of(f);
-    if (fl.vertex_blend || !fl.convex) continue;
-    auto joins = [&](int g) {
-      return std::binary_search(fl.joins.begin(), fl.joins.end(), g);
-    };
-    bool onto_outer = false;
-    for (int j : fl.joins) onto_outer = onto_outer || r.side[j] == Side::kOuter;
-    if (!onto_outer) continue;
-    bool from_rim = false;
-    for (int e : m.face(f).edges) {
-      if (!on_parting_loop.count(e)) continue;
-      const EdgeInfo& ei = m.edge(e);
-      if (!IsTwoFaceEdge(ei)) continue;
-      const int g = ei.Other(f);
-      from_rim = from_rim || (r.side[g] == Side::kInner && !ctx.IsFillet(g) &&
-                              !ctx.holes.IsHoleFace(g) && joins(g));
-    }
-    if (from_rim) out.push_back(f);
-  }
-  return out;
-}
-
 }  // namespace
 
 // 4.1.4 extension for a base standing out at the foot of the outer skin (a collar plate
@@ -1019,12 +976,6 @@ SeparationResult SeparateInnerOuter(const StageContext& ctx) {
     r.loops = EdgeLoops(m, r.transition_edges, &r.loop_closed);
     PartingLoopFirst(m, r.candidate, r.side, &r.loops, &r.loop_closed);
     r.shell_thickness = EstimateShellThickness(ctx, r.side);
-  }
-  if (const std::vector<int> blends = BlendsOfTheRimOntoTheOuterSkin(ctx, r); !blends.empty()) {
-    for (int f : blends) r.side[f] = Side::kInner;
-    r.transition_edges = InnerOuterEdges(m, r.side);
-    r.loops = EdgeLoops(m, r.transition_edges, &r.loop_closed);
-    PartingLoopFirst(m, r.candidate, r.side, &r.loops, &r.loop_closed);
   }
 
   if (!r.loops.empty()) {

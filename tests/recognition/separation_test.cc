@@ -99,17 +99,13 @@ TEST_P(SeparationOnGeneratedPart, SidesMatchLabelsAndPartingLineIsClosed) {
 // A plain drafted, filleted open box; screw holes through flange tabs (THROUGH_HOLE);
 // round holes through the bottom; a stepped rim (the step's faces are inner: TRANSITION);
 // cable notches through a wall, one down to the floor (the parting line dips along it);
-// a sunken bottom crossed by a rib; a shell with curved walls; a rim that jumps in height
-// at vertical risers whose outer edges are rounded onto the drafted outer walls: those
-// blends lean out past 90° + ε (candidate walls, 4.1.1) yet are the riser's fillets, on
-// the inner side (4.2.4).
+// a sunken bottom crossed by a rib; a shell with curved walls.
 INSTANTIATE_TEST_SUITE_P(
     Parts, SeparationOnGeneratedPart,
     ::testing::Values(SeparationCase{{"open_box", 0, 1}}, SeparationCase{{"flange", 1, 7}, true},
                       SeparationCase{{"through_holes", 1, 1}, true},
                       SeparationCase{{"rim_step", 0, 1}}, SeparationCase{{"rim_details", 1, 7}},
-                      SeparationCase{{"concave_bottom", 0, 7}}, SeparationCase{{"curved", 1, 1}},
-                      SeparationCase{{"contoured_rim", 1, 35}}),
+                      SeparationCase{{"concave_bottom", 0, 7}}, SeparationCase{{"curved", 1, 1}}),
     [](const ::testing::TestParamInfo<SeparationCase>& info) { return SpecName(info.param.part); });
 
 // U (C) footprints drafted at most ε: the notch between the arms is cut through the
