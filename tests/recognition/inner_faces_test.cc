@@ -161,7 +161,12 @@ INSTANTIATE_TEST_SUITE_P(
                       // (4.3.3).
                       InnerCase{{"grids", 1, 31}, FaceType::kInnerBottom},
                       // The same between a honeycomb grid's ribs running into the wall.
-                      InnerCase{{"grids", 0, 31}, FaceType::kInnerBottom}),
+                      InnerCase{{"grids", 0, 31}, FaceType::kInnerBottom},
+                      // The smallest cell of a rib grid with root fillets, a boss and a
+                      // through hole in it, is under l_max: no pocket (holes.cc, rib cells)
+                      // but floor, though its neighbours' floors lie four faces away across
+                      // the ribs' fillets (4.3.2 (1); fillets are crossed, section 3).
+                      InnerCase{{"large", 0, 38}, FaceType::kInnerBottom}),
     [](const ::testing::TestParamInfo<InnerCase>& info) { return SpecName(info.param.part); });
 
 // rim_details variant 1: one notch cut down to the floor. The floor then runs out
