@@ -414,43 +414,76 @@ std::vector<CandidateFrame> CandidateFrames(const Model& model, const SurfaceAxe
   return frames;
 }
 
-// The cavity score of +axis (see the header): along each grid line, the air depth seen
-// from above (+axis side) minus that seen from below, each weighted by how enclosed the
-// air is, over the extent along the axis. Enclosure: of four rays cast across the line
-// (±u, ±v), one from each quarter of the air segment's depth, the share that hit the
-// part: the share of the segment's air that is walled in. The cavity of a shell is
-// walled in all round up to its rim; the air under a flange or outer rib and under a
-// dome's outer skin is open to the outside, and so is the air above the rim among thin
-// protrusions standing on it (a shallow lid's snap hooks and pins, as tall above the
-// rim as the lid is deep, put the segment's middle there: a lone sample at the middle
-// found its cavity open).
-void ScoreCandidate(const Model& model, const RayCaster& rays, const Params& params,
-                    const CandidateFrame& frame, OpeningCandidate* candidate) {
-  const Vec3 d = frame.d, u = frame.u, v = frame.v;
-  const double* lo = frame.lo;
-  const double* hi = frame.hi;
+// One candidate's grid of lines and what each traced line saw. The lines can be traced
+// in any order and in several passes (each line's rays depend only on the line), and
+// the score sums the lines' air in line order whichever lines were traced first, so a
+// candidate traced in two passes scores bit for bit as one traced in one.
+struct CandidateGrid {
+  bool valid = false;  // false: no extent to score (the candidate keeps score 0)
+  Vec3 u, v, d;
+  double lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
+  double lu = 0, lv = 0, extent = 0, margin = 0;
+  int nu = 0, nv = 0;
+  // Per line (index i * nv + j): traced yet, met the part, and the signed enclosed air
+  // seen from above (+) and from below (-), where that segment was deep enough to count.
+  std::vector<char> traced, hit, has_above, has_below;
+  std::vector<double> air_above, air_below;
+  size_t traced_count = 0;
+
+  size_t Lines() const { return static_cast<size_t>(nu) * nv; }
+};
+
+CandidateGrid GridOf(const Model& model, const Params& params, const CandidateFrame& frame) {
+  CandidateGrid grid;
+  grid.u = frame.u;
+  grid.v = frame.v;
+  grid.d = frame.d;
+  for (int k = 0; k < 3; ++k) {
+    grid.lo[k] = frame.lo[k];
+    grid.hi[k] = frame.hi[k];
+  }
   const double diag = std::max(model.Diagonal(), 1e-9);
-  const double lu = hi[0] - lo[0], lv = hi[1] - lo[1], extent = hi[2] - lo[2];
-  if (!(extent > 1e-6 * diag) || !(lu > 0) || !(lv > 0)) return;
+  grid.lu = grid.hi[0] - grid.lo[0];
+  grid.lv = grid.hi[1] - grid.lo[1];
+  grid.extent = grid.hi[2] - grid.lo[2];
+  if (!(grid.extent > 1e-6 * diag) || !(grid.lu > 0) || !(grid.lv > 0)) return grid;
   // Square cells over the footprint, about opening_grid_lines of them.
   const double g = params.opening_grid_lines;
-  const int nu = std::clamp(static_cast<int>(std::lround(std::sqrt(g * lu / lv))), 1,
-                            params.opening_grid_lines);
-  const int nv = std::max(1, static_cast<int>(std::lround(g / nu)));
+  grid.nu = std::clamp(static_cast<int>(std::lround(std::sqrt(g * grid.lu / grid.lv))), 1,
+                       params.opening_grid_lines);
+  grid.nv = std::max(1, static_cast<int>(std::lround(g / grid.nu)));
+  grid.margin = 0.01 * diag;
+  const size_t lines = grid.Lines();
+  for (std::vector<char>* flags : {&grid.traced, &grid.hit, &grid.has_above, &grid.has_below}) {
+    flags->assign(lines, 0);
+  }
+  grid.air_above.assign(lines, 0.0);
+  grid.air_below.assign(lines, 0.0);
+  grid.valid = true;
+  return grid;
+}
+
+// Traces the grid's lines `lines` (indices, none traced before): the two rays along each
+// line and the enclosure rays of its deep air segments.
+void TraceLines(const RayCaster& rays, const std::vector<size_t>& lines, CandidateGrid* grid) {
+  if (!grid->valid || lines.empty()) return;
+  const Vec3 d = grid->d, u = grid->u, v = grid->v;
+  const double* lo = grid->lo;
+  const double* hi = grid->hi;
+  const double lu = grid->lu, lv = grid->lv, extent = grid->extent, margin = grid->margin;
+  const int nu = grid->nu, nv = grid->nv;
   // Lines sit just off the cell centres so that none runs exactly along a wall or
   // through the edges of a part modelled on a regular grid.
   constexpr double kLineOffset = 0.0731;
-  const double margin = 0.01 * diag;
   std::vector<Ray> down, up;
-  down.reserve(static_cast<size_t>(nu) * nv);
-  up.reserve(static_cast<size_t>(nu) * nv);
-  for (int i = 0; i < nu; ++i) {
-    for (int j = 0; j < nv; ++j) {
-      const Vec3 foot = u * (lo[0] + (i + 0.5 + kLineOffset) * lu / nu) +
-                        v * (lo[1] + (j + 0.5 + kLineOffset) * lv / nv);
-      down.push_back(Ray{foot + d * (hi[2] + margin), -d});
-      up.push_back(Ray{foot + d * (lo[2] - margin), d});
-    }
+  down.reserve(lines.size());
+  up.reserve(lines.size());
+  for (const size_t l : lines) {
+    const int i = static_cast<int>(l / nv), j = static_cast<int>(l % nv);
+    const Vec3 foot = u * (lo[0] + (i + 0.5 + kLineOffset) * lu / nu) +
+                      v * (lo[1] + (j + 0.5 + kLineOffset) * lv / nv);
+    down.push_back(Ray{foot + d * (hi[2] + margin), -d});
+    up.push_back(Ray{foot + d * (lo[2] - margin), d});
   }
   std::vector<RayHit> down_hits(down.size()), up_hits(up.size());
   rays.FirstHits(down, absl::MakeSpan(down_hits));
@@ -470,13 +503,15 @@ void ScoreCandidate(const Model& model, const RayCaster& rays, const Params& par
   segments.reserve(2 * down.size());
   across.reserve(8 * down.size());
   const Vec3 sideways[4] = {u, -u, v, -v};
-  int lines_hit = 0;
-  for (size_t l = 0; l < down.size(); ++l) {
+  for (size_t r = 0; r < lines.size(); ++r) {
+    const size_t l = lines[r];
+    grid->traced[l] = 1;
+    ++grid->traced_count;
     // A line that misses from one side misses from the other: it never met the part.
-    if (!down_hits[l].hit() || !up_hits[l].hit()) continue;
-    ++lines_hit;
-    const double depth_above = std::clamp(down_hits[l].distance - margin, 0.0, extent);
-    const double depth_below = std::clamp(up_hits[l].distance - margin, 0.0, extent);
+    if (!down_hits[r].hit() || !up_hits[r].hit()) continue;
+    grid->hit[l] = 1;
+    const double depth_above = std::clamp(down_hits[r].distance - margin, 0.0, extent);
+    const double depth_below = std::clamp(up_hits[r].distance - margin, 0.0, extent);
     const auto add_segment = [&](const Ray& ray, double depth, bool from_above) {
       if (depth < min_depth) return;
       segments.push_back(Segment{l, from_above, depth});
@@ -488,26 +523,167 @@ void ScoreCandidate(const Model& model, const RayCaster& rays, const Params& par
         across.push_back(Ray{ray.origin + ray.direction * (margin + at * depth), sideways[k]});
       }
     };
-    add_segment(down[l], depth_above, true);
-    add_segment(up[l], depth_below, false);
+    add_segment(down[r], depth_above, true);
+    add_segment(up[r], depth_below, false);
   }
-  std::vector<bool> across_hits(across.size());
-  if (!across.empty()) {
-    // std::vector<bool> has no span; copy through a plain buffer.
-    std::unique_ptr<bool[]> buffer(new bool[across.size()]);
-    rays.AnyHits(across, absl::MakeSpan(buffer.get(), across.size()));
-    for (size_t k = 0; k < across.size(); ++k) across_hits[k] = buffer[k];
-  }
-  double sum = 0;
+  if (across.empty()) return;
+  std::unique_ptr<bool[]> across_hits(new bool[across.size()]);
+  rays.AnyHits(across, absl::MakeSpan(across_hits.get(), across.size()));
   for (size_t s = 0; s < segments.size(); ++s) {
     int enclosed = 0;
     for (int k = 0; k < 4; ++k) enclosed += across_hits[4 * s + k] ? 1 : 0;
     const double air = segments[s].depth * enclosed / 4.0;
-    sum += segments[s].from_above ? air : -air;
+    const size_t l = segments[s].line;
+    if (segments[s].from_above) {
+      grid->has_above[l] = 1;
+      grid->air_above[l] = air;
+    } else {
+      grid->has_below[l] = 1;
+      grid->air_below[l] = -air;
+    }
+  }
+}
+
+// The candidate's score and air volume from its traced lines, summed in line order (the
+// order of a single pass over every line). With every line traced this is the full
+// grid's score; with only some it is an estimate over them, its air volume scaled up
+// by the share of the lines traced (`coarse`).
+void ScoreFromLines(const CandidateGrid& grid, OpeningCandidate* candidate) {
+  if (!grid.valid) return;
+  double sum = 0;
+  int lines_hit = 0;
+  for (size_t l = 0; l < grid.Lines(); ++l) {
+    if (!grid.traced[l] || !grid.hit[l]) continue;
+    ++lines_hit;
+    if (grid.has_above[l]) sum += grid.air_above[l];
+    if (grid.has_below[l]) sum += grid.air_below[l];
   }
   candidate->lines_hit = lines_hit;
-  candidate->score = lines_hit > 0 ? sum / (lines_hit * extent) : 0.0;
-  candidate->air_volume = sum * (lu / nu) * (lv / nv);
+  candidate->score = lines_hit > 0 ? sum / (lines_hit * grid.extent) : 0.0;
+  candidate->coarse = grid.traced_count < grid.Lines();
+  candidate->air_volume = sum * (grid.lu / grid.nu) * (grid.lv / grid.nv);
+  if (candidate->coarse) {
+    candidate->air_volume *= static_cast<double>(grid.Lines()) / std::max<size_t>(1, grid.traced_count);
+  }
+}
+
+// The cavity score of +axis (see the header): along each grid line, the air depth seen
+// from above (+axis side) minus that seen from below, each weighted by how enclosed the
+// air is, over the extent along the axis. Enclosure: of four rays cast across the line
+// (±u, ±v), one from each quarter of the air segment's depth, the share that hit the
+// part: the share of the segment's air that is walled in. The cavity of a shell is
+// walled in all round up to its rim; the air under a flange or outer rib and under a
+// dome's outer skin is open to the outside, and so is the air above the rim among thin
+// protrusions standing on it (a shallow lid's snap hooks and pins, as tall above the
+// rim as the lid is deep, put the segment's middle there: a lone sample at the middle
+// found its cavity open).
+//
+// Two passes (Params::opening_coarse_stride > 1): every candidate is first scored on
+// every stride-th line of its grid each way (a quarter of the lines at stride 2); then
+// the lines left are traced only for the candidates whose full score the choice can
+// turn on: the default (+Z, candidate 0: it keeps ties), the best two by the coarse
+// score (the chosen axis and the runner-up the confidence is measured against), and
+// every candidate that could tie with the best once scored in full (its coarse score
+// within Params::opening_rescore_margin of the best coarse score, or its coarse air
+// volume at least Params::opening_rescore_air_share of the best one's; wider than the
+// tie rule's opening_tie_margin and kSameAirShare, and than the first pass's error on
+// the real corpus: median 0.006, below 0.07 but on one leading axis, 0.10), and every
+// candidate whose
+// coarse score comes within opening_rescore_margin of the runner-up's full score (the
+// confidence reads it), until none does. Those candidates score exactly as with one
+// pass; the others keep their coarse estimate (`coarse`), which lies too far below the
+// best to enter the tie rule and below the runner-up for the confidence. (Issue 5:
+// the grid rays are linear in lines x candidates; a part seen along three axes skips
+// three quarters of one axis's lines.)
+void ScoreCandidates(const Model& model, const RayCaster& rays, const Params& params,
+                     const std::vector<CandidateFrame>& frames,
+                     std::vector<OpeningCandidate>* candidates) {
+  std::vector<CandidateGrid> grids;
+  grids.reserve(frames.size());
+  for (const CandidateFrame& frame : frames) grids.push_back(GridOf(model, params, frame));
+  const int stride = std::max(1, params.opening_coarse_stride);
+  // The lines of `grid` to trace, in line order: every one, the first pass's (every
+  // stride-th each way), or those not traced yet.
+  enum class Pick { kAll, kCoarse, kUntraced };
+  std::vector<size_t> lines;
+  const auto pick_lines = [&](const CandidateGrid& grid, Pick pick) {
+    lines.clear();
+    for (int i = 0; i < grid.nu; ++i) {
+      for (int j = 0; j < grid.nv; ++j) {
+        const size_t l = static_cast<size_t>(i) * grid.nv + j;
+        const bool take = pick == Pick::kAll      ? true
+                          : pick == Pick::kCoarse ? i % stride == 0 && j % stride == 0
+                                                  : !grid.traced[l];
+        if (take) lines.push_back(l);
+      }
+    }
+  };
+  if (stride == 1 || grids.size() <= 2) {
+    // Every candidate is scored in full (two candidates: both are the best two).
+    for (size_t c = 0; c < grids.size(); ++c) {
+      pick_lines(grids[c], Pick::kAll);
+      TraceLines(rays, lines, &grids[c]);
+      ScoreFromLines(grids[c], &(*candidates)[c]);
+    }
+    return;
+  }
+  for (size_t c = 0; c < grids.size(); ++c) {
+    pick_lines(grids[c], Pick::kCoarse);
+    TraceLines(rays, lines, &grids[c]);
+    ScoreFromLines(grids[c], &(*candidates)[c]);
+    (*candidates)[c].coarse_score = (*candidates)[c].score;
+  }
+  const auto complete = [&](size_t c) {
+    pick_lines(grids[c], Pick::kUntraced);
+    TraceLines(rays, lines, &grids[c]);
+    ScoreFromLines(grids[c], &(*candidates)[c]);
+  };
+  // The best two by |score| as the choice's stable sort orders them (the first of equals).
+  const auto best_two = [&](size_t* best, size_t* second) {
+    *best = 0;
+    *second = grids.size();
+    for (size_t c = 1; c < grids.size(); ++c) {
+      if (std::abs((*candidates)[c].score) > std::abs((*candidates)[*best].score)) *best = c;
+    }
+    for (size_t c = 0; c < grids.size(); ++c) {
+      if (c == *best) continue;
+      if (*second == grids.size() ||
+          std::abs((*candidates)[c].score) > std::abs((*candidates)[*second].score)) {
+        *second = c;
+      }
+    }
+  };
+  size_t best = 0, second = 0;
+  best_two(&best, &second);
+  const double top = std::abs((*candidates)[best].score);
+  const double top_air = std::abs((*candidates)[best].air_volume);
+  for (size_t c = 0; c < grids.size(); ++c) {
+    const OpeningCandidate& candidate = (*candidates)[c];
+    const bool could_tie = std::abs(candidate.score) >= top - params.opening_rescore_margin ||
+                           std::abs(candidate.air_volume) >= params.opening_rescore_air_share * top_air;
+    if (c == 0 || c == best || c == second || could_tie) complete(c);
+  }
+  // The confidence reads the runner-up's score: it must be the full score of the
+  // candidate that is second in full. A coarse estimate can lie below its full score
+  // (the runner-up of a part seen clearly along one axis is often a near-zero axis
+  // across it, among others as low), so every candidate whose coarse score comes within
+  // opening_rescore_margin of the runner-up's full score is completed too, and again
+  // until the best two are full scores and no coarse one comes that close.
+  for (;;) {
+    best_two(&best, &second);
+    const double floor = second < grids.size()
+                             ? std::abs((*candidates)[second].score) - params.opening_rescore_margin
+                             : -1.0;
+    bool completed = false;
+    for (size_t c = 0; c < grids.size(); ++c) {
+      if (!(*candidates)[c].coarse) continue;
+      if (c == best || c == second || std::abs((*candidates)[c].score) >= floor) {
+        complete(c);
+        completed = true;
+      }
+    }
+    if (!completed) break;
+  }
 }
 
 // Area of the part's shadow on a plane across each of `axes` (half the projected area of
@@ -573,9 +749,7 @@ OpeningChoice ChooseOpeningDirection(const Model& model, const RayCaster& rays,
   choice.candidates = CandidateAxes(model, surface, params.opening_merge_angle_deg);
   const std::vector<CandidateFrame> frames = CandidateFrames(model, surface, choice.candidates,
                                                              params.opening_merge_angle_deg);
-  for (size_t c = 0; c < choice.candidates.size(); ++c) {
-    ScoreCandidate(model, rays, params, frames[c], &choice.candidates[c]);
-  }
+  ScoreCandidates(model, rays, params, frames, &choice.candidates);
   // The default is candidate 0 (+Z of the model frame); remember its score before sorting.
   const double default_score = choice.candidates[0].score;
   std::stable_sort(choice.candidates.begin(), choice.candidates.end(),

@@ -61,6 +61,12 @@ struct OpeningCandidate {
   // The enclosed air behind the score (mm^3, same sign): depth difference times the
   // grid cell's area, summed over the lines. Comparable across axes, unlike the score.
   double air_volume = 0;
+  // True when only the first, coarse pass scored this candidate (every
+  // Params::opening_coarse_stride-th grid line each way): score, lines_hit and air_volume
+  // (scaled to the whole grid) are then estimates from those lines. A candidate scored
+  // in full keeps its first-pass score in coarse_score (0 when there was one pass).
+  bool coarse = false;
+  double coarse_score = 0;
 };
 
 struct OpeningChoice {

@@ -41,6 +41,23 @@ struct Params {
   // Lines per candidate axis in the air-depth grid over the part's footprint (two rays
   // per line, four more where a line sees air). Default 576 (24 x 24).
   int opening_grid_lines = 576;
+  // Two-pass scoring of the candidate axes (issue 5, cost): every candidate is first
+  // scored on every opening_coarse_stride-th line of its grid each way (a quarter of the
+  // lines at 2); the lines left are then traced only for the default, the best two by
+  // that coarse score, and the candidates that could tie with the best: coarse score
+  // within opening_rescore_margin of the best coarse score, or coarse air volume at least
+  // opening_rescore_air_share of the best one's, and then every one whose coarse score
+  // comes within opening_rescore_margin of the runner-up's full score (the confidence
+  // reads it). Those score exactly as in one pass (the same lines, summed in the same
+  // order); the others, far below the best and the runner-up, keep the coarse estimate.
+  // The bounds are five times the tie rule's opening_tie_margin and two thirds of its
+  // half the air; the first pass's error on the real corpus (25 files, 90 candidates
+  // scored both ways) has a median of 0.006 and is below 0.07 but for one leading axis
+  // (ut61e +Z: 0.542 coarse, 0.646 full; the best is always completed). 1 = one pass,
+  // every line of every candidate. Defaults 2, 0.1, 1/3.
+  int opening_coarse_stride = 2;
+  double opening_rescore_margin = 0.1;
+  double opening_rescore_air_share = 1.0 / 3.0;
   // Candidate opening axes closer than this, degrees, are one candidate (axes first,
   // so a part modelled on the axes keeps exact axes). Default 3 (the draft angle).
   double opening_merge_angle_deg = 3.0;

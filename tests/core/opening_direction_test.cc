@@ -397,6 +397,77 @@ TEST(ChooseOpeningDirectionTest, LippedPlateOpensAlongItsNormalNotAlongItsLength
   EXPECT_TRUE(tied_other) << r.choice.reason;
 }
 
+// Two-pass scoring (Params::opening_coarse_stride): every candidate is scored on a
+// quarter of its grid lines first, and the lines left are traced for the candidates the
+// choice can turn on. On near ties the choice must be the one-pass choice bit for bit:
+// the card tray (+Y and +Z within the tie margin, settled by the footprint) and the
+// corpus' DB25 cover (a box open on one side, -Y 0.405 against -Z 0.382, which a
+// 16 x 16 grid alone turns to -Z). The rival's first-pass estimate differs from its full
+// score, so without the second pass the tie would be decided on other numbers.
+TEST(ChooseOpeningDirectionTest, TwoPassScoringKeepsTheOnePassChoiceOnNearTies) {
+  TopoDS_Shape tray = BRepPrimAPI_MakeBox(gp_Pnt(0, 0, 0), gp_Pnt(30, 6.8, 32)).Shape();
+  tray = BRepAlgoAPI_Cut(tray, BRepPrimAPI_MakeBox(gp_Pnt(1, 1, 1), gp_Pnt(29, 8, 33)).Shape())
+             .Shape();
+  const std::filesystem::path file = corpus::CorpusDir() / "db25-cover-shapr3d.step";
+  ASSERT_TRUE(std::filesystem::exists(file)) << file;
+  auto loaded = LoadStep(corpus::ReadBytes(file));
+  ASSERT_TRUE(loaded.ok()) << loaded.status();
+  ASSERT_FALSE(loaded->parts.empty());
+  const std::pair<const char*, TopoDS_Shape> parts[] = {{"tray", tray},
+                                                        {"db25", loaded->parts[0].shape}};
+  Params one_pass;
+  one_pass.opening_coarse_stride = 1;
+  for (const auto& [name, shape] : parts) {
+    SCOPED_TRACE(name);
+    const Chosen two = Choose(shape);
+    const Chosen one = Choose(shape, one_pass);
+    ASSERT_NE(two.model, nullptr);
+    ASSERT_NE(one.model, nullptr);
+    EXPECT_EQ(two.choice.direction.x, one.choice.direction.x);
+    EXPECT_EQ(two.choice.direction.y, one.choice.direction.y);
+    EXPECT_EQ(two.choice.direction.z, one.choice.direction.z);
+    EXPECT_EQ(two.choice.x_axis.x, one.choice.x_axis.x);
+    EXPECT_EQ(two.choice.x_axis.y, one.choice.x_axis.y);
+    EXPECT_EQ(two.choice.score, one.choice.score);
+    EXPECT_EQ(two.choice.confidence, one.choice.confidence);
+    EXPECT_EQ(two.choice.reason, one.choice.reason);
+    EXPECT_EQ(two.choice.warnings, one.choice.warnings);
+    ASSERT_EQ(two.choice.candidates.size(), one.choice.candidates.size());
+    ASSERT_GE(two.choice.candidates.size(), 2u);
+    // The best two are scored in full, as one pass scores them (lines, air, score).
+    for (size_t k = 0; k < 2; ++k) {
+      EXPECT_FALSE(two.choice.candidates[k].coarse) << k;
+      EXPECT_EQ(two.choice.candidates[k].axis.x, one.choice.candidates[k].axis.x) << k;
+      EXPECT_EQ(two.choice.candidates[k].axis.y, one.choice.candidates[k].axis.y) << k;
+      EXPECT_EQ(two.choice.candidates[k].axis.z, one.choice.candidates[k].axis.z) << k;
+      EXPECT_EQ(two.choice.candidates[k].score, one.choice.candidates[k].score) << k;
+      EXPECT_EQ(two.choice.candidates[k].air_volume, one.choice.candidates[k].air_volume) << k;
+      EXPECT_EQ(two.choice.candidates[k].lines_hit, one.choice.candidates[k].lines_hit) << k;
+    }
+    // ... though the first pass saw them otherwise: it alone would not decide the tie
+    // on the same numbers.
+    bool estimate_differs = false;
+    for (size_t k = 0; k < 2; ++k) {
+      EXPECT_NE(two.choice.candidates[k].coarse_score, 0.0) << k;  // the first pass ran
+      estimate_differs |= two.choice.candidates[k].coarse_score != two.choice.candidates[k].score;
+    }
+    EXPECT_TRUE(estimate_differs);
+    // Every candidate scored in full in both runs agrees; the others kept an estimate.
+    for (const OpeningCandidate& c : two.choice.candidates) {
+      if (c.coarse) continue;
+      bool found = false;
+      for (const OpeningCandidate& o : one.choice.candidates) {
+        if (o.axis.x == c.axis.x && o.axis.y == c.axis.y && o.axis.z == c.axis.z) {
+          found = true;
+          EXPECT_EQ(c.score, o.score);
+          EXPECT_EQ(c.lines_hit, o.lines_hit);
+        }
+      }
+      EXPECT_TRUE(found);
+    }
+  }
+}
+
 TEST(ChooseOpeningDirectionTest, SymmetricShellKeepsDefault) {
   // An H section (equal cavities above and below a middle web) has no one opening: both
   // ways up, the default +Z is kept and the caller is warned.
@@ -461,6 +532,12 @@ TEST(ParamsTest, OpeningParametersAreValidated) {
   Params p;
   EXPECT_TRUE(p.Validate().ok());
   p.opening_grid_lines = 3;
+  EXPECT_FALSE(p.Validate().ok());
+  p = Params{};
+  p.opening_coarse_stride = 0;
+  EXPECT_FALSE(p.Validate().ok());
+  p = Params{};
+  p.opening_rescore_air_share = 1.5;
   EXPECT_FALSE(p.Validate().ok());
   p = Params{};
   p.opening_min_score = -0.1;

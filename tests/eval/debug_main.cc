@@ -80,8 +80,14 @@ int main(int argc, char** argv) {
   }
   std::cout << "opening: " << oriented->choice.reason << "\n";
   for (const OpeningCandidate& c : oriented->choice.candidates) {
-    std::cout << absl::StrFormat("  candidate (%.2f %.2f %.2f) %-9s score %+.3f lines %d\n",
-                                 c.axis.x, c.axis.y, c.axis.z, c.source, c.score, c.lines_hit);
+    // A candidate scored in the first pass only is marked "coarse"; one scored in full
+    // shows its first-pass estimate too (Params::opening_coarse_stride).
+    std::cout << absl::StrFormat("  candidate (%.2f %.2f %.2f) %-9s score %+.3f lines %d%s\n",
+                                 c.axis.x, c.axis.y, c.axis.z, c.source, c.score, c.lines_hit,
+                                 c.coarse ? " coarse"
+                                 : c.coarse_score != 0
+                                     ? absl::StrFormat(" (first pass %+.3f)", c.coarse_score)
+                                     : std::string());
   }
   owned_model = std::move(oriented->model);
   owned_rays = std::move(oriented->rays);
