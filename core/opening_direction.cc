@@ -954,11 +954,22 @@ OpeningChoice ChooseOpeningDirection(const Model& model, const RayCaster& rays,
       for (size_t i = 0; i < choice.candidates.size(); ++i) {
         if (LineAngleDeg(choice.candidates[i].axis, draw) < 1e-9) index = i;
       }
+      // An earlier candidate left with its first-pass estimate (two passes, see
+      // ScoreCandidates) is scored in full before it is compared.
       OpeningCandidate drawn{draw, "draw"};
-      if (squarer && index == choice.candidates.size()) {
+      const bool listed = index < choice.candidates.size();
+      if (squarer && (!listed || choice.candidates[index].coarse)) {
+        std::vector<OpeningCandidate> one{drawn};
         const std::vector<CandidateFrame> drawn_frame =
-            CandidateFrames(model, surface, {drawn}, params.opening_merge_angle_deg);
-        ScoreCandidate(model, rays, params, drawn_frame[0], &drawn);
+            CandidateFrames(model, surface, one, params.opening_merge_angle_deg);
+        ScoreCandidates(model, rays, params, drawn_frame, &one);
+        if (listed) {
+          const char* source = choice.candidates[index].source;
+          choice.candidates[index] = one[0];
+          choice.candidates[index].source = source;
+        } else {
+          drawn = one[0];
+        }
       }
       const OpeningCandidate& c =
           index < choice.candidates.size() ? choice.candidates[index] : drawn;
@@ -1018,11 +1029,21 @@ OpeningChoice ChooseOpeningDirection(const Model& model, const RayCaster& rays,
   // score of 0.2, a cavity a fifth of the part's depth over its footprint, is clear).
   double other = LineAngleDeg(choice.direction, best.axis) < 1e-9 ? runner_up : best_score;
   if (walls_draw) {
+    // The rivals here are not the best two the two-pass scoring completed: the ones
+    // still at their first-pass estimate are scored in full (rare: sloped parts only).
+    Params full = params;
+    full.opening_coarse_stride = 1;
     other = 0;
-    for (const OpeningCandidate& c : choice.candidates) {
-      if (LineAngleDeg(c.axis, choice.direction) >= kSameDrawDeg) {
-        other = std::max(other, std::abs(c.score));
+    for (OpeningCandidate& c : choice.candidates) {
+      if (LineAngleDeg(c.axis, choice.direction) < kSameDrawDeg) continue;
+      if (c.coarse) {
+        std::vector<OpeningCandidate> one{c};
+        ScoreCandidates(model, rays, full,
+                        CandidateFrames(model, surface, one, params.opening_merge_angle_deg), &one);
+        one[0].coarse_score = c.score;
+        c = one[0];
       }
+      other = std::max(other, std::abs(c.score));
     }
   }
   const double margin = choice.score > 0 ? std::clamp((choice.score - other) / choice.score, 0.0, 1.0) : 0.0;
