@@ -578,6 +578,22 @@ void ScoreFromLines(const CandidateGrid& grid, OpeningCandidate* candidate) {
 // rim as the lid is deep, put the segment's middle there: a lone sample at the middle
 // found its cavity open).
 //
+// The first-pass estimate of one candidate's score alone (every
+// Params::opening_coarse_stride-th line each way, as ScoreCandidates' first pass).
+double CoarseScore(const Model& model, const RayCaster& rays, const Params& params,
+                   const CandidateFrame& frame) {
+  CandidateGrid grid = GridOf(model, params, frame);
+  const int stride = std::max(1, params.opening_coarse_stride);
+  std::vector<size_t> lines;
+  for (int i = 0; i < grid.nu; i += stride) {
+    for (int j = 0; j < grid.nv; j += stride) lines.push_back(static_cast<size_t>(i) * grid.nv + j);
+  }
+  TraceLines(rays, lines, &grid);
+  OpeningCandidate candidate{frame.d, "coarse"};
+  ScoreFromLines(grid, &candidate);
+  return candidate.score;
+}
+
 // Two passes (Params::opening_coarse_stride > 1): every candidate is first scored on
 // every stride-th line of its grid each way (a quarter of the lines at stride 2); then
 // the lines left are traced only for the candidates whose full score the choice can
@@ -955,13 +971,25 @@ OpeningChoice ChooseOpeningDirection(const Model& model, const RayCaster& rays,
         if (LineAngleDeg(choice.candidates[i].axis, draw) < 1e-9) index = i;
       }
       // An earlier candidate left with its first-pass estimate (two passes, see
-      // ScoreCandidates) is scored in full before it is compared.
+      // ScoreCandidates) is scored in full before it is compared. A new one is first
+      // estimated on the first pass's lines: one that cannot come within kDrawScoreShare
+      // (less opening_rescore_margin, the first pass's error bound) is not scored in full
+      // (issue 5: a domed part's walls lean off its opening; a full score costs ~7 % of
+      // a 1000-face recognition).
       OpeningCandidate drawn{draw, "draw"};
       const bool listed = index < choice.candidates.size();
-      if (squarer && (!listed || choice.candidates[index].coarse)) {
-        std::vector<OpeningCandidate> one{drawn};
-        const std::vector<CandidateFrame> drawn_frame =
-            CandidateFrames(model, surface, one, params.opening_merge_angle_deg);
+      bool reachable = squarer;
+      std::vector<OpeningCandidate> one{drawn};
+      const std::vector<CandidateFrame> drawn_frame =
+          squarer ? CandidateFrames(model, surface, one, params.opening_merge_angle_deg)
+                  : std::vector<CandidateFrame>{};
+      if (squarer && !listed && params.opening_coarse_stride > 1) {
+        const double coarse = CoarseScore(model, rays, params, drawn_frame[0]);
+        const double signed_coarse = draw.Dot(top_direction) >= 0 ? coarse : -coarse;
+        reachable = signed_coarse >= kDrawScoreShare * std::abs(top_candidate.score) -
+                                         params.opening_rescore_margin;
+      }
+      if (reachable && (!listed || choice.candidates[index].coarse)) {
         ScoreCandidates(model, rays, params, drawn_frame, &one);
         if (listed) {
           const char* source = choice.candidates[index].source;
@@ -975,7 +1003,8 @@ OpeningChoice ChooseOpeningDirection(const Model& model, const RayCaster& rays,
           index < choice.candidates.size() ? choice.candidates[index] : drawn;
       // Its cavity on the same side as the top candidate's.
       const double signed_score = c.axis.Dot(top_direction) >= 0 ? c.score : -c.score;
-      const bool as_deep = signed_score >= kDrawScoreShare * std::abs(top_candidate.score);
+      const bool as_deep =
+          reachable && signed_score >= kDrawScoreShare * std::abs(top_candidate.score);
       if (squarer && as_deep) {
         walls_draw = true;
         if (index < choice.candidates.size()) {
