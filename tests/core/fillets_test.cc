@@ -55,10 +55,12 @@ int PlaneWithNormal(const Model& m, Vec3 n) {
   return -1;
 }
 
-// Fillets every edge of `shape` for which keep(edge midpoint) is true.
-TopoDS_Shape FilletEdges(const TopoDS_Shape& shape, double radius,
-                         const std::function<bool(const gp_Pnt&)>& keep) {
-  BRepFilletAPI_MakeFillet mk(shape);
+// Rounds (BRepFilletAPI_MakeFillet) or chamfers (BRepFilletAPI_MakeChamfer) of `size` on
+// the edges of `shape` whose midpoint `keep` accepts.
+template <typename BlendMaker>
+TopoDS_Shape BlendEdgesWhere(const TopoDS_Shape& shape, double size,
+                             const std::function<bool(const gp_Pnt&)>& keep) {
+  BlendMaker mk(shape);
   TopTools_IndexedMapOfShape edges;
   TopExp::MapShapes(shape, TopAbs_EDGE, edges);
   for (int i = 1; i <= edges.Extent(); ++i) {
@@ -66,11 +68,16 @@ TopoDS_Shape FilletEdges(const TopoDS_Shape& shape, double radius,
     TopoDS_Vertex a, b;
     TopExp::Vertices(e, a, b);
     const gp_Pnt pa = BRep_Tool::Pnt(a), pb = BRep_Tool::Pnt(b);
-    if (keep(gp_Pnt((pa.XYZ() + pb.XYZ()) * 0.5))) mk.Add(radius, e);
+    if (keep(gp_Pnt((pa.XYZ() + pb.XYZ()) * 0.5))) mk.Add(size, e);
   }
   mk.Build();
   EXPECT_TRUE(mk.IsDone());
   return mk.Shape();
+}
+
+TopoDS_Shape FilletEdges(const TopoDS_Shape& shape, double radius,
+                         const std::function<bool(const gp_Pnt&)>& keep) {
+  return BlendEdgesWhere<BRepFilletAPI_MakeFillet>(shape, radius, keep);
 }
 
 bool VerticalEdge(const gp_Pnt& mid, double height) {
@@ -353,19 +360,7 @@ TEST(FilletsTest, RoundLargerThanRmaxIsNotAFillet) {
 // Chamfers every edge of `shape` whose middle keep() accepts (distance d, 45 degrees).
 TopoDS_Shape ChamferEdgesWhere(const TopoDS_Shape& shape, double d,
                                const std::function<bool(const gp_Pnt&)>& keep) {
-  BRepFilletAPI_MakeChamfer mk(shape);
-  TopTools_IndexedMapOfShape edges;
-  TopExp::MapShapes(shape, TopAbs_EDGE, edges);
-  for (int i = 1; i <= edges.Extent(); ++i) {
-    const TopoDS_Edge& e = TopoDS::Edge(edges(i));
-    TopoDS_Vertex a, b;
-    TopExp::Vertices(e, a, b);
-    const gp_Pnt pa = BRep_Tool::Pnt(a), pb = BRep_Tool::Pnt(b);
-    if (keep(gp_Pnt((pa.XYZ() + pb.XYZ()) * 0.5))) mk.Add(d, e);
-  }
-  mk.Build();
-  EXPECT_TRUE(mk.IsDone());
-  return mk.Shape();
+  return BlendEdgesWhere<BRepFilletAPI_MakeChamfer>(shape, d, keep);
 }
 
 // A box's four vertical edges chamfered: four convex chamfer blends, each joining the two
