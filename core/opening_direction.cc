@@ -784,9 +784,17 @@ struct WallScatter {
   }
 };
 
-WallScatter WallsAround(const Mesh& mesh, const Vec3& d) {
-  WallScatter out;
-  const double band = std::sin(kWallBandDeg * M_PI / 180.0);
+// Every triangle's unit normal and area, once for the three band passes below (the
+// same arithmetic as one pass computing them itself; issue 5).
+struct TriangleNormals {
+  std::vector<Vec3> normal;
+  std::vector<double> area;
+};
+
+TriangleNormals NormalsOf(const Mesh& mesh) {
+  TriangleNormals out;
+  out.normal.reserve(mesh.TriangleCount());
+  out.area.reserve(mesh.TriangleCount());
   for (size_t t = 0; t < mesh.TriangleCount(); ++t) {
     auto p = [&](int k) {
       const uint32_t i = mesh.indices[3 * t + k];
@@ -795,9 +803,19 @@ WallScatter WallsAround(const Mesh& mesh, const Vec3& d) {
     const Vec3 doubled_normal = (p(1) - p(0)).Cross(p(2) - p(0));
     const double doubled_area = doubled_normal.Norm();
     if (!(doubled_area > 0)) continue;
-    const Vec3 n = doubled_normal * (1.0 / doubled_area);
+    out.normal.push_back(doubled_normal * (1.0 / doubled_area));
+    out.area.push_back(0.5 * doubled_area);
+  }
+  return out;
+}
+
+WallScatter WallsAround(const TriangleNormals& triangles, const Vec3& d) {
+  WallScatter out;
+  const double band = std::sin(kWallBandDeg * M_PI / 180.0);
+  for (size_t t = 0; t < triangles.normal.size(); ++t) {
+    const Vec3& n = triangles.normal[t];
     if (std::abs(n.Dot(d)) >= band) continue;
-    const double area = 0.5 * doubled_area;
+    const double area = triangles.area[t];
     const double c[3] = {n.x, n.y, n.z};
     for (int i = 0; i < 3; ++i) {
       for (int j = 0; j < 3; ++j) out.s[i][j] += area * c[i] * c[j];
@@ -811,11 +829,12 @@ WallScatter WallsAround(const Mesh& mesh, const Vec3& d) {
 // seen from d, the band re-centred on it twice (a wall leaning by the slope about d
 // sits in the band of both). Signed like d. *walls gets the walls seen from d.
 Vec3 WallsDrawAxis(const Mesh& mesh, const Vec3& d, WallScatter* walls) {
-  *walls = WallsAround(mesh, d);
+  const TriangleNormals triangles = NormalsOf(mesh);
+  *walls = WallsAround(triangles, d);
   if (!(walls->area > 0)) return d;
   Vec3 axis = walls->LeastAxis();
   for (int pass = 0; pass < 2; ++pass) {
-    const WallScatter around = WallsAround(mesh, axis);
+    const WallScatter around = WallsAround(triangles, axis);
     if (!(around.area > 0)) break;
     axis = around.LeastAxis();
   }
