@@ -234,6 +234,19 @@ TEST(FilletsTest, RibTopFilletAlongALargeBlendIsNoPartOfIt) {
   EXPECT_EQ(small, 1);
 }
 
+// True when `fillet` joins the L-block's floor (z = 15) and its wall (y = 10, facing -Y).
+bool JoinsLBlockFloorAndWall(const Model& m, const Fillet& fillet) {
+  bool floor = false, wall = false;
+  for (int j : fillet.joins) {
+    const FaceInfo& fj = m.face(j);
+    floor |= AngleDeg(fj.primary.normal, {0, 0, 1}) < 1e-3 &&
+             std::abs(fj.primary.point.z - 15) < 1e-6;
+    wall |= AngleDeg(fj.primary.normal, {0, -1, 0}) < 1e-3 &&
+            std::abs(fj.primary.point.y - 10) < 1e-6;
+  }
+  return floor && wall;
+}
+
 // The L-block's blend split by a seam running across it at a slant, from the wall's
 // tangent line at the block's end (x = 0) to the floor's at x = 2: the small piece cut
 // off runs along the floor only (its other sides are the seam and the block's end), yet
@@ -281,15 +294,7 @@ TEST(FilletsTest, BlendPieceCutOffAlongTheFloorOnlyJoinsTheFloorAndTheWall) {
     ASSERT_TRUE(fs.IsFillet(f)) << "blend piece " << f << " (area " << fi.area << ")";
     const Fillet& fillet = fs.Of(f);
     EXPECT_FALSE(fillet.vertex_blend);
-    bool floor = false, wall = false;
-    for (int j : fillet.joins) {
-      const FaceInfo& fj = m->face(j);
-      floor |= AngleDeg(fj.primary.normal, {0, 0, 1}) < 1e-3 &&
-               std::abs(fj.primary.point.z - 15) < 1e-6;
-      wall |= AngleDeg(fj.primary.normal, {0, -1, 0}) < 1e-3 &&
-              std::abs(fj.primary.point.y - 10) < 1e-6;
-    }
-    EXPECT_TRUE(floor && wall) << "blend piece " << f << " (area " << fi.area << ")";
+    EXPECT_TRUE(JoinsLBlockFloorAndWall(*m, fillet)) << "blend piece " << f << " (area " << fi.area << ")";
     EXPECT_EQ(fillet.joins.size(), 2u) << "blend piece " << f;
   }
   EXPECT_EQ(pieces, 2);
@@ -331,15 +336,7 @@ TEST(FilletsTest, BlendPieceMeetingTheFloorAlongAShortSideStillJoinsTheFloor) {
     ASSERT_TRUE(fs.IsFillet(f)) << "blend piece " << f << " (area " << fi.area << ")";
     // The piece between the ribs on the wall's side: its floor side is the short one.
     if (fi.box.min.x > 20 - 5 && fi.box.max.x < 20 + 5 && fi.box.min.y > y_cross) ++short_pieces;
-    bool floor = false, wall = false;
-    for (int j : fs.Of(f).joins) {
-      const FaceInfo& fj = m->face(j);
-      floor |= AngleDeg(fj.primary.normal, {0, 0, 1}) < 1e-3 &&
-               std::abs(fj.primary.point.z - 15) < 1e-6;
-      wall |= AngleDeg(fj.primary.normal, {0, -1, 0}) < 1e-3 &&
-              std::abs(fj.primary.point.y - 10) < 1e-6;
-    }
-    EXPECT_TRUE(floor && wall) << "blend piece " << f << " (area " << fi.area << ")";
+    EXPECT_TRUE(JoinsLBlockFloorAndWall(*m, fs.Of(f))) << "blend piece " << f << " (area " << fi.area << ")";
   }
   EXPECT_EQ(short_pieces, 1);
   EXPECT_EQ(pieces, 3);  // either side of the ribs, and between them
